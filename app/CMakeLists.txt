@@ -1,0 +1,13 @@
+add_library(facsimile_app_options STATIC flow_options.cpp)
+target_include_directories(facsimile_app_options PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(facsimile_app_options PUBLIC facsimile_flow CLI11::CLI11)
+
+add_executable(facsimile
+  main.cpp
+  cmd_info.cpp
+  cmd_flow.cpp
+  cmd_flowcmp.cpp
+  cmd_bench.cpp)
+target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_io nlohmann_json::nlohmann_json)
+# The CLI lands at build/facsimile, where the README says it is.
+set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

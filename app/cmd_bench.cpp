@@ -1,0 +1,130 @@
+// facsimile bench flow [--size WxH] [--repeat N] [A B]: ms per stage per backend for
+// both presets, beside OpenCV's DIS (medium) and Farnebäck timed in the same run,
+// with the ratios. Speed targets live here, never in unit tests.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/flow_options.h"
+#include "core/error.h"
+#include "flow/cpu.h"
+#include "flow/gpu.h"
+#include "flow/peers.h"
+#include "flow/synthetic.h"
+#include "io/image_io.h"
+
+namespace facsimile::app {
+
+namespace {
+
+struct BenchCommand {
+  std::string size = "440x330";
+  std::string first, second;
+  int repeat = 5;
+  bool cpu = true;
+};
+
+template <typename F>
+double medianMs(int repeat, F&& f) {
+  std::vector<double> ms;
+  for (int i = 0; i < repeat; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+// Per-stage medians over `repeat` runs of `run`, which reports its StageTimes.
+template <typename F>
+flow::StageTimes medianStages(int repeat, F&& run) {
+  std::vector<flow::StageTimes> all;
+  for (int i = 0; i < repeat; ++i) all.push_back(run());
+  auto median = [&](double flow::StageTimes::*field) {
+    std::vector<double> v;
+    for (const auto& t : all) v.push_back(t.*field);
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  flow::StageTimes t;
+  t.valid = all.front().valid;
+  t.bandpass = median(&flow::StageTimes::bandpass);
+  t.correlation = median(&flow::StageTimes::correlation);
+  t.propagation = median(&flow::StageTimes::propagation);
+  t.transfer = median(&flow::StageTimes::transfer);
+  return t;
+}
+
+void runFlowBench(const BenchCommand& c) {
+  ImageF a, b;
+  if (!c.first.empty()) {
+    a = io::loadGray(c.first);
+    b = io::loadGray(c.second);
+  } else {
+    int w = 0, h = 0;
+    parseSize(c.size, "--size", w, h);
+    auto pair = flow::warpPair(flow::makeTexture(w, h, 7), flow::Motion::translation(1.5, -0.7));
+    a = pair.frame1;
+    b = pair.frame2;
+  }
+  if (c.repeat < 1 || c.repeat > 1000) throw InputError("--repeat must be 1..1000");
+  const auto context = makeContext();
+  std::printf("bench flow: %dx%d, median of %d runs, device %s\n\n", a.width, a.height, c.repeat,
+              context->info().name.c_str());
+
+  flow::peers::disMedium(a, b);  // warm-up
+  const double disMs = medianMs(c.repeat, [&] { flow::peers::disMedium(a, b); });
+  const double farnebackMs = medianMs(c.repeat, [&] { flow::peers::farneback(a, b); });
+
+  std::printf("%-10s %-8s %10s %10s %10s %10s %10s %9s %9s\n", "preset", "backend", "bandpass", "correlate",
+              "propagate", "transfer", "wall ms", "/DIS", "/Farneb.");
+  for (const std::string name : {"paper", "facsimile"}) {
+    const flow::FlowParams params = flow::preset(name);
+    flow::checkFramePair(a, b, params);
+    flow::gpu::GpuFlow gpu(*context, params);
+    gpu.compute(a, b);  // warm-up
+    const flow::StageTimes g = medianStages(c.repeat, [&] {
+      gpu.compute(a, b);
+      return gpu.lastTimes();
+    });
+    const double gpuWall = medianMs(c.repeat, [&] { gpu.compute(a, b); });
+    auto row = [&](const char* backend, const flow::StageTimes& t, double wall) {
+      std::printf("%-10s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %9.2f\n", name.c_str(), backend, t.bandpass,
+                  t.correlation, t.propagation, t.transfer, wall, wall / disMs, wall / farnebackMs);
+    };
+    row("gpu", g, gpuWall);
+    if (c.cpu) {
+      flow::StageTimes cpuTimes;
+      const int cpuRepeat = std::min(c.repeat, 3);  // the reference is slow: fewer runs
+      const double cpuWall = medianMs(cpuRepeat, [&] { flow::cpu::computeFlow(a, b, params, nullptr, &cpuTimes); });
+      row("cpu", cpuTimes, cpuWall);
+    }
+  }
+  std::printf("%-10s %-8s %54.2f\n", "OpenCV", "DIS-med", disMs);
+  std::printf("%-10s %-8s %54.2f\n", "OpenCV", "Farneb.", farnebackMs);
+  std::printf("\n/DIS, /Farneb.: wall time as a multiple of the peer's (below 1 is faster).\n");
+  std::printf("GPU stage columns are device timestamps; wall includes submit, wait and host copies.\n");
+}
+
+}  // namespace
+
+void registerBench(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "benchmarks that print numbers");
+  bench->require_subcommand(1);
+  auto c = std::make_shared<BenchCommand>();
+  auto* flowBench = bench->add_subcommand("flow", "ms per flow stage, both backends and presets, vs OpenCV");
+  flowBench->add_option("--size", c->size, "generated input size WxH")->capture_default_str();
+  flowBench->add_option("--repeat", c->repeat, "runs per measurement (median)")->capture_default_str();
+  flowBench->add_option("A", c->first, "first frame instead of the generated input");
+  flowBench->add_option("B", c->second, "second frame");
+  flowBench->add_flag("!--no-cpu", c->cpu, "skip the (slow) CPU reference");
+  flowBench->callback([c] {
+    if (c->first.empty() != c->second.empty()) throw InputError("bench flow takes two images A B, or none");
+    runFlowBench(*c);
+  });
+}
+
+}  // namespace facsimile::app

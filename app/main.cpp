@@ -1,0 +1,30 @@
+// facsimile — Singh optical flow on Vulkan compute, and the face engine built on it.
+// This file only wires the subcommands and turns errors into one line and an exit code:
+//   0 success, 1 bad input or failed operation, 2 bad command line.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.h"
+#include "app/flow_options.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"facsimile: a face in a video drives a 3D face (Park, Shim & Byun 2000)"};
+  app.require_subcommand(1);
+  app.add_option("--device", facsimile::app::deviceOption(),
+                 "Vulkan device by index or name part (default: lavapipe); see 'facsimile info'");
+  facsimile::app::registerInfo(app);
+  facsimile::app::registerFlow(app);
+  facsimile::app::registerFlowCompare(app);
+  facsimile::app::registerBench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "facsimile: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

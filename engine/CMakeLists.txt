@@ -1,0 +1,32 @@
+# The engine: one static library per module; app/ and tests/ link what they use.
+
+add_library(facsimile_gpu STATIC
+  gpu/check.cpp
+  gpu/validation.cpp
+  gpu/context.cpp
+  gpu/buffer.cpp
+  gpu/shader_library.cpp
+  gpu/kernel.cpp
+  gpu/submission.cpp)
+target_include_directories(facsimile_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(facsimile_gpu PUBLIC Vulkan::Vulkan PRIVATE facsimile_shaders)
+
+add_library(facsimile_io STATIC
+  io/image_io.cpp
+  io/mat_convert.cpp)
+target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS})
+
+add_library(facsimile_flow STATIC
+  flow/params.cpp
+  flow/cpu.cpp
+  flow/gpu_stages.cpp
+  flow/gpu.cpp
+  flow/flow_io.cpp
+  flow/flow_color.cpp
+  flow/metrics.cpp
+  flow/synthetic.cpp
+  flow/peers.cpp)
+target_include_directories(facsimile_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(facsimile_flow PUBLIC facsimile_gpu)
+target_link_libraries(facsimile_flow PUBLIC facsimile_io)

@@ -1,0 +1,285 @@
+// CPU reference of Singh's two-stage optical flow.
+// Singh, "Optic Flow Computation: A Unified Perspective", 1991; paper §4.2, eq. 12-21.
+// The arithmetic order here is the order in shaders/compute/flow_*.comp, so the two
+// backends round alike (the build disables floating-point contraction).
+#include "flow/cpu.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "flow/pyramid.h"
+#include "flow/shader_limits.h"
+
+namespace facsimile::flow::cpu {
+
+namespace {
+
+int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
+
+float bilinear(const ImageF& img, float sx, float sy, int c) {
+  sx = std::min(std::max(sx, 0.0f), static_cast<float>(img.width - 1));
+  sy = std::min(std::max(sy, 0.0f), static_cast<float>(img.height - 1));
+  const int x0 = static_cast<int>(std::floor(sx));
+  const int y0 = static_cast<int>(std::floor(sy));
+  const int x1 = std::min(x0 + 1, img.width - 1);
+  const int y1 = std::min(y0 + 1, img.height - 1);
+  const float fx = sx - static_cast<float>(x0);
+  const float fy = sy - static_cast<float>(y0);
+  const float top = (1.0f - fx) * img.at(x0, y0, c) + fx * img.at(x1, y0, c);
+  const float bottom = (1.0f - fx) * img.at(x0, y1, c) + fx * img.at(x1, y1, c);
+  return (1.0f - fy) * top + fy * bottom;
+}
+
+}  // namespace
+
+ImageF bandpassPass(const ImageF& src, const FlowParams& params, int direction, const ImageF* minuend) {
+  const std::vector<float> w = gaussianWeights(params);
+  const int r = params.radius;
+  ImageF out(src.width, src.height);
+  for (int y = 0; y < src.height; ++y) {
+    for (int x = 0; x < src.width; ++x) {
+      float sum = 0.0f;
+      for (int i = -r; i <= r; ++i) {
+        const int sx = direction == 0 ? clampi(x + i, 0, src.width - 1) : x;
+        const int sy = direction == 0 ? y : clampi(y + i, 0, src.height - 1);
+        sum += w[std::abs(i)] * src.at(sx, sy);
+      }
+      out.at(x, y) = minuend ? minuend->at(x, y) - sum : sum;
+    }
+  }
+  return out;
+}
+
+ImageF bandpass(const ImageF& gray, const FlowParams& params) {
+  const ImageF l1 = bandpassPass(bandpassPass(gray, params, 0, nullptr), params, 1, nullptr);
+  return bandpassPass(bandpassPass(l1, params, 0, nullptr), params, 1, &l1);
+}
+
+ImageF downsample(const ImageF& image) {
+  static constexpr float kBinomial[5] = {1.0f / 16, 4.0f / 16, 6.0f / 16, 4.0f / 16, 1.0f / 16};
+  ImageF out((image.width + 1) / 2, (image.height + 1) / 2);
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      float sum = 0.0f;
+      for (int j = -2; j <= 2; ++j) {
+        const int sy = clampi(2 * y + j, 0, image.height - 1);
+        float row = 0.0f;
+        for (int i = -2; i <= 2; ++i) row += kBinomial[i + 2] * image.at(clampi(2 * x + i, 0, image.width - 1), sy);
+        sum += kBinomial[j + 2] * row;
+      }
+      out.at(x, y) = sum;
+    }
+  }
+  return out;
+}
+
+ImageF warp(const ImageF& src, const ImageF& flow) {
+  ImageF out(src.width, src.height);
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x)
+      out.at(x, y) = bilinear(src, static_cast<float>(x) + flow.at(x, y, 0), static_cast<float>(y) + flow.at(x, y, 1), 0);
+  return out;
+}
+
+Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params) {
+  const int w = bp1.width, h = bp1.height, n = params.n, N = params.N;
+  const int side = 2 * N + 1;
+  std::vector<float> energy(static_cast<size_t>(side) * side);
+  Correlation out{ImageF(w, h, 2), ImageF(w, h, 3)};
+
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      // Eq. 12: SSD between the window at x in frame t and the window displaced by (u,v).
+      float eMin = 0.0f, eSum = 0.0f;
+      int idx = 0;
+      for (int v = -N; v <= N; ++v) {
+        for (int u = -N; u <= N; ++u, ++idx) {
+          float e = 0.0f;
+          for (int j = -n; j <= n; ++j) {
+            const int y1 = clampi(y + j, 0, h - 1), y2 = clampi(y + v + j, 0, h - 1);
+            for (int i = -n; i <= n; ++i) {
+              const float d = bp1.at(clampi(x + i, 0, w - 1), y1) - bp2.at(clampi(x + u + i, 0, w - 1), y2);
+              e += d * d;
+            }
+          }
+          energy[idx] = e;
+          eMin = idx == 0 ? e : std::min(eMin, e);
+          eSum += e;
+        }
+      }
+      // Eq. 13: Rc = exp(-k·Ec). Subtracting min Ec scales every response by the same
+      // factor exp(k·min Ec), which eq. 14-15 divide out: it only prevents underflow.
+      float k = params.k;
+      if (params.response == Response::Relative) {
+        // The window's own SSD at a one-pixel shift (mean of x and y): the energy
+        // rise a match one pixel off the peak would show on this texture.
+        float selfEnergy = 0.0f;
+        for (int j = -n; j <= n; ++j) {
+          const int yj = clampi(y + j, 0, h - 1), yn = clampi(y + j + 1, 0, h - 1);
+          for (int i = -n; i <= n; ++i) {
+            const int xi = clampi(x + i, 0, w - 1), xn = clampi(x + i + 1, 0, w - 1);
+            const float c = bp1.at(xi, yj);
+            const float dx = c - bp1.at(xn, yj), dy = c - bp1.at(xi, yn);
+            selfEnergy += dx * dx + dy * dy;
+          }
+        }
+        k = params.kappa / std::max(0.5f * selfEnergy + noiseEnergy(params), shader::kEnergyFloor);
+      }
+      if (params.response == Response::Singh) k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
+
+      // Eq. 14-15: response-weighted mean and covariance of the displacements.
+      float sr = 0.0f, su = 0.0f, sv = 0.0f, suu = 0.0f, suv = 0.0f, svv = 0.0f;
+      idx = 0;
+      for (int v = -N; v <= N; ++v) {
+        for (int u = -N; u <= N; ++u, ++idx) {
+          const float r = std::exp(-k * (energy[idx] - eMin));
+          const float fu = static_cast<float>(u), fv = static_cast<float>(v);
+          sr += r;
+          su += r * fu;
+          sv += r * fv;
+          suu += (r * fu) * fu;
+          suv += (r * fu) * fv;
+          svv += (r * fv) * fv;
+        }
+      }
+      const float mu = su / sr, mv = sv / sr;
+      out.ucc.at(x, y, 0) = prior ? prior->at(x, y, 0) + mu : mu;
+      out.ucc.at(x, y, 1) = prior ? prior->at(x, y, 1) + mv : mv;
+      out.scc.at(x, y, 0) = std::max(suu / sr - mu * mu, 0.0f);
+      out.scc.at(x, y, 1) = suv / sr - mu * mv;
+      out.scc.at(x, y, 2) = std::max(svv / sr - mv * mv, 0.0f);
+    }
+  }
+  return out;
+}
+
+FlowField propagate(const Correlation& c, const FlowParams& params) {
+  const int w = c.ucc.width, h = c.ucc.height;
+  const std::vector<float> mask = propagationMask(params);
+  float maskSum = 0.0f;
+  for (float m : mask) maskSum += m;
+  const float eps = params.eps;
+
+  ImageF current = c.ucc;
+  FlowField out{c.ucc, ImageF(w, h, 3)};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      out.covariance.at(x, y, 0) = c.scc.at(x, y, 0) + eps;
+      out.covariance.at(x, y, 1) = c.scc.at(x, y, 1);
+      out.covariance.at(x, y, 2) = c.scc.at(x, y, 2) + eps;
+    }
+
+  for (int it = 0; it < params.iterations; ++it) {
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        // Eq. 16-17: neighbourhood mean and covariance, Table 1 weights.
+        float nu = 0.0f, nv = 0.0f;
+        for (int j = -1; j <= 1; ++j)
+          for (int i = -1; i <= 1; ++i) {
+            const float m = mask[(j + 1) * 3 + (i + 1)];
+            const int qx = clampi(x + i, 0, w - 1), qy = clampi(y + j, 0, h - 1);
+            nu += m * current.at(qx, qy, 0);
+            nv += m * current.at(qx, qy, 1);
+          }
+        nu /= maskSum;
+        nv /= maskSum;
+        float nxx = 0.0f, nxy = 0.0f, nyy = 0.0f;
+        for (int j = -1; j <= 1; ++j)
+          for (int i = -1; i <= 1; ++i) {
+            const float m = mask[(j + 1) * 3 + (i + 1)];
+            const int qx = clampi(x + i, 0, w - 1), qy = clampi(y + j, 0, h - 1);
+            const float du = current.at(qx, qy, 0) - nu, dv = current.at(qx, qy, 1) - nv;
+            nxx += (m * du) * du;
+            nxy += (m * du) * dv;
+            nyy += (m * dv) * dv;
+          }
+        nxx = nxx / maskSum + eps;
+        nxy = nxy / maskSum;
+        nyy = nyy / maskSum + eps;
+
+        // Eq. 21 in the form U = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), which equals
+        // [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹ Ucc + Sn⁻¹ Un] with one 2×2 inverse instead of three.
+        const float cxx = c.scc.at(x, y, 0) + eps, cxy = c.scc.at(x, y, 1), cyy = c.scc.at(x, y, 2) + eps;
+        const float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
+        const float det = sxx * syy - sxy * sxy;
+        const float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+        // G = Scc (Scc + Sn)⁻¹
+        const float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
+        const float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
+        const float uu = c.ucc.at(x, y, 0), uv = c.ucc.at(x, y, 1);
+        const float du = nu - uu, dv = nv - uv;
+        out.flow.at(x, y, 0) = uu + (g00 * du + g01 * dv);
+        out.flow.at(x, y, 1) = uv + (g10 * du + g11 * dv);
+        // Combined covariance Scc - G·Scc = (Scc⁻¹ + Sn⁻¹)⁻¹, symmetrised.
+        const float pxx = cxx - (g00 * cxx + g01 * cxy);
+        const float pxy = cxy - (g00 * cxy + g01 * cyy);
+        const float pyx = cxy - (g10 * cxx + g11 * cxy);
+        const float pyy = cyy - (g10 * cxy + g11 * cyy);
+        out.covariance.at(x, y, 0) = pxx;
+        out.covariance.at(x, y, 1) = 0.5f * (pxy + pyx);
+        out.covariance.at(x, y, 2) = pyy;
+      }
+    }
+    current = out.flow;
+  }
+  return out;
+}
+
+ImageF upsample(const ImageF& coarse, int width, int height) {
+  ImageF out(width, height, 2);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 2; ++c)
+        out.at(x, y, c) = 2.0f * bilinear(coarse, 0.5f * static_cast<float>(x), 0.5f * static_cast<float>(y), c);
+  return out;
+}
+
+FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace,
+                      StageTimes* times) {
+  checkFramePair(gray1, gray2, params);
+  validate(params);
+  using Clock = std::chrono::steady_clock;
+  StageTimes spent;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  auto t0 = Clock::now();
+  const auto sizes = pyramidSizes(gray1.width, gray1.height, params.levels);
+  std::vector<ImageF> bp1, bp2;
+  ImageF level1 = gray1, level2 = gray2;
+  for (size_t l = 0; l < sizes.size(); ++l) {
+    if (l > 0) {
+      level1 = downsample(level1);
+      level2 = downsample(level2);
+    }
+    bp1.push_back(bandpass(level1, params));
+    bp2.push_back(bandpass(level2, params));
+  }
+
+  spent.bandpass = since(t0);
+
+  FlowField result;
+  Correlation correlation;
+  for (int l = params.levels - 1; l >= 0; --l) {
+    t0 = Clock::now();
+    if (!result.flow.empty()) result.flow = upsample(result.flow, sizes[l].width, sizes[l].height);
+    spent.propagation += since(t0);
+    for (int pass = 0; pass < params.warps; ++pass) {
+      t0 = Clock::now();
+      if (result.flow.empty())
+        correlation = correlate(bp1[l], bp2[l], nullptr, params);
+      else
+        correlation = correlate(bp1[l], warp(bp2[l], result.flow), &result.flow, params);
+      spent.correlation += since(t0);
+      t0 = Clock::now();
+      result = propagate(correlation, params);
+      spent.propagation += since(t0);
+    }
+  }
+  if (trace) *trace = {bp1[0], bp2[0], correlation};
+  spent.valid = true;
+  if (times) *times = spent;
+  return result;
+}
+
+}  // namespace facsimile::flow::cpu

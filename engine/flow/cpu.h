@@ -1,0 +1,34 @@
+// The CPU reference of Singh's two-stage flow (Singh 1991; paper §4.2, eq. 12-21).
+// One plain free function per stage, named as the compute shaders that mirror them
+// (shaders/compute/flow_<stage>.comp); same parameters, same arithmetic order, so
+// the GPU backend can be checked against it stage by stage.
+#pragma once
+
+#include "core/image.h"
+#include "flow/params.h"
+#include "flow/types.h"
+
+namespace facsimile::flow::cpu {
+
+// One separable Gaussian pass (direction 0: rows, 1: columns); with `minuend`,
+// returns minuend - blur(src). Replicate borders.
+ImageF bandpassPass(const ImageF& src, const FlowParams& params, int direction, const ImageF* minuend);
+// §4.2.1: BP = G*I - G*(G*I), as four separable passes.
+ImageF bandpass(const ImageF& gray, const FlowParams& params);
+// Pyramid step: 5×5 binomial low-pass, keep even pixels; size ceil(w/2) × ceil(h/2).
+ImageF downsample(const ImageF& image);
+// dst(x) = src(x + U(x)), bilinear, replicate borders.
+ImageF warp(const ImageF& src, const ImageF& flow);
+// Eq. 12-15 over the (2N+1)² search; with `prior`, bp2 has been warped by it and the
+// returned Ucc is prior + residual mean.
+Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params);
+// Eq. 16-21: `iterations` Jacobi steps from U⁰ = Ucc.
+FlowField propagate(const Correlation& correlation, const FlowParams& params);
+// Coarse flow to a (width × height) level: bilinear at (x/2, y/2), doubled.
+ImageF upsample(const ImageF& coarseFlow, int width, int height);
+
+// The whole method on two grey frames (0..255), coarse to fine; fills `trace` if given.
+FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace = nullptr,
+                      StageTimes* times = nullptr);
+
+}  // namespace facsimile::flow::cpu

@@ -1,0 +1,164 @@
+#include "flow/flow_io.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+
+namespace facsimile::flow {
+
+namespace {
+
+// The magic is the float 202021.25, whose little-endian bytes spell "PIEH"; comparing
+// the bytes avoids depending on how the host reads floats.
+constexpr char kMagic[4] = {'P', 'I', 'E', 'H'};
+constexpr std::uint64_t kHeaderBytes = 12;
+// Far beyond any real flow field, small enough that a corrupt header can never make
+// us allocate more than 2 GiB (and only when the file really is that large).
+constexpr int kMaxSide = 32768;
+constexpr std::uint64_t kMaxPixels = std::uint64_t{1} << 28;
+
+std::string named(const std::string& path) { return "'" + path + "'"; }
+
+void putWord(char* out, std::uint32_t word) {
+  for (int i = 0; i < 4; ++i) out[i] = static_cast<char>((word >> (8 * i)) & 0xffu);
+}
+
+std::uint32_t getWord(const char* in) {
+  std::uint32_t word = 0;
+  for (int i = 0; i < 4; ++i) word |= std::uint32_t{static_cast<unsigned char>(in[i])} << (8 * i);
+  return word;
+}
+
+// .flo is little-endian whatever the host; on a big-endian one each float's bytes
+// are reversed (as bytes, so every bit pattern survives, NaN payloads included).
+void swapIfBigEndian(std::vector<float>& values) {
+  if constexpr (std::endian::native == std::endian::big) {
+    for (float& value : values) {
+      char bytes[4];
+      std::memcpy(bytes, &value, 4);
+      std::swap(bytes[0], bytes[3]);
+      std::swap(bytes[1], bytes[2]);
+      std::memcpy(&value, bytes, 4);
+    }
+  }
+}
+
+bool plausibleSize(std::int64_t width, std::int64_t height) {
+  return width <= kMaxSide && height <= kMaxSide && static_cast<std::uint64_t>(width * height) <= kMaxPixels;
+}
+
+}  // namespace
+
+void writeFlo(const std::string& path, const ImageF& flow) {
+  if (flow.channels != 2)
+    throw InputError(named(path) + ": a .flo file holds 2-channel flow, got " + std::to_string(flow.channels) +
+                     " channels");
+  if (flow.width <= 0 || flow.height <= 0 || flow.data.size() != flow.pixels() * 2)
+    throw InputError(named(path) + ": cannot write an empty or malformed flow field");
+  // Refuse what readFlo would refuse, so every file we write can be read back.
+  if (!plausibleSize(flow.width, flow.height))
+    throw InputError(named(path) + ": flow field " + std::to_string(flow.width) + "x" +
+                     std::to_string(flow.height) + " is larger than a .flo file may be");
+
+  char header[kHeaderBytes];
+  std::memcpy(header, kMagic, 4);
+  putWord(header + 4, static_cast<std::uint32_t>(flow.width));
+  putWord(header + 8, static_cast<std::uint32_t>(flow.height));
+
+  namespace fs = std::filesystem;
+  const fs::path final(path);
+  const fs::path temp = final.parent_path() / (".tmp-" + final.filename().string());
+  bool ok = false;
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (out) {
+      out.write(header, kHeaderBytes);
+      auto write = [&](const std::vector<float>& values) {
+        out.write(reinterpret_cast<const char*>(values.data()),
+                  static_cast<std::streamsize>(values.size() * sizeof(float)));
+      };
+      if constexpr (std::endian::native == std::endian::little) {
+        write(flow.data);
+      } else {
+        std::vector<float> swapped = flow.data;
+        swapIfBigEndian(swapped);
+        write(swapped);
+      }
+      out.close();
+      ok = static_cast<bool>(out);
+    }
+  }
+  std::error_code ec;
+  if (!ok) {
+    fs::remove(temp, ec);
+    throw InputError(named(path) + ": could not be written");
+  }
+  fs::rename(temp, final, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temp, ignored);
+    throw InputError(named(path) + ": could not be written (" + ec.message() + ")");
+  }
+}
+
+ImageF readFlo(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw InputError(named(path) + ": no such file");
+  if (fs::is_directory(status)) throw InputError(named(path) + ": is a directory, not a .flo file");
+
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(named(path) + ": cannot be opened for reading");
+  // The size of the stream we are about to read, not of whatever the name points
+  // to by then.
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (end < 0 || !in) throw InputError(named(path) + ": cannot determine its size (not a regular file?)");
+  const auto fileBytes = static_cast<std::uint64_t>(end);
+
+  char header[kHeaderBytes] = {};
+  in.read(header, static_cast<std::streamsize>(std::min(fileBytes, kHeaderBytes)));
+  if (fileBytes >= 4 && std::memcmp(header, kMagic, 4) != 0)
+    throw InputError(named(path) + ": not a .flo file (bad magic)");
+  if (fileBytes < kHeaderBytes)
+    throw InputError(named(path) + ": truncated .flo header (" + std::to_string(fileBytes) + " bytes, need " +
+                     std::to_string(kHeaderBytes) + ")");
+
+  const std::int64_t width = static_cast<std::int32_t>(getWord(header + 4));
+  const std::int64_t height = static_cast<std::int32_t>(getWord(header + 8));
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width <= 0 || height <= 0)
+    throw InputError(named(path) + ": invalid .flo size " + size + " (width and height must be positive)");
+  if (!plausibleSize(width, height))
+    throw InputError(named(path) + ": implausible .flo size " + size + " (at most " + std::to_string(kMaxSide) +
+                     " per side and 2^28 pixels)");
+
+  const std::uint64_t expected = kHeaderBytes + static_cast<std::uint64_t>(width * height) * 2 * sizeof(float);
+  if (fileBytes < expected)
+    throw InputError(named(path) + ": truncated: a " + size + " field needs " + std::to_string(expected) +
+                     " bytes, the file has " + std::to_string(fileBytes));
+  if (fileBytes > expected)
+    throw InputError(named(path) + ": " + std::to_string(fileBytes - expected) + " bytes of trailing data after a " +
+                     size + " field");
+
+  ImageF flow(static_cast<int>(width), static_cast<int>(height), 2);
+  in.read(reinterpret_cast<char*>(flow.data.data()), static_cast<std::streamsize>(flow.bytes()));
+  // The file can still shrink between the size check and here.
+  if (static_cast<std::uint64_t>(in.gcount()) != flow.bytes())
+    throw InputError(named(path) + ": truncated while reading");
+  swapIfBigEndian(flow.data);
+  return flow;
+}
+
+}  // namespace facsimile::flow

@@ -1,0 +1,101 @@
+#include "flow/gpu_stages.h"
+
+#include <algorithm>
+
+#include "flow/shader_limits.h"
+#include "gpu/buffer.h"
+#include "gpu/context.h"
+
+namespace facsimile::flow::gpu {
+
+namespace vkg = ::facsimile::gpu;
+
+namespace {
+constexpr vkg::WorkgroupSize kGroup{shader::kGroupX, shader::kGroupY, 1};
+uint32_t u(int v) { return static_cast<uint32_t>(v); }
+}  // namespace
+
+GpuStages::GpuStages(const vkg::Context& context)
+    : bandpass_(context, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup),
+      downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush), kGroup),
+      warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
+      correlate_(context, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush), kGroup),
+      propagate_(context, "flow_propagate.comp", 5, sizeof(shader::PropagatePush), kGroup),
+      upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
+
+void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
+                         const Buffer& out, LevelSize size, const FlowParams& params) const {
+  shader::BandpassPush push{};
+  push.width = size.width;
+  push.height = size.height;
+  push.radius = params.radius;
+  const auto weights = gaussianWeights(params);
+  std::copy(weights.begin(), weights.end(), push.weights);
+
+  auto pass = [&](const Buffer& src, const Buffer& dst, int direction, const Buffer* minuend) {
+    push.direction = direction;
+    push.subtract = minuend ? 1 : 0;
+    bandpass_.dispatch(cmd, {&src, &dst, minuend ? minuend : &src}, push, u(size.width), u(size.height));
+    vkg::computeBarrier(cmd);
+  };
+  pass(gray, scratch, 0, nullptr);
+  pass(scratch, lowpass, 1, nullptr);
+  pass(lowpass, scratch, 0, nullptr);
+  pass(scratch, out, 1, &lowpass);
+}
+
+void GpuStages::downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
+                           LevelSize dstSize) const {
+  const shader::DownsamplePush push{srcSize.width, srcSize.height, dstSize.width, dstSize.height};
+  downsample_.dispatch(cmd, {&src, &dst}, push, u(dstSize.width), u(dstSize.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::warp(VkCommandBuffer cmd, const Buffer& src, const Buffer& flow, const Buffer& dst,
+                     LevelSize size) const {
+  const shader::WarpPush push{size.width, size.height};
+  warp_.dispatch(cmd, {&src, &flow, &dst}, push, u(size.width), u(size.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& bp2, const Buffer* prior,
+                          const Buffer& ucc, const Buffer& scc, LevelSize size, const FlowParams& params) const {
+  shader::CorrelatePush push{};
+  push.width = size.width;
+  push.height = size.height;
+  push.n = params.n;
+  push.search = params.N;
+  push.response = params.response == Response::Fixed   ? shader::kResponseFixed
+                  : params.response == Response::Singh ? shader::kResponseSingh
+                                                       : shader::kResponseRelative;
+  push.k = params.k;
+  push.kappa = params.kappa;
+  push.noiseEnergy = noiseEnergy(params);
+  push.hasPrior = prior ? 1 : 0;
+  // With no prior the binding still needs a buffer; the shader does not read it.
+  correlate_.dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), u(size.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& current,
+                          const Buffer& next, const Buffer& covariance, LevelSize size, const FlowParams& params,
+                          bool passthrough) const {
+  shader::PropagatePush push{};
+  push.width = size.width;
+  push.height = size.height;
+  push.eps = params.eps;
+  push.passthrough = passthrough ? 1 : 0;
+  const auto mask = propagationMask(params);
+  std::copy(mask.begin(), mask.end(), push.mask);
+  propagate_.dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, u(size.width), u(size.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
+                         LevelSize fineSize) const {
+  const shader::UpsamplePush push{coarseSize.width, coarseSize.height, fineSize.width, fineSize.height};
+  upsample_.dispatch(cmd, {&coarse, &fine}, push, u(fineSize.width), u(fineSize.height));
+  vkg::computeBarrier(cmd);
+}
+
+}  // namespace facsimile::flow::gpu

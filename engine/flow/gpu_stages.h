@@ -1,0 +1,50 @@
+// GpuStages — the flow stages as Vulkan compute kernels, one per shader
+// (shaders/compute/flow_<stage>.comp), named as their CPU twins in flow/cpu.h.
+// Each method only records into a command buffer: no allocation, no submit.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "flow/params.h"
+#include "flow/pyramid.h"
+#include "gpu/kernel.h"
+
+namespace facsimile::gpu {
+class Buffer;
+class Context;
+}  // namespace facsimile::gpu
+
+namespace facsimile::flow::gpu {
+
+using Buffer = ::facsimile::gpu::Buffer;
+
+class GpuStages {
+ public:
+  explicit GpuStages(const ::facsimile::gpu::Context& context);
+
+  // BP = G*I - G*(G*I) in four passes through `scratch` and `lowpass` (L1).
+  void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
+                const Buffer& out, LevelSize size, const FlowParams& params) const;
+  void downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
+                  LevelSize dstSize) const;
+  void warp(VkCommandBuffer cmd, const Buffer& src, const Buffer& flow, const Buffer& dst, LevelSize size) const;
+  // `prior` may be null (first pass at the coarsest level: no warp, no prior).
+  void correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& bp2, const Buffer* prior, const Buffer& ucc,
+                 const Buffer& scc, LevelSize size, const FlowParams& params) const;
+  // One Jacobi iteration of eq. 21 (or the K = 0 pass-through when `passthrough`).
+  void propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& current,
+                 const Buffer& next, const Buffer& covariance, LevelSize size, const FlowParams& params,
+                 bool passthrough) const;
+  void upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
+                LevelSize fineSize) const;
+
+ private:
+  ::facsimile::gpu::Kernel bandpass_;
+  ::facsimile::gpu::Kernel downsample_;
+  ::facsimile::gpu::Kernel warp_;
+  ::facsimile::gpu::Kernel correlate_;
+  ::facsimile::gpu::Kernel propagate_;
+  ::facsimile::gpu::Kernel upsample_;
+};
+
+}  // namespace facsimile::flow::gpu

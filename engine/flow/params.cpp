@@ -1,0 +1,194 @@
+#include "flow/params.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "flow/shader_limits.h"
+
+namespace facsimile::flow {
+
+namespace {
+
+FlowParams paperPreset() { return FlowParams{}; }
+
+// The facsimile preset. Each departure from the paper was measured on real images
+// warped by known motions (tests/cpu/flow_accuracy_test.cpp; numbers in README):
+//  - Response::Relative: with k = 1e-4 the band-passed energies (a few hundred) give
+//    responses within a few percent of each other, so eq. 14 returns nearly the centre
+//    of the search area. Scaling k per pixel by the spread of its own energies keeps
+//    the response peaked on any contrast.
+//  - levels, warps: eq. 14 averages over the whole search area, which biases the mean
+//    towards its centre; warping the second image by the current estimate and
+//    correlating again puts the true peak at the centre, where the bias vanishes, and
+//    the pyramid lets N = 4 follow motions of 4·2^(levels-1) px.
+FlowParams facsimilePreset() {
+  FlowParams p;
+  p.response = Response::Relative;
+  p.kappa = 8.0f;
+  p.levels = 3;
+  p.warps = 2;
+  return p;
+}
+
+template <typename T>
+T parseNumber(std::string_view name, std::string_view text) {
+  T value{};
+  const auto* begin = text.data();
+  const auto* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end)
+    throw InputError("--set " + std::string(name) + "=" + std::string(text) + ": not a valid number");
+  return value;
+}
+
+bool parseBool(std::string_view name, std::string_view text) {
+  if (text == "1" || text == "true" || text == "on") return true;
+  if (text == "0" || text == "false" || text == "off") return false;
+  throw InputError("--set " + std::string(name) + "=" + std::string(text) + ": expected 0/1, true/false or on/off");
+}
+
+Response parseResponse(std::string_view text) {
+  if (text == "fixed") return Response::Fixed;
+  if (text == "singh") return Response::Singh;
+  if (text == "relative") return Response::Relative;
+  throw InputError("--set response=" + std::string(text) + ": expected fixed, singh or relative");
+}
+
+void requireRange(bool ok, std::string_view name, const std::string& range) {
+  if (!ok) throw InputError("flow parameter " + std::string(name) + " out of range: expected " + range);
+}
+
+}  // namespace
+
+FlowParams preset(std::string_view name) {
+  if (name == "paper") return paperPreset();
+  if (name == "facsimile") return facsimilePreset();
+  throw InputError("unknown preset '" + std::string(name) + "' (known: paper, facsimile)");
+}
+
+std::vector<std::string> presetNames() { return {"paper", "facsimile"}; }
+
+void applyOverrides(FlowParams& p, std::string_view overrides) {
+  size_t start = 0;
+  while (start <= overrides.size()) {
+    size_t comma = overrides.find(',', start);
+    if (comma == std::string_view::npos) comma = overrides.size();
+    const std::string_view item = overrides.substr(start, comma - start);
+    start = comma + 1;
+    if (item.empty()) {
+      if (comma == overrides.size()) break;
+      throw InputError("--set '" + std::string(overrides) + "': empty item between commas");
+    }
+    const size_t eq = item.find('=');
+    if (eq == std::string_view::npos || eq == 0 || eq + 1 == item.size())
+      throw InputError("--set '" + std::string(item) + "': expected name=value");
+    const std::string_view name = item.substr(0, eq);
+    const std::string_view value = item.substr(eq + 1);
+    if (name == "n") p.n = parseNumber<int>(name, value);
+    else if (name == "N") p.N = parseNumber<int>(name, value);
+    else if (name == "k") p.k = parseNumber<float>(name, value);
+    else if (name == "kappa") p.kappa = parseNumber<float>(name, value);
+    else if (name == "noise") p.noise = parseNumber<float>(name, value);
+    else if (name == "sigma") p.sigma = parseNumber<float>(name, value);
+    else if (name == "radius") p.radius = parseNumber<int>(name, value);
+    else if (name == "iterations" || name == "K") p.iterations = parseNumber<int>(name, value);
+    else if (name == "eps") p.eps = parseNumber<float>(name, value);
+    else if (name == "response") p.response = parseResponse(value);
+    else if (name == "centre" || name == "center") p.maskCentre = parseBool(name, value);
+    else if (name == "levels") p.levels = parseNumber<int>(name, value);
+    else if (name == "warps") p.warps = parseNumber<int>(name, value);
+    else
+      throw InputError("--set: unknown flow parameter '" + std::string(name) +
+                       "' (known: n, N, k, kappa, noise, sigma, radius, iterations, eps, response, centre, levels, warps)");
+    if (comma == overrides.size()) break;
+  }
+  validate(p);
+}
+
+void validate(const FlowParams& p) {
+  requireRange(std::isfinite(p.sigma) && p.sigma >= 0.3f && p.sigma <= 4.0f, "sigma", "0.3..4");
+  requireRange(p.radius >= 1 && p.radius <= shader::kMaxRadius, "radius", "1.." + std::to_string(shader::kMaxRadius));
+  requireRange(p.n >= 0 && p.n <= shader::kMaxN, "n", "0.." + std::to_string(shader::kMaxN));
+  requireRange(p.N >= 1 && p.N <= shader::kMaxSearch, "N", "1.." + std::to_string(shader::kMaxSearch));
+  requireRange(std::isfinite(p.k) && p.k > 0.0f && p.k <= 1e3f, "k", "(0, 1000]");
+  requireRange(std::isfinite(p.kappa) && p.kappa > 0.0f && p.kappa <= 1e3f, "kappa", "(0, 1000]");
+  requireRange(std::isfinite(p.noise) && p.noise >= 0.0f && p.noise <= 100.0f, "noise", "0..100");
+  requireRange(p.iterations >= 0 && p.iterations <= 100, "iterations", "0..100");
+  requireRange(std::isfinite(p.eps) && p.eps >= 1e-6f && p.eps <= 100.0f, "eps", "1e-6..100");
+  requireRange(p.levels >= 1 && p.levels <= 6, "levels", "1..6");
+  requireRange(p.warps >= 1 && p.warps <= 8, "warps", "1..8");
+}
+
+int minimumFrameSide(const FlowParams& p) {
+  // Band-pass kernel and correlation window plus search must fit inside the coarsest level.
+  const int atLevel = std::max(2 * p.radius + 1, 2 * (p.n + p.N) + 1);
+  return atLevel << (p.levels - 1);
+}
+
+std::string responseName(Response r) {
+  switch (r) {
+    case Response::Fixed: return "fixed";
+    case Response::Singh: return "singh";
+    case Response::Relative: return "relative";
+  }
+  return "?";
+}
+
+std::string describe(const FlowParams& p) {
+  std::ostringstream s;
+  s << "sigma=" << p.sigma << " radius=" << p.radius << " n=" << p.n << " N=" << p.N
+    << " response=" << responseName(p.response);
+  if (p.response == Response::Fixed) s << " k=" << p.k;
+  if (p.response == Response::Relative) s << " kappa=" << p.kappa << " noise=" << p.noise;
+  s << " iterations=" << p.iterations << " eps=" << p.eps << " centre=" << (p.maskCentre ? 1 : 0)
+    << " levels=" << p.levels << " warps=" << p.warps;
+  return s.str();
+}
+
+std::vector<float> propagationMask(const FlowParams& p) {
+  // Table 1: 1/16 2/16 1/16 / 2/16 4/16 2/16 / 1/16 2/16 1/16.
+  std::vector<float> mask = {1, 2, 1, 2, 4, 2, 1, 2, 1};
+  for (float& w : mask) w /= 16.0f;
+  if (!p.maskCentre) mask[4] = 0.0f;
+  return mask;
+}
+
+float noiseEnergy(const FlowParams& p) {
+  const float side = static_cast<float>(2 * p.n + 1);
+  return side * side * 2.0f * p.noise * p.noise;
+}
+
+std::vector<float> gaussianWeights(const FlowParams& p) {
+  std::vector<float> w(p.radius + 1);
+  double sum = 0.0;
+  for (int i = 0; i <= p.radius; ++i) {
+    w[i] = static_cast<float>(std::exp(-0.5 * i * i / (static_cast<double>(p.sigma) * p.sigma)));
+    sum += (i == 0 ? 1.0 : 2.0) * w[i];
+  }
+  for (float& x : w) x = static_cast<float>(x / sum);
+  return w;
+}
+
+}  // namespace facsimile::flow
+
+#include "core/image.h"
+
+namespace facsimile::flow {
+
+void checkFramePair(const ImageF& a, const ImageF& b, const FlowParams& params) {
+  auto dims = [](const ImageF& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); };
+  if (a.channels != 1 || b.channels != 1) throw InputError("flow frames must be single-channel grey images");
+  if (a.width != b.width || a.height != b.height)
+    throw InputError("the two frames differ in size: " + dims(a) + " and " + dims(b));
+  const int side = minimumFrameSide(params);
+  if (a.width < side || a.height < side)
+    throw InputError("frames of " + dims(a) + " are too small: with these parameters (band-pass radius " +
+                     std::to_string(params.radius) + ", window n=" + std::to_string(params.n) + ", search N=" +
+                     std::to_string(params.N) + ", " + std::to_string(params.levels) +
+                     " levels) each side needs at least " + std::to_string(side) + " px");
+}
+
+}  // namespace facsimile::flow

@@ -1,0 +1,89 @@
+// FlowParams — every knob of Singh's two-stage optical flow (paper §4.2, DESIGN §1),
+// in one struct that both backends (flow/cpu.h, flow/gpu.h) take, with its presets:
+//
+//   paper      exactly the paper's values and DESIGN's decisions: n=1, N=4, k=1e-4,
+//              σ=1 radius 3, Table 1 mask with its centre, ε=1e-3, K=3, one level.
+//              The reference other implementations are checked against: keep it so.
+//   facsimile  the same stages made accurate on real motion (see presets.cpp for the
+//              measurements behind each value): contrast-relative response, a
+//              coarse-to-fine pyramid with warping, so the stages see small residuals.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace facsimile::flow {
+
+// How stage 1 turns SSD energies into responses Rc = exp(-k·Ec) (eq. 13).
+enum class Response {
+  Fixed,     // k as given (the paper: 1e-4 on 0..255 band-passed intensities)
+  Singh,     // per pixel k = -ln(0.95) / min Ec: the best match has response 0.95
+  Relative,  // per pixel k = kappa / (mean Ec - min Ec): invariant to image contrast
+};
+
+struct FlowParams {
+  // Band-pass (§4.2.1): BP = G*I - G*G*I, G a separable Gaussian.
+  float sigma = 1.0f;
+  int radius = 3;
+
+  // Stage 1, correlation (eq. 12-15).
+  int n = 1;       // window (2n+1)²
+  int N = 4;       // search (2N+1)²: at most N px per frame per level
+  Response response = Response::Fixed;
+  float k = 1e-4f;      // Response::Fixed
+  float kappa = 1.0f;   // Response::Relative
+  float noise = 1.0f;   // Response::Relative: image noise σ (grey levels of the band-pass)
+
+  // Stage 2, propagation (eq. 16-21).
+  int iterations = 3;   // K Jacobi iterations of eq. 21
+  float eps = 1e-3f;    // ε·I added to every covariance before inversion (px²)
+  bool maskCentre = true;  // Table 1's centre weight 4/16 takes part in eq. 16-17
+
+  // Coarse-to-fine (not in the paper): pyramid levels and, per level, how many times
+  // the second image is warped by the current flow and both stages rerun on the residual.
+  int levels = 1;
+  int warps = 1;
+
+  bool operator==(const FlowParams&) const = default;
+};
+
+// The named presets; throws InputError naming the preset and the known ones.
+FlowParams preset(std::string_view name);
+std::vector<std::string> presetNames();
+
+// Applies "name=value,name=value" overrides (names as in --set: n, N, k, sigma, radius,
+// iterations, eps, response, kappa, centre, levels, warps). Throws InputError for an
+// unknown name, a malformed value or one outside its range.
+void applyOverrides(FlowParams& params, std::string_view overrides);
+
+// Throws InputError if any field is out of the range both backends support.
+void validate(const FlowParams& params);
+
+// Smallest frame both stages can work on at full resolution (band-pass plus window
+// plus search must fit), and at the coarsest pyramid level.
+int minimumFrameSide(const FlowParams& params);
+
+std::string describe(const FlowParams& params);  // one line, all fields
+std::string responseName(Response response);
+
+// The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre.
+std::vector<float> propagationMask(const FlowParams& params);
+// Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the energy
+// spread so that a flat, textureless window gets a flat response (large Scc), not
+// a sharp one on its noise.
+float noiseEnergy(const FlowParams& params);
+// Band-pass Gaussian weights[|i|] for i = 0..radius, normalised over -radius..radius.
+std::vector<float> gaussianWeights(const FlowParams& params);
+
+}  // namespace facsimile::flow
+
+namespace facsimile {
+struct ImageF;
+}
+
+namespace facsimile::flow {
+// Throws InputError unless both frames are single-channel, equal in size and at
+// least minimumFrameSide() on each side.
+void checkFramePair(const ImageF& gray1, const ImageF& gray2, const FlowParams& params);
+}  // namespace facsimile::flow

@@ -1,0 +1,118 @@
+#include "gpu/kernel.h"
+
+#include <vector>
+
+#include "gpu/buffer.h"
+#include "gpu/check.h"
+#include "gpu/context.h"
+#include "gpu/shader_library.h"
+
+namespace facsimile::gpu {
+
+Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferCount, uint32_t pushSize,
+               WorkgroupSize groupSize)
+    : context_(&context), name_(shader), bufferCount_(bufferCount), pushSize_(pushSize), groupSize_(groupSize) {
+  const VkDevice device = context.device();
+
+  std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
+  for (uint32_t i = 0; i < bufferCount; ++i) {
+    bindings[i].binding = i;
+    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorCount = 1;
+    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  }
+  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+  setInfo.bindingCount = bufferCount;
+  setInfo.pBindings = bindings.data();
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  FACSIMILE_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+  setLayout_ = DescriptorSetLayout(device, setLayout);
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize};
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = &setLayout;
+  layoutInfo.pushConstantRangeCount = pushSize > 0 ? 1 : 0;
+  layoutInfo.pPushConstantRanges = &range;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  FACSIMILE_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+  layout_ = PipelineLayout(device, layout);
+
+  const ShaderModule module = loadShader(context, shader);
+  VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  pipelineInfo.stage.module = module.get();
+  pipelineInfo.stage.pName = "main";
+  pipelineInfo.layout = layout;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  FACSIMILE_VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));
+  pipeline_ = Pipeline(device, pipeline);
+  context.setName(reinterpret_cast<uint64_t>(pipeline), VK_OBJECT_TYPE_PIPELINE, name_.c_str());
+}
+
+void Kernel::checkPushSize(size_t bytes) const {
+  if (bytes != pushSize_)
+    throw Error("kernel '" + name_ + "': push constants of " + std::to_string(bytes) + " bytes, layout has " +
+                std::to_string(pushSize_));
+}
+
+void Kernel::dispatch(VkCommandBuffer cmd, std::initializer_list<const Buffer*> buffers, const void* push,
+                      uint32_t threadsX, uint32_t threadsY, uint32_t threadsZ) const {
+  if (buffers.size() != bufferCount_)
+    throw Error("kernel '" + name_ + "': " + std::to_string(buffers.size()) + " buffers bound, shader has " +
+                std::to_string(bufferCount_));
+  std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkWriteDescriptorSet> writes;
+  infos.reserve(bufferCount_);
+  writes.reserve(bufferCount_);
+  uint32_t binding = 0;
+  for (const Buffer* buffer : buffers) {
+    infos.push_back({buffer->handle(), 0, VK_WHOLE_SIZE});
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstBinding = binding++;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    write.pBufferInfo = &infos.back();
+    writes.push_back(write);
+  }
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
+  context_->cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0,
+                                 static_cast<uint32_t>(writes.size()), writes.data());
+  if (pushSize_ > 0) vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize_, push);
+  auto groups = [](uint32_t threads, uint32_t size) { return (threads + size - 1) / size; };
+  vkCmdDispatch(cmd, groups(threadsX, groupSize_.x), groups(threadsY, groupSize_.y), groups(threadsZ, groupSize_.z));
+}
+
+namespace {
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags src, VkAccessFlags srcAccess, VkPipelineStageFlags dst,
+                   VkAccessFlags dstAccess) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = srcAccess;
+  barrier.dstAccessMask = dstAccess;
+  vkCmdPipelineBarrier(cmd, src, dst, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+}  // namespace
+
+void computeBarrier(VkCommandBuffer cmd) {
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void transferToComputeBarrier(VkCommandBuffer cmd) {
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void computeToTransferBarrier(VkCommandBuffer cmd) {
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                VK_ACCESS_TRANSFER_READ_BIT);
+}
+
+void transferToHostBarrier(VkCommandBuffer cmd) {
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                VK_ACCESS_HOST_READ_BIT);
+}
+
+}  // namespace facsimile::gpu

@@ -1,0 +1,19 @@
+// Reading frames and images from disk into the engine's float layout, with errors
+// that name the file and what was wrong with it.
+#pragma once
+
+#include <string>
+
+#include "core/image.h"
+
+namespace facsimile::io {
+
+// Any image OpenCV decodes (grey, colour, 8 or 16 bit), as grey 0..255 floats.
+ImageF loadGray(const std::string& path);
+
+// Writes an 8-bit image (1 or 3 channels, 0..255 floats, rounded and clamped) to any
+// format OpenCV encodes by extension. Written to a temporary name and renamed, so a
+// failed write never leaves a half-written file under the final name.
+void saveImage(const std::string& path, const ImageF& image);
+
+}  // namespace facsimile::io

@@ -1,0 +1,25 @@
+#version 450
+// Coarse-to-fine: the coarse level's flow at (x/2, y/2), bilinear, doubled.
+// Mirrors flow::cpu::upsample.
+#extension GL_GOOGLE_include_directive : require
+#include "flow_shared.h"
+#include "flow_sample.glsl"
+
+layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
+layout(std430, binding = 0) readonly buffer Src { float src[]; };
+layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
+layout(push_constant) uniform Push { UpsamplePush p; };
+
+void main() {
+  const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
+  if (xy.x >= p.dstWidth || xy.y >= p.dstHeight) return;
+  const int index = xy.y * p.dstWidth + xy.x;
+  precise float sx = 0.5 * float(xy.x);
+  precise float sy = 0.5 * float(xy.y);
+  for (int c = 0; c < 2; ++c) {
+    precise float value;
+    FLOW_BILINEAR(src, p.srcWidth, p.srcHeight, 2, c, sx, sy, value);
+    precise float doubled = 2.0 * value;
+    dst[2 * index + c] = doubled;
+  }
+}

@@ -1,0 +1,30 @@
+# Tests: tests/cpu need no Vulkan device; tests/gpu run on lavapipe for real, with the
+# Khronos validation layer on (FACSIMILE_VALIDATE=1) — any validation error fails.
+find_package(GTest REQUIRED)
+
+# Real images from Debian's opencv-doc (installed by scripts/setup.sh).
+set(FACSIMILE_TEST_IMAGES "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "opencv-doc example data")
+
+add_library(facsimile_testing STATIC support/test_images.cpp)
+target_include_directories(facsimile_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(facsimile_testing PUBLIC FACSIMILE_TEST_IMAGES="${FACSIMILE_TEST_IMAGES}")
+target_link_libraries(facsimile_testing PUBLIC facsimile_flow facsimile_io GTest::gtest)
+
+# facsimile_test(NAME LABEL cpu|gpu SOURCES ...)
+function(facsimile_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  if(T_LABEL STREQUAL "gpu")
+    target_sources(${name} PRIVATE support/gpu_main.cpp)
+    target_link_libraries(${name} PRIVATE facsimile_testing)
+  else()
+    target_link_libraries(${name} PRIVATE facsimile_testing GTest::gtest_main)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "FACSIMILE_VALIDATE=1")
+endfunction()
+
+facsimile_test(flow_params_test LABEL cpu SOURCES cpu/flow_params_test.cpp)
+facsimile_test(flow_io_test LABEL cpu SOURCES cpu/flow_io_test.cpp)
+facsimile_test(flow_color_test LABEL cpu SOURCES cpu/flow_color_test.cpp)
+facsimile_test(metrics_test LABEL cpu SOURCES cpu/metrics_test.cpp)

@@ -1,0 +1,89 @@
+// Presets and --set overrides: the paper preset is pinned to the paper's values,
+// overrides reach every field, and bad names or values are refused with a message.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "flow/params.h"
+
+using namespace facsimile;
+using namespace facsimile::flow;
+
+TEST(FlowParams, PaperPresetIsExactlyThePaper) {
+  const FlowParams p = preset("paper");
+  EXPECT_EQ(p.n, 1);
+  EXPECT_EQ(p.N, 4);
+  EXPECT_EQ(p.response, Response::Fixed);
+  EXPECT_FLOAT_EQ(p.k, 1e-4f);
+  EXPECT_FLOAT_EQ(p.sigma, 1.0f);
+  EXPECT_EQ(p.radius, 3);
+  EXPECT_EQ(p.iterations, 3);
+  EXPECT_FLOAT_EQ(p.eps, 1e-3f);
+  EXPECT_TRUE(p.maskCentre);
+  EXPECT_EQ(p.levels, 1);
+  EXPECT_EQ(p.warps, 1);
+  const auto mask = propagationMask(p);
+  const float table1[9] = {1, 2, 1, 2, 4, 2, 1, 2, 1};
+  for (int i = 0; i < 9; ++i) EXPECT_FLOAT_EQ(mask[i], table1[i] / 16.0f);
+}
+
+TEST(FlowParams, OverridesReachEveryField) {
+  FlowParams p = preset("paper");
+  applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,eps=0.01,response=relative,"
+                    "centre=0,levels=2,warps=3");
+  EXPECT_EQ(p.n, 2);
+  EXPECT_EQ(p.N, 5);
+  EXPECT_FLOAT_EQ(p.k, 0.05f);
+  EXPECT_FLOAT_EQ(p.kappa, 3.0f);
+  EXPECT_FLOAT_EQ(p.noise, 0.5f);
+  EXPECT_FLOAT_EQ(p.sigma, 1.5f);
+  EXPECT_EQ(p.radius, 5);
+  EXPECT_EQ(p.iterations, 7);
+  EXPECT_FLOAT_EQ(p.eps, 0.01f);
+  EXPECT_EQ(p.response, Response::Relative);
+  EXPECT_FALSE(p.maskCentre);
+  EXPECT_EQ(p.levels, 2);
+  EXPECT_EQ(p.warps, 3);
+  EXPECT_FLOAT_EQ(propagationMask(p)[4], 0.0f);
+}
+
+TEST(FlowParams, BadOverridesAreRefusedByName) {
+  auto refuses = [](const char* text, const char* mention) {
+    FlowParams p = preset("facsimile");
+    try {
+      applyOverrides(p, text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+    }
+  };
+  refuses("bogus=1", "bogus");
+  refuses("n=-1", "n");
+  refuses("N=0", "N");
+  refuses("k=abc", "k=abc");
+  refuses("k=0", "k");
+  refuses("sigma=nan", "sigma");
+  refuses("iterations=1000", "iterations");
+  refuses("response=magic", "magic");
+  refuses("levels=9", "levels");
+  refuses("n", "name=value");
+  refuses("n=1,,N=2", "empty");
+}
+
+TEST(FlowParams, UnknownPresetIsRefused) { EXPECT_THROW(preset("fast"), InputError); }
+
+TEST(FlowParams, GaussianWeightsAreNormalised) {
+  FlowParams p = preset("paper");
+  const auto w = gaussianWeights(p);
+  ASSERT_EQ(w.size(), 4u);
+  double sum = w[0];
+  for (size_t i = 1; i < w.size(); ++i) sum += 2.0 * w[i];
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  EXPECT_GT(w[0], w[1]);
+}
+
+TEST(FlowParams, MinimumFrameSideCoversWindowAndLevels) {
+  FlowParams p = preset("paper");
+  EXPECT_EQ(minimumFrameSide(p), 11);  // 2(n+N)+1 at one level
+  p.levels = 3;
+  EXPECT_EQ(minimumFrameSide(p), 44);
+}
