@@ -85,36 +85,28 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
 
 Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params) {
   const int w = bp1.width, h = bp1.height, n = params.n, N = params.N;
-  const int side = 2 * N + 1;
-  std::vector<float> energy(static_cast<size_t>(side) * side);
   Correlation out{ImageF(w, h, 2), ImageF(w, h, 3)};
 
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       // Eq. 12: SSD between the window at x in frame t and the window displaced by (u,v).
-      float eMin = 0.0f, eSum = 0.0f;
-      int idx = 0;
-      for (int v = -N; v <= N; ++v) {
-        for (int u = -N; u <= N; ++u, ++idx) {
-          float e = 0.0f;
-          for (int j = -n; j <= n; ++j) {
-            const int y1 = clampi(y + j, 0, h - 1), y2 = clampi(y + v + j, 0, h - 1);
-            for (int i = -n; i <= n; ++i) {
-              const float d = bp1.at(clampi(x + i, 0, w - 1), y1) - bp2.at(clampi(x + u + i, 0, w - 1), y2);
-              e += d * d;
-            }
+      auto energy = [&](int u, int v) {
+        float e = 0.0f;
+        for (int j = -n; j <= n; ++j) {
+          const int y1 = clampi(y + j, 0, h - 1), y2 = clampi(y + v + j, 0, h - 1);
+          for (int i = -n; i <= n; ++i) {
+            const float d = bp1.at(clampi(x + i, 0, w - 1), y1) - bp2.at(clampi(x + u + i, 0, w - 1), y2);
+            e += d * d;
           }
-          energy[idx] = e;
-          eMin = idx == 0 ? e : std::min(eMin, e);
-          eSum += e;
         }
-      }
-      // Eq. 13: Rc = exp(-k·Ec). Subtracting min Ec scales every response by the same
-      // factor exp(k·min Ec), which eq. 14-15 divide out: it only prevents underflow.
+        return e;
+      };
+
+      // Eq. 13's k: fixed, or normalised per pixel.
       float k = params.k;
       if (params.response == Response::Relative) {
         // The window's own SSD at a one-pixel shift (mean of x and y): the energy
-        // rise a match one pixel off the peak would show on this texture.
+        // rise a match one pixel off the peak shows on this texture.
         float selfEnergy = 0.0f;
         for (int j = -n; j <= n; ++j) {
           const int yj = clampi(y + j, 0, h - 1), yn = clampi(y + j + 1, 0, h - 1);
@@ -127,14 +119,36 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
         }
         k = params.kappa / std::max(0.5f * selfEnergy + noiseEnergy(params), shader::kEnergyFloor);
       }
-      if (params.response == Response::Singh) k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
+      if (params.response == Response::Singh) {
+        float eMin = 0.0f;
+        for (int v = -N; v <= N; ++v)
+          for (int u = -N; u <= N; ++u) eMin = (u == -N && v == -N) ? energy(u, v) : std::min(eMin, energy(u, v));
+        k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
+      }
 
-      // Eq. 14-15: response-weighted mean and covariance of the displacements.
+      // Eq. 13-15 in one pass. Responses are taken as exp(-k (Ec - min Ec)) with a
+      // running minimum, the sums rescaled whenever it drops: a common factor that
+      // eq. 14-15 divide out, and that keeps exp from underflowing for a large k.
+      float eMin = 0.0f;
+      bool first = true;
       float sr = 0.0f, su = 0.0f, sv = 0.0f, suu = 0.0f, suv = 0.0f, svv = 0.0f;
-      idx = 0;
       for (int v = -N; v <= N; ++v) {
-        for (int u = -N; u <= N; ++u, ++idx) {
-          const float r = std::exp(-k * (energy[idx] - eMin));
+        for (int u = -N; u <= N; ++u) {
+          const float e = energy(u, v);
+          if (first || e < eMin) {
+            if (!first) {
+              const float scale = std::exp(-k * (eMin - e));
+              sr *= scale;
+              su *= scale;
+              sv *= scale;
+              suu *= scale;
+              suv *= scale;
+              svv *= scale;
+            }
+            eMin = e;
+            first = false;
+          }
+          const float r = std::exp(-k * (e - eMin));
           const float fu = static_cast<float>(u), fv = static_cast<float>(v);
           sr += r;
           su += r * fu;

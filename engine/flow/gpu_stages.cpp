@@ -16,12 +16,20 @@ uint32_t u(int v) { return static_cast<uint32_t>(v); }
 }  // namespace
 
 GpuStages::GpuStages(const vkg::Context& context)
-    : bandpass_(context, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup),
+    : context_(&context),
+      bandpass_(context, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup),
       downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush), kGroup),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
-      correlate_(context, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush), kGroup),
       propagate_(context, "flow_propagate.comp", 5, sizeof(shader::PropagatePush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
+
+const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
+  auto& kernel = correlate_[{n, search}];
+  if (!kernel)
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush), kGroup,
+                                           std::vector<int32_t>{n, search});
+  return *kernel;
+}
 
 void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
                          const Buffer& out, LevelSize size, const FlowParams& params) const {
@@ -73,7 +81,7 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.noiseEnergy = noiseEnergy(params);
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
-  correlate_.dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), u(size.height));
+  correlateKernel(params.n, params.N).dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), u(size.height));
   vkg::computeBarrier(cmd);
 }
 

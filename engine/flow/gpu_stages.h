@@ -5,6 +5,10 @@
 
 #include <vulkan/vulkan.h>
 
+#include <map>
+#include <memory>
+#include <utility>
+
 #include "flow/params.h"
 #include "flow/pyramid.h"
 #include "gpu/kernel.h"
@@ -39,12 +43,16 @@ class GpuStages {
                 LevelSize fineSize) const;
 
  private:
+  // Stage 1 specialised on (n, N) so that its loops unroll; built on first use.
+  const ::facsimile::gpu::Kernel& correlateKernel(int n, int search) const;
+
+  const ::facsimile::gpu::Context* context_;
   ::facsimile::gpu::Kernel bandpass_;
   ::facsimile::gpu::Kernel downsample_;
   ::facsimile::gpu::Kernel warp_;
-  ::facsimile::gpu::Kernel correlate_;
   ::facsimile::gpu::Kernel propagate_;
   ::facsimile::gpu::Kernel upsample_;
+  mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
 };
 
 }  // namespace facsimile::flow::gpu

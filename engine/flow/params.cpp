@@ -14,22 +14,32 @@ namespace {
 
 FlowParams paperPreset() { return FlowParams{}; }
 
-// The facsimile preset. Each departure from the paper was measured on real images
-// warped by known motions (tests/cpu/flow_accuracy_test.cpp; numbers in README):
-//  - Response::Relative: with k = 1e-4 the band-passed energies (a few hundred) give
-//    responses within a few percent of each other, so eq. 14 returns nearly the centre
-//    of the search area. Scaling k per pixel by the spread of its own energies keeps
-//    the response peaked on any contrast.
-//  - levels, warps: eq. 14 averages over the whole search area, which biases the mean
-//    towards its centre; warping the second image by the current estimate and
-//    correlating again puts the true peak at the centre, where the bias vanishes, and
-//    the pyramid lets N = 4 follow motions of 4·2^(levels-1) px.
+// The facsimile preset. Each departure from the paper was measured with the CPU
+// reference on real images (a Megamind face crop and RubberWhale) warped by twelve
+// known motions — translations of 0.3 to 12 px, affine, planar — mean EPE over the
+// frame less an 8-px border (the paper preset: 5.25 px, i.e. no better than zero):
+//  - Response::Relative, kappa 4: k = 1e-4 leaves band-passed responses within a few
+//    percent of each other, so eq. 14 returns the centre of the search area. k
+//    scaled per pixel by the window's own one-pixel self-energy keeps the response
+//    peaked on any contrast (k = kappa / min-energy spread was misled by the heavy
+//    tail of energies at strong edges: 3.8 px).
+//  - sigma 2 (radius 6) and n = 3: on σ = 1 band-passes the SSD basin is one pixel
+//    wide, too narrow to interpolate from integer displacements; a wider band and a
+//    7×7 window make it smooth and the estimate steadier (0.71 → 0.37 px).
+//  - levels 3: the pyramid follows motions of 4·2² = 16 px with N = 4.
+//  - iterations 40: propagation is what fills weakly textured skin (0.37 → 0.32 px).
+//  - warps 1: re-warping at the same level re-used noisy flow and made it worse.
+//  - noise 0: adding a noise energy to the normalisation flattened real texture too.
 FlowParams facsimilePreset() {
   FlowParams p;
   p.response = Response::Relative;
-  p.kappa = 8.0f;
+  p.kappa = 4.0f;
+  p.noise = 0.0f;
+  p.sigma = 2.0f;
+  p.radius = 6;
+  p.n = 3;
   p.levels = 3;
-  p.warps = 2;
+  p.iterations = 40;
   return p;
 }
 

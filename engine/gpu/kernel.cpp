@@ -10,7 +10,7 @@
 namespace facsimile::gpu {
 
 Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferCount, uint32_t pushSize,
-               WorkgroupSize groupSize)
+               WorkgroupSize groupSize, std::vector<int32_t> specialization)
     : context_(&context), name_(shader), bufferCount_(bufferCount), pushSize_(pushSize), groupSize_(groupSize) {
   const VkDevice device = context.device();
 
@@ -40,11 +40,17 @@ Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferC
   layout_ = PipelineLayout(device, layout);
 
   const ShaderModule module = loadShader(context, shader);
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < specialization.size(); ++i)
+    entries.push_back({i, static_cast<uint32_t>(i * sizeof(int32_t)), sizeof(int32_t)});
+  VkSpecializationInfo specializationInfo{static_cast<uint32_t>(entries.size()), entries.data(),
+                                          specialization.size() * sizeof(int32_t), specialization.data()};
   VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
   pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   pipelineInfo.stage.module = module.get();
   pipelineInfo.stage.pName = "main";
+  if (!specialization.empty()) pipelineInfo.stage.pSpecializationInfo = &specializationInfo;
   pipelineInfo.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   FACSIMILE_VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline));

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gpu/handles.h"
 
@@ -24,9 +25,10 @@ struct WorkgroupSize {
 class Kernel {
  public:
   // `bufferCount` storage buffers at bindings 0..n-1 of set 0, `pushSize` bytes of
-  // push constants; `groupSize` must equal the shader's local_size.
+  // push constants; `groupSize` must equal the shader's local_size. `specialization`
+  // sets int constants constant_id = 0, 1, … (loop bounds the compiler can unroll).
   Kernel(const Context& context, std::string_view shader, uint32_t bufferCount, uint32_t pushSize,
-         WorkgroupSize groupSize);
+         WorkgroupSize groupSize, std::vector<int32_t> specialization = {});
 
   // Records a dispatch covering at least `threadsX` × `threadsY` invocations.
   void dispatch(VkCommandBuffer cmd, std::initializer_list<const Buffer*> buffers, const void* push,
