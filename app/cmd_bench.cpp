@@ -70,7 +70,16 @@ void runFlowBench(const BenchCommand& c) {
     a = pair.frame1;
     b = pair.frame2;
   }
-  if (c.repeat < 1 || c.repeat > 1000) throw InputError("--repeat must be 1..1000");
+  if (c.repeat < 1 || c.repeat > 1000)
+    throw InputError("--repeat " + std::to_string(c.repeat) + ": expected 1..1000");
+  const std::string inputs = c.first.empty() ? "--size " + c.size : "'" + c.first + "' and '" + c.second + "'";
+  for (const std::string name : {"paper", "facsimile"}) {
+    try {
+      flow::checkFramePair(a, b, flow::preset(name));
+    } catch (const InputError& e) {
+      throw InputError(inputs + " (preset " + name + "): " + e.what());
+    }
+  }
   const auto context = makeContext();
   std::printf("bench flow: %dx%d, median of %d runs, device %s\n\n", a.width, a.height, c.repeat,
               context->info().name.c_str());
@@ -83,7 +92,6 @@ void runFlowBench(const BenchCommand& c) {
               "propagate", "transfer", "wall ms", "/DIS", "/Farneb.");
   for (const std::string name : {"paper", "facsimile"}) {
     const flow::FlowParams params = flow::preset(name);
-    flow::checkFramePair(a, b, params);
     flow::gpu::GpuFlow gpu(*context, params);
     gpu.compute(a, b);  // warm-up
     const flow::StageTimes g = medianStages(c.repeat, [&] {
@@ -118,13 +126,11 @@ void registerBench(CLI::App& app) {
   auto* flowBench = bench->add_subcommand("flow", "ms per flow stage, both backends and presets, vs OpenCV");
   flowBench->add_option("--size", c->size, "generated input size WxH")->capture_default_str();
   flowBench->add_option("--repeat", c->repeat, "runs per measurement (median)")->capture_default_str();
-  flowBench->add_option("A", c->first, "first frame instead of the generated input");
-  flowBench->add_option("B", c->second, "second frame");
+  auto* first = flowBench->add_option("A", c->first, "first frame instead of the generated input");
+  auto* second = flowBench->add_option("B", c->second, "second frame");
+  first->needs(second);
   flowBench->add_flag("!--no-cpu", c->cpu, "skip the (slow) CPU reference");
-  flowBench->callback([c] {
-    if (c->first.empty() != c->second.empty()) throw InputError("bench flow takes two images A B, or none");
-    runFlowBench(*c);
-  });
+  flowBench->callback([c] { runFlowBench(*c); });
 }
 
 }  // namespace facsimile::app

@@ -32,7 +32,10 @@ void checkWritable(const std::string& path) {
 void run(const FlowCommand& c) {
   const flow::FlowParams params = c.flow.params();
   checkWritable(c.output);
-  if (!c.png.empty()) checkWritable(c.png);
+  if (!c.png.empty()) {
+    checkWritable(c.png);
+    io::checkImageWritable(c.png);
+  }
   const ImageF a = io::loadGray(c.first);
   const ImageF b = io::loadGray(c.second);
   try {

@@ -35,7 +35,6 @@ struct Inputs {
 };
 
 Inputs loadInputs(const CompareCommand& c) {
-  if (c.first.empty() != c.second.empty()) throw InputError("flowcmp takes two images A B, or none for the built-in pair");
   Inputs in;
   if (c.first.empty()) {
     // Built-in: 440×330 (the paper's frame size), a mild affine motion about the centre.
@@ -153,8 +152,9 @@ void run(const CompareCommand& c) {
 void registerFlowCompare(CLI::App& app) {
   auto c = std::make_shared<CompareCommand>();
   auto* command = app.add_subcommand("flowcmp", "compare the GPU and CPU flow stage by stage, and against OpenCV");
-  command->add_option("A", c->first, "first frame (omit both for the built-in pair)");
-  command->add_option("B", c->second, "second frame");
+  auto* first = command->add_option("A", c->first, "first frame (omit both for the built-in pair)");
+  auto* second = command->add_option("B", c->second, "second frame");
+  first->needs(second);
   command->add_option("--gt", c->truthPath, "ground-truth flow (.flo) for end-point errors");
   command->add_flag("--json", c->json, "print one JSON object instead of the table");
   addFlowOptions(*command, c->flow);

@@ -23,7 +23,7 @@ void addFlowOptions(CLI::App& command, FlowOptions& options) {
 void addBackendOption(CLI::App& command, Backend& backend) {
   static const std::map<std::string, Backend> kNames{{"gpu", Backend::Gpu}, {"cpu", Backend::Cpu}};
   command.add_option("--backend", backend, "gpu (Vulkan compute) or cpu (the reference)")
-      ->transform(CLI::CheckedTransformer(kNames, CLI::ignore_case))
+      ->transform(CLI::IsMember(kNames, CLI::ignore_case) & CLI::Transformer(kNames, CLI::ignore_case))
       ->default_str("gpu");
 }
 

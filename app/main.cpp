@@ -4,10 +4,21 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/commands.h"
 #include "app/flow_options.h"
 #include "core/error.h"
+
+namespace {
+// Errors reach the user as one line, whatever a library put into the message.
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  return text;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"facsimile: a face in a video drives a 3D face (Park, Shim & Byun 2000)"};
@@ -20,10 +31,15 @@ int main(int argc, char** argv) {
   facsimile::app::registerBench(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    std::fprintf(stderr, "facsimile: %s (see --help)\n", oneLine(e.what()).c_str());
+    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "facsimile: %s\n", e.what());
+    std::fprintf(stderr, "facsimile: %s\n", oneLine(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -28,3 +28,14 @@ facsimile_test(flow_params_test LABEL cpu SOURCES cpu/flow_params_test.cpp)
 facsimile_test(flow_io_test LABEL cpu SOURCES cpu/flow_io_test.cpp)
 facsimile_test(flow_color_test LABEL cpu SOURCES cpu/flow_color_test.cpp)
 facsimile_test(metrics_test LABEL cpu SOURCES cpu/metrics_test.cpp)
+facsimile_test(flow_stage_parity_test LABEL gpu SOURCES gpu/flow_stage_parity_test.cpp)
+facsimile_test(flow_parity_test LABEL gpu SOURCES gpu/flow_parity_test.cpp)
+facsimile_test(context_test LABEL gpu SOURCES gpu/context_test.cpp)
+facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
+
+# The CLI run as a child process: exit codes, messages, files left. Labelled gpu
+# because flow defaults to the GPU backend (and it links gpu_main's context).
+facsimile_test(cli_test LABEL gpu SOURCES cli/cli_test.cpp)
+target_compile_definitions(cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_test facsimile)

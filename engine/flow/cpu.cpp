@@ -89,15 +89,18 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
 
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      // Eq. 12: SSD between the window at x in frame t and the window displaced by (u,v).
+      // Eq. 12: SSD between the window at x in frame t and the window displaced by
+      // (u,v), summed row by row (the order the shader's strips use).
       auto energy = [&](int u, int v) {
         float e = 0.0f;
         for (int j = -n; j <= n; ++j) {
           const int y1 = clampi(y + j, 0, h - 1), y2 = clampi(y + v + j, 0, h - 1);
+          float row = 0.0f;
           for (int i = -n; i <= n; ++i) {
             const float d = bp1.at(clampi(x + i, 0, w - 1), y1) - bp2.at(clampi(x + u + i, 0, w - 1), y2);
-            e += d * d;
+            row += d * d;
           }
+          e += row;
         }
         return e;
       };
@@ -120,35 +123,37 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
         k = params.kappa / std::max(0.5f * selfEnergy + noiseEnergy(params), shader::kEnergyFloor);
       }
       if (params.response == Response::Singh) {
-        float eMin = 0.0f;
+        float eMin = shader::kHugeEnergy;
         for (int v = -N; v <= N; ++v)
-          for (int u = -N; u <= N; ++u) eMin = (u == -N && v == -N) ? energy(u, v) : std::min(eMin, energy(u, v));
+          for (int u = -N; u <= N; ++u) eMin = std::min(eMin, energy(u, v));
         k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
       }
 
       // Eq. 13-15 in one pass. Responses are taken as exp(-k (Ec - min Ec)) with a
       // running minimum, the sums rescaled whenever it drops: a common factor that
       // eq. 14-15 divide out, and that keeps exp from underflowing for a large k.
-      float eMin = 0.0f;
-      bool first = true;
+      // Responses below exp(-30) of the current best are not summed (the shader
+      // skips their exp; the decision depends only on values both backends share).
+      // The running minimum starts above any energy: the first displacement rescales
+      // sums that are still zero.
+      float eMin = shader::kHugeEnergy;
       float sr = 0.0f, su = 0.0f, sv = 0.0f, suu = 0.0f, suv = 0.0f, svv = 0.0f;
       for (int v = -N; v <= N; ++v) {
         for (int u = -N; u <= N; ++u) {
           const float e = energy(u, v);
-          if (first || e < eMin) {
-            if (!first) {
-              const float scale = std::exp(-k * (eMin - e));
-              sr *= scale;
-              su *= scale;
-              sv *= scale;
-              suu *= scale;
-              suv *= scale;
-              svv *= scale;
-            }
+          if (e < eMin) {
+            const float scale = shader::flowExp(-k * (eMin - e));
+            sr *= scale;
+            su *= scale;
+            sv *= scale;
+            suu *= scale;
+            suv *= scale;
+            svv *= scale;
             eMin = e;
-            first = false;
           }
-          const float r = std::exp(-k * (e - eMin));
+          const float exponent = k * (e - eMin);
+          if (exponent >= shader::kNegligibleExponent) continue;  // below 1e-13 of the best
+          const float r = shader::flowExp(-exponent);
           const float fu = static_cast<float>(u), fv = static_cast<float>(v);
           sr += r;
           su += r * fu;

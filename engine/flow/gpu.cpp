@@ -30,8 +30,9 @@ void copy(VkCommandBuffer cmd, const Buffer& src, VkDeviceSize srcOffset, const 
 }  // namespace
 
 GpuFlow::GpuFlow(const vkg::Context& context, const FlowParams& params)
-    : context_(&context), params_(params), stages_(context), submission_(context) {
+    : context_(&context), params_(params), stages_(context.perDevice<GpuStages>()), submission_(context) {
   validate(params_);
+  stages_.prepare(params_);
   if (vkg::Timestamps::supported(context)) timestamps_ = std::make_unique<vkg::Timestamps>(context, 512);
 }
 
@@ -178,7 +179,8 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
 
 // --- StageRunner -------------------------------------------------------------------
 
-StageRunner::StageRunner(const vkg::Context& context) : context_(&context), stages_(context), submission_(context) {}
+StageRunner::StageRunner(const vkg::Context& context)
+    : context_(&context), stages_(context.perDevice<GpuStages>()), submission_(context) {}
 
 Buffer StageRunner::storage(size_t floats, const char* name) { return makeStorage(*context_, floats, name); }
 

@@ -44,7 +44,7 @@ class GpuFlow {
 
   const ::facsimile::gpu::Context* context_;
   FlowParams params_;
-  GpuStages stages_;
+  const GpuStages& stages_;  // shared by every user of the device (Context::perDevice)
   ::facsimile::gpu::Submission submission_;
   std::unique_ptr<::facsimile::gpu::Timestamps> timestamps_;
   std::vector<Category> marks_;
@@ -76,7 +76,7 @@ class StageRunner {
   ImageF download(const Buffer& buffer, int width, int height, int channels);
 
   const ::facsimile::gpu::Context* context_;
-  GpuStages stages_;
+  const GpuStages& stages_;
   ::facsimile::gpu::Submission submission_;
 };
 

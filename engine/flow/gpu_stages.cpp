@@ -26,7 +26,8 @@ GpuStages::GpuStages(const vkg::Context& context)
 const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   auto& kernel = correlate_[{n, search}];
   if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush), kGroup,
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush),
+                                           vkg::WorkgroupSize{shader::kCorrelateGroupX, shader::kCorrelateGroupY, 1},
                                            std::vector<int32_t>{n, search});
   return *kernel;
 }
@@ -81,7 +82,10 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.noiseEnergy = noiseEnergy(params);
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
-  correlateKernel(params.n, params.N).dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), u(size.height));
+  // One invocation per vertical strip of kCorrelateStrip pixels.
+  const uint32_t strips = (u(size.height) + shader::kCorrelateStrip - 1) / shader::kCorrelateStrip;
+  correlateKernel(params.n, params.N)
+      .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), strips);
   vkg::computeBarrier(cmd);
 }
 

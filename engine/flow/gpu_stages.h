@@ -26,6 +26,9 @@ class GpuStages {
  public:
   explicit GpuStages(const ::facsimile::gpu::Context& context);
 
+  // Builds the kernels `params` needs now rather than on first record.
+  void prepare(const FlowParams& params) const { correlateKernel(params.n, params.N); }
+
   // BP = G*I - G*(G*I) in four passes through `scratch` and `lowpass` (L1).
   void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
                 const Buffer& out, LevelSize size, const FlowParams& params) const;

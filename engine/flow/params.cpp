@@ -113,9 +113,13 @@ void applyOverrides(FlowParams& p, std::string_view overrides) {
     else
       throw InputError("--set: unknown flow parameter '" + std::string(name) +
                        "' (known: n, N, k, kappa, noise, sigma, radius, iterations, eps, response, centre, levels, warps)");
+    try {
+      validate(p);
+    } catch (const InputError& e) {
+      throw InputError("--set " + std::string(item) + ": " + e.what());
+    }
     if (comma == overrides.size()) break;
   }
-  validate(p);
 }
 
 void validate(const FlowParams& p) {

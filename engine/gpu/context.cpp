@@ -130,6 +130,7 @@ Context::Context(const ContextOptions& options) : validation_(options.validation
 
 Context::~Context() {
   if (device_.handle) vkDeviceWaitIdle(device_.handle);
+  perDevice_.clear();
 }
 
 void Context::createInstance() {

@@ -9,7 +9,9 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
+#include <typeindex>
 #include <string>
 #include <vector>
 
@@ -77,6 +79,16 @@ class Context {
 
   void waitIdle() const;
 
+  // One T per device, made on first use as T(const Context&) and destroyed before the
+  // device: compiled pipelines that every user of the device shares (lavapipe compiles
+  // a specialised shader in hundreds of milliseconds; it should happen once).
+  template <typename T>
+  T& perDevice() const {
+    auto& slot = perDevice_[std::type_index(typeid(T))];
+    if (!slot) slot = std::make_shared<T>(*this);
+    return *static_cast<T*>(slot.get());
+  }
+
  private:
   struct InstanceOwner {
     VkInstance handle = VK_NULL_HANDLE;
@@ -114,6 +126,7 @@ class Context {
   DeviceOwner device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   CommandPool commandPool_;
+  mutable std::map<std::type_index, std::shared_ptr<void>> perDevice_;
   PFN_vkSetDebugUtilsObjectNameEXT setObjectName_ = nullptr;
 };
 

@@ -11,6 +11,13 @@
 
 namespace facsimile::io {
 
+namespace {
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+}  // namespace
+
 ImageF loadGray(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
@@ -23,10 +30,20 @@ ImageF loadGray(const std::string& path) {
   try {
     mat = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not decode it (" + e.msg + ")");
+    throw InputError("'" + path + "': OpenCV could not decode it (" + trimmed(e.msg) + ")");
   }
   if (mat.empty()) throw InputError("'" + path + "': not an image OpenCV can decode");
   return toGrayF(mat);
+}
+
+void checkImageWritable(const std::string& path) {
+  bool ok = false;
+  try {
+    ok = cv::haveImageWriter(path);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError("'" + path + "': no image encoder for this extension (use .png, .jpg, .bmp, ...)");
 }
 
 void saveImage(const std::string& path, const ImageF& image) {
@@ -45,7 +62,7 @@ void saveImage(const std::string& path, const ImageF& image) {
       ok = static_cast<bool>(out);
     }
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': cannot encode an image with this extension (" + e.msg + ")");
+    throw InputError("'" + path + "': cannot encode an image with this extension (" + trimmed(e.msg) + ")");
   }
   std::error_code ec;
   if (!ok) {

@@ -16,4 +16,8 @@ ImageF loadGray(const std::string& path);
 // failed write never leaves a half-written file under the final name.
 void saveImage(const std::string& path, const ImageF& image);
 
+// Throws InputError unless OpenCV can encode an image under this file name's extension
+// (checked before any work, so a bad --png name never leaves other outputs behind).
+void checkImageWritable(const std::string& path);
+
 }  // namespace facsimile::io

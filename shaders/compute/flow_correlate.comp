@@ -4,18 +4,22 @@
 //   Rc = exp(-k·Ec)                                                (13)
 //   Ucc = Σ Rc·(u,v) / Σ Rc                                        (14)
 //   Scc = Σ Rc·((u,v)-Ucc)((u,v)-Ucc)ᵀ / Σ Rc                      (15)
-// Mirrors flow::cpu::correlate operation by operation.
+// Mirrors flow::cpu::correlate operation by operation (same sums in the same order).
 //
-// Speed: both frames' tiles (with the window and search halo) are staged in shared
-// memory once per workgroup; each invocation then holds its window of frame t and,
-// per search row, the rows of frame t+1 it needs in registers, so each value is
-// loaded once rather than once per displacement. Eq. 14-15 accumulate in one pass
-// with a running minimum of Ec (the responses rescaled when it drops): no per-pixel
-// array of (2N+1)² energies.
+// Speed, where lavapipe runs eight invocations per SIMD instruction:
+//  - both frames' tiles, with the window and search halo, are staged in shared memory
+//    once per workgroup;
+//  - each invocation handles a vertical strip of kCorrelateStrip pixels: for each
+//    displacement it sums the window's rows once (Σ_i d²) and each pixel adds 2n+1 of
+//    them, instead of (2n+1)² terms per pixel;
+//  - eq. 14-15 accumulate in one pass over the displacements with a running minimum
+//    of Ec (responses exp(-k (Ec - min Ec)), sums rescaled when the minimum drops),
+//    and responses below exp(-30) of the best are not summed.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
 
-layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
+layout(local_size_x = kCorrelateGroupX, local_size_y = kCorrelateGroupY) in;
 layout(std430, binding = 0) readonly buffer Bp1 { float bp1[]; };
 layout(std430, binding = 1) readonly buffer Bp2 { float bp2[]; };
 layout(std430, binding = 2) readonly buffer Prior { float prior[]; };
@@ -23,129 +27,158 @@ layout(std430, binding = 3) writeonly buffer Ucc { float ucc[]; };
 layout(std430, binding = 4) writeonly buffer Scc { float scc[]; };
 layout(push_constant) uniform Push { CorrelatePush p; };
 // Window and search half-sizes as specialisation constants (equal to p.n, p.search),
-// so that the energy loops have constant bounds and unroll.
+// so that the loops over the window have constant bounds and unroll into registers.
 layout(constant_id = 0) const int kWindow = 1;
 layout(constant_id = 1) const int kSearch = 4;
-const int kSide = 2 * kWindow + 1;
-const int kSpan = 2 * (kWindow + kSearch) + 1;
 
-// Frame t needs the window plus one pixel (for the self-energy of the relative
+const int kSide = 2 * kWindow + 1;
+const int kStrip = int(kCorrelateStrip);
+const int kRows = kStrip + 2 * kWindow;  // window rows a strip touches
+const int kSpan = 2 * (kWindow + kSearch) + 1;  // columns of frame t+1 a search row touches
+const int kBlockW = int(kCorrelateGroupX);
+const int kBlockH = int(kCorrelateGroupY) * kStrip;
+// Frame t needs the window plus one pixel (the self-energy of the relative
 // response); frame t+1 needs the window plus the search range.
-const int kTile1 = int(kGroupX) + 2 * (kMaxN + 1);
-const int kTile2 = int(kGroupX) + 2 * (kMaxN + kMaxSearch);
-shared float tile1[kTile1 * kTile1];
-shared float tile2[kTile2 * kTile2];
+const int kHalo1 = kWindow + 1;
+const int kHalo2 = kWindow + kSearch;
+const int kTile1W = kBlockW + 2 * kHalo1, kTile1H = kBlockH + 2 * kHalo1;
+const int kTile2W = kBlockW + 2 * kHalo2, kTile2H = kBlockH + 2 * kHalo2;
+shared float tile1[kTile1W * kTile1H];
+shared float tile2[kTile2W * kTile2H];
 
 void main() {
-  const int n = kWindow, N = kSearch, w = p.width, h = p.height;
-  const ivec2 origin = ivec2(gl_WorkGroupID.xy) * ivec2(kGroupX, kGroupY);
+  const int w = p.width, h = p.height, n = kWindow, N = kSearch;
+  const ivec2 origin = ivec2(gl_WorkGroupID.xy) * ivec2(kBlockW, kBlockH);
   const int local = int(gl_LocalInvocationIndex);
-  const int threads = int(kGroupX * kGroupY);
+  const int threads = int(kCorrelateGroupX * kCorrelateGroupY);
 
-  // Stage the tiles with replicate borders (the clamps the CPU applies per access).
-  const int halo1 = n + 1, side1 = int(kGroupX) + 2 * halo1;
-  for (int t = local; t < side1 * side1; t += threads) {
-    const int tx = t % side1, ty = t / side1;
-    const int sx = clamp(origin.x + tx - halo1, 0, w - 1), sy = clamp(origin.y + ty - halo1, 0, h - 1);
-    tile1[ty * kTile1 + tx] = bp1[sy * w + sx];
+  // Tile position t holds image pixel clamp(origin + t - halo): reading the tile at
+  // x + offset - origin + halo is reading the image at clamp(x + offset), the CPU's
+  // replicate border, with no clamp in the inner loops.
+  for (int t = local; t < kTile1W * kTile1H; t += threads) {
+    const int sx = clamp(origin.x + t % kTile1W - kHalo1, 0, w - 1);
+    const int sy = clamp(origin.y + t / kTile1W - kHalo1, 0, h - 1);
+    tile1[t] = bp1[sy * w + sx];
   }
-  const int halo2 = n + N, side2 = int(kGroupX) + 2 * halo2;
-  for (int t = local; t < side2 * side2; t += threads) {
-    const int tx = t % side2, ty = t / side2;
-    const int sx = clamp(origin.x + tx - halo2, 0, w - 1), sy = clamp(origin.y + ty - halo2, 0, h - 1);
-    tile2[ty * kTile2 + tx] = bp2[sy * w + sx];
+  for (int t = local; t < kTile2W * kTile2H; t += threads) {
+    const int sx = clamp(origin.x + t % kTile2W - kHalo2, 0, w - 1);
+    const int sy = clamp(origin.y + t / kTile2W - kHalo2, 0, h - 1);
+    tile2[t] = bp2[sy * w + sx];
   }
   barrier();
 
-  const ivec2 xy = origin + ivec2(gl_LocalInvocationID.xy);
-  if (xy.x >= w || xy.y >= h) return;
-  // Tile position t holds image pixel clamp(origin + t - halo), so reading the tile at
-  // x + offset - origin + halo is reading the image at clamp(x + offset): the CPU's
-  // replicate border, without a clamp in the inner loops.
-  const ivec2 l1 = ivec2(gl_LocalInvocationID.xy) + halo1;
-  const ivec2 l2 = ivec2(gl_LocalInvocationID.xy) + halo2;
+  const int lx = int(gl_LocalInvocationID.x), ly = int(gl_LocalInvocationID.y) * kStrip;
+  const int x = origin.x + lx, y0 = origin.y + ly;
+  if (x >= w || y0 >= h) return;
 
-  precise float k = p.k;
-  if (p.response == kResponseRelative) {
-    precise float selfEnergy = 0.0;
-    for (int j = -n; j <= n; ++j) {
-      const int row = (l1.y + j) * kTile1 + l1.x;
-      for (int i = -n; i <= n; ++i) {
-        const float c = tile1[row + i];
-        precise float dx = c - tile1[row + i + 1];
-        precise float dy = c - tile1[row + kTile1 + i];
-        selfEnergy += dx * dx + dy * dy;
+  // Frame t's window rows for the whole strip, in registers.
+  float window[kRows * kSide];
+  [[unroll]] for (int r = 0; r < kRows; ++r)
+    [[unroll]] for (int i = 0; i < kSide; ++i)
+      window[r * kSide + i] = tile1[(ly + r - n + kHalo1) * kTile1W + lx + i - n + kHalo1];
+
+  // Eq. 13's k per pixel: fixed, or relative to the window's own SSD at a one-pixel
+  // shift (mean of x and y), the rise a match one pixel off the peak would show.
+  float k[kStrip];
+  [[unroll]] for (int s = 0; s < kStrip; ++s) {
+    k[s] = p.k;
+    if (p.response == kResponseRelative) {
+      precise float selfEnergy = 0.0;
+      [[unroll]] for (int j = -n; j <= n; ++j) {
+        const int row = (ly + s + j + kHalo1) * kTile1W + lx + kHalo1;
+        [[unroll]] for (int i = -n; i <= n; ++i) {
+          const float c = tile1[row + i];
+          precise float dx = c - tile1[row + i + 1];
+          precise float dy = c - tile1[row + kTile1W + i];
+          selfEnergy += dx * dx + dy * dy;
+        }
       }
+      precise float relative = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
+      k[s] = relative;
     }
-    k = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
   }
 
-  // Frame t's window, loaded once into registers (loops over constants unroll).
-  float window[kSide * kSide];
-  for (int j = 0; j < kSide; ++j)
-    for (int i = 0; i < kSide; ++i) window[j * kSide + i] = tile1[(l1.y + j - n) * kTile1 + l1.x + i - n];
-
+  float eMin[kStrip], sr[kStrip], su[kStrip], sv[kStrip], suu[kStrip], suv[kStrip], svv[kStrip];
   // Singh's k needs min Ec before any response: one extra pass over the energies.
-  precise float eMin = 0.0;
   for (int pass = (p.response == kResponseSingh ? 0 : 1); pass < 2; ++pass) {
-    precise float sr = 0.0, su = 0.0, sv = 0.0, suu = 0.0, suv = 0.0, svv = 0.0;
-    bool first = true;
+    [[unroll]] for (int s = 0; s < kStrip; ++s) {
+      sr[s] = 0.0;
+      su[s] = 0.0;
+      sv[s] = 0.0;
+      suu[s] = 0.0;
+      suv[s] = 0.0;
+      svv[s] = 0.0;
+    }
+    [[unroll]] for (int s = 0; s < kStrip; ++s) eMin[s] = kHugeEnergy;
     for (int v = -N; v <= N; ++v) {
-      // The kSide rows of frame t+1 this search row needs, into registers.
-      float rows[kSide * kSpan];
-      for (int j = 0; j < kSide; ++j)
-        for (int t = 0; t < kSpan; ++t) rows[j * kSpan + t] = tile2[(l2.y + v + j - n) * kTile2 + l2.x - n - N + t];
-      for (int u = -N; u <= N; ++u) {
-        precise float e = 0.0;
-        for (int j = 0; j < kSide; ++j) {
-          for (int i = 0; i < kSide; ++i) {
-            precise float d = window[j * kSide + i] - rows[j * kSpan + (u + N) + i];
-            e += d * d;
+      // Frame t+1's rows for this search row, every column any displacement u needs.
+      float rows[kRows * kSpan];
+      const int base = (ly - n + v + kHalo2) * kTile2W + lx - n - N + kHalo2;
+      [[unroll]] for (int r = 0; r < kRows; ++r)
+        [[unroll]] for (int c = 0; c < kSpan; ++c) rows[r * kSpan + c] = tile2[base + r * kTile2W + c];
+      [[unroll]] for (int u = -N; u <= N; ++u) {
+        // Eq. 12 by rows: rowSum[r] = Σ_i d² of window row r, then Ec = Σ_j rowSum.
+        float rowSum[kRows];
+        [[unroll]] for (int r = 0; r < kRows; ++r) {
+          precise float acc = 0.0;
+          [[unroll]] for (int i = 0; i < kSide; ++i) {
+            precise float d = window[r * kSide + i] - rows[r * kSpan + u + N + i];
+            acc += d * d;
           }
+          rowSum[r] = acc;
         }
-        if (pass == 0) {
-          eMin = first ? e : min(eMin, e);
-          first = false;
-          continue;
-        }
-        // Running minimum: responses are exp(-k (Ec - min Ec)), rescaled when the
-        // minimum drops. Eq. 14-15 divide the common factor out.
-        if (first || e < eMin) {
-          if (!first) {
-            precise float scale = exp(-k * (eMin - e));
-            sr *= scale;
-            su *= scale;
-            sv *= scale;
-            suu *= scale;
-            suv *= scale;
-            svv *= scale;
-          }
-          eMin = e;
-          first = false;
-        }
-        precise float r = exp(-k * (e - eMin));
         const float fu = float(u), fv = float(v);
-        sr += r;
-        su += r * fu;
-        sv += r * fv;
-        suu += (r * fu) * fu;
-        suv += (r * fu) * fv;
-        svv += (r * fv) * fv;
+        [[unroll]] for (int s = 0; s < kStrip; ++s) {
+          precise float e = 0.0;
+          [[unroll]] for (int j = 0; j < kSide; ++j) e += rowSum[s + j];
+          if (pass == 0) {
+            eMin[s] = min(eMin[s], e);
+            continue;
+          }
+          // Running minimum: the first displacement rescales sums that are still zero.
+          if (e < eMin[s]) {
+            precise float scale = flowExp(-k[s] * (eMin[s] - e));
+            sr[s] *= scale;
+            su[s] *= scale;
+            sv[s] *= scale;
+            suu[s] *= scale;
+            suv[s] *= scale;
+            svv[s] *= scale;
+            eMin[s] = e;
+          }
+          precise float exponent = k[s] * (e - eMin[s]);
+          if (exponent < kNegligibleExponent) {
+            precise float r = flowExp(-exponent);
+            sr[s] += r;
+            su[s] += r * fu;
+            sv[s] += r * fv;
+            suu[s] += (r * fu) * fu;
+            suv[s] += (r * fu) * fv;
+            svv[s] += (r * fv) * fv;
+          }
+        }
       }
     }
     if (pass == 0) {
-      k = kSinghLogResponse / max(eMin, kEnergyFloor);
-      continue;
+      [[unroll]] for (int s = 0; s < kStrip; ++s) {
+        precise float singh = kSinghLogResponse / max(eMin[s], kEnergyFloor);
+        k[s] = singh;
+      }
     }
-    precise float mu = su / sr, mv = sv / sr;
-    const int index = xy.y * w + xy.x;
+  }
+
+  [[unroll]] for (int s = 0; s < kStrip; ++s) {
+    const int y = y0 + s;
+    if (y >= h) break;
+    precise float mu = su[s] / sr[s], mv = sv[s] / sr[s];
+    const int index = y * w + x;
     precise float outU = p.hasPrior != 0 ? prior[2 * index] + mu : mu;
     precise float outV = p.hasPrior != 0 ? prior[2 * index + 1] + mv : mv;
     ucc[2 * index] = outU;
     ucc[2 * index + 1] = outV;
-    precise float sxx = max(suu / sr - mu * mu, 0.0);
-    precise float sxy = suv / sr - mu * mv;
-    precise float syy = max(svv / sr - mv * mv, 0.0);
+    precise float sxx = max(suu[s] / sr[s] - mu * mu, 0.0);
+    precise float sxy = suv[s] / sr[s] - mu * mv;
+    precise float syy = max(svv[s] / sr[s] - mv * mv, 0.0);
     scc[3 * index] = sxx;
     scc[3 * index + 1] = sxy;
     scc[3 * index + 2] = syy;

@@ -5,17 +5,36 @@
 #define FACSIMILE_FLOW_SHARED_H
 
 #ifdef __cplusplus
+#include <cmath>
+#include <algorithm>
 #include <cstdint>
 namespace facsimile::flow::shader {
+using std::max;
 using uint = uint32_t;
+using std::floor;
+using std::ldexp;
 #define FS_CONST constexpr
+#define FS_INLINE inline
+#define FS_PRECISE
 #else
 #define FS_CONST const
+#define FS_INLINE
+#define FS_PRECISE precise
 #endif
 
 // 2D workgroup: 16×16 invocations, one pixel each.
 FS_CONST uint kGroupX = 16;
 FS_CONST uint kGroupY = 16;
+
+// Stage 1: a workgroup of 16×4 invocations, each a vertical strip of 8 pixels, so
+// that a row of window sums serves all the strip's pixels (flow_correlate.comp).
+FS_CONST uint kCorrelateGroupX = 16;
+FS_CONST uint kCorrelateGroupY = 4;
+FS_CONST uint kCorrelateStrip = 8;
+// Above any real SSD (49 px × (2·255)² ≈ 1.3e7): the running minimum's start.
+FS_CONST float kHugeEnergy = 1e30;
+// exp(-30) ≈ 1e-13 of the best match's response: responses below are not summed.
+FS_CONST float kNegligibleExponent = 30.0;
 
 // Largest band-pass radius a push constant carries (weights[0..kMaxRadius]).
 FS_CONST int kMaxRadius = 7;
@@ -87,8 +106,26 @@ struct UpsamplePush {
   int dstHeight;
 };
 
+// exp(x) for the responses of eq. 13, written once for both backends out of
+// operations IEEE rounds exactly (add, multiply, floor, ldexp; the C++ build and
+// `precise` forbid contraction), so the CPU and the GPU get the same bits. A libm or
+// GLSL exp may differ by an ulp, and at ill-conditioned pixels stage 2 and the
+// pyramid amplify that past 1e-3 px. Cody–Waite reduction x = m·ln2 + r with a split
+// ln2, then a degree-6 Taylor polynomial on |r| ≤ ln2/2 (error ≈ 1e-7, an ulp).
+// Arguments below -80 are taken as -80 (e^-80 ≈ 2e-35, still a normal float).
+FS_INLINE float flowExp(float x) {
+  FS_PRECISE float a = max(x, -80.0f);
+  FS_PRECISE float m = floor(a * 1.44269504f + 0.5f);
+  FS_PRECISE float r = (a - m * 0.693145751953125f) - m * 1.428606765330187e-6f;
+  FS_PRECISE float p =
+      1.0f + r * (1.0f + r * (0.5f + r * (0.16666667f + r * (0.041666668f + r * (0.008333334f + r * 0.0013888889f)))));
+  return ldexp(p, int(m));
+}
+
 #ifdef __cplusplus
 }  // namespace facsimile::flow::shader
 #endif
 #undef FS_CONST
+#undef FS_INLINE
+#undef FS_PRECISE
 #endif

@@ -1,0 +1,728 @@
+// The facsimile CLI as a user meets it. Each test runs build/facsimile as a child
+// process (fork/exec, no shell) in a fresh folder, and checks the exit code, what it
+// printed and which files it left. A refusal must be exit 1 (bad input) or 2 (bad
+// command line), exactly one stderr line "facsimile: ..." naming the input, nothing
+// on stdout, no signal, and no output file or stray .tmp-* left behind.
+//
+// Children run with FACSIMILE_VALIDATE=1, so a Vulkan validation error in any GPU
+// path shows up on their stderr and fails the test; the no-Vulkan tests unset it,
+// as a user without a driver would not have it set.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "support/gpu_test.h"
+
+extern char** environ;
+
+namespace facsimile::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kBadInput = 1;
+constexpr int kBadCommandLine = 2;
+// Far above any case here (the slowest takes a few seconds): a hung CLI fails its
+// test instead of hanging the run.
+constexpr auto kChildTimeout = std::chrono::seconds(120);
+constexpr const char* kMissingIcd = "/nonexistent/facsimile-no-such-icd.json";
+
+// The child's environment: ours, with changes.
+class Environment {
+ public:
+  Environment() {
+    for (char** entry = environ; *entry; ++entry) {
+      const std::string_view text(*entry);
+      const auto eq = text.find('=');
+      if (eq != std::string_view::npos) vars_[std::string(text.substr(0, eq))] = std::string(text.substr(eq + 1));
+    }
+    set("FACSIMILE_VALIDATE", "1");
+  }
+  Environment& set(const std::string& name, const std::string& value) {
+    vars_[name] = value;
+    return *this;
+  }
+  Environment& unset(const std::string& name) {
+    vars_.erase(name);
+    return *this;
+  }
+  [[nodiscard]] std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& [name, value] : vars_) out.push_back(name + "=" + value);
+    return out;
+  }
+
+ private:
+  std::map<std::string, std::string> vars_;
+};
+
+// As if Mesa's lavapipe (and every other driver) were not installed.
+Environment withoutVulkan() {
+  Environment env;
+  env.set("VK_ICD_FILENAMES", kMissingIcd).set("VK_DRIVER_FILES", kMissingIcd).unset("FACSIMILE_VALIDATE");
+  return env;
+}
+
+struct RunOptions {
+  Environment env;
+  rlim_t addressSpaceBytes = 0;  // RLIMIT_AS for the child; 0 leaves it alone
+};
+
+struct Result {
+  std::string command;
+  bool exited = false;
+  int exitCode = -1;
+  int signal = 0;
+  bool timedOut = false;
+  std::string out, err;
+};
+
+std::ostream& operator<<(std::ostream& os, const Result& r) {
+  os << "command: " << r.command << "\n";
+  if (r.timedOut) os << "timed out, killed\n";
+  if (r.exited)
+    os << "exit code " << r.exitCode << "\n";
+  else
+    os << "killed by signal " << r.signal << "\n";
+  return os << "stdout:\n" << r.out << "\nstderr:\n" << r.err << "\n";
+}
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeBytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+// A fresh folder per test: work/ is the child's working directory (and the only
+// place it may write), io/ holds the captured stdout and stderr.
+class Scratch {
+ public:
+  Scratch() {
+    std::string pattern = (fs::path(::testing::TempDir()) / "facsimile-cli-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    root_ = pattern;
+    fs::create_directory(root_ / "work");
+    fs::create_directory(root_ / "io");
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  [[nodiscard]] fs::path dir() const { return root_ / "work"; }
+  [[nodiscard]] fs::path path(const std::string& name) const { return dir() / name; }
+
+  // Everything under work/, hidden entries (.tmp-*) and sub-folders included.
+  [[nodiscard]] std::set<std::string> files() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::recursive_directory_iterator(dir()))
+      names.insert(fs::relative(entry.path(), dir()).string());
+    return names;
+  }
+
+  Result run(const std::vector<std::string>& args, const RunOptions& options = {}) const;
+
+ private:
+  fs::path root_;
+};
+
+Result Scratch::run(const std::vector<std::string>& args, const RunOptions& options) const {
+  Result r;
+  std::vector<std::string> argStrings{FACSIMILE_CLI};
+  argStrings.insert(argStrings.end(), args.begin(), args.end());
+  for (const auto& a : argStrings) r.command += (r.command.empty() ? "" : " ") + a;
+  const std::vector<std::string> envStrings = options.env.entries();
+  // Everything the child needs is built before fork: after it, only system calls.
+  std::vector<char*> argv, envp;
+  for (const auto& a : argStrings) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const std::string cwd = dir().string();
+  const fs::path outPath = root_ / "io" / "stdout", errPath = root_ / "io" / "stderr";
+  const int inFd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const int outFd = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  const int errFd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (inFd < 0 || outFd < 0 || errFd < 0) throw std::runtime_error("cannot open the child's stdio files");
+  const rlim_t limit = options.addressSpaceBytes;
+
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
+    if (::dup2(inFd, 0) < 0 || ::dup2(outFd, 1) < 0 || ::dup2(errFd, 2) < 0) ::_exit(126);
+    if (limit != 0) {
+      const rlimit lim{limit, limit};
+      if (::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
+    }
+    ::execve(argv[0], argv.data(), envp.data());
+    ::_exit(127);
+  }
+  ::close(inFd);
+  ::close(outFd);
+  ::close(errFd);
+
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      r.timedOut = true;
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  r.exited = WIFEXITED(status);
+  if (r.exited) r.exitCode = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = readAll(outPath);
+  r.err = readAll(errPath);
+  return r;
+}
+
+// Exit `code`, nothing on stdout, and stderr exactly one line that starts
+// "facsimile: " and contains every one of `mentions`.
+::testing::AssertionResult refused(const Result& r, int code, const std::vector<std::string>& mentions) {
+  if (r.timedOut || !r.exited) return ::testing::AssertionFailure() << "did not exit normally\n" << r;
+  if (r.exitCode != code) return ::testing::AssertionFailure() << "expected exit code " << code << "\n" << r;
+  if (!r.out.empty()) return ::testing::AssertionFailure() << "printed on stdout before failing\n" << r;
+  const std::string_view prefix = "facsimile: ";
+  if (r.err.size() < prefix.size() + 1 || !r.err.starts_with(prefix) || r.err.back() != '\n' ||
+      r.err.find('\n') != r.err.size() - 1)
+    return ::testing::AssertionFailure() << "stderr is not one line starting 'facsimile: '\n" << r;
+  for (const auto& m : mentions)
+    if (r.err.find(m) == std::string::npos)
+      return ::testing::AssertionFailure() << "the message does not mention '" << m << "'\n" << r;
+  return ::testing::AssertionSuccess();
+}
+
+// Runs `args`, expects a refusal as above, and that the folder is exactly as before.
+void expectRefusal(const Scratch& scratch, const std::vector<std::string>& args, int code,
+                   const std::vector<std::string>& mentions, const RunOptions& options = {}) {
+  const std::set<std::string> before = scratch.files();
+  const Result r = scratch.run(args, options);
+  EXPECT_TRUE(refused(r, code, mentions));
+  EXPECT_EQ(scratch.files(), before) << "files were left behind by: " << r.command;
+}
+
+::testing::AssertionResult succeeded(const Result& r) {
+  if (r.exited && r.exitCode == 0 && r.err.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected exit 0 and an empty stderr\n" << r;
+}
+
+// --- inputs -------------------------------------------------------------------
+
+// Smooth noise at two scales, stretched to 20..235: texture at every pixel, so the
+// flow is defined everywhere. Fixed seed.
+cv::Mat texture(int width, int height, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat fine(height, width, CV_32F), coarse(height, width, CV_32F);
+  rng.fill(fine, cv::RNG::UNIFORM, 0.0, 1.0);
+  rng.fill(coarse, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::GaussianBlur(fine, fine, cv::Size(), 1.2);
+  cv::GaussianBlur(coarse, coarse, cv::Size(), 4.0);
+  cv::Mat sum = fine + 2.0 * coarse;
+  cv::normalize(sum, sum, 20.0, 235.0, cv::NORM_MINMAX);
+  return sum;
+}
+
+// frame2(x) = frame1(x - d): the true flow from frame 1 to frame 2 is +d everywhere
+// (facsimile's convention I1(x) = I2(x + U)).
+cv::Mat shifted(const cv::Mat& image, double dx, double dy) {
+  const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+  cv::Mat out;
+  cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  return out;
+}
+
+void writePng(const fs::path& path, const cv::Mat& image) {
+  cv::Mat bytes;
+  image.convertTo(bytes, CV_8U);
+  ASSERT_TRUE(cv::imwrite(path.string(), bytes)) << "cannot write " << path;
+}
+
+constexpr int kWidth = 96, kHeight = 80;
+constexpr double kShiftX = 1.5, kShiftY = 0.0;
+
+// a.png, b.png: kWidth×kHeight texture and the same shifted by (kShiftX, kShiftY).
+void writeShiftedPair(const Scratch& scratch) {
+  const cv::Mat a = texture(kWidth, kHeight, 11);
+  writePng(scratch.path("a.png"), a);
+  writePng(scratch.path("b.png"), shifted(a, kShiftX, kShiftY));
+}
+
+std::string opencvImage(const std::string& name) {
+  const std::string path = std::string(FACSIMILE_TEST_IMAGES) + "/" + name;
+  if (!fs::exists(path)) ADD_FAILURE() << "test image " << path << " is missing: install opencv-doc (scripts/setup.sh)";
+  return path;
+}
+
+// Little-endian 32-bit words, for hand-made .flo headers.
+std::string le32(std::uint32_t word) {
+  std::string bytes(4, '\0');
+  for (int i = 0; i < 4; ++i) bytes[i] = static_cast<char>((word >> (8 * i)) & 0xffu);
+  return bytes;
+}
+
+std::string floHeader(std::uint32_t width, std::uint32_t height) {
+  return "PIEH" + le32(width) + le32(height);
+}
+
+void writeTruth(const fs::path& path, int width, int height, float u, float v) {
+  const cv::Mat truth(height, width, CV_32FC2, cv::Scalar(u, v));
+  ASSERT_TRUE(cv::writeOpticalFlow(path.string(), truth)) << "cannot write " << path;
+}
+
+cv::Mat readFlow(const fs::path& path) {
+  return cv::readOpticalFlow(path.string());
+}
+
+std::set<std::string> keysOf(const nlohmann::json& object) {
+  std::set<std::string> keys;
+  for (const auto& item : object.items()) keys.insert(item.key());
+  return keys;
+}
+
+// j[key] without operator[]'s hazards: on a const object a missing key is undefined
+// behaviour, on a mutable one it inserts the key (hiding its absence from keysOf).
+const nlohmann::json& member(const nlohmann::json& j, const std::string& key) {
+  static const nlohmann::json kNull;
+  if (!j.is_object()) return kNull;
+  const auto it = j.find(key);
+  return it == j.end() ? kNull : *it;
+}
+
+double number(const nlohmann::json& j, const std::string& key) {
+  const nlohmann::json& value = member(j, key);
+  return value.is_number() ? value.get<double>() : std::nan("");
+}
+
+const std::set<std::string> kPeerKeys{"cpu", "gpu", "opencv_dis_medium", "opencv_farneback"};
+
+// Parses flowcmp --json output and checks everything but epe and the sizes.
+nlohmann::json parseComparison(const Result& r, const std::string& preset) {
+  if (!nlohmann::json::accept(r.out)) {
+    ADD_FAILURE() << "stdout is not valid JSON\n" << r;
+    return {};
+  }
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.is_object());
+  EXPECT_EQ(member(j, "preset"), preset);
+  EXPECT_TRUE(member(j, "width").is_number_integer());
+  EXPECT_TRUE(member(j, "height").is_number_integer());
+  const nlohmann::json& stages = member(j, "stages");
+  EXPECT_EQ(keysOf(stages), (std::set<std::string>{"bandpass", "correlation", "propagation"}));
+  for (const auto& [name, stage] : stages.items()) {
+    SCOPED_TRACE("stage " + name);
+    EXPECT_EQ(keysOf(stage), (std::set<std::string>{"max_abs_diff", "mean_abs_diff"}));
+    // NaN (a missing or non-numeric value) fails both.
+    EXPECT_GE(number(stage, "max_abs_diff"), number(stage, "mean_abs_diff"));
+    EXPECT_GE(number(stage, "mean_abs_diff"), 0.0);
+  }
+  const nlohmann::json& flow = member(j, "flow");
+  EXPECT_EQ(keysOf(flow), (std::set<std::string>{"max_abs_diff", "mean_abs_diff"}));
+  // The GPU must reproduce the CPU reference's final flow to 1e-3 px.
+  EXPECT_LE(number(flow, "max_abs_diff"), 1e-3);
+  EXPECT_GE(number(flow, "mean_abs_diff"), 0.0);
+  const nlohmann::json& times = member(j, "time_ms");
+  EXPECT_EQ(keysOf(times), kPeerKeys);
+  for (const auto& key : kPeerKeys) EXPECT_GT(number(times, key), 0.0) << "time_ms." << key;
+  return j;
+}
+
+// Every peer's end-point error: a number in [0, below).
+void expectEpe(const nlohmann::json& j, double below) {
+  const nlohmann::json& epe = member(j, "epe");
+  EXPECT_EQ(keysOf(epe), kPeerKeys);
+  for (const auto& key : kPeerKeys) {
+    EXPECT_GE(number(epe, key), 0.0) << "epe." << key;
+    if (key == "cpu" || key == "gpu") {
+      EXPECT_LT(number(epe, key), below) << "epe." << key;
+    }
+  }
+}
+
+// --- success --------------------------------------------------------------------
+
+TEST(CliFlow, CpuPaperWritesFloAndPng) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const Result r = scratch.run(
+      {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_EQ(scratch.files(), (std::set<std::string>{"a.png", "b.png", "out.flo", "vis.png"}));
+  const cv::Mat flow = readFlow(scratch.path("out.flo"));
+  ASSERT_FALSE(flow.empty()) << "OpenCV cannot read out.flo";
+  EXPECT_EQ(flow.type(), CV_32FC2);
+  EXPECT_EQ(flow.size(), cv::Size(kWidth, kHeight));
+  EXPECT_TRUE(cv::checkRange(flow)) << "out.flo holds NaN or infinity";
+  const cv::Mat vis = cv::imread(scratch.path("vis.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(vis.empty()) << "vis.png is not an image";
+  EXPECT_EQ(vis.channels(), 3);
+  EXPECT_EQ(vis.size(), cv::Size(kWidth, kHeight));
+}
+
+TEST(CliFlow, GpuPaperAgreesWithCpuPaper) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const Result gpu = scratch.run(
+      {"flow", "a.png", "b.png", "-o", "gpu.flo", "--png", "vis.png", "--backend", "gpu", "--preset", "paper"});
+  ASSERT_TRUE(succeeded(gpu));
+  const Result cpu = scratch.run({"flow", "a.png", "b.png", "-o", "cpu.flo", "--backend", "cpu", "--preset", "paper"});
+  ASSERT_TRUE(succeeded(cpu));
+  EXPECT_EQ(scratch.files(), (std::set<std::string>{"a.png", "b.png", "cpu.flo", "gpu.flo", "vis.png"}));
+  const cv::Mat g = readFlow(scratch.path("gpu.flo")), c = readFlow(scratch.path("cpu.flo"));
+  ASSERT_FALSE(g.empty());
+  ASSERT_FALSE(c.empty());
+  ASSERT_EQ(g.size(), cv::Size(kWidth, kHeight));
+  ASSERT_EQ(c.size(), g.size());
+  const cv::Mat vis = cv::imread(scratch.path("vis.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(vis.empty());
+  EXPECT_EQ(vis.channels(), 3);
+  // The same parity bound flowcmp holds the GPU to.
+  EXPECT_LE(cv::norm(g, c, cv::NORM_INF), 1e-3);
+}
+
+TEST(CliFlow, DefaultPresetOnGpuRecoversTheShift) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  // No --preset, no --backend: the facsimile preset on the GPU.
+  const Result r = scratch.run({"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_EQ(scratch.files(), (std::set<std::string>{"a.png", "b.png", "out.flo", "vis.png"}));
+  const cv::Mat flow = readFlow(scratch.path("out.flo"));
+  ASSERT_FALSE(flow.empty());
+  ASSERT_EQ(flow.size(), cv::Size(kWidth, kHeight));
+  ASSERT_TRUE(cv::checkRange(flow));
+  constexpr int kBorder = 8;  // reflected borders do not move with the shift
+  const cv::Scalar mean = cv::mean(flow(cv::Rect(kBorder, kBorder, kWidth - 2 * kBorder, kHeight - 2 * kBorder)));
+  EXPECT_NEAR(mean[0], kShiftX, 0.5);
+  EXPECT_NEAR(mean[1], kShiftY, 0.5);
+  const cv::Mat vis = cv::imread(scratch.path("vis.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(vis.empty());
+  EXPECT_EQ(vis.channels(), 3);
+  EXPECT_EQ(vis.size(), cv::Size(kWidth, kHeight));
+}
+
+// --- flowcmp --------------------------------------------------------------------
+
+TEST(CliFlowcmp, JsonOnTheBuiltInPair) {
+  Scratch scratch;
+  const Result r = scratch.run({"flowcmp", "--json"});  // the default (facsimile) preset
+  ASSERT_TRUE(succeeded(r));
+  const nlohmann::json j = parseComparison(r, "facsimile");
+  EXPECT_EQ(keysOf(j), (std::set<std::string>{"width", "height", "preset", "stages", "flow", "time_ms", "epe"}));
+  EXPECT_EQ(member(j, "width"), 440);
+  EXPECT_EQ(member(j, "height"), 330);
+  expectEpe(j, 0.5);  // the built-in pair knows its truth
+  EXPECT_TRUE(scratch.files().empty());
+}
+
+TEST(CliFlowcmp, JsonWithGroundTruthReportsEpe) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  writeTruth(scratch.path("t.flo"), kWidth, kHeight, static_cast<float>(kShiftX), static_cast<float>(kShiftY));
+  const Result r = scratch.run({"flowcmp", "a.png", "b.png", "--gt", "t.flo", "--json"});
+  ASSERT_TRUE(succeeded(r));
+  const nlohmann::json j = parseComparison(r, "facsimile");
+  EXPECT_EQ(keysOf(j), (std::set<std::string>{"width", "height", "preset", "stages", "flow", "time_ms", "epe"}));
+  EXPECT_EQ(member(j, "width"), kWidth);
+  EXPECT_EQ(member(j, "height"), kHeight);
+  expectEpe(j, 0.5);  // against the true shift; against zero it would be about 1.5 px
+  EXPECT_EQ(scratch.files(), (std::set<std::string>{"a.png", "b.png", "t.flo"}));
+}
+
+TEST(CliFlowcmp, JsonWithoutGroundTruthHasNoEpe) {
+  Scratch scratch;
+  const std::string first = opencvImage("rubberwhale1.png"), second = opencvImage("rubberwhale2.png");
+  const cv::Mat image = cv::imread(first, cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(image.empty());
+  const Result r = scratch.run({"flowcmp", first, second, "--preset", "paper", "--json"});
+  ASSERT_TRUE(succeeded(r));
+  const nlohmann::json j = parseComparison(r, "paper");
+  EXPECT_EQ(keysOf(j), (std::set<std::string>{"width", "height", "preset", "stages", "flow", "time_ms"}));
+  EXPECT_EQ(member(j, "width"), image.cols);
+  EXPECT_EQ(member(j, "height"), image.rows);
+  EXPECT_TRUE(scratch.files().empty());
+}
+
+TEST(CliFlowcmp, TablePrints) {
+  Scratch scratch;
+  const Result r = scratch.run({"flowcmp", "--preset", "paper"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_FALSE(nlohmann::json::accept(r.out)) << "expected the table, got JSON";
+  for (const char* line :
+       {"size 440x330, preset paper", "device: llvmpipe", "GPU vs CPU", "band-pass", "correlation", "propagation",
+        "final flow (px)", "facsimile CPU", "facsimile GPU", "OpenCV DIS medium", "OpenCV Farneback", "EPE px"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << "the table lacks '" << line << "'\n" << r;
+  EXPECT_TRUE(scratch.files().empty());
+}
+
+// --- info and --device ----------------------------------------------------------
+
+TEST(CliInfo, ListsLavapipeAndItsSubgroupSize) {
+  Scratch scratch;
+  const Result r = scratch.run({"info"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex("chosen: [0-9]+ \\(llvmpipe[^\n]*subgroup size ([0-9]+)")))
+      << "no 'chosen: ... llvmpipe ... subgroup size N' line\n"
+      << r;
+  // The same device as this test binary's own context, so the same subgroup size.
+  EXPECT_EQ(std::stoul(m[1].str()), facsimile::testing::gpuContext().info().subgroupSize);
+  EXPECT_GT(std::stoul(m[1].str()), 0u);
+  EXPECT_TRUE(scratch.files().empty());
+}
+
+TEST(CliInfo, DeviceIndexOutOfRangeIsRefused) {
+  Scratch scratch;
+  expectRefusal(scratch, {"--device", "99", "info"}, kBadInput, {"99", "llvmpipe"});
+}
+
+TEST(CliInfo, UnknownDeviceNameIsRefused) {
+  Scratch scratch;
+  expectRefusal(scratch, {"--device", "no-such-gpu", "info"}, kBadInput, {"no-such-gpu", "llvmpipe"});
+}
+
+// --- bad input to flow -------------------------------------------------------------
+
+// flow with both outputs asked for, so a refusal must leave neither.
+std::vector<std::string> flowArgs(const std::string& first, const std::string& second,
+                                  std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"flow", first, second, "-o", "out.flo", "--png", "vis.png"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST(CliBadInput, MissingFile) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("missing.png", "b.png"), kBadInput, {"missing.png"});
+  expectRefusal(scratch, flowArgs("a.png", "missing.png"), kBadInput, {"missing.png"});
+}
+
+TEST(CliBadInput, DirectoryAsInput) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  fs::create_directory(scratch.path("frames"));
+  expectRefusal(scratch, flowArgs("frames", "b.png"), kBadInput, {"frames", "directory"});
+}
+
+TEST(CliBadInput, TextFileNamedPng) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  writeBytes(scratch.path("x.png"), "this is not a picture\n");
+  expectRefusal(scratch, flowArgs("a.png", "x.png"), kBadInput, {"x.png"});
+}
+
+TEST(CliBadInput, ImagesOfDifferentSizes) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const std::string real = opencvImage("rubberwhale1.png");
+  expectRefusal(scratch, flowArgs(real, "a.png"), kBadInput, {"rubberwhale1.png", "a.png", "differ in size"});
+}
+
+TEST(CliBadInput, ImageTooSmall) {
+  Scratch scratch;
+  const cv::Mat tiny = texture(8, 8, 3);
+  writePng(scratch.path("tiny1.png"), tiny);
+  writePng(scratch.path("tiny2.png"), shifted(tiny, 1, 0));
+  expectRefusal(scratch, flowArgs("tiny1.png", "tiny2.png", {"--backend", "cpu", "--preset", "paper"}), kBadInput,
+                {"tiny1.png", "too small"});
+  expectRefusal(scratch, flowArgs("tiny1.png", "tiny2.png"), kBadInput, {"tiny1.png", "too small"});
+}
+
+TEST(CliBadInput, UnknownPreset) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--preset", "nope"}), kBadInput, {"'nope'", "paper"});
+}
+
+TEST(CliBadInput, SetUnknownParameter) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--set", "bogus=1"}), kBadInput, {"'bogus'"});
+}
+
+TEST(CliBadInput, SetValueOutOfRange) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--set", "n=99"}), kBadInput, {"parameter n", "out of range"});
+}
+
+TEST(CliBadInput, SetValueNotANumber) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--set", "k=abc"}), kBadInput, {"k=abc"});
+}
+
+TEST(CliBadInput, UnknownBackendIsACommandLineError) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--backend", "tpu"}), kBadCommandLine, {"--backend", "tpu"});
+}
+
+TEST(CliBadInput, OutputFolderMissing) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, {"flow", "a.png", "b.png", "-o", "nodir/out.flo", "--png", "vis.png"}, kBadInput,
+                {"nodir/out.flo", "nodir"});
+  expectRefusal(scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "nodir/vis.png"}, kBadInput,
+                {"nodir/vis.png", "nodir"});
+}
+
+// Regression: the .flo was written before the PNG was encoded, so a --png whose
+// extension OpenCV cannot encode left out.flo behind (and OpenCV's multi-line
+// message made a two-line error).
+TEST(CliBadInput, UnencodablePngExtensionLeavesNoFlo) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(
+      scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.xyz", "--backend", "cpu", "--preset", "paper"},
+      kBadInput, {"vis.xyz"});
+}
+
+// --- bad input to flowcmp -----------------------------------------------------------
+
+// flowcmp on the small pair with the fast preset, so a missed check would cost little.
+std::vector<std::string> compareArgs(const std::string& truth) {
+  return {"flowcmp", "a.png", "b.png", "--gt", truth, "--preset", "paper", "--json"};
+}
+
+TEST(CliBadTruth, WrongMagic) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  writeBytes(scratch.path("t.flo"), "PIEX" + le32(kWidth) + le32(kHeight) + std::string(kWidth * kHeight * 8, '\0'));
+  expectRefusal(scratch, compareArgs("t.flo"), kBadInput, {"t.flo", "magic"});
+}
+
+TEST(CliBadTruth, TruncatedData) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  writeBytes(scratch.path("t.flo"), floHeader(kWidth, kHeight) + std::string(100, '\0'));
+  expectRefusal(scratch, compareArgs("t.flo"), kBadInput, {"t.flo", "truncated"});
+}
+
+TEST(CliBadTruth, AbsurdDimensionsDoNotAllocate) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  // 512 MiB of address space is plenty for the CLI up to the .flo check (it loads no
+  // Vulkan driver before it), and too little for the field a header claims.
+  RunOptions limited;
+  limited.addressSpaceBytes = rlim_t{512} << 20;
+  writeBytes(scratch.path("huge.flo"), floHeader(1u << 30, 1u << 30));
+  expectRefusal(scratch, compareArgs("huge.flo"), kBadInput, {"huge.flo"}, limited);
+  // 32768×8192 is within the format's limits (a 2 GiB field): the 12-byte file must
+  // be found truncated before anything is allocated for it.
+  writeBytes(scratch.path("big.flo"), floHeader(32768, 8192));
+  expectRefusal(scratch, compareArgs("big.flo"), kBadInput, {"big.flo", "truncated"}, limited);
+  writeBytes(scratch.path("negative.flo"), floHeader(0xffffffffu, 16));
+  expectRefusal(scratch, compareArgs("negative.flo"), kBadInput, {"negative.flo"}, limited);
+}
+
+TEST(CliBadTruth, WrongSizeForTheImages) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  writeTruth(scratch.path("t.flo"), 40, 30, 1.0f, 0.0f);
+  expectRefusal(scratch, compareArgs("t.flo"), kBadInput, {"t.flo", "40x30"});
+}
+
+TEST(CliBadTruth, OnlyOneImage) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, {"flowcmp", "a.png", "--preset", "paper"}, kBadCommandLine, {"requires B"});
+}
+
+// --- bad input to bench ---------------------------------------------------------------
+
+TEST(CliBench, BadSizeOrRepeat) {
+  Scratch scratch;
+  expectRefusal(scratch, {"bench", "flow", "--size", "0x5", "--no-cpu"}, kBadInput, {"--size", "0x5"});
+  expectRefusal(scratch, {"bench", "flow", "--size", "abc", "--no-cpu"}, kBadInput, {"--size", "abc"});
+  expectRefusal(scratch, {"bench", "flow", "--size", "64x64", "--repeat", "0", "--no-cpu"}, kBadInput, {"--repeat"});
+}
+
+// Regression: bench checked the frame size per preset, after timing OpenCV and
+// printing the header (and the paper rows): 16×16 printed half a table and then an
+// error, 8×8 let OpenCV's DIS throw its own two-line message naming no input.
+TEST(CliBench, FramesTooSmallAreRefusedBeforeAnythingRuns) {
+  Scratch scratch;
+  expectRefusal(scratch, {"bench", "flow", "--size", "16x16", "--repeat", "1", "--no-cpu"}, kBadInput,
+                {"16x16", "too small"});
+  expectRefusal(scratch, {"bench", "flow", "--size", "8x8", "--repeat", "1", "--no-cpu"}, kBadInput,
+                {"8x8", "too small"});
+}
+
+TEST(CliBench, SmallRunPrintsBothPresets) {
+  Scratch scratch;
+  const Result r = scratch.run({"bench", "flow", "--size", "64x64", "--repeat", "1", "--no-cpu"});
+  ASSERT_TRUE(succeeded(r));
+  for (const char* text : {"bench flow: 64x64", "paper      gpu", "facsimile  gpu", "DIS-med", "Farneb."})
+    EXPECT_NE(r.out.find(text), std::string::npos) << "no '" << text << "'\n" << r;
+  for (const char* row : {"paper      cpu", "facsimile  cpu"})
+    EXPECT_EQ(r.out.find(row), std::string::npos) << "--no-cpu still ran the CPU\n" << r;
+  EXPECT_TRUE(scratch.files().empty());
+}
+
+// --- no Vulkan at all -------------------------------------------------------------------
+
+TEST(CliNoVulkan, InfoSaysHowToInstallLavapipe) {
+  Scratch scratch;
+  expectRefusal(scratch, {"info"}, kBadInput, {"Vulkan", "mesa-vulkan-drivers"}, {withoutVulkan()});
+}
+
+TEST(CliNoVulkan, GpuFlowSaysHowToInstallLavapipe) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, flowArgs("a.png", "b.png", {"--backend", "gpu", "--preset", "paper"}), kBadInput,
+                {"Vulkan", "mesa-vulkan-drivers"}, {withoutVulkan()});
+}
+
+TEST(CliNoVulkan, CpuFlowStillWorks) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const Result r =
+      scratch.run(flowArgs("a.png", "b.png", {"--backend", "cpu", "--preset", "paper"}), {withoutVulkan()});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_EQ(scratch.files(), (std::set<std::string>{"a.png", "b.png", "out.flo", "vis.png"}));
+  const cv::Mat flow = readFlow(scratch.path("out.flo"));
+  ASSERT_FALSE(flow.empty());
+  EXPECT_EQ(flow.size(), cv::Size(kWidth, kHeight));
+}
+
+}  // namespace
+}  // namespace facsimile::cli

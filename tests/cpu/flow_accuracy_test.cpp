@@ -1,0 +1,106 @@
+// Flow accuracy against ground truth: real images (a Megamind face crop and
+// RubberWhale) warped by known motions — sub-pixel translations, affine and planar
+// motions, and translations up to 12 px. The CPU reference runs here (the GPU
+// backend equals it to 1e-3 px: tests/gpu/flow_parity_test.cpp), so these need no
+// Vulkan device. EPE is the mean end-point error over the frame less an 8-px border.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "flow/cpu.h"
+#include "flow/metrics.h"
+#include "flow/peers.h"
+#include "flow/synthetic.h"
+#include "support/test_images.h"
+
+using namespace facsimile;
+using namespace facsimile::flow;
+
+namespace {
+
+constexpr int kBorder = 8;
+
+struct Case {
+  std::string name;
+  Motion motion;
+  // Bound on the facsimile preset's EPE for this case (px). Measured values are in
+  // the comment beside each case (face / RubberWhale), and in the issue notes.
+  double bound;
+};
+
+// All motions are about the centre of the 440×330 frame.
+std::vector<Case> cases() {
+  return {
+      {"translation (1.5, -0.7)", Motion::translation(1.5, -0.7), 0.25},    // 0.191 / 0.176
+      {"translation (0.3, 0.2)", Motion::translation(0.3, 0.2), 0.25},      // 0.173 / 0.172
+      {"translation (-2.6, 1.4)", Motion::translation(-2.6, 1.4), 0.25},    // 0.201 / 0.194
+      {"affine", Motion::affine(1.02, 0.01, -0.01, 0.99, 0.8, 0.5, 220, 165), 0.30},              // 0.205 / 0.236
+      {"planar", Motion::planar(1.0, 0.0, 0.0, 1.0, 0.5, 0.3, 1e-4, -0.5e-4, 220, 165), 0.30},  // 0.199 / 0.254
+      {"translation (7.3, -5.1)", Motion::translation(7.3, -5.1), 0.65},    // 0.346 / 0.553
+      {"translation (-11.6, 3.2)", Motion::translation(-11.6, 3.2), 0.55},  // 0.309 / 0.451
+  };
+}
+
+struct Image {
+  std::string name;
+  ImageF gray;
+};
+
+std::vector<Image> images() {
+  return {{"megamind face", facsimile::testing::megamindFace(30)},
+          {"rubberwhale", facsimile::testing::crop(facsimile::testing::opencvImage("rubberwhale1.png"), 72, 29, 440, 330)}};
+}
+
+}  // namespace
+
+TEST(FlowAccuracy, FacsimilePresetFollowsKnownMotions) {
+  const FlowParams params = preset("facsimile");
+  double sum = 0.0;
+  int count = 0;
+  std::printf("%-16s %-26s %9s %9s\n", "image", "motion", "EPE", "DIS med");
+  for (const auto& image : images()) {
+    for (const auto& c : cases()) {
+      const WarpedPair pair = warpPair(image.gray, c.motion);
+      const FlowField result = cpu::computeFlow(pair.frame1, pair.frame2, params);
+      const double epe = meanEndpointError(result.flow, pair.truth, kBorder);
+      const double dis = meanEndpointError(peers::disMedium(pair.frame1, pair.frame2), pair.truth, kBorder);
+      std::printf("%-16s %-26s %9.3f %9.3f\n", image.name.c_str(), c.name.c_str(), epe, dis);
+      EXPECT_LE(epe, c.bound) << image.name << ", " << c.name;
+      sum += epe;
+      ++count;
+    }
+  }
+  std::printf("mean EPE %.3f over %d cases\n", sum / count, count);
+  // Measured 0.261. The issue's target is 0.25 (DIS medium: 0.11 here); the large
+  // translations on RubberWhale's flat background are what is left above it.
+  EXPECT_LE(sum / count, 0.28);
+}
+
+// The paper preset, measured and pinned as it is, not tuned: with k = 1e-4 on
+// band-passed intensities the responses are nearly flat, so eq. 14 returns close to
+// the centre of the search area and the flow stays near zero whatever the motion.
+TEST(FlowAccuracy, PaperPresetIsNearlyFlatAsPublished) {
+  const FlowParams params = preset("paper");
+  const ImageF face = facsimile::testing::megamindFace(30);
+  const WarpedPair pair = warpPair(face, Motion::translation(1.5, -0.7));
+  const FlowField result = cpu::computeFlow(pair.frame1, pair.frame2, params);
+  const FlowStats stats = flowStats(result.flow, kBorder);
+  const double epe = meanEndpointError(result.flow, pair.truth, kBorder);
+  std::printf("paper preset on a (1.5, -0.7) shift: mean (%.3f, %.3f), EPE %.3f px\n", stats.meanU, stats.meanV, epe);
+  EXPECT_LT(std::abs(stats.meanU), 0.05);
+  EXPECT_LT(std::abs(stats.meanV), 0.05);
+  EXPECT_GT(epe, 1.5);  // |(1.5, -0.7)| = 1.66: no better than zero flow
+}
+
+// With a sharper k the paper's method does follow a shift (used by the parity tests
+// as the "flow not near zero" case): it lands on the right side, short of the truth.
+TEST(FlowAccuracy, PaperMethodWithSharperKMoves) {
+  FlowParams params = preset("paper");
+  applyOverrides(params, "k=0.05");
+  const WarpedPair pair = warpPair(facsimile::testing::megamindFace(30), Motion::translation(2.0, 1.0));
+  const FlowStats stats = flowStats(cpu::computeFlow(pair.frame1, pair.frame2, params).flow, kBorder);
+  EXPECT_GT(stats.meanU, 0.1);  // measured 0.19 of 2.0
+  EXPECT_GT(stats.meanV, 0.04);  // measured 0.08 of 1.0
+}
