@@ -291,7 +291,9 @@ FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams
         correlation = correlate(bp1[l], warp(bp2[l], result.flow), &result.flow, params);
       spent.correlation += since(t0);
       t0 = Clock::now();
-      result = propagate(correlation, params);
+      FlowParams levelParams = params;
+      levelParams.iterations = iterationsAt(params, l);
+      result = propagate(correlation, levelParams);
       spent.propagation += since(t0);
     }
   }

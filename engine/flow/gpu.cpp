@@ -69,14 +69,14 @@ void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
   marks_.push_back(category);
 }
 
-const Buffer* GpuFlow::recordPropagation(VkCommandBuffer cmd, LevelSize size) {
-  if (params_.iterations == 0) {
+const Buffer* GpuFlow::recordPropagation(VkCommandBuffer cmd, LevelSize size, int iterations) {
+  if (iterations == 0) {
     stages_.propagate(cmd, ucc_, scc_, ucc_, flowA_, covariance_, size, params_, true);
     return &flowA_;
   }
   // Jacobi: U^{k+1} from U^k (DESIGN §1), ping-ponging between A and B from U^0 = Ucc.
   const Buffer* current = &ucc_;
-  for (int it = 0; it < params_.iterations; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     const Buffer* next = current == &flowA_ ? &flowB_ : &flowA_;
     stages_.propagate(cmd, ucc_, scc_, *current, *next, covariance_, size, params_, false);
     current = next;
@@ -130,7 +130,7 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
         stages_.correlate(cmd, level.bp1, warped_, flow, ucc_, scc_, level.size, params_);
       }
       mark(cmd, Category::Correlation);
-      flow = recordPropagation(cmd, level.size);
+      flow = recordPropagation(cmd, level.size, iterationsAt(params_, l));
       mark(cmd, Category::Propagation);
     }
   }

@@ -39,8 +39,8 @@ class GpuFlow {
 
   void allocate(int width, int height);
   void mark(VkCommandBuffer cmd, Category category);
-  // Records stage 2 from ucc_/scc_; returns the buffer holding the result.
-  const Buffer* recordPropagation(VkCommandBuffer cmd, LevelSize size);
+  // Records `iterations` steps of stage 2 from ucc_/scc_; returns the buffer holding the result.
+  const Buffer* recordPropagation(VkCommandBuffer cmd, LevelSize size, int iterations);
 
   const ::facsimile::gpu::Context* context_;
   FlowParams params_;

@@ -83,9 +83,9 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
   // One invocation per vertical strip of kCorrelateStrip pixels.
-  const uint32_t strips = (u(size.height) + shader::kCorrelateStrip - 1) / shader::kCorrelateStrip;
+  const uint32_t correlateStrips = (u(size.height) + shader::kCorrelateStrip - 1) / shader::kCorrelateStrip;
   correlateKernel(params.n, params.N)
-      .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), strips);
+      .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), correlateStrips);
   vkg::computeBarrier(cmd);
 }
 

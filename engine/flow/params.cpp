@@ -105,6 +105,7 @@ void applyOverrides(FlowParams& p, std::string_view overrides) {
     else if (name == "sigma") p.sigma = parseNumber<float>(name, value);
     else if (name == "radius") p.radius = parseNumber<int>(name, value);
     else if (name == "iterations" || name == "K") p.iterations = parseNumber<int>(name, value);
+    else if (name == "coarse_iterations") p.coarseIterations = parseNumber<int>(name, value);
     else if (name == "eps") p.eps = parseNumber<float>(name, value);
     else if (name == "response") p.response = parseResponse(value);
     else if (name == "centre" || name == "center") p.maskCentre = parseBool(name, value);
@@ -112,7 +113,7 @@ void applyOverrides(FlowParams& p, std::string_view overrides) {
     else if (name == "warps") p.warps = parseNumber<int>(name, value);
     else
       throw InputError("--set: unknown flow parameter '" + std::string(name) +
-                       "' (known: n, N, k, kappa, noise, sigma, radius, iterations, eps, response, centre, levels, warps)");
+                       "' (known: n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, eps, response, centre, levels, warps)");
     try {
       validate(p);
     } catch (const InputError& e) {
@@ -131,6 +132,7 @@ void validate(const FlowParams& p) {
   requireRange(std::isfinite(p.kappa) && p.kappa > 0.0f && p.kappa <= 1e3f, "kappa", "(0, 1000]");
   requireRange(std::isfinite(p.noise) && p.noise >= 0.0f && p.noise <= 100.0f, "noise", "0..100");
   requireRange(p.iterations >= 0 && p.iterations <= 100, "iterations", "0..100");
+  requireRange(p.coarseIterations >= -1 && p.coarseIterations <= 100, "coarse_iterations", "-1..100 (-1: as iterations)");
   requireRange(std::isfinite(p.eps) && p.eps >= 1e-6f && p.eps <= 100.0f, "eps", "1e-6..100");
   requireRange(p.levels >= 1 && p.levels <= 6, "levels", "1..6");
   requireRange(p.warps >= 1 && p.warps <= 8, "warps", "1..8");
@@ -157,7 +159,9 @@ std::string describe(const FlowParams& p) {
     << " response=" << responseName(p.response);
   if (p.response == Response::Fixed) s << " k=" << p.k;
   if (p.response == Response::Relative) s << " kappa=" << p.kappa << " noise=" << p.noise;
-  s << " iterations=" << p.iterations << " eps=" << p.eps << " centre=" << (p.maskCentre ? 1 : 0)
+  s << " iterations=" << p.iterations;
+  if (p.levels > 1) s << " coarse_iterations=" << iterationsAt(p, 1);
+  s << " eps=" << p.eps << " centre=" << (p.maskCentre ? 1 : 0)
     << " levels=" << p.levels << " warps=" << p.warps;
   return s.str();
 }
@@ -168,6 +172,10 @@ std::vector<float> propagationMask(const FlowParams& p) {
   for (float& w : mask) w /= 16.0f;
   if (!p.maskCentre) mask[4] = 0.0f;
   return mask;
+}
+
+int iterationsAt(const FlowParams& p, int level) {
+  return level == 0 || p.coarseIterations < 0 ? p.iterations : p.coarseIterations;
 }
 
 float noiseEnergy(const FlowParams& p) {

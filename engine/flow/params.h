@@ -36,7 +36,8 @@ struct FlowParams {
   float noise = 1.0f;   // Response::Relative: image noise σ (grey levels of the band-pass)
 
   // Stage 2, propagation (eq. 16-21).
-  int iterations = 3;   // K Jacobi iterations of eq. 21
+  int iterations = 3;   // K Jacobi iterations of eq. 21 (at the finest level)
+  int coarseIterations = -1;  // K at the coarser pyramid levels; -1: the same as `iterations`
   float eps = 1e-3f;    // ε·I added to every covariance before inversion (px²)
   bool maskCentre = true;  // Table 1's centre weight 4/16 takes part in eq. 16-17
 
@@ -67,6 +68,8 @@ int minimumFrameSide(const FlowParams& params);
 std::string describe(const FlowParams& params);  // one line, all fields
 std::string responseName(Response response);
 
+// K at pyramid level `level` (0 = full resolution).
+int iterationsAt(const FlowParams& params, int level);
 // The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre.
 std::vector<float> propagationMask(const FlowParams& params);
 // Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the energy

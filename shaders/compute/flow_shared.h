@@ -22,9 +22,10 @@ using std::ldexp;
 #define FS_PRECISE precise
 #endif
 
-// 2D workgroup: 16×16 invocations, one pixel each.
+// The per-pixel stages: workgroups of 16×4 invocations, one pixel each (on lavapipe
+// at 440×330, 16×4 measured ~15% faster than 16×16 and no slower than 8×8 or 32×2).
 FS_CONST uint kGroupX = 16;
-FS_CONST uint kGroupY = 16;
+FS_CONST uint kGroupY = 4;
 
 // Stage 1: a workgroup of 16×4 invocations, each a vertical strip of 8 pixels, so
 // that a row of window sums serves all the strip's pixels (flow_correlate.comp).

@@ -28,8 +28,8 @@ TEST(FlowParams, PaperPresetIsExactlyThePaper) {
 
 TEST(FlowParams, OverridesReachEveryField) {
   FlowParams p = preset("paper");
-  applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,eps=0.01,response=relative,"
-                    "centre=0,levels=2,warps=3");
+  applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,coarse_iterations=9,eps=0.01,"
+                    "response=relative,centre=0,levels=2,warps=3");
   EXPECT_EQ(p.n, 2);
   EXPECT_EQ(p.N, 5);
   EXPECT_FLOAT_EQ(p.k, 0.05f);
@@ -38,6 +38,9 @@ TEST(FlowParams, OverridesReachEveryField) {
   EXPECT_FLOAT_EQ(p.sigma, 1.5f);
   EXPECT_EQ(p.radius, 5);
   EXPECT_EQ(p.iterations, 7);
+  EXPECT_EQ(p.coarseIterations, 9);
+  EXPECT_EQ(iterationsAt(p, 0), 7);
+  EXPECT_EQ(iterationsAt(p, 1), 9);
   EXPECT_FLOAT_EQ(p.eps, 0.01f);
   EXPECT_EQ(p.response, Response::Relative);
   EXPECT_FALSE(p.maskCentre);

@@ -151,7 +151,7 @@ TEST_F(FlowParityTest, FacsimilePreset) {
 TEST_F(FlowParityTest, GpuFlowIsTheChainOfItsStages) {
   gpu::StageRunner runner(gpuContext());
   const ImageF a = crop(pairs()[2].frame1, 100, 80, 181, 133), b = crop(pairs()[2].frame2, 100, 80, 181, 133);
-  for (const char* overrides : {"", "warps=2", "iterations=0,levels=2", "levels=1,response=singh"}) {
+  for (const char* overrides : {"", "warps=2", "iterations=0,levels=2", "levels=1,response=singh", "iterations=2,coarse_iterations=7"}) {
     SCOPED_TRACE(std::string("facsimile ") + overrides);
     FlowParams params = preset("facsimile");
     if (*overrides) applyOverrides(params, overrides);
@@ -175,7 +175,9 @@ TEST_F(FlowParityTest, GpuFlowIsTheChainOfItsStages) {
         correlation = chained.flow.empty()
                           ? runner.correlate(bp1[l], bp2[l], nullptr, params)
                           : runner.correlate(bp1[l], runner.warp(bp2[l], chained.flow), &chained.flow, params);
-        chained = runner.propagate(correlation, params);
+        FlowParams levelParams = params;
+        levelParams.iterations = iterationsAt(params, l);
+        chained = runner.propagate(correlation, levelParams);
       }
     }
 
