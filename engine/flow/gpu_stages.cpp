@@ -99,7 +99,9 @@ void GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& 
   push.passthrough = passthrough ? 1 : 0;
   const auto mask = propagationMask(params);
   std::copy(mask.begin(), mask.end(), push.mask);
-  propagate_.dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, u(size.width), u(size.height));
+  // One invocation per vertical strip of kStripRows pixels.
+  const uint32_t strips = u((size.height + shader::kStripRows - 1) / shader::kStripRows);
+  propagate_.dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, u(size.width), strips);
   vkg::computeBarrier(cmd);
 }
 

@@ -4,82 +4,101 @@
 //   U' = [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹·Ucc + Sn⁻¹·Un]                      (21)
 // evaluated as U' = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), with ε·I on both covariances.
 // Also writes the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors flow::cpu::propagate.
+//
+// Speed: on lavapipe each storage-buffer read is a per-lane gather, so an invocation
+// walks down a strip of kStripRows pixels keeping the 3×3 neighbourhood of U in
+// registers: each step reads one new row of three neighbours instead of nine.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
-layout(std430, binding = 0) readonly buffer Ucc { float ucc[]; };
+layout(std430, binding = 0) readonly buffer Ucc { vec2 ucc[]; };
 layout(std430, binding = 1) readonly buffer Scc { float scc[]; };
-layout(std430, binding = 2) readonly buffer Current { float current[]; };
-layout(std430, binding = 3) writeonly buffer Next { float next[]; };
+layout(std430, binding = 2) readonly buffer Current { vec2 current[]; };
+layout(std430, binding = 3) writeonly buffer Next { vec2 next[]; };
 layout(std430, binding = 4) writeonly buffer Covariance { float covariance[]; };
 layout(push_constant) uniform Push { PropagatePush p; };
 
 void main() {
-  const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
-  if (xy.x >= p.width || xy.y >= p.height) return;
   const int w = p.width, h = p.height;
-  const int index = xy.y * w + xy.x;
+  const int x = int(gl_GlobalInvocationID.x);
+  const int y0 = int(gl_GlobalInvocationID.y) * kStripRows;
+  if (x >= w || y0 >= h) return;
   const float eps = p.eps;
-
-  precise float cxx = scc[3 * index] + eps;
-  const float cxy = scc[3 * index + 1];
-  precise float cyy = scc[3 * index + 2] + eps;
-
-  if (p.passthrough != 0) {
-    next[2 * index] = ucc[2 * index];
-    next[2 * index + 1] = ucc[2 * index + 1];
-    covariance[3 * index] = cxx;
-    covariance[3 * index + 1] = cxy;
-    covariance[3 * index + 2] = cyy;
-    return;
-  }
+  const int xl = max(x - 1, 0), xr = min(x + 1, w - 1);
 
   precise float maskSum = 0.0;
-  for (int m = 0; m < 9; ++m) maskSum += p.mask[m];
+  [[unroll]] for (int m = 0; m < 9; ++m) maskSum += p.mask[m];
 
-  precise float nu = 0.0, nv = 0.0;
-  for (int j = -1; j <= 1; ++j)
-    for (int i = -1; i <= 1; ++i) {
-      const float m = p.mask[(j + 1) * 3 + (i + 1)];
-      const int q = clamp(xy.y + j, 0, h - 1) * w + clamp(xy.x + i, 0, w - 1);
-      nu += m * current[2 * q];
-      nv += m * current[2 * q + 1];
+  // Rows y-1, y, y+1 of the neighbourhood (replicate borders), columns x-1, x, x+1.
+  vec2 hood[9];
+  [[unroll]] for (int j = 0; j < 2; ++j) {
+    const int row = clamp(y0 - 1 + j, 0, h - 1) * w;
+    hood[3 * (j + 1) + 0] = current[row + xl];
+    hood[3 * (j + 1) + 1] = current[row + x];
+    hood[3 * (j + 1) + 2] = current[row + xr];
+  }
+
+  for (int s = 0; s < kStripRows; ++s) {
+    const int y = y0 + s;
+    if (y >= h) return;
+    // Slide the neighbourhood down one row.
+    [[unroll]] for (int t = 0; t < 6; ++t) hood[t] = hood[t + 3];
+    const int below = min(y + 1, h - 1) * w;
+    hood[6] = current[below + xl];
+    hood[7] = current[below + x];
+    hood[8] = current[below + xr];
+
+    const int index = y * w + x;
+    precise float cxx = scc[3 * index] + eps;
+    const float cxy = scc[3 * index + 1];
+    precise float cyy = scc[3 * index + 2] + eps;
+    if (p.passthrough != 0) {
+      next[index] = ucc[index];
+      covariance[3 * index] = cxx;
+      covariance[3 * index + 1] = cxy;
+      covariance[3 * index + 2] = cyy;
+      continue;
     }
-  nu /= maskSum;
-  nv /= maskSum;
-  precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
-  for (int j = -1; j <= 1; ++j)
-    for (int i = -1; i <= 1; ++i) {
-      const float m = p.mask[(j + 1) * 3 + (i + 1)];
-      const int q = clamp(xy.y + j, 0, h - 1) * w + clamp(xy.x + i, 0, w - 1);
-      precise float du = current[2 * q] - nu, dv = current[2 * q + 1] - nv;
+
+    precise float nu = 0.0, nv = 0.0;
+    [[unroll]] for (int q = 0; q < 9; ++q) {
+      nu += p.mask[q] * hood[q].x;
+      nv += p.mask[q] * hood[q].y;
+    }
+    nu /= maskSum;
+    nv /= maskSum;
+    precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
+    [[unroll]] for (int q = 0; q < 9; ++q) {
+      const float m = p.mask[q];
+      precise float du = hood[q].x - nu, dv = hood[q].y - nv;
       nxx += (m * du) * du;
       nxy += (m * du) * dv;
       nyy += (m * dv) * dv;
     }
-  nxx = nxx / maskSum + eps;
-  nxy = nxy / maskSum;
-  nyy = nyy / maskSum + eps;
+    nxx = nxx / maskSum + eps;
+    nxy = nxy / maskSum;
+    nyy = nyy / maskSum + eps;
 
-  precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-  precise float det = sxx * syy - sxy * sxy;
-  precise float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
-  precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
-  precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
-  const float uu = ucc[2 * index], uv = ucc[2 * index + 1];
-  precise float du = nu - uu, dv = nv - uv;
-  precise float outU = uu + (g00 * du + g01 * dv);
-  precise float outV = uv + (g10 * du + g11 * dv);
-  next[2 * index] = outU;
-  next[2 * index + 1] = outV;
+    precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
+    precise float det = sxx * syy - sxy * sxy;
+    precise float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+    precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
+    precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
+    const vec2 prior = ucc[index];
+    precise float du = nu - prior.x, dv = nv - prior.y;
+    precise float outU = prior.x + (g00 * du + g01 * dv);
+    precise float outV = prior.y + (g10 * du + g11 * dv);
+    next[index] = vec2(outU, outV);
 
-  precise float pxx = cxx - (g00 * cxx + g01 * cxy);
-  precise float pxy = cxy - (g00 * cxy + g01 * cyy);
-  precise float pyx = cxy - (g10 * cxx + g11 * cxy);
-  precise float pyy = cyy - (g10 * cxy + g11 * cyy);
-  precise float pxyS = 0.5 * (pxy + pyx);
-  covariance[3 * index] = pxx;
-  covariance[3 * index + 1] = pxyS;
-  covariance[3 * index + 2] = pyy;
+    precise float pxx = cxx - (g00 * cxx + g01 * cxy);
+    precise float pxy = cxy - (g00 * cxy + g01 * cyy);
+    precise float pyx = cxy - (g10 * cxx + g11 * cxy);
+    precise float pyy = cyy - (g10 * cxy + g11 * cyy);
+    precise float pxyS = 0.5 * (pxy + pyx);
+    covariance[3 * index] = pxx;
+    covariance[3 * index + 1] = pxyS;
+    covariance[3 * index + 2] = pyy;
+  }
 }

@@ -26,6 +26,8 @@ using std::ldexp;
 // at 440×330, 16×4 measured ~15% faster than 16×16 and no slower than 8×8 or 32×2).
 FS_CONST uint kGroupX = 16;
 FS_CONST uint kGroupY = 4;
+// Stage 2: each invocation walks down a strip of this many rows (flow_propagate.comp).
+FS_CONST int kStripRows = 8;
 
 // Stage 1: a workgroup of 16×4 invocations, each a vertical strip of 8 pixels, so
 // that a row of window sums serves all the strip's pixels (flow_correlate.comp).
