@@ -17,11 +17,18 @@ uint32_t u(int v) { return static_cast<uint32_t>(v); }
 
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
-      bandpass_(context, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup),
       downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush), kGroup),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
       propagate_(context, "flow_propagate.comp", 5, sizeof(shader::PropagatePush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
+
+const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
+  auto& kernel = bandpass_[radius];
+  if (!kernel)
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup,
+                                           std::vector<int32_t>{radius});
+  return *kernel;
+}
 
 const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   auto& kernel = correlate_[{n, search}];
@@ -44,7 +51,11 @@ void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& 
   auto pass = [&](const Buffer& src, const Buffer& dst, int direction, const Buffer* minuend) {
     push.direction = direction;
     push.subtract = minuend ? 1 : 0;
-    bandpass_.dispatch(cmd, {&src, &dst, minuend ? minuend : &src}, push, u(size.width), u(size.height));
+    // One invocation per strip of kBandStrip pixels along the pass's axis.
+    auto strips = [](int length) { return u((length + shader::kBandStrip - 1) / shader::kBandStrip); };
+    const uint32_t tx = direction == 0 ? strips(size.width) : u(size.width);
+    const uint32_t ty = direction == 0 ? u(size.height) : strips(size.height);
+    bandpassKernel(params.radius).dispatch(cmd, {&src, &dst, minuend ? minuend : &src}, push, tx, ty);
     vkg::computeBarrier(cmd);
   };
   pass(gray, scratch, 0, nullptr);

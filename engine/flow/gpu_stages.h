@@ -27,7 +27,10 @@ class GpuStages {
   explicit GpuStages(const ::facsimile::gpu::Context& context);
 
   // Builds the kernels `params` needs now rather than on first record.
-  void prepare(const FlowParams& params) const { correlateKernel(params.n, params.N); }
+  void prepare(const FlowParams& params) const {
+    correlateKernel(params.n, params.N);
+    bandpassKernel(params.radius);
+  }
 
   // BP = G*I - G*(G*I) in four passes through `scratch` and `lowpass` (L1).
   void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
@@ -48,14 +51,16 @@ class GpuStages {
  private:
   // Stage 1 specialised on (n, N) so that its loops unroll; built on first use.
   const ::facsimile::gpu::Kernel& correlateKernel(int n, int search) const;
+  // Band-pass specialised on its radius, likewise.
+  const ::facsimile::gpu::Kernel& bandpassKernel(int radius) const;
 
   const ::facsimile::gpu::Context* context_;
-  ::facsimile::gpu::Kernel bandpass_;
   ::facsimile::gpu::Kernel downsample_;
   ::facsimile::gpu::Kernel warp_;
   ::facsimile::gpu::Kernel propagate_;
   ::facsimile::gpu::Kernel upsample_;
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
+  mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
 };
 
 }  // namespace facsimile::flow::gpu

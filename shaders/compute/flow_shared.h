@@ -28,6 +28,8 @@ FS_CONST uint kGroupX = 16;
 FS_CONST uint kGroupY = 4;
 // Stage 2: each invocation walks down a strip of this many rows (flow_propagate.comp).
 FS_CONST int kStripRows = 8;
+// Band-pass: each invocation walks this many pixels along its pass's axis.
+FS_CONST int kBandStrip = 16;
 
 // Stage 1: a workgroup of 16×4 invocations, each a vertical strip of 8 pixels, so
 // that a row of window sums serves all the strip's pixels (flow_correlate.comp).
