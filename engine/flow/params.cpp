@@ -14,31 +14,38 @@ namespace {
 
 FlowParams paperPreset() { return FlowParams{}; }
 
-// The facsimile preset. Each departure from the paper was measured with the CPU
-// reference on real images (a Megamind face crop and RubberWhale) warped by twelve
-// known motions — translations of 0.3 to 12 px, affine, planar — mean EPE over the
-// frame less an 8-px border (the paper preset: 5.25 px, i.e. no better than zero):
-//  - Response::Relative, kappa 4: k = 1e-4 leaves band-passed responses within a few
-//    percent of each other, so eq. 14 returns the centre of the search area. k
-//    scaled per pixel by the window's own one-pixel self-energy keeps the response
-//    peaked on any contrast (k = kappa / min-energy spread was misled by the heavy
-//    tail of energies at strong edges: 3.8 px).
-//  - sigma 2 (radius 6) and n = 3: on σ = 1 band-passes the SSD basin is one pixel
-//    wide, too narrow to interpolate from integer displacements; a wider band and a
-//    7×7 window make it smooth and the estimate steadier (0.71 → 0.37 px).
-//  - levels 3: the pyramid follows motions of 4·2² = 16 px with N = 4.
-//  - iterations 40: propagation is what fills weakly textured skin (0.37 → 0.32 px).
-//  - warps 1: re-warping at the same level re-used noisy flow and made it worse.
-//  - noise 0: adding a noise energy to the normalisation flattened real texture too.
+// The facsimile preset. Each departure from the paper was measured with the GPU
+// backend (bit-identical to the CPU reference) on real images — a Megamind face crop
+// and RubberWhale — warped by twelve known motions: translations of 0.3 to 12 px,
+// affine, planar; mean EPE over the frame less an 8-px border (the paper preset: 5.25
+// px, no better than zero flow). In the order the changes were found:
+//  - Response::Relative: with k = 1e-4 the band-passed responses are within a few
+//    percent of each other and eq. 14 returns the centre of the search area. k scaled
+//    per pixel by the window's own one-pixel self-energy keeps the response peaked on
+//    any contrast (k = kappa / energy spread was misled by the heavy tail of energies
+//    at strong edges: 3.8 px).
+//  - n = 3: a 7×7 window steadies the estimate on weak texture (one level: 0.71 →
+//    0.55 px, with σ = 2).
+//  - levels: the pyramid lets a small search follow large motions; 4 levels with
+//    N = 2 follow 2·(1+2+4+8) = 30 px, and a smaller search offers fewer false
+//    matches than N = 4 (3 levels, N = 4: 0.253 px; N = 3: 0.223; 4 levels, N = 2: 0.211).
+//  - iterations 40 at every level: propagation is what fills weakly textured skin
+//    (10: 0.354 px; 10 at full resolution and 40 above: 0.299; 20 above: 0.271).
+//  - kappa 2.5, σ = 1.5 (radius 5): once the search is small the response can be
+//    softer (kappa 4: 0.211 → 2: 0.159) and the band narrower (σ 2 → 1.5: 0.140).
+//  - warps 1: re-warping at the same level re-used noisy flow and made it worse
+//    (0.498 → 0.537 px); noise 0: a noise energy in the normalisation flattened real
+//    texture too (noise 0.05: 0.159 → 0.183 px).
 FlowParams facsimilePreset() {
   FlowParams p;
   p.response = Response::Relative;
-  p.kappa = 4.0f;
+  p.kappa = 2.5f;
   p.noise = 0.0f;
-  p.sigma = 2.0f;
-  p.radius = 6;
+  p.sigma = 1.5f;
+  p.radius = 5;
   p.n = 3;
-  p.levels = 3;
+  p.N = 2;
+  p.levels = 4;
   p.iterations = 40;
   return p;
 }

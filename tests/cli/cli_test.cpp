@@ -274,7 +274,7 @@ void writePng(const fs::path& path, const cv::Mat& image) {
   ASSERT_TRUE(cv::imwrite(path.string(), bytes)) << "cannot write " << path;
 }
 
-constexpr int kWidth = 96, kHeight = 80;
+constexpr int kWidth = 112, kHeight = 96;  // above the facsimile preset's 88-px minimum
 constexpr double kShiftX = 1.5, kShiftY = 0.0;
 
 // a.png, b.png: kWidth×kHeight texture and the same shifted by (kShiftX, kShiftY).
@@ -689,9 +689,9 @@ TEST(CliBench, FramesTooSmallAreRefusedBeforeAnythingRuns) {
 
 TEST(CliBench, SmallRunPrintsBothPresets) {
   Scratch scratch;
-  const Result r = scratch.run({"bench", "flow", "--size", "64x64", "--repeat", "1", "--no-cpu"});
+  const Result r = scratch.run({"bench", "flow", "--size", "96x96", "--repeat", "1", "--no-cpu"});
   ASSERT_TRUE(succeeded(r));
-  for (const char* text : {"bench flow: 64x64", "paper      gpu", "facsimile  gpu", "DIS-med", "Farneb."})
+  for (const char* text : {"bench flow: 96x96", "paper      gpu", "facsimile  gpu", "DIS-med", "Farneb."})
     EXPECT_NE(r.out.find(text), std::string::npos) << "no '" << text << "'\n" << r;
   for (const char* row : {"paper      cpu", "facsimile  cpu"})
     EXPECT_EQ(r.out.find(row), std::string::npos) << "--no-cpu still ran the CPU\n" << r;
