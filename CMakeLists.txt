@@ -19,7 +19,6 @@ find_package(Vulkan REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(Threads REQUIRED)
 find_program(GLSLC glslc REQUIRED)
 
 include(cmake/Shaders.cmake)

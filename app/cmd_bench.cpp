@@ -81,8 +81,8 @@ void runFlowBench(const BenchCommand& c) {
     }
   }
   const auto context = makeContext();
-  std::printf("bench flow: %dx%d, median of %d runs, device %s\n\n", a.width, a.height, c.repeat,
-              context->info().name.c_str());
+  std::printf("bench flow: %dx%d, median of %d runs (CPU reference: of %d), device %s\n\n", a.width, a.height,
+              c.repeat, std::min(c.repeat, 3), context->info().name.c_str());
 
   flow::peers::disMedium(a, b);  // warm-up
   const double disMs = medianMs(c.repeat, [&] { flow::peers::disMedium(a, b); });
@@ -105,10 +105,17 @@ void runFlowBench(const BenchCommand& c) {
     };
     row("gpu", g, gpuWall);
     if (c.cpu) {
-      flow::StageTimes cpuTimes;
-      const int cpuRepeat = std::min(c.repeat, 3);  // the reference is slow: fewer runs
-      const double cpuWall = medianMs(cpuRepeat, [&] { flow::cpu::computeFlow(a, b, params, nullptr, &cpuTimes); });
-      row("cpu", cpuTimes, cpuWall);
+      const int cpuRepeat = std::min(c.repeat, 3);  // the reference is slow: at most 3 runs
+      std::vector<double> walls;
+      const flow::StageTimes cpuTimes = medianStages(cpuRepeat, [&] {
+        flow::StageTimes t;
+        const auto t0 = std::chrono::steady_clock::now();
+        flow::cpu::computeFlow(a, b, params, nullptr, &t);
+        walls.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        return t;
+      });
+      std::nth_element(walls.begin(), walls.begin() + walls.size() / 2, walls.end());
+      row("cpu", cpuTimes, walls[walls.size() / 2]);
     }
   }
   std::printf("%-10s %-8s %54.2f\n", "OpenCV", "DIS-med", disMs);

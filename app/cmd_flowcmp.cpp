@@ -2,6 +2,7 @@
 // comparison tool. Runs both backends stage by stage, plus OpenCV's DIS (medium) and
 // Farnebäck on the same pair in the same run; with no images it uses the built-in
 // pair (a generated texture under a known affine motion, whose truth it knows).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -73,6 +74,10 @@ void run(const CompareCommand& c) {
   } catch (const InputError& e) {
     throw InputError(in.description + ": " + e.what());
   }
+  if (std::max(in.a.width, in.a.height) < flow::peers::kMinimumSide)
+    throw InputError(in.description + ": frames of " + std::to_string(in.a.width) + "x" +
+                     std::to_string(in.a.height) + " are too small for OpenCV's DIS, which flowcmp also runs (" +
+                     std::to_string(flow::peers::kMinimumSide) + " px on one side at least)");
 
   flow::FlowTrace cpuTrace, gpuTrace;
   flow::FlowField cpuFlow, gpuFlow;
@@ -88,15 +93,17 @@ void run(const CompareCommand& c) {
   const double disMs = timeMs([&] { dis = flow::peers::disMedium(in.a, in.b); });
   const double farnebackMs = timeMs([&] { farneback = flow::peers::farneback(in.a, in.b); });
 
-  // The last stage-1 result is compared on Ucc and Scc together.
-  auto correlationDiff = [](const flow::Correlation& x, const flow::Correlation& y) {
-    const auto u = flow::compareImages(x.ucc, y.ucc), s = flow::compareImages(x.scc, y.scc);
-    const double n = static_cast<double>(x.ucc.data.size()), m = static_cast<double>(x.scc.data.size());
-    return flow::Difference{std::max(u.maxAbs, s.maxAbs), (u.meanAbs * n + s.meanAbs * m) / (n + m)};
+  // A stage with two outputs (a mean and its covariance) is compared on both together:
+  // the largest difference of either, the mean over all their values.
+  auto pooled = [](const ImageF& a1, const ImageF& b1, const ImageF& a2, const ImageF& b2) {
+    const auto d1 = flow::compareImages(a1, b1), d2 = flow::compareImages(a2, b2);
+    const double n1 = static_cast<double>(a1.data.size()), n2 = static_cast<double>(a2.data.size());
+    return flow::Difference{std::max(d1.maxAbs, d2.maxAbs), (d1.meanAbs * n1 + d2.meanAbs * n2) / (n1 + n2)};
   };
-  const auto bandpass = flow::compareImages(cpuTrace.bandpass1, gpuTrace.bandpass1);
-  const auto correlation = correlationDiff(cpuTrace.correlation, gpuTrace.correlation);
-  const auto propagation = flow::compareImages(cpuFlow.covariance, gpuFlow.covariance);
+  const auto bandpass = pooled(cpuTrace.bandpass1, gpuTrace.bandpass1, cpuTrace.bandpass2, gpuTrace.bandpass2);
+  const auto correlation = pooled(cpuTrace.correlation.ucc, gpuTrace.correlation.ucc, cpuTrace.correlation.scc,
+                                  gpuTrace.correlation.scc);
+  const auto propagation = pooled(cpuFlow.flow, gpuFlow.flow, cpuFlow.covariance, gpuFlow.covariance);
   const auto final = flow::compareImages(cpuFlow.flow, gpuFlow.flow);
 
   nlohmann::json out;
@@ -105,8 +112,7 @@ void run(const CompareCommand& c) {
   out["preset"] = c.flow.preset;
   out["stages"] = {{"bandpass", toJson(bandpass)},
                    {"correlation", toJson(correlation)},
-                   {"propagation", toJson(flow::Difference{std::max(propagation.maxAbs, final.maxAbs),
-                                                           0.5 * (propagation.meanAbs + final.meanAbs)})}};
+                   {"propagation", toJson(propagation)}};
   out["flow"] = toJson(final);
   out["time_ms"] = {{"cpu", cpuMs}, {"gpu", gpuMs}, {"opencv_dis_medium", disMs}, {"opencv_farneback", farnebackMs}};
   if (in.truth) {
@@ -125,14 +131,14 @@ void run(const CompareCommand& c) {
   std::printf("size %dx%d, preset %s (%s)\n", in.a.width, in.a.height, c.flow.preset.c_str(),
               flow::describe(params).c_str());
   std::printf("device: %s\n\n", context->info().name.c_str());
-  std::printf("GPU vs CPU          max |diff|   mean |diff|\n");
+  std::printf("GPU vs CPU          max |diff|   mean |diff|   (band-pass: both frames; correlation: Ucc, Scc;\n"
+              "                                              propagation: U and its covariance, full resolution)\n");
   auto row = [](const char* name, const flow::Difference& d) {
     std::printf("  %-16s %11.3e  %11.3e\n", name, d.maxAbs, d.meanAbs);
   };
   row("band-pass", bandpass);
   row("correlation", correlation);
-  row("propagation", flow::Difference{out["stages"]["propagation"]["max_abs_diff"],
-                                      out["stages"]["propagation"]["mean_abs_diff"]});
+  row("propagation", propagation);
   row("final flow (px)", final);
   std::printf("\n%-22s %10s", "method", "time ms");
   if (in.truth) std::printf(" %10s", "EPE px");

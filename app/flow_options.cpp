@@ -16,8 +16,7 @@ void addFlowOptions(CLI::App& command, FlowOptions& options) {
   command.add_option("--preset", options.preset, "parameter preset: paper or facsimile")
       ->capture_default_str();
   command.add_option("--set", options.overrides,
-                     "override parameters: name=value,... (n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, eps, "
-                     "response, centre, levels, warps)");
+                     std::string("override parameters: name=value,... (") + flow::kParameterNames + ")");
 }
 
 void addBackendOption(CLI::App& command, Backend& backend) {

@@ -23,6 +23,7 @@ std::string oneLine(std::string text) {
 int main(int argc, char** argv) {
   CLI::App app{"facsimile: a face in a video drives a 3D face (Park, Shim & Byun 2000)"};
   app.require_subcommand(1);
+  app.fallthrough();  // --device may come before or after the subcommand
   app.add_option("--device", facsimile::app::deviceOption(),
                  "Vulkan device by index or name part (default: lavapipe); see 'facsimile info'");
   facsimile::app::registerInfo(app);

@@ -5,15 +5,23 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  g++ cmake ninja-build pkg-config
+  g++ cmake ninja-build
   # Vulkan: loader, headers, Mesa's lavapipe (Vulkan on the CPU), validation layer, glslc
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslc
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
-  libopencv-dev libcli11-dev nlohmann-json3-dev libeigen3-dev libglm-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  # real test data: Middlebury pairs and Megamind.avi (opencv-doc), cascades (opencv-data)
-  opencv-doc opencv-data
+  libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+  # real test data: the Middlebury pairs and Megamind.avi
+  opencv-doc
 )
+test_data=/usr/share/doc/opencv-doc/examples/data/Megamind.avi
+
+check_test_data() {
+  # Minimal images (Docker "slim") drop /usr/share/doc from every package they install.
+  if [ ! -f "$test_data" ]; then
+    echo "setup: opencv-doc is installed but $test_data is missing (is /usr/share/doc excluded by dpkg's path-exclude?); the tests need it" >&2
+    exit 1
+  fi
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -23,6 +31,7 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages present"
+  check_test_data
   exit 0
 fi
 
@@ -30,4 +39,5 @@ sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
 echo "setup: installing ${missing[*]}"
 $sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+check_test_data

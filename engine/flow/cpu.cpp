@@ -257,8 +257,8 @@ ImageF upsample(const ImageF& coarse, int width, int height) {
 
 FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace,
                       StageTimes* times) {
-  checkFramePair(gray1, gray2, params);
   validate(params);
+  checkFramePair(gray1, gray2, params);
   using Clock = std::chrono::steady_clock;
   StageTimes spent;
   auto since = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };

@@ -44,7 +44,6 @@ void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& 
   shader::BandpassPush push{};
   push.width = size.width;
   push.height = size.height;
-  push.radius = params.radius;
   const auto weights = gaussianWeights(params);
   std::copy(weights.begin(), weights.end(), push.weights);
 
@@ -83,8 +82,6 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   shader::CorrelatePush push{};
   push.width = size.width;
   push.height = size.height;
-  push.n = params.n;
-  push.search = params.N;
   push.response = params.response == Response::Fixed   ? shader::kResponseFixed
                   : params.response == Response::Singh ? shader::kResponseSingh
                                                        : shader::kResponseRelative;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/image.h"
 #include "flow/shader_limits.h"
 
 namespace facsimile::flow {
@@ -16,9 +17,10 @@ FlowParams paperPreset() { return FlowParams{}; }
 
 // The facsimile preset. Each departure from the paper was measured with the GPU
 // backend (bit-identical to the CPU reference) on real images — a Megamind face crop
-// and RubberWhale — warped by twelve known motions: translations of 0.3 to 12 px,
-// affine, planar; mean EPE over the frame less an 8-px border (the paper preset: 5.25
-// px, no better than zero flow). In the order the changes were found:
+// and RubberWhale — warped by six known motions each: translations of 0.3 to 12 px,
+// affine, planar; mean EPE over the frame less an 8-px border (the paper preset: 5.24
+// px, no better than zero flow). The final values are pinned, with seven motions per
+// image, by tests/cpu/flow_accuracy_test.cpp. In the order the changes were found:
 //  - Response::Relative: with k = 1e-4 the band-passed responses are within a few
 //    percent of each other and eq. 14 returns the centre of the search area. k scaled
 //    per pixel by the window's own one-pixel self-energy keeps the response peaked on
@@ -86,7 +88,6 @@ FlowParams preset(std::string_view name) {
   throw InputError("unknown preset '" + std::string(name) + "' (known: paper, facsimile)");
 }
 
-std::vector<std::string> presetNames() { return {"paper", "facsimile"}; }
 
 void applyOverrides(FlowParams& p, std::string_view overrides) {
   size_t start = 0;
@@ -119,8 +120,7 @@ void applyOverrides(FlowParams& p, std::string_view overrides) {
     else if (name == "levels") p.levels = parseNumber<int>(name, value);
     else if (name == "warps") p.warps = parseNumber<int>(name, value);
     else
-      throw InputError("--set: unknown flow parameter '" + std::string(name) +
-                       "' (known: n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, eps, response, centre, levels, warps)");
+      throw InputError("--set: unknown flow parameter '" + std::string(name) + "' (known: " + kParameterNames + ")");
     try {
       validate(p);
     } catch (const InputError& e) {
@@ -146,6 +146,7 @@ void validate(const FlowParams& p) {
 }
 
 int minimumFrameSide(const FlowParams& p) {
+  validate(p);  // the shift below needs levels in range
   // Band-pass kernel and correlation window plus search must fit inside the coarsest level.
   const int atLevel = std::max(2 * p.radius + 1, 2 * (p.n + p.N) + 1);
   return atLevel << (p.levels - 1);
@@ -201,17 +202,17 @@ std::vector<float> gaussianWeights(const FlowParams& p) {
   return w;
 }
 
-}  // namespace facsimile::flow
-
-#include "core/image.h"
-
-namespace facsimile::flow {
-
 void checkFramePair(const ImageF& a, const ImageF& b, const FlowParams& params) {
   auto dims = [](const ImageF& i) { return std::to_string(i.width) + "x" + std::to_string(i.height); };
   if (a.channels != 1 || b.channels != 1) throw InputError("flow frames must be single-channel grey images");
   if (a.width != b.width || a.height != b.height)
     throw InputError("the two frames differ in size: " + dims(a) + " and " + dims(b));
+  // The same limits as a .flo file (flow_io.cpp), checked before any work: the
+  // shaders index pixels with 32-bit ints and dispatch one group row per few rows.
+  if (a.width > kMaxFrameSide || a.height > kMaxFrameSide ||
+      static_cast<long long>(a.width) * a.height > kMaxFramePixels)
+    throw InputError("frames of " + dims(a) + " are too large: at most " + std::to_string(kMaxFrameSide) +
+                     " px a side and " + std::to_string(kMaxFramePixels) + " pixels");
   const int side = minimumFrameSide(params);
   if (a.width < side || a.height < side)
     throw InputError("frames of " + dims(a) + " are too small: with these parameters (band-pass radius " +

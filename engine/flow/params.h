@@ -4,14 +4,18 @@
 //   paper      exactly the paper's values and DESIGN's decisions: n=1, N=4, k=1e-4,
 //              σ=1 radius 3, Table 1 mask with its centre, ε=1e-3, K=3, one level.
 //              The reference other implementations are checked against: keep it so.
-//   facsimile  the same stages made accurate on real motion (see presets.cpp for the
-//              measurements behind each value): contrast-relative response, a
-//              coarse-to-fine pyramid with warping, so the stages see small residuals.
+//   facsimile  the same stages made accurate on real motion (params.cpp gives the
+//              measurement behind each value): a response relative to the window's
+//              own texture, a coarse-to-fine pyramid with warping.
 #pragma once
 
 #include <string>
 #include <string_view>
 #include <vector>
+
+namespace facsimile {
+struct ImageF;
+}
 
 namespace facsimile::flow {
 
@@ -19,7 +23,8 @@ namespace facsimile::flow {
 enum class Response {
   Fixed,     // k as given (the paper: 1e-4 on 0..255 band-passed intensities)
   Singh,     // per pixel k = -ln(0.95) / min Ec: the best match has response 0.95
-  Relative,  // per pixel k = kappa / (mean Ec - min Ec): invariant to image contrast
+  Relative,  // per pixel k = kappa / (window's one-pixel self-energy + noise energy):
+             // invariant to image contrast
 };
 
 struct FlowParams {
@@ -51,11 +56,14 @@ struct FlowParams {
 
 // The named presets; throws InputError naming the preset and the known ones.
 FlowParams preset(std::string_view name);
-std::vector<std::string> presetNames();
 
-// Applies "name=value,name=value" overrides (names as in --set: n, N, k, sigma, radius,
-// iterations, eps, response, kappa, centre, levels, warps). Throws InputError for an
-// unknown name, a malformed value or one outside its range.
+// The names --set accepts, in the order help texts list them.
+inline constexpr const char* kParameterNames =
+    "n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, eps, response, centre, levels, warps";
+
+// Applies "name=value,name=value" overrides, by the names of kParameterNames (K is
+// also accepted for iterations, center for centre). Throws InputError for an unknown
+// name, a malformed value or one outside its range.
 void applyOverrides(FlowParams& params, std::string_view overrides);
 
 // Throws InputError if any field is out of the range both backends support.
@@ -72,21 +80,20 @@ std::string responseName(Response response);
 int iterationsAt(const FlowParams& params, int level);
 // The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre.
 std::vector<float> propagationMask(const FlowParams& params);
-// Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the energy
-// spread so that a flat, textureless window gets a flat response (large Scc), not
-// a sharp one on its noise.
+// Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the
+// self-energy of Response::Relative so that a flat, textureless window gets a flat
+// response (large Scc), not a sharp one on its noise.
 float noiseEnergy(const FlowParams& params);
 // Band-pass Gaussian weights[|i|] for i = 0..radius, normalised over -radius..radius.
 std::vector<float> gaussianWeights(const FlowParams& params);
 
-}  // namespace facsimile::flow
 
-namespace facsimile {
-struct ImageF;
-}
+// Largest frames the flow accepts (as a .flo file may hold).
+constexpr int kMaxFrameSide = 32768;
+constexpr long long kMaxFramePixels = 1LL << 28;
 
-namespace facsimile::flow {
-// Throws InputError unless both frames are single-channel, equal in size and at
-// least minimumFrameSide() on each side.
+// Throws InputError unless both frames are single-channel, equal in size, at least
+// minimumFrameSide() and at most kMaxFrameSide on each side, and kMaxFramePixels in all.
 void checkFramePair(const ImageF& gray1, const ImageF& gray2, const FlowParams& params);
+
 }  // namespace facsimile::flow

@@ -7,6 +7,9 @@
 
 namespace facsimile::flow::peers {
 
+// DIS refuses frames whose width and height are both below this.
+constexpr int kMinimumSide = 12;
+
 ImageF disMedium(const ImageF& gray1, const ImageF& gray2);
 // OpenCV's documented example parameters: pyramid 0.5, 3 levels, window 15,
 // 3 iterations, polynomial n=5, σ=1.2.

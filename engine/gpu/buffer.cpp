@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <string>
+#include <utility>
 
 #include "gpu/check.h"
 #include "gpu/context.h"
@@ -60,8 +61,35 @@ Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usa
   }
 }
 
-Buffer::~Buffer() {
+Buffer::~Buffer() { release(); }
+
+Buffer::Buffer(Buffer&& other) noexcept
+    : device_(other.device_),
+      size_(std::exchange(other.size_, 0)),
+      coherent_(other.coherent_),
+      memory_(std::move(other.memory_)),
+      buffer_(std::move(other.buffer_)),
+      mapped_(std::exchange(other.mapped_, nullptr)) {}
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    release();
+    device_ = other.device_;
+    size_ = std::exchange(other.size_, 0);
+    coherent_ = other.coherent_;
+    memory_ = std::move(other.memory_);
+    buffer_ = std::move(other.buffer_);
+    mapped_ = std::exchange(other.mapped_, nullptr);
+  }
+  return *this;
+}
+
+void Buffer::release() {
   if (mapped_ && memory_) vkUnmapMemory(device_, memory_.get());
+  mapped_ = nullptr;
+  buffer_.reset();
+  memory_.reset();
+  size_ = 0;
 }
 
 void Buffer::write(const void* data, size_t bytes, size_t offset) {

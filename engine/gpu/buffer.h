@@ -24,8 +24,8 @@ class Buffer {
   Buffer() = default;
   Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* name);
   ~Buffer();
-  Buffer(Buffer&&) noexcept = default;
-  Buffer& operator=(Buffer&&) noexcept = default;
+  Buffer(Buffer&& other) noexcept;
+  Buffer& operator=(Buffer&& other) noexcept;
 
   [[nodiscard]] VkBuffer handle() const { return buffer_.get(); }
   [[nodiscard]] VkDeviceSize size() const { return size_; }
@@ -37,10 +37,12 @@ class Buffer {
   void read(void* data, size_t bytes, size_t offset = 0) const;  // invalidates first if non-coherent
 
  private:
+  void release();  // unmap, then destroy the buffer before freeing its memory
+
   VkDevice device_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
   bool coherent_ = true;
-  // Destruction order: unmap (in ~Buffer), buffer, then memory.
+  // Destruction order (members are destroyed last first): buffer, then memory.
   DeviceMemory memory_;
   BufferHandle buffer_;
   void* mapped_ = nullptr;

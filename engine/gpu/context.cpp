@@ -303,7 +303,7 @@ bool Context::hasMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) c
 uint32_t Context::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {
   for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
     if ((typeBits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & required) == required) return i;
-  throw Error("device '" + info().name + "' has no memory type with properties 0x" + std::to_string(required));
+  throw Error("device '" + info().name + "' has no memory type with property flags " + std::to_string(required));
 }
 
 void Context::setName(uint64_t handle, VkObjectType type, const char* name) const {
@@ -314,8 +314,6 @@ void Context::setName(uint64_t handle, VkObjectType type, const char* name) cons
   info.pObjectName = name;
   FACSIMILE_VK_CHECK(setObjectName_(device_.handle, &info));
 }
-
-void Context::waitIdle() const { FACSIMILE_VK_CHECK(vkDeviceWaitIdle(device_.handle)); }
 
 std::string describeDevices(const Context& context) {
   std::ostringstream out;

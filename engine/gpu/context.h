@@ -77,8 +77,6 @@ class Context {
   // VK_KHR_push_descriptor: compute kernels bind their buffers without descriptor pools.
   PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
 
-  void waitIdle() const;
-
   // One T per device, made on first use as T(const Context&) and destroyed before the
   // device: compiled pipelines that every user of the device shares (lavapipe compiles
   // a specialised shader in hundreds of milliseconds; it should happen once).

@@ -47,13 +47,9 @@ using PipelineLayout = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout>;
 using Pipeline = DeviceHandle<VkPipeline, vkDestroyPipeline>;
 using DescriptorSetLayout = DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
 using BufferHandle = DeviceHandle<VkBuffer, vkDestroyBuffer>;
-using ImageHandle = DeviceHandle<VkImage, vkDestroyImage>;
-using ImageView = DeviceHandle<VkImageView, vkDestroyImageView>;
-using Sampler = DeviceHandle<VkSampler, vkDestroySampler>;
 using DeviceMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
 using CommandPool = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceHandle<VkFence, vkDestroyFence>;
-using Semaphore = DeviceHandle<VkSemaphore, vkDestroySemaphore>;
 using QueryPool = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
 
 }  // namespace facsimile::gpu

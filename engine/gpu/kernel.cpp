@@ -1,5 +1,6 @@
 #include "gpu/kernel.h"
 
+#include <array>
 #include <vector>
 
 #include "gpu/buffer.h"
@@ -12,6 +13,9 @@ namespace facsimile::gpu {
 Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferCount, uint32_t pushSize,
                WorkgroupSize groupSize, std::vector<int32_t> specialization)
     : context_(&context), name_(shader), bufferCount_(bufferCount), pushSize_(pushSize), groupSize_(groupSize) {
+  if (bufferCount > kMaxBuffers)
+    throw Error("kernel '" + name_ + "': " + std::to_string(bufferCount) + " buffers, at most " +
+                std::to_string(kMaxBuffers));
   const VkDevice device = context.device();
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
@@ -69,26 +73,31 @@ void Kernel::dispatch(VkCommandBuffer cmd, std::initializer_list<const Buffer*> 
   if (buffers.size() != bufferCount_)
     throw Error("kernel '" + name_ + "': " + std::to_string(buffers.size()) + " buffers bound, shader has " +
                 std::to_string(bufferCount_));
-  std::vector<VkDescriptorBufferInfo> infos;
-  std::vector<VkWriteDescriptorSet> writes;
-  infos.reserve(bufferCount_);
-  writes.reserve(bufferCount_);
+  // Recording only: fixed arrays, no allocation per dispatch.
+  std::array<VkDescriptorBufferInfo, kMaxBuffers> infos{};
+  std::array<VkWriteDescriptorSet, kMaxBuffers> writes{};
   uint32_t binding = 0;
   for (const Buffer* buffer : buffers) {
-    infos.push_back({buffer->handle(), 0, VK_WHOLE_SIZE});
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstBinding = binding++;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    write.pBufferInfo = &infos.back();
-    writes.push_back(write);
+    infos[binding] = {buffer->handle(), 0, VK_WHOLE_SIZE};
+    writes[binding] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[binding].dstBinding = binding;
+    writes[binding].descriptorCount = 1;
+    writes[binding].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[binding].pBufferInfo = &infos[binding];
+    ++binding;
   }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
-  context_->cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0,
-                                 static_cast<uint32_t>(writes.size()), writes.data());
+  context_->cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_.get(), 0, binding, writes.data());
   if (pushSize_ > 0) vkCmdPushConstants(cmd, layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize_, push);
   auto groups = [](uint32_t threads, uint32_t size) { return (threads + size - 1) / size; };
-  vkCmdDispatch(cmd, groups(threadsX, groupSize_.x), groups(threadsY, groupSize_.y), groups(threadsZ, groupSize_.z));
+  const uint32_t counts[3] = {groups(threadsX, groupSize_.x), groups(threadsY, groupSize_.y),
+                              groups(threadsZ, groupSize_.z)};
+  for (int axis = 0; axis < 3; ++axis)
+    if (counts[axis] > context_->limits().maxComputeWorkGroupCount[axis])
+      throw Error("kernel '" + name_ + "': " + std::to_string(counts[axis]) + " workgroups along axis " +
+                  std::to_string(axis) + ", the device allows " +
+                  std::to_string(context_->limits().maxComputeWorkGroupCount[axis]));
+  vkCmdDispatch(cmd, counts[0], counts[1], counts[2]);
 }
 
 namespace {

@@ -24,6 +24,8 @@ struct WorkgroupSize {
 
 class Kernel {
  public:
+  static constexpr uint32_t kMaxBuffers = 8;
+
   // `bufferCount` storage buffers at bindings 0..n-1 of set 0, `pushSize` bytes of
   // push constants; `groupSize` must equal the shader's local_size. `specialization`
   // sets int constants constant_id = 0, 1, … (loop bounds the compiler can unroll).

@@ -23,7 +23,6 @@ class Submission {
 
   VkCommandBuffer begin();
   void submitAndWait();
-  [[nodiscard]] VkCommandBuffer commandBuffer() const { return cmd_; }
 
  private:
   const Context* context_;

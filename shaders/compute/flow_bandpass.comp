@@ -15,7 +15,7 @@ layout(std430, binding = 0) readonly buffer Src { float src[]; };
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
 layout(std430, binding = 2) readonly buffer Minuend { float minuend[]; };
 layout(push_constant) uniform Push { BandpassPush p; };
-// The radius as a specialisation constant (equal to p.radius): the taps unroll.
+// The radius (FlowParams::radius) as a specialisation constant: the taps unroll.
 layout(constant_id = 0) const int kRadius = 3;
 const int kTaps = 2 * kRadius + 1;
 

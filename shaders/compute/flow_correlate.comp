@@ -26,7 +26,7 @@ layout(std430, binding = 2) readonly buffer Prior { float prior[]; };
 layout(std430, binding = 3) writeonly buffer Ucc { float ucc[]; };
 layout(std430, binding = 4) writeonly buffer Scc { float scc[]; };
 layout(push_constant) uniform Push { CorrelatePush p; };
-// Window and search half-sizes as specialisation constants (equal to p.n, p.search),
+// Window and search half-sizes (FlowParams n, N) as specialisation constants,
 // so that the loops over the window have constant bounds and unroll into registers.
 layout(constant_id = 0) const int kWindow = 1;
 layout(constant_id = 1) const int kSearch = 4;

@@ -62,7 +62,6 @@ struct BandpassPush {
   int width;
   int height;
   int direction;  // 0: along rows (x), 1: along columns (y)
-  int radius;
   int subtract;
   float weights[8];  // weights[|i|], i = -radius..radius
 };
@@ -85,12 +84,10 @@ struct WarpPush {
 struct CorrelatePush {
   int width;
   int height;
-  int n;
-  int search;
   int response;
   float k;
   float kappa;
-  float noiseEnergy;  // Response::Relative: energy of pure noise, added to the spread
+  float noiseEnergy;  // Response::Relative: energy of pure noise, added to the self-energy
   int hasPrior;  // add the prior flow (coarse-to-fine / warping) to the residual mean
 };
 

@@ -1,8 +1,8 @@
 // Flow accuracy against ground truth: real images (a Megamind face crop and
 // RubberWhale) warped by known motions — sub-pixel translations, affine and planar
 // motions, and translations up to 12 px. The CPU reference runs here (the GPU
-// backend equals it to 1e-3 px: tests/gpu/flow_parity_test.cpp), so these need no
-// Vulkan device. EPE is the mean end-point error over the frame less an 8-px border.
+// backend equals it bit for bit on lavapipe: tests/gpu/flow_parity_test.cpp), so
+// these need no Vulkan device. EPE is the mean end-point error over the frame less an 8-px border.
 #include <gtest/gtest.h>
 
 #include <cstdio>
