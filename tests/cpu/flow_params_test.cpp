@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/image.h"
 #include "flow/params.h"
 
 using namespace facsimile;
@@ -89,4 +90,25 @@ TEST(FlowParams, MinimumFrameSideCoversWindowAndLevels) {
   EXPECT_EQ(minimumFrameSide(p), 11);  // 2(n+N)+1 at one level
   p.levels = 3;
   EXPECT_EQ(minimumFrameSide(p), 44);
+}
+
+// Regression: frames too large for the shaders' 32-bit indexing and dispatch limits
+// (a 16×270000 image used to reach vkCmdDispatch with 67500 groups) are refused first.
+TEST(FlowParams, FramesTooLargeAreRefused) {
+  const FlowParams p = preset("paper");
+  const ImageF wide(kMaxFrameSide + 1, 16), tall(16, kMaxFrameSide + 1);
+  EXPECT_THROW(checkFramePair(wide, wide, p), InputError);
+  EXPECT_THROW(checkFramePair(tall, tall, p), InputError);
+  const ImageF largest(kMaxFrameSide, 16);
+  EXPECT_NO_THROW(checkFramePair(largest, largest, p));
+}
+
+TEST(FlowParams, FramesMustMatchAndBeGrey) {
+  const FlowParams p = preset("paper");
+  const ImageF a(40, 30), b(41, 30), colour(40, 30, 3);
+  EXPECT_THROW(checkFramePair(a, b, p), InputError);
+  EXPECT_THROW(checkFramePair(colour, colour, p), InputError);
+  const ImageF small(10, 30);
+  EXPECT_THROW(checkFramePair(small, small, p), InputError);
+  EXPECT_NO_THROW(checkFramePair(a, a, p));
 }
