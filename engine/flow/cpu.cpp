@@ -85,7 +85,7 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
 
 Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params) {
   const int w = bp1.width, h = bp1.height, n = params.n, N = params.N;
-  Correlation out{ImageF(w, h, 2), ImageF(w, h, 3)};
+  Correlation out{ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)};
 
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -182,7 +182,7 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
   const float eps = params.eps;
 
   ImageF current = c.ucc;
-  FlowField out{c.ucc, ImageF(w, h, 3)};
+  FlowField out{c.ucc, ImageF(w, h, kCovarianceChannels)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       out.covariance.at(x, y, 0) = c.scc.at(x, y, 0) + eps;

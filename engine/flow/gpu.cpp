@@ -45,17 +45,17 @@ void GpuFlow::allocate(int width, int height) {
     levels_.push_back({size, makeStorage(*context_, n, "gray1"), makeStorage(*context_, n, "gray2"),
                        makeStorage(*context_, n, "bandpass1"), makeStorage(*context_, n, "bandpass2")});
   }
-  // Readback holds flow (2) + covariance (3) + trace: bp1, bp2 (1 each), ucc (2), scc (3).
+  // Readback holds flow (2) + covariance + trace: bp1, bp2 (1 each), ucc (2), scc.
   upload_ = Buffer(*context_, 2 * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload,
                    "flow upload");
-  readback_ = Buffer(*context_, 12 * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+  readback_ = Buffer(*context_, (6 + 2 * kCovarianceChannels) * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                      vkg::MemoryUse::Readback, "flow readback");
   scratch_ = makeStorage(*context_, pixels, "bandpass scratch");
   lowpass_ = makeStorage(*context_, pixels, "lowpass L1");
   warped_ = makeStorage(*context_, pixels, "warped bandpass2");
   ucc_ = makeStorage(*context_, 2 * pixels, "Ucc");
-  scc_ = makeStorage(*context_, 3 * pixels, "Scc");
-  covariance_ = makeStorage(*context_, 3 * pixels, "covariance");
+  scc_ = makeStorage(*context_, kCovarianceChannels * pixels, "Scc");
+  covariance_ = makeStorage(*context_, kCovarianceChannels * pixels, "covariance");
   flowA_ = makeStorage(*context_, 2 * pixels, "flow A");
   flowB_ = makeStorage(*context_, 2 * pixels, "flow B");
   flowC_ = makeStorage(*context_, 2 * pixels, "flow C");
@@ -135,30 +135,34 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
     }
   }
 
-  // Readback: flow, covariance and (for parity checks) the full-resolution trace.
+  // Readback: flow, covariance and (for parity checks) the full-resolution trace,
+  // packed one after the other (offsets in planes of one float per pixel).
+  constexpr VkDeviceSize kC = kCovarianceChannels;
+  const VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpass2At = bandpass1At + 1,
+                     uccAt = bandpass2At + 1, sccAt = uccAt + 2;
   vkg::computeToTransferBarrier(cmd);
   copy(cmd, *flow, 0, readback_, 0, 2 * plane);
-  copy(cmd, covariance_, 0, readback_, 2 * plane, 3 * plane);
+  copy(cmd, covariance_, 0, readback_, covarianceAt * plane, kC * plane);
   if (trace) {
-    copy(cmd, levels_[0].bp1, 0, readback_, 5 * plane, plane);
-    copy(cmd, levels_[0].bp2, 0, readback_, 6 * plane, plane);
-    copy(cmd, ucc_, 0, readback_, 7 * plane, 2 * plane);
-    copy(cmd, scc_, 0, readback_, 9 * plane, 3 * plane);
+    copy(cmd, levels_[0].bp1, 0, readback_, bandpass1At * plane, plane);
+    copy(cmd, levels_[0].bp2, 0, readback_, bandpass2At * plane, plane);
+    copy(cmd, ucc_, 0, readback_, uccAt * plane, 2 * plane);
+    copy(cmd, scc_, 0, readback_, sccAt * plane, kC * plane);
   }
   vkg::transferToHostBarrier(cmd);
   mark(cmd, Category::Transfer);
   submission_.submitAndWait();
 
   const int w = gray1.width, h = gray1.height;
-  FlowField result{ImageF(w, h, 2), ImageF(w, h, 3)};
+  FlowField result{ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)};
   readback_.read(result.flow.data.data(), 2 * plane, 0);
-  readback_.read(result.covariance.data.data(), 3 * plane, 2 * plane);
+  readback_.read(result.covariance.data.data(), kC * plane, covarianceAt * plane);
   if (trace) {
-    *trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, 3)}};
-    readback_.read(trace->bandpass1.data.data(), plane, 5 * plane);
-    readback_.read(trace->bandpass2.data.data(), plane, 6 * plane);
-    readback_.read(trace->correlation.ucc.data.data(), 2 * plane, 7 * plane);
-    readback_.read(trace->correlation.scc.data.data(), 3 * plane, 9 * plane);
+    *trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)}};
+    readback_.read(trace->bandpass1.data.data(), plane, bandpass1At * plane);
+    readback_.read(trace->bandpass2.data.data(), plane, bandpass2At * plane);
+    readback_.read(trace->correlation.ucc.data.data(), 2 * plane, uccAt * plane);
+    readback_.read(trace->correlation.scc.data.data(), kC * plane, sccAt * plane);
   }
 
   times_ = {};
@@ -242,19 +246,19 @@ Correlation StageRunner::correlate(const ImageF& bp1, const ImageF& bp2, const I
                                    const FlowParams& params) {
   const Buffer a = upload(bp1, "bp1"), b = upload(bp2, "bp2");
   const Buffer p = prior ? upload(*prior, "prior") : Buffer();
-  const Buffer ucc = storage(2 * bp1.pixels(), "Ucc"), scc = storage(3 * bp1.pixels(), "Scc");
+  const Buffer ucc = storage(2 * bp1.pixels(), "Ucc"), scc = storage(kCovarianceChannels * bp1.pixels(), "Scc");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
   stages_.correlate(cmd, a, b, prior ? &p : nullptr, ucc, scc, {bp1.width, bp1.height}, params);
   submission_.submitAndWait();
-  return {download(ucc, bp1.width, bp1.height, 2), download(scc, bp1.width, bp1.height, 3)};
+  return {download(ucc, bp1.width, bp1.height, 2), download(scc, bp1.width, bp1.height, kCovarianceChannels)};
 }
 
 FlowField StageRunner::propagate(const Correlation& correlation, const FlowParams& params) {
   const int w = correlation.ucc.width, h = correlation.ucc.height;
   const Buffer ucc = upload(correlation.ucc, "Ucc"), scc = upload(correlation.scc, "Scc");
   const Buffer a = storage(2 * correlation.ucc.pixels(), "flow A"), b = storage(2 * correlation.ucc.pixels(), "flow B");
-  const Buffer cov = storage(3 * correlation.ucc.pixels(), "covariance");
+  const Buffer cov = storage(kCovarianceChannels * correlation.ucc.pixels(), "covariance");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
   const Buffer* current = &ucc;
@@ -268,7 +272,7 @@ FlowField StageRunner::propagate(const Correlation& correlation, const FlowParam
     current = next;
   }
   submission_.submitAndWait();
-  return {download(*current, w, h, 2), download(cov, w, h, 3)};
+  return {download(*current, w, h, 2), download(cov, w, h, kCovarianceChannels)};
 }
 
 ImageF StageRunner::upsample(const ImageF& coarseFlow, int width, int height) {

@@ -5,17 +5,22 @@
 
 namespace facsimile::flow {
 
-// Stage 1 output (eq. 14-15): Ucc as (u,v) and Scc as (sxx, sxy, syy) per pixel.
+// Covariances are stored as (sxx, sxy, syy, 0): four channels so that a shader reads
+// or writes one with a single 16-byte access (on lavapipe every access is a per-lane
+// gather or scatter: three of them cost stage 2 a fifth of its time).
+constexpr int kCovarianceChannels = 4;
+
+// Stage 1 output (eq. 14-15): Ucc as (u,v) and Scc as (sxx, sxy, syy, 0) per pixel.
 struct Correlation {
   ImageF ucc;  // 2 channels, px
-  ImageF scc;  // 3 channels, px²
+  ImageF scc;  // kCovarianceChannels, px²
 };
 
 // Final flow U (eq. 21) with its covariance (Scc⁻¹ + Sn⁻¹)⁻¹, the uncertainty later
 // stages weight region fits by. The flow maps frame t to frame t+1: I1(x) ≈ I2(x + U(x)).
 struct FlowField {
   ImageF flow;        // 2 channels, px
-  ImageF covariance;  // 3 channels (sxx, sxy, syy), px²
+  ImageF covariance;  // kCovarianceChannels (sxx, sxy, syy, 0), px²
 };
 
 // Intermediate results at full resolution, for stage-by-stage parity checks.

@@ -24,7 +24,7 @@ layout(std430, binding = 0) readonly buffer Bp1 { float bp1[]; };
 layout(std430, binding = 1) readonly buffer Bp2 { float bp2[]; };
 layout(std430, binding = 2) readonly buffer Prior { float prior[]; };
 layout(std430, binding = 3) writeonly buffer Ucc { float ucc[]; };
-layout(std430, binding = 4) writeonly buffer Scc { float scc[]; };
+layout(std430, binding = 4) writeonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(push_constant) uniform Push { CorrelatePush p; };
 // Window and search half-sizes (FlowParams n, N) as specialisation constants,
 // so that the loops over the window have constant bounds and unroll into registers.
@@ -179,8 +179,6 @@ void main() {
     precise float sxx = max(suu[s] / sr[s] - mu * mu, 0.0);
     precise float sxy = suv[s] / sr[s] - mu * mv;
     precise float syy = max(svv[s] / sr[s] - mv * mv, 0.0);
-    scc[3 * index] = sxx;
-    scc[3 * index + 1] = sxy;
-    scc[3 * index + 2] = syy;
+    scc[index] = vec4(sxx, sxy, syy, 0.0);
   }
 }

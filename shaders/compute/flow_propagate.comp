@@ -5,19 +5,20 @@
 // evaluated as U' = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), with ε·I on both covariances.
 // Also writes the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors flow::cpu::propagate.
 //
-// Speed: on lavapipe each storage-buffer read is a per-lane gather, so an invocation
-// walks down a strip of kStripRows pixels keeping the 3×3 neighbourhood of U in
-// registers: each step reads one new row of three neighbours instead of nine.
+// Speed: on lavapipe each storage-buffer access is a per-lane gather or scatter, so an
+// invocation walks down a strip of kStripRows pixels keeping the 3×3 neighbourhood of
+// U in registers (each step reads one new row of three neighbours instead of nine),
+// and covariances move as one vec4 each.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
 layout(std430, binding = 0) readonly buffer Ucc { vec2 ucc[]; };
-layout(std430, binding = 1) readonly buffer Scc { float scc[]; };
+layout(std430, binding = 1) readonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(std430, binding = 2) readonly buffer Current { vec2 current[]; };
 layout(std430, binding = 3) writeonly buffer Next { vec2 next[]; };
-layout(std430, binding = 4) writeonly buffer Covariance { float covariance[]; };
+layout(std430, binding = 4) writeonly buffer Covariance { vec4 covariance[]; };
 layout(push_constant) uniform Push { PropagatePush p; };
 
 void main() {
@@ -51,14 +52,13 @@ void main() {
     hood[8] = current[below + xr];
 
     const int index = y * w + x;
-    precise float cxx = scc[3 * index] + eps;
-    const float cxy = scc[3 * index + 1];
-    precise float cyy = scc[3 * index + 2] + eps;
+    const vec4 measured = scc[index];
+    precise float cxx = measured.x + eps;
+    const float cxy = measured.y;
+    precise float cyy = measured.z + eps;
     if (p.passthrough != 0) {
       next[index] = ucc[index];
-      covariance[3 * index] = cxx;
-      covariance[3 * index + 1] = cxy;
-      covariance[3 * index + 2] = cyy;
+      covariance[index] = vec4(cxx, cxy, cyy, 0.0);
       continue;
     }
 
@@ -97,8 +97,6 @@ void main() {
     precise float pyx = cxy - (g10 * cxx + g11 * cxy);
     precise float pyy = cyy - (g10 * cxy + g11 * cyy);
     precise float pxyS = 0.5 * (pxy + pyx);
-    covariance[3 * index] = pxx;
-    covariance[3 * index + 1] = pxyS;
-    covariance[3 * index + 2] = pyy;
+    covariance[index] = vec4(pxx, pxyS, pyy, 0.0);
   }
 }
