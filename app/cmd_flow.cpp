@@ -2,6 +2,9 @@
 // (and a colour-coded picture with --png).
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
 
 #include "app/commands.h"
 #include "app/flow_options.h"
@@ -29,12 +32,28 @@ void checkWritable(const std::string& path) {
     throw InputError("'" + path + "': the folder '" + parent.string() + "' does not exist");
 }
 
+// The same file named twice (also as "./x", or through a symlinked folder).
+bool sameFile(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  // Absolute first: weakly_canonical leaves a relative name relative if nothing in it exists yet.
+  auto resolved = [](const std::string& path) {
+    std::error_code ec;
+    fs::path full = fs::absolute(path, ec);
+    if (ec) return fs::path(path).lexically_normal();
+    fs::path canonical = fs::weakly_canonical(full, ec);
+    return ec ? full.lexically_normal() : canonical;
+  };
+  return resolved(a) == resolved(b);
+}
+
 void run(const FlowCommand& c) {
   const flow::FlowParams params = c.flow.params();
   checkWritable(c.output);
   if (!c.png.empty()) {
     checkWritable(c.png);
     io::checkImageWritable(c.png);
+    if (sameFile(c.output, c.png))
+      throw InputError("'" + c.png + "' (--png) and '" + c.output + "' (--output) are the same file");
   }
   const ImageF a = io::loadGray(c.first);
   const ImageF b = io::loadGray(c.second);
@@ -51,22 +70,35 @@ void run(const FlowCommand& c) {
     flow::gpu::GpuFlow gpuFlow(*context, params);
     result = gpuFlow.compute(a, b);
   }
-  flow::writeFlo(c.output, result.flow);
-  if (!c.png.empty()) io::saveImage(c.png, flow::flowToColor(result.flow));
+  if (c.png.empty()) {
+    flow::writeFlo(c.output, result.flow);
+    return;
+  }
+  // Both outputs or neither: each write leaves the old file or the complete new one,
+  // and the picture, written first, is removed again if the .flo then fails (an older
+  // picture it replaced is gone by then; the .flo, the result that matters, is kept).
+  io::saveImage(c.png, flow::flowToColor(result.flow));
+  try {
+    flow::writeFlo(c.output, result.flow);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(c.png, ignored);
+    throw;
+  }
 }
 
 }  // namespace
 
 void registerFlow(CLI::App& app) {
-  auto command_ = std::make_shared<FlowCommand>();
+  auto options = std::make_shared<FlowCommand>();
   auto* command = app.add_subcommand("flow", "optical flow from image A to image B (Singh 1991, paper §4.2)");
-  command->add_option("A", command_->first, "first frame (any image OpenCV reads)")->required();
-  command->add_option("B", command_->second, "second frame, same size")->required();
-  command->add_option("-o,--output", command_->output, "output .flo (Middlebury)")->required();
-  command->add_option("--png", command_->png, "also write the colour-coded flow here");
-  addFlowOptions(*command, command_->flow);
-  addBackendOption(*command, command_->backend);
-  command->callback([command_] { run(*command_); });
+  command->add_option("A", options->first, "first frame (any image OpenCV reads)")->required();
+  command->add_option("B", options->second, "second frame, same size")->required();
+  command->add_option("-o,--output", options->output, "output .flo (Middlebury)")->required();
+  command->add_option("--png", options->png, "also write the colour-coded flow here");
+  addFlowOptions(*command, options->flow);
+  addBackendOption(*command, options->backend);
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace facsimile::app

@@ -12,6 +12,7 @@ target_include_directories(facsimile_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PR
 target_link_libraries(facsimile_gpu PUBLIC Vulkan::Vulkan PRIVATE facsimile_shaders)
 
 add_library(facsimile_io STATIC
+  io/atomic_file.cpp
   io/image_io.cpp
   io/mat_convert.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

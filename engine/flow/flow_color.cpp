@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "flow/metrics.h"
 
 namespace facsimile::flow {
 
@@ -45,7 +46,8 @@ const std::array<Rgb, 55>& wheel() {
   return kWheel;
 }
 
-bool finitePixel(float u, float v) { return std::isfinite(u) && std::isfinite(v); }
+// NaN carries no flow; neither does Middlebury's unknown marker (which covers infinities).
+bool drawable(float u, float v) { return !std::isnan(u) && !std::isnan(v) && isKnownFlow(u, v); }
 
 }  // namespace
 
@@ -55,13 +57,13 @@ ImageF flowToColor(const ImageF& flow, float maxMagnitude) {
   if (!(maxMagnitude >= 0.0f))
     throw InputError("flowToColor: maxMagnitude must be >= 0, got " + std::to_string(maxMagnitude));
 
-  // Magnitudes in double: a finite float pair can overflow a float hypot.
+  // Magnitudes in double, like the colour arithmetic below.
   double scale = maxMagnitude;
   if (scale == 0.0) {
     scale = 1e-6;
     for (size_t p = 0; p < flow.pixels(); ++p) {
       const float u = flow.data[2 * p], v = flow.data[2 * p + 1];
-      if (finitePixel(u, v)) scale = std::max(scale, std::hypot(double{u}, double{v}));
+      if (drawable(u, v)) scale = std::max(scale, std::hypot(double{u}, double{v}));
     }
   }
 
@@ -70,7 +72,7 @@ ImageF flowToColor(const ImageF& flow, float maxMagnitude) {
   ImageF image(flow.width, flow.height, 3, 0.0f);
   for (size_t p = 0; p < flow.pixels(); ++p) {
     const float u = flow.data[2 * p], v = flow.data[2 * p + 1];
-    if (!finitePixel(u, v)) continue;  // stays black
+    if (!drawable(u, v)) continue;  // stays black
     const double radius = std::hypot(double{u}, double{v}) / scale;
     // atan2(-v, -u) puts (1, 0) at -pi, the wheel's first entry (red), and (1, -eps)
     // near +pi, its last (red with a little blue). As in the reference, [-pi, pi] spans

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 
 namespace facsimile::flow {
 
@@ -40,14 +42,11 @@ std::uint32_t getWord(const char* in) {
 
 // .flo is little-endian whatever the host; on a big-endian one each float's bytes
 // are reversed (as bytes, so every bit pattern survives, NaN payloads included).
-void swapIfBigEndian(std::vector<float>& values) {
+void swapWordsIfBigEndian(char* words, std::size_t count) {
   if constexpr (std::endian::native == std::endian::big) {
-    for (float& value : values) {
-      char bytes[4];
-      std::memcpy(bytes, &value, 4);
-      std::swap(bytes[0], bytes[3]);
-      std::swap(bytes[1], bytes[2]);
-      std::memcpy(&value, bytes, 4);
+    for (char* word = words; word != words + 4 * count; word += 4) {
+      std::swap(word[0], word[3]);
+      std::swap(word[1], word[2]);
     }
   }
 }
@@ -69,45 +68,13 @@ void writeFlo(const std::string& path, const ImageF& flow) {
     throw InputError(named(path) + ": flow field " + std::to_string(flow.width) + "x" +
                      std::to_string(flow.height) + " is larger than a .flo file may be");
 
-  char header[kHeaderBytes];
-  std::memcpy(header, kMagic, 4);
-  putWord(header + 4, static_cast<std::uint32_t>(flow.width));
-  putWord(header + 8, static_cast<std::uint32_t>(flow.height));
-
-  namespace fs = std::filesystem;
-  const fs::path final(path);
-  const fs::path temp = final.parent_path() / (".tmp-" + final.filename().string());
-  bool ok = false;
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (out) {
-      out.write(header, kHeaderBytes);
-      auto write = [&](const std::vector<float>& values) {
-        out.write(reinterpret_cast<const char*>(values.data()),
-                  static_cast<std::streamsize>(values.size() * sizeof(float)));
-      };
-      if constexpr (std::endian::native == std::endian::little) {
-        write(flow.data);
-      } else {
-        std::vector<float> swapped = flow.data;
-        swapIfBigEndian(swapped);
-        write(swapped);
-      }
-      out.close();
-      ok = static_cast<bool>(out);
-    }
-  }
-  std::error_code ec;
-  if (!ok) {
-    fs::remove(temp, ec);
-    throw InputError(named(path) + ": could not be written");
-  }
-  fs::rename(temp, final, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw InputError(named(path) + ": could not be written (" + ec.message() + ")");
-  }
+  std::vector<char> bytes(kHeaderBytes + flow.bytes());
+  std::memcpy(bytes.data(), kMagic, 4);
+  putWord(bytes.data() + 4, static_cast<std::uint32_t>(flow.width));
+  putWord(bytes.data() + 8, static_cast<std::uint32_t>(flow.height));
+  std::memcpy(bytes.data() + kHeaderBytes, flow.data.data(), flow.bytes());
+  swapWordsIfBigEndian(bytes.data() + kHeaderBytes, flow.data.size());
+  io::writeFileAtomically(path, bytes);
 }
 
 ImageF readFlo(const std::string& path) {
@@ -157,7 +124,7 @@ ImageF readFlo(const std::string& path) {
   // The file can still shrink between the size check and here.
   if (static_cast<std::uint64_t>(in.gcount()) != flow.bytes())
     throw InputError(named(path) + ": truncated while reading");
-  swapIfBigEndian(flow.data);
+  swapWordsIfBigEndian(reinterpret_cast<char*>(flow.data.data()), flow.data.size());
   return flow;
 }
 

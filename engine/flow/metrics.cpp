@@ -18,7 +18,6 @@ std::string shapeOf(const ImageF& image) {
 // The pixels at least `border` from every edge, as [x0, x1) x [y0, y1).
 struct Interior {
   int x0, x1, y0, y1;
-  [[nodiscard]] double pixels() const { return static_cast<double>(x1 - x0) * (y1 - y0); }
 };
 
 Interior interiorOf(const ImageF& flow, int border, const char* caller) {
@@ -30,6 +29,12 @@ Interior interiorOf(const ImageF& flow, int border, const char* caller) {
     throw InputError(std::string(caller) + ": a border of " + std::to_string(border) + " leaves no pixel of a " +
                      shapeOf(flow) + " field");
   return in;
+}
+
+constexpr const char* kUnknownMarker = " (Middlebury marks unknown flow with |u| or |v| above 1e9)";
+
+std::string awayFrom(int border) {
+  return border == 0 ? "" : " at least " + std::to_string(border) + " px from every edge";
 }
 
 }  // namespace
@@ -56,26 +61,40 @@ double meanEndpointError(const ImageF& flow, const ImageF& truth, int border) {
     throw InputError("meanEndpointError: flow is " + shapeOf(flow) + " but truth is " + shapeOf(truth));
   const Interior in = interiorOf(flow, border, "meanEndpointError");
   double sum = 0;
-  for (int y = in.y0; y < in.y1; ++y)
-    for (int x = in.x0; x < in.x1; ++x)
+  long known = 0;
+  for (int y = in.y0; y < in.y1; ++y) {
+    for (int x = in.x0; x < in.x1; ++x) {
+      if (!isKnownFlow(truth.at(x, y, 0), truth.at(x, y, 1))) continue;
       sum += std::hypot(double{flow.at(x, y, 0)} - truth.at(x, y, 0), double{flow.at(x, y, 1)} - truth.at(x, y, 1));
-  return sum / in.pixels();
+      ++known;
+    }
+  }
+  if (known == 0)
+    throw InputError("meanEndpointError: no pixel of the " + shapeOf(truth) + " ground truth" + awayFrom(border) +
+                     " has known flow" + kUnknownMarker);
+  return sum / static_cast<double>(known);
 }
 
 FlowStats flowStats(const ImageF& flow, int border) {
   const Interior in = interiorOf(flow, border, "flowStats");
   FlowStats stats;
+  long known = 0;
   for (int y = in.y0; y < in.y1; ++y) {
     for (int x = in.x0; x < in.x1; ++x) {
+      if (!isKnownFlow(flow.at(x, y, 0), flow.at(x, y, 1))) continue;
       const double u = flow.at(x, y, 0), v = flow.at(x, y, 1);
       stats.meanU += u;
       stats.meanV += v;
       stats.meanMagnitude += std::hypot(u, v);
+      ++known;
     }
   }
-  stats.meanU /= in.pixels();
-  stats.meanV /= in.pixels();
-  stats.meanMagnitude /= in.pixels();
+  if (known == 0)
+    throw InputError("flowStats: no pixel of the " + shapeOf(flow) + " field" + awayFrom(border) + " has known flow" +
+                     kUnknownMarker);
+  stats.meanU /= static_cast<double>(known);
+  stats.meanV /= static_cast<double>(known);
+  stats.meanMagnitude /= static_cast<double>(known);
   return stats;
 }
 

@@ -1,12 +1,17 @@
 #include "io/image_io.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <span>
 #include <system_error>
+#include <vector>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/mat_convert.h"
 
 namespace facsimile::io {
@@ -15,6 +20,10 @@ namespace {
 std::string trimmed(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
+}
+
+bool allFinite(const ImageF& image) {
+  return std::all_of(image.data.begin(), image.data.end(), [](float value) { return std::isfinite(value); });
 }
 }  // namespace
 
@@ -33,7 +42,20 @@ ImageF loadGray(const std::string& path) {
     throw InputError("'" + path + "': OpenCV could not decode it (" + trimmed(e.msg) + ")");
   }
   if (mat.empty()) throw InputError("'" + path + "': not an image OpenCV can decode");
-  return toGrayF(mat);
+  ImageF gray;
+  try {
+    // Float formats (TIFF, PFM, EXR) can hold NaN and infinities, which no stage of
+    // the flow is defined for (a NaN pixel crashed the CPU backend).
+    if (!cv::checkRange(mat)) throw InputError("has NaN or infinite pixels");
+    gray = toGrayF(mat);
+  } catch (const InputError& e) {
+    throw InputError("'" + path + "': " + e.what());
+  } catch (const cv::Exception& e) {
+    throw InputError("'" + path + "': OpenCV could not convert it to grey (" + trimmed(e.msg) + ")");
+  }
+  // A finite double can still be too large for a float.
+  if (!allFinite(gray)) throw InputError("'" + path + "': has pixel values beyond the range of 32-bit floats");
+  return gray;
 }
 
 void checkImageWritable(const std::string& path) {
@@ -48,32 +70,16 @@ void checkImageWritable(const std::string& path) {
 
 void saveImage(const std::string& path, const ImageF& image) {
   const cv::Mat mat = toMat8(image);
-  const std::filesystem::path final(path);
-  const std::filesystem::path temp = final.parent_path() / (".tmp-" + final.filename().string());
-  bool ok = false;
+  // Encode under the final name's extension, then write the bytes ourselves.
+  std::vector<uchar> bytes;
+  bool encoded = false;
   try {
-    // Encode under the final name's extension, then write the bytes ourselves.
-    std::vector<uchar> bytes;
-    ok = cv::imencode(final.extension().string(), mat, bytes);
-    if (ok) {
-      std::ofstream out(temp, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-      out.close();
-      ok = static_cast<bool>(out);
-    }
+    encoded = cv::imencode(std::filesystem::path(path).extension().string(), mat, bytes);
   } catch (const cv::Exception& e) {
     throw InputError("'" + path + "': cannot encode an image with this extension (" + trimmed(e.msg) + ")");
   }
-  std::error_code ec;
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
-    throw InputError("'" + path + "': could not be written");
-  }
-  std::filesystem::rename(temp, final, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw InputError("'" + path + "': could not be written (" + ec.message() + ")");
-  }
+  if (!encoded) throw InputError("'" + path + "': OpenCV could not encode the image");
+  writeFileAtomically(path, std::span(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace facsimile::io

@@ -8,7 +8,8 @@
 
 namespace facsimile::io {
 
-// Any image OpenCV decodes (grey, colour, 8 or 16 bit), as grey 0..255 floats.
+// Any image OpenCV decodes (grey, colour, 8 or 16 bit, float), as grey 0..255 floats;
+// images with NaN or infinite pixels are refused (InputError naming the file).
 ImageF loadGray(const std::string& path);
 
 // Writes an 8-bit image (1 or 3 channels, 0..255 floats, rounded and clamped) to any

@@ -2,7 +2,7 @@
 // process (fork/exec, no shell) in a fresh folder, and checks the exit code, what it
 // printed and which files it left. A refusal must be exit 1 (bad input) or 2 (bad
 // command line), exactly one stderr line "facsimile: ..." naming the input, nothing
-// on stdout, no signal, and no output file or stray .tmp-* left behind.
+// on stdout, no signal, and no output file or stray temporary (.<name>.tmp-*) left behind.
 //
 // Children run with FACSIMILE_VALIDATE=1, so a Vulkan validation error in any GPU
 // path shows up on their stderr and fails the test; the no-Vulkan tests unset it,
@@ -13,12 +13,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -30,6 +32,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -144,7 +147,7 @@ class Scratch {
   [[nodiscard]] fs::path dir() const { return root_ / "work"; }
   [[nodiscard]] fs::path path(const std::string& name) const { return dir() / name; }
 
-  // Everything under work/, hidden entries (.tmp-*) and sub-folders included.
+  // Everything under work/, hidden entries (temporaries) and sub-folders included.
   [[nodiscard]] std::set<std::string> files() const {
     std::set<std::string> names;
     for (const auto& entry : fs::recursive_directory_iterator(dir()))
@@ -614,6 +617,72 @@ TEST(CliBadInput, UnencodablePngExtensionLeavesNoFlo) {
   expectRefusal(
       scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.xyz", "--backend", "cpu", "--preset", "paper"},
       kBadInput, {"vis.xyz"});
+}
+
+std::string reasonFor(int error) { return std::generic_category().message(error); }
+
+// Regression: the .flo was written before the PNG, and a failed PNG rename was reported
+// as "(Success)": a --png naming an existing folder left out.flo behind, with no reason.
+TEST(CliBadInput, PngPathIsAFolderLeavesNoFlo) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  fs::create_directories(scratch.path("vis.png") / "child");
+  expectRefusal(
+      scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
+      kBadInput, {"'vis.png'", "could not be written (" + reasonFor(EISDIR) + ")"});
+}
+
+// The other order: the .flo failing after the PNG was written takes the PNG away again.
+TEST(CliBadInput, FloPathIsAFolderLeavesNoPng) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  fs::create_directories(scratch.path("out.flo") / "child");
+  expectRefusal(
+      scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
+      kBadInput, {"'out.flo'", "could not be written (" + reasonFor(EISDIR) + ")"});
+}
+
+// One file cannot be both outputs; refused before any work.
+TEST(CliBadInput, SameFileForFloAndPng) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  expectRefusal(scratch, {"flow", "a.png", "b.png", "-o", "both.png", "--png", "./both.png", "--backend", "cpu"},
+                kBadInput, {"both.png", "--png"});
+}
+
+// Regression: a NaN pixel in a float image was handed to the flow, and the CPU backend
+// crashed on it (SIGSEGV). Float TIFF and PFM can hold NaN and infinities.
+TEST(CliBadInput, NonFinitePixelsAreRefusedOnBothBackends) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  cv::Mat image = texture(kWidth, kHeight, 11) / 255.0;  // floats in 0..1
+  image.at<float>(40, 50) = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_TRUE(cv::imwrite(scratch.path("nan.tiff").string(), image));
+  image.at<float>(40, 50) = std::numeric_limits<float>::infinity();
+  ASSERT_TRUE(cv::imwrite(scratch.path("inf.pfm").string(), image));
+  for (const std::string backend : {"cpu", "gpu"}) {
+    SCOPED_TRACE("--backend " + backend);
+    expectRefusal(scratch, flowArgs("nan.tiff", "b.png", {"--backend", backend}), kBadInput,
+                  {"'nan.tiff'", "NaN or infinite"});
+    expectRefusal(scratch, flowArgs("a.png", "inf.pfm", {"--backend", backend}), kBadInput,
+                  {"'inf.pfm'", "NaN or infinite"});
+  }
+}
+
+// loadGray takes 1, 3 or 4 channels; anything else must be refused naming the file.
+// OpenCV 4.6 can neither write nor decode a 2-channel image, so there the case skips.
+TEST(CliBadInput, TwoChannelImageNamesTheFile) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const cv::Mat twoChannels(kHeight, kWidth, CV_8UC2, cv::Scalar(100, 200));
+  bool written = false;
+  try {
+    written = cv::imwrite(scratch.path("two.tiff").string(), twoChannels);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) GTEST_SKIP() << "OpenCV " CV_VERSION " cannot write a 2-channel image";
+  expectRefusal(scratch, flowArgs("two.tiff", "b.png", {"--backend", "cpu"}), kBadInput, {"'two.tiff'"});
 }
 
 // --- bad input to flowcmp -----------------------------------------------------------

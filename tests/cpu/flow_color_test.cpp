@@ -114,6 +114,29 @@ TEST(FlowColorTest, NonFinitePixelsAreBlack) {
   EXPECT_EQ(std::max({colourOf(image, 3).b, colourOf(image, 3).g, colourOf(image, 3).r}), 255.0f);
 }
 
+// Regression: Middlebury's unknown-flow marker (|u| or |v| above 1e9) was drawn as
+// flow and, with the automatic scale, turned every real pixel white.
+TEST(FlowColorTest, UnknownFlowIsBlackAndSetsNoScale) {
+  ImageF flow(5, 1, 2);
+  flow.data = {3, 4, 1e10f, 0, 0, -2e9f, 1.5f, 2, -1e30f, 1e30f};
+  for (float maxMagnitude : {0.0f, 5.0f}) {
+    const ImageF image = flowToColor(flow, maxMagnitude);
+    for (int x : {1, 2, 4}) expectBgr(colourOf(image, x), 0, 0, 0);
+    // (3,4) is the largest known magnitude: fully saturated; (1.5,2) halfway to white.
+    const Bgr full = colourOf(image, 0);
+    EXPECT_EQ(std::max({full.b, full.g, full.r}), 255.0f) << maxMagnitude;
+    EXPECT_NEAR(std::min({full.b, full.g, full.r}), 0.0f, 1e-3f) << maxMagnitude;
+    const Bgr half = colourOf(image, 3);
+    EXPECT_NEAR(half.r, (full.r + 255) / 2, 1e-3f) << maxMagnitude;
+    EXPECT_NEAR(half.g, (full.g + 255) / 2, 1e-3f) << maxMagnitude;
+    EXPECT_NEAR(half.b, (full.b + 255) / 2, 1e-3f) << maxMagnitude;
+  }
+  // The threshold itself is known flow, drawn beyond a small scale (darkened red).
+  expectBgr(colourOf(1e9f, 0, 1), 0, 0, 0.75f * 255);
+  // All unknown: all black, and no division by a zero scale.
+  for (float value : flowToColor(ImageF(3, 2, 2, 5e9f)).data) EXPECT_EQ(value, 0.0f);
+}
+
 TEST(FlowColorTest, AllValuesStayInByteRange) {
   ImageF flow(32, 32, 2);
   for (int y = 0; y < 32; ++y)

@@ -1,13 +1,19 @@
 // .flo reading and writing: bit-exact round trips, interchange with OpenCV in both
-// directions, and an InputError naming the file for every kind of bad file.
+// directions, and an InputError naming the file for every kind of bad file. Also the
+// rest of the file I/O under it: the atomic writer .flo and PNG outputs share, and
+// image loading's refusals.
 #include "flow/flow_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -15,13 +21,19 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/video.hpp>
 #include <random>
+#include <span>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/image_io.h"
 
 namespace facsimile::flow {
 namespace {
@@ -78,6 +90,11 @@ class FlowIoTest : public ::testing::Test {
     std::ofstream out(path(name), std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return path(name);
+  }
+
+  std::string readAll(const std::string& file) const {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 
   // Names of everything in the test directory, to catch left-over temporary files.
@@ -228,14 +245,16 @@ TEST_F(FlowIoTest, WriteRejectsWrongChannelsAndKeepsExistingFile) {
   EXPECT_EQ(firstBitDifference(readFlo(file).data, good.data), -1);
 }
 
+std::string reasonFor(int error) { return std::generic_category().message(error); }
+
 TEST_F(FlowIoTest, WriteFailuresNameThePathAndLeaveNothingBehind) {
   const std::string noDir = path("no/such/dir/f.flo");
-  expectInputError([&] { writeFlo(noDir, ImageF(2, 2, 2)); }, noDir, "could not be written");
+  expectInputError([&] { writeFlo(noDir, ImageF(2, 2, 2)); }, noDir, "could not be written (" + reasonFor(ENOENT));
   // A directory under the final name: the temporary is written, the rename fails,
   // and the temporary must be cleaned up.
   fs::create_directories(dir_ / "taken.flo" / "child");
   const std::string taken = path("taken.flo");
-  expectInputError([&] { writeFlo(taken, ImageF(2, 2, 2)); }, taken, "could not be written");
+  expectInputError([&] { writeFlo(taken, ImageF(2, 2, 2)); }, taken, "could not be written (" + reasonFor(EISDIR));
   EXPECT_EQ(entries(), std::vector<std::string>{"taken.flo"});
 }
 
@@ -245,6 +264,182 @@ TEST_F(FlowIoTest, OverwritesWithoutLeftovers) {
   writeFlo(path("f.flo"), second);
   EXPECT_EQ(firstBitDifference(readFlo(path("f.flo")).data, second.data), -1);
   EXPECT_EQ(entries(), std::vector<std::string>{"f.flo"});
+}
+
+// Regression: every write used the one temporary name ".tmp-<name>", so a user's file
+// of that name was truncated and renamed over the output.
+TEST_F(FlowIoTest, WriteLeavesFilesWithTemporaryLikeNamesAlone) {
+  writeBytes(".tmp-f.flo", "mine");
+  writeFlo(path("f.flo"), randomField(3, 3, 5));
+  EXPECT_EQ(entries(), (std::vector<std::string>{".tmp-f.flo", "f.flo"}));
+  EXPECT_EQ(readAll(path(".tmp-f.flo")), "mine");
+}
+
+// Regression: with one shared temporary name, writes of the same file from two threads
+// renamed each other's half-written temporary into place, or failed on a temporary
+// the other had already renamed; a reader then saw a truncated field.
+TEST_F(FlowIoTest, ConcurrentWritesOfOneFileNeverMix) {
+  constexpr int kWriters = 6, kWrites = 20;
+  std::vector<ImageF> fields;
+  for (int i = 0; i < kWriters; ++i) fields.push_back(randomField(64, 48, 100 + i));
+  const std::string file = path("f.flo");
+  writeFlo(file, fields[0]);
+  auto isOneOfTheFields = [&](const ImageF& flow) {
+    return std::any_of(fields.begin(), fields.end(),
+                       [&](const ImageF& field) { return firstBitDifference(flow.data, field.data) == -1; });
+  };
+
+  std::vector<std::string> failures(kWriters + 1);
+  std::atomic<int> writing{kWriters};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kWriters; ++t) {
+    threads.emplace_back([&, t] {
+      for (int w = 0; w < kWrites && failures[t].empty(); ++w) {
+        try {
+          writeFlo(file, fields[t]);
+        } catch (const std::exception& e) {
+          failures[t] = e.what();
+        }
+      }
+      --writing;
+    });
+  }
+  threads.emplace_back([&] {
+    while (writing > 0 && failures[kWriters].empty()) {
+      try {
+        if (!isOneOfTheFields(readFlo(file))) failures[kWriters] = "read a field no writer wrote";
+      } catch (const std::exception& e) {
+        failures[kWriters] = std::string("reading: ") + e.what();
+      }
+    }
+  });
+  for (auto& thread : threads) thread.join();
+  for (const std::string& failure : failures) EXPECT_EQ(failure, "");
+  EXPECT_TRUE(isOneOfTheFields(readFlo(file)));
+  EXPECT_EQ(entries(), std::vector<std::string>{"f.flo"});
+}
+
+// --- the atomic writer under writeFlo and io::saveImage ----------------------------
+
+TEST_F(FlowIoTest, AtomicWriteCreatesAndReplaces) {
+  const std::string file = path("out.bin");
+  const std::string small = "first contents", large(300000, 'x');
+  io::writeFileAtomically(file, small);
+  EXPECT_EQ(readAll(file), small);
+  io::writeFileAtomically(file, large);
+  EXPECT_EQ(readAll(file), large);
+  io::writeFileAtomically(file, {});
+  EXPECT_TRUE(fs::exists(file));
+  EXPECT_EQ(readAll(file), "");
+  EXPECT_EQ(entries(), std::vector<std::string>{"out.bin"});
+}
+
+TEST_F(FlowIoTest, AtomicWriteFailuresGiveTheSystemsReason) {
+  const std::string noDir = path("no/such/out.bin");
+  expectInputError([&] { io::writeFileAtomically(noDir, std::string("x")); }, noDir,
+                   "could not be written (" + reasonFor(ENOENT) + ")");
+  fs::create_directories(dir_ / "taken" / "child");
+  const std::string taken = path("taken");
+  expectInputError([&] { io::writeFileAtomically(taken, std::string("x")); }, taken,
+                   "could not be written (" + reasonFor(EISDIR) + ")");
+  // A name that ends in a separator names a folder, not a file.
+  const std::string folder = (dir_ / "").string();
+  expectInputError([&] { io::writeFileAtomically(folder, std::string("x")); }, folder,
+                   "could not be written (not a file name)");
+  EXPECT_EQ(entries(), std::vector<std::string>{"taken"});
+}
+
+// Lowers RLIMIT_FSIZE for one scope, with SIGXFSZ ignored, so that growing a file past
+// `bytes` fails with EFBIG (as a full disk fails with ENOSPC) instead of killing us.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+    active_ = ::getrlimit(RLIMIT_FSIZE, &saved_) == 0;
+    rlimit lowered = saved_;
+    lowered.rlim_cur = std::min(saved_.rlim_cur, bytes);
+    active_ = active_ && ::setrlimit(RLIMIT_FSIZE, &lowered) == 0;
+  }
+  ~FileSizeLimit() {
+    if (active_) ::setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, previousHandler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+  [[nodiscard]] bool active() const { return active_; }
+
+ private:
+  rlimit saved_{};
+  bool active_ = false;
+  void (*previousHandler_)(int) = SIG_DFL;
+};
+
+TEST_F(FlowIoTest, AtomicWriteFailingMidwayKeepsTheOldFileAndNoTemporary) {
+  const std::string file = path("keep.bin");
+  io::writeFileAtomically(file, std::string("old"));
+  std::string message;
+  {
+    const FileSizeLimit limit(1024);
+    ASSERT_TRUE(limit.active()) << "cannot lower RLIMIT_FSIZE";
+    try {
+      io::writeFileAtomically(file, std::string(4096, 'n'));
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_EQ(message, "'" + file + "': could not be written (" + reasonFor(EFBIG) + ")");
+  EXPECT_EQ(readAll(file), "old");
+  EXPECT_EQ(entries(), std::vector<std::string>{"keep.bin"});
+}
+
+// Regression: saveImage reused its error_code for removing the temporary, so a failed
+// rename was reported as "could not be written (Success)".
+TEST_F(FlowIoTest, SaveImageOntoAFolderGivesTheRealReason) {
+  fs::create_directories(dir_ / "taken.png" / "child");
+  const std::string taken = path("taken.png");
+  expectInputError([&] { io::saveImage(taken, ImageF(4, 4, 3, 128.0f)); }, taken,
+                   "could not be written (" + reasonFor(EISDIR) + ")");
+  EXPECT_EQ(entries(), std::vector<std::string>{"taken.png"});
+}
+
+TEST_F(FlowIoTest, SaveImageWritesWhatOpenCvReads) {
+  ImageF image(5, 3, 3, 0.0f);
+  for (size_t i = 0; i < image.data.size(); ++i) image.data[i] = static_cast<float>(17 * i % 256);
+  io::saveImage(path("out.png"), image);
+  const cv::Mat back = cv::imread(path("out.png"), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(back.type(), CV_8UC3);
+  ASSERT_EQ(back.cols, 5);
+  ASSERT_EQ(back.rows, 3);
+  for (size_t i = 0; i < image.data.size(); ++i) EXPECT_EQ(back.data[i], image.data[i]) << i;
+  EXPECT_EQ(entries(), std::vector<std::string>{"out.png"});
+}
+
+// --- io::loadGray's refusals --------------------------------------------------------
+
+// Regression: a NaN pixel in a float image was loaded as it was, and crashed the CPU
+// flow backend (a NaN index).
+TEST_F(FlowIoTest, LoadGrayRejectsNonFinitePixels) {
+  cv::Mat image(6, 8, CV_32F, cv::Scalar(0.5));
+  ASSERT_TRUE(cv::imwrite(path("fine.tiff"), image));
+  const ImageF fine = io::loadGray(path("fine.tiff"));
+  EXPECT_EQ(fine.at(7, 5), 127.5f);  // floats of at most 1 are read as 0..1
+
+  const float kNan = std::numeric_limits<float>::quiet_NaN();
+  const std::pair<const char*, float> cases[] = {
+      {"nan.tiff", kNan}, {"nan.pfm", kNan}, {"inf.pfm", kInf}, {"minus-inf.tiff", -kInf}};
+  for (const auto& [name, value] : cases) {
+    image.at<float>(2, 5) = value;
+    ASSERT_TRUE(cv::imwrite(path(name), image)) << name;
+    expectInputError([&] { io::loadGray(path(name)); }, path(name), "has NaN or infinite pixels");
+  }
+}
+
+// A finite double that no float can hold would become an infinity on loading.
+TEST_F(FlowIoTest, LoadGrayRejectsValuesBeyondFloat) {
+  cv::Mat image(6, 8, CV_64F, cv::Scalar(0.5));
+  image.at<double>(1, 1) = 1e300;
+  ASSERT_TRUE(cv::imwrite(path("huge.tiff"), image));
+  expectInputError([&] { io::loadGray(path("huge.tiff")); }, path("huge.tiff"), "beyond the range of 32-bit floats");
 }
 
 }  // namespace

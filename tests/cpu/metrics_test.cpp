@@ -118,6 +118,58 @@ TEST(MetricsTest, EndpointErrorMatchesDirectSumOnRandomField) {
   EXPECT_NEAR(meanEndpointError(flow, truth, 2), sum / count, 1e-12);
 }
 
+// Regression: Middlebury ground truth marks unknown flow with |u| or |v| above 1e9, and
+// those pixels were averaged in, so one occluded pixel made the EPE about 1e9 / N.
+TEST(MetricsTest, EndpointErrorSkipsUnknownTruth) {
+  ImageF truth(3, 3, 2, 0.0f);
+  truth.at(1, 1, 0) = 1e10f;  // the centre, where centreMoves() is wrong by 5
+  EXPECT_DOUBLE_EQ(meanEndpointError(centreMoves(), truth), 0.0);
+  // Unknown in either component, either sign, or infinite: 8 known pixels remain.
+  ImageF flow(3, 3, 2, 0.0f);
+  flow.at(0, 0, 0) = 4;  // known and wrong by 4
+  const float markers[][2] = {{0, -2e9f}, {-1e30f, 0}, {kInf, 0}, {0, -kInf}};
+  for (const auto& marker : markers) {
+    truth.at(1, 1, 0) = marker[0];
+    truth.at(1, 1, 1) = marker[1];
+    EXPECT_DOUBLE_EQ(meanEndpointError(flow, truth), 4.0 / 8.0) << marker[0] << ", " << marker[1];
+  }
+  // The threshold itself is known flow (the reference tests |u| > 1e9).
+  truth.at(1, 1, 0) = 1e9f;
+  truth.at(1, 1, 1) = 0;
+  flow.at(1, 1, 0) = 1e9f;
+  EXPECT_DOUBLE_EQ(meanEndpointError(flow, truth), 4.0 / 9.0);
+  // Only the truth marks pixels unknown: a huge estimate is an error, not a marker.
+  EXPECT_GT(meanEndpointError(truth, ImageF(3, 3, 2, 0.0f)), 1e8);
+}
+
+TEST(MetricsTest, EndpointErrorCountsKnownPixelsInsideTheBorder) {
+  // 4x3 at border 1 keeps (1, 1) and (2, 1); (2, 1) is unknown, (1, 1) wrong by 2.
+  ImageF truth(4, 3, 2, 0.0f), flow(4, 3, 2, 0.0f);
+  truth.at(2, 1, 1) = 5e9f;
+  flow.at(1, 1, 0) = 2;
+  flow.at(2, 1, 0) = 100;  // ignored: the truth there is unknown
+  flow.at(0, 0, 0) = 7;    // ignored: in the border
+  EXPECT_DOUBLE_EQ(meanEndpointError(flow, truth, 1), 2.0);
+  EXPECT_DOUBLE_EQ(meanEndpointError(flow, truth, 0), (2.0 + 7.0) / 11.0);
+}
+
+TEST(MetricsTest, EndpointErrorWithNoKnownTruthIsRefused) {
+  ImageF truth(3, 3, 2, 2e9f);
+  EXPECT_THROW(meanEndpointError(centreMoves(), truth), InputError);
+  // Known pixels only in the border are none either.
+  truth.at(0, 0, 0) = truth.at(0, 0, 1) = 0;
+  EXPECT_NO_THROW(meanEndpointError(centreMoves(), truth));
+  EXPECT_THROW(meanEndpointError(centreMoves(), truth, 1), InputError);
+}
+
+// NaN is no marker: a NaN in either field poisons the mean, so it cannot pass a bound.
+TEST(MetricsTest, EndpointErrorIsNanIfEitherFieldHasNan) {
+  ImageF truth(3, 3, 2, 0.0f);
+  truth.at(2, 2, 1) = kNan;
+  EXPECT_TRUE(std::isnan(meanEndpointError(centreMoves(), truth)));
+  EXPECT_TRUE(std::isnan(meanEndpointError(truth, ImageF(3, 3, 2, 0.0f))));
+}
+
 TEST(MetricsTest, FlowStatsByHand) {
   ImageF flow(2, 1, 2);
   flow.data = {3, 4, -1, 0};
@@ -133,10 +185,29 @@ TEST(MetricsTest, FlowStatsByHand) {
   EXPECT_DOUBLE_EQ(flowStats(centreMoves()).meanMagnitude, 5.0 / 9.0);
 }
 
+TEST(MetricsTest, FlowStatsSkipsUnknownFlow) {
+  ImageF flow(4, 1, 2);
+  flow.data = {3, 4, 2e9f, 0, -1, 0, 0, -kInf};  // (3,4), unknown, (-1,0), unknown
+  const FlowStats stats = flowStats(flow);
+  EXPECT_DOUBLE_EQ(stats.meanU, 1.0);
+  EXPECT_DOUBLE_EQ(stats.meanV, 2.0);
+  EXPECT_DOUBLE_EQ(stats.meanMagnitude, 3.0);
+  EXPECT_THROW(flowStats(ImageF(2, 2, 2, -3e9f)), InputError);
+}
+
 TEST(MetricsTest, FlowStatsRejectsBadInput) {
   EXPECT_THROW(flowStats(ImageF(3, 3, 3)), InputError);
   EXPECT_THROW(flowStats(centreMoves(), 2), InputError);
   EXPECT_THROW(flowStats(centreMoves(), -1), InputError);
+}
+
+TEST(MetricsTest, UnknownFlowMarker) {
+  EXPECT_TRUE(isKnownFlow(0, 0));
+  EXPECT_TRUE(isKnownFlow(1e9f, -1e9f));
+  EXPECT_FALSE(isKnownFlow(1.0001e9f, 0));
+  EXPECT_FALSE(isKnownFlow(0, -1.0001e9f));
+  EXPECT_FALSE(isKnownFlow(kInf, 0));
+  EXPECT_TRUE(isKnownFlow(kNan, 0));  // not a marker; see EndpointErrorIsNanIfEitherFieldHasNan
 }
 
 }  // namespace

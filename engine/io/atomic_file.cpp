@@ -1,0 +1,77 @@
+#include "io/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace facsimile::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// With the pid, tells apart the temporaries of writes running at once in threads of
+// this process and in other processes.
+std::atomic<unsigned long> temporaryCounter{0};
+
+// A name too long for a temporary would fail with a reason about a name the user
+// never gave; the pid and counter keep a shortened one unique.
+constexpr std::size_t kMaxNameInTemporary = 200;
+// Only a stale temporary of a dead process with a recycled pid can collide.
+constexpr int kMaxCollisions = 100;
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason) {
+  throw InputError("'" + path + "': could not be written (" + reason + ")");
+}
+
+std::string reasonOf(int error) { return std::generic_category().message(error); }
+
+// Writes all of `bytes`; returns 0 or the errno of the failure.
+int writeAll(int fd, std::span<const char> bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return EIO;  // a regular file never accepts nothing; do not spin
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, std::span<const char> bytes) {
+  const fs::path target(path);
+  const std::string name = target.filename().string();
+  if (name.empty() || name == "." || name == "..") fail(path, "not a file name");
+
+  fs::path temporary;
+  int fd = -1;
+  for (int attempt = 0; fd < 0; ++attempt) {
+    temporary = target.parent_path() / ("." + name.substr(0, kMaxNameInTemporary) + ".tmp-" +
+                                        std::to_string(::getpid()) + "-" + std::to_string(temporaryCounter++));
+    fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && !(errno == EEXIST && attempt < kMaxCollisions)) fail(path, reasonOf(errno));
+  }
+
+  int error = writeAll(fd, bytes);
+  // close() reports deferred write errors (NFS, quotas), so it counts as part of writing.
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error == 0 && ::rename(temporary.c_str(), target.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(temporary.c_str());
+    fail(path, reasonOf(error));
+  }
+}
+
+}  // namespace facsimile::io

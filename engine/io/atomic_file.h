@@ -1,0 +1,18 @@
+// Writing a whole file so that readers of its name only ever see the old contents or
+// the complete new ones, never a half-written file: every engine output goes through here.
+#pragma once
+
+#include <span>
+#include <string>
+
+namespace facsimile::io {
+
+// Writes `bytes` to a temporary file in `path`'s folder, named `.<name>.tmp-<pid>-<n>`
+// (unique per process and call, created exclusively, so concurrent writers and a
+// user's own files never meet), then renames it over `path`. No fsync: this guards
+// against failed and concurrent writes, not against power loss. On any failure the
+// temporary is removed, whatever was at `path` is left as it was, and InputError
+// "'<path>': could not be written (<reason>)" carries the system's reason.
+void writeFileAtomically(const std::string& path, std::span<const char> bytes);
+
+}  // namespace facsimile::io
