@@ -2,12 +2,13 @@
 // both presets, beside OpenCV's DIS (medium) and Farnebäck timed in the same run,
 // with the ratios. Speed targets live here, never in unit tests.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "app/commands.h"
 #include "app/flow_options.h"
+#include "app/timing.h"
 #include "core/error.h"
 #include "flow/cpu.h"
 #include "flow/gpu.h"
@@ -29,13 +30,8 @@ struct BenchCommand {
 template <typename F>
 double medianMs(int repeat, F&& f) {
   std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
+  for (int i = 0; i < repeat; ++i) ms.push_back(elapsedMs(f));
+  return median(std::move(ms));
 }
 
 // Per-stage medians over `repeat` runs of `run`, which reports its StageTimes.
@@ -43,18 +39,17 @@ template <typename F>
 flow::StageTimes medianStages(int repeat, F&& run) {
   std::vector<flow::StageTimes> all;
   for (int i = 0; i < repeat; ++i) all.push_back(run());
-  auto median = [&](double flow::StageTimes::*field) {
+  auto medianOf = [&](double flow::StageTimes::*field) {
     std::vector<double> v;
     for (const auto& t : all) v.push_back(t.*field);
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
+    return median(std::move(v));
   };
   flow::StageTimes t;
   t.valid = all.front().valid;
-  t.bandpass = median(&flow::StageTimes::bandpass);
-  t.correlation = median(&flow::StageTimes::correlation);
-  t.propagation = median(&flow::StageTimes::propagation);
-  t.transfer = median(&flow::StageTimes::transfer);
+  t.bandpass = medianOf(&flow::StageTimes::bandpass);
+  t.correlation = medianOf(&flow::StageTimes::correlation);
+  t.propagation = medianOf(&flow::StageTimes::propagation);
+  t.transfer = medianOf(&flow::StageTimes::transfer);
   return t;
 }
 
@@ -109,13 +104,10 @@ void runFlowBench(const BenchCommand& c) {
       std::vector<double> walls;
       const flow::StageTimes cpuTimes = medianStages(cpuRepeat, [&] {
         flow::StageTimes t;
-        const auto t0 = std::chrono::steady_clock::now();
-        flow::cpu::computeFlow(a, b, params, nullptr, &t);
-        walls.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        walls.push_back(elapsedMs([&] { flow::cpu::computeFlow(a, b, params, nullptr, &t); }));
         return t;
       });
-      std::nth_element(walls.begin(), walls.begin() + walls.size() / 2, walls.end());
-      row("cpu", cpuTimes, walls[walls.size() / 2]);
+      row("cpu", cpuTimes, median(walls));
     }
   }
   std::printf("%-10s %-8s %54.2f\n", "OpenCV", "DIS-med", disMs);

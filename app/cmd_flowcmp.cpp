@@ -3,13 +3,13 @@
 // Farnebäck on the same pair in the same run; with no images it uses the built-in
 // pair (a generated texture under a known affine motion, whose truth it knows).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "app/commands.h"
 #include "app/flow_options.h"
+#include "app/timing.h"
 #include "core/error.h"
 #include "flow/cpu.h"
 #include "flow/flow_io.h"
@@ -57,13 +57,6 @@ Inputs loadInputs(const CompareCommand& c) {
   return in;
 }
 
-template <typename F>
-double timeMs(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 nlohmann::json toJson(const flow::Difference& d) { return {{"max_abs_diff", d.maxAbs}, {"mean_abs_diff", d.meanAbs}}; }
 
 void run(const CompareCommand& c) {
@@ -81,17 +74,17 @@ void run(const CompareCommand& c) {
 
   flow::FlowTrace cpuTrace, gpuTrace;
   flow::FlowField cpuFlow, gpuFlow;
-  const double cpuMs = timeMs([&] { cpuFlow = flow::cpu::computeFlow(in.a, in.b, params, &cpuTrace); });
+  const double cpuMs = elapsedMs([&] { cpuFlow = flow::cpu::computeFlow(in.a, in.b, params, &cpuTrace); });
 
   const auto context = makeContext();
   flow::gpu::GpuFlow gpu(*context, params);
   gpu.compute(in.a, in.b);  // warm-up: buffer allocation, first-use driver work
-  const double gpuMs = timeMs([&] { gpuFlow = gpu.compute(in.a, in.b, &gpuTrace); });
+  const double gpuMs = elapsedMs([&] { gpuFlow = gpu.compute(in.a, in.b, &gpuTrace); });
 
   ImageF dis, farneback;
   flow::peers::disMedium(in.a, in.b);  // warm-up, as for the GPU
-  const double disMs = timeMs([&] { dis = flow::peers::disMedium(in.a, in.b); });
-  const double farnebackMs = timeMs([&] { farneback = flow::peers::farneback(in.a, in.b); });
+  const double disMs = elapsedMs([&] { dis = flow::peers::disMedium(in.a, in.b); });
+  const double farnebackMs = elapsedMs([&] { farneback = flow::peers::farneback(in.a, in.b); });
 
   // A stage with two outputs (a mean and its covariance) is compared on both together:
   // the largest difference of either, the mean over all their values.

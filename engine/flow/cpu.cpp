@@ -176,7 +176,7 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
 
 FlowField propagate(const Correlation& c, const FlowParams& params) {
   const int w = c.ucc.width, h = c.ucc.height;
-  const std::vector<float> mask = propagationMask(params);
+  const auto mask = propagationMask(params);
   float maskSum = 0.0f;
   for (float m : mask) maskSum += m;
   const float eps = params.eps;

@@ -174,9 +174,9 @@ std::string describe(const FlowParams& p) {
   return s.str();
 }
 
-std::vector<float> propagationMask(const FlowParams& p) {
+std::array<float, 9> propagationMask(const FlowParams& p) {
   // Table 1: 1/16 2/16 1/16 / 2/16 4/16 2/16 / 1/16 2/16 1/16.
-  std::vector<float> mask = {1, 2, 1, 2, 4, 2, 1, 2, 1};
+  std::array<float, 9> mask = {1, 2, 1, 2, 4, 2, 1, 2, 1};
   for (float& w : mask) w /= 16.0f;
   if (!p.maskCentre) mask[4] = 0.0f;
   return mask;

@@ -9,6 +9,7 @@
 //              own texture, a coarse-to-fine pyramid with warping.
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -79,7 +80,7 @@ std::string responseName(Response response);
 // K at pyramid level `level` (0 = full resolution).
 int iterationsAt(const FlowParams& params, int level);
 // The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre.
-std::vector<float> propagationMask(const FlowParams& params);
+std::array<float, 9> propagationMask(const FlowParams& params);
 // Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the
 // self-energy of Response::Relative so that a flat, textureless window gets a flat
 // response (large Scc), not a sharp one on its noise.

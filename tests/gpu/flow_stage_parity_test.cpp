@@ -109,7 +109,7 @@ TEST_F(FlowStageParityTest, BandpassIsBitExact) {
       {"rubberwhale1 584x388", images().whale1},
       {"megamind frame 30 720x528", images().mega30},
       {"rubberwhale1 crop 37x23", crop(images().whale1, 101, 57, 37, 23)},
-      // Narrower than the facsimile kernel (radius 6): every tap of a row clamps.
+      // Narrower than the facsimile kernel (radius 5): every tap of a row clamps.
       {"megamind crop 5x4", crop(images().mega30, 300, 200, 5, 4)},
   };
   for (const char* presetName : {"paper", "facsimile"}) {
