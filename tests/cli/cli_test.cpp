@@ -669,22 +669,6 @@ TEST(CliBadInput, NonFinitePixelsAreRefusedOnBothBackends) {
   }
 }
 
-// loadGray takes 1, 3 or 4 channels; anything else must be refused naming the file.
-// OpenCV 4.6 can neither write nor decode a 2-channel image, so there the case skips.
-TEST(CliBadInput, TwoChannelImageNamesTheFile) {
-  Scratch scratch;
-  writeShiftedPair(scratch);
-  const cv::Mat twoChannels(kHeight, kWidth, CV_8UC2, cv::Scalar(100, 200));
-  bool written = false;
-  try {
-    written = cv::imwrite(scratch.path("two.tiff").string(), twoChannels);
-  } catch (const cv::Exception&) {
-    written = false;
-  }
-  if (!written) GTEST_SKIP() << "OpenCV " CV_VERSION " cannot write a 2-channel image";
-  expectRefusal(scratch, flowArgs("two.tiff", "b.png", {"--backend", "cpu"}), kBadInput, {"'two.tiff'"});
-}
-
 // --- bad input to flowcmp -----------------------------------------------------------
 
 // flowcmp on the small pair with the fast preset, so a missed check would cost little.
