@@ -85,26 +85,13 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
 
 Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params) {
   const int w = bp1.width, h = bp1.height, n = params.n, N = params.N;
+  const int side = 2 * N + 1;
   Correlation out{ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)};
+  std::vector<float> energy(static_cast<size_t>(side) * side);
+  std::vector<float> byColumn(side), byRow(side);
 
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      // Eq. 12: SSD between the window at x in frame t and the window displaced by
-      // (u,v), summed row by row (the order the shader's strips use).
-      auto energy = [&](int u, int v) {
-        float e = 0.0f;
-        for (int j = -n; j <= n; ++j) {
-          const int y1 = clampi(y + j, 0, h - 1), y2 = clampi(y + v + j, 0, h - 1);
-          float row = 0.0f;
-          for (int i = -n; i <= n; ++i) {
-            const float d = bp1.at(clampi(x + i, 0, w - 1), y1) - bp2.at(clampi(x + u + i, 0, w - 1), y2);
-            row += d * d;
-          }
-          e += row;
-        }
-        return e;
-      };
-
       // Eq. 13's k: fixed, or normalised per pixel.
       float k = params.k;
       if (params.response == Response::Relative) {
@@ -122,46 +109,53 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
         }
         k = params.kappa / std::max(0.5f * selfEnergy + noiseEnergy(params), shader::kEnergyFloor);
       }
-      if (params.response == Response::Singh) {
-        float eMin = shader::kHugeEnergy;
-        for (int v = -N; v <= N; ++v)
-          for (int u = -N; u <= N; ++u) eMin = std::min(eMin, energy(u, v));
-        k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
-      }
 
-      // Eq. 13-15 in one pass. Responses are taken as exp(-k (Ec - min Ec)) with a
-      // running minimum, the sums rescaled whenever it drops: a common factor that
-      // eq. 14-15 divide out, and that keeps exp from underflowing for a large k.
-      // Responses below exp(-30) of the current best are not summed (the shader
-      // skips their exp; the decision depends only on values both backends share).
-      // The running minimum starts above any energy: the first displacement rescales
-      // sums that are still zero.
+      // Eq. 12: SSD between the window at x in frame t and the window displaced by
+      // (u,v), summed column by column (the order of the shader's column sums); v
+      // outer, u inner; and the least energy.
       float eMin = shader::kHugeEnergy;
-      float sr = 0.0f, su = 0.0f, sv = 0.0f, suu = 0.0f, suv = 0.0f, svv = 0.0f;
       for (int v = -N; v <= N; ++v) {
         for (int u = -N; u <= N; ++u) {
-          const float e = energy(u, v);
-          if (e < eMin) {
-            const float scale = shader::flowExp(-k * (eMin - e));
-            sr *= scale;
-            su *= scale;
-            sv *= scale;
-            suu *= scale;
-            suv *= scale;
-            svv *= scale;
-            eMin = e;
+          float e = 0.0f;
+          for (int i = -n; i <= n; ++i) {
+            const int x1 = clampi(x + i, 0, w - 1), x2 = clampi(x + u + i, 0, w - 1);
+            float column = 0.0f;
+            for (int j = -n; j <= n; ++j) {
+              const float d = bp1.at(x1, clampi(y + j, 0, h - 1)) - bp2.at(x2, clampi(y + v + j, 0, h - 1));
+              column += d * d;
+            }
+            e += column;
           }
-          const float exponent = k * (e - eMin);
-          if (exponent >= shader::kNegligibleExponent) continue;  // below 1e-13 of the best
-          const float r = shader::flowExp(-exponent);
-          const float fu = static_cast<float>(u), fv = static_cast<float>(v);
-          sr += r;
-          su += r * fu;
-          sv += r * fv;
-          suu += (r * fu) * fu;
-          suv += (r * fu) * fv;
-          svv += (r * fv) * fv;
+          energy[(v + N) * side + u + N] = e;
+          eMin = std::min(eMin, e);
         }
+      }
+      if (params.response == Response::Singh) k = shader::kSinghLogResponse / std::max(eMin, shader::kEnergyFloor);
+
+      // Eq. 13-15. Responses are taken as exp(-k (Ec - min Ec)): a common factor
+      // that eq. 14-15 divide out, and that keeps exp from underflowing for a large
+      // k. Σ Rc is kept per search column and per search row, which gives the
+      // moments in u and in v; Σ Rc·u·v is summed over every displacement.
+      std::fill(byColumn.begin(), byColumn.end(), 0.0f);
+      std::fill(byRow.begin(), byRow.end(), 0.0f);
+      float suv = 0.0f;
+      for (int v = -N; v <= N; ++v) {
+        for (int u = -N; u <= N; ++u) {
+          const float exponent = k * (energy[(v + N) * side + u + N] - eMin);
+          const float r = shader::flowExp(-exponent);
+          byColumn[u + N] += r;
+          byRow[v + N] += r;
+          if (u != 0 && v != 0) suv += r * static_cast<float>(u * v);
+        }
+      }
+      float sr = 0.0f, su = 0.0f, suu = 0.0f, sv = 0.0f, svv = 0.0f;
+      for (int t = 0; t < side; ++t) {
+        const float f = static_cast<float>(t - N);
+        sr += byColumn[t];
+        su += f * byColumn[t];
+        suu += (f * f) * byColumn[t];
+        sv += f * byRow[t];
+        svv += (f * f) * byRow[t];
       }
       const float mu = su / sr, mv = sv / sr;
       out.ucc.at(x, y, 0) = prior ? prior->at(x, y, 0) + mu : mu;

@@ -69,21 +69,6 @@ void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
   marks_.push_back(category);
 }
 
-const Buffer* GpuFlow::recordPropagation(VkCommandBuffer cmd, LevelSize size, int iterations) {
-  if (iterations == 0) {
-    stages_.propagate(cmd, ucc_, scc_, ucc_, flowA_, covariance_, size, params_, true);
-    return &flowA_;
-  }
-  // Jacobi: U^{k+1} from U^k (DESIGN §1), ping-ponging between A and B from U^0 = Ucc.
-  const Buffer* current = &ucc_;
-  for (int it = 0; it < iterations; ++it) {
-    const Buffer* next = current == &flowA_ ? &flowB_ : &flowA_;
-    stages_.propagate(cmd, ucc_, scc_, *current, *next, covariance_, size, params_, false);
-    current = next;
-  }
-  return current;
-}
-
 FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* trace) {
   checkFramePair(gray1, gray2, params_);
   allocate(gray1.width, gray1.height);
@@ -130,7 +115,8 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
         stages_.correlate(cmd, level.bp1, warped_, flow, ucc_, scc_, level.size, params_);
       }
       mark(cmd, Category::Correlation);
-      flow = recordPropagation(cmd, level.size, iterationsAt(params_, l));
+      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, level.size, params_,
+                                 iterationsAt(params_, l));
       mark(cmd, Category::Propagation);
     }
   }
@@ -261,16 +247,7 @@ FlowField StageRunner::propagate(const Correlation& correlation, const FlowParam
   const Buffer cov = storage(kCovarianceChannels * correlation.ucc.pixels(), "covariance");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
-  const Buffer* current = &ucc;
-  if (params.iterations == 0) {
-    stages_.propagate(cmd, ucc, scc, ucc, a, cov, {w, h}, params, true);
-    current = &a;
-  }
-  for (int it = 0; it < params.iterations; ++it) {
-    const Buffer* next = current == &a ? &b : &a;
-    stages_.propagate(cmd, ucc, scc, *current, *next, cov, {w, h}, params, false);
-    current = next;
-  }
+  const Buffer* current = &stages_.propagate(cmd, ucc, scc, a, b, cov, {w, h}, params, params.iterations);
   submission_.submitAndWait();
   return {download(*current, w, h, 2), download(cov, w, h, kCovarianceChannels)};
 }

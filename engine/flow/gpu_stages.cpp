@@ -19,7 +19,6 @@ GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
       downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush), kGroup),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
-      propagate_(context, "flow_propagate.comp", 5, sizeof(shader::PropagatePush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
 
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
@@ -35,7 +34,16 @@ const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   if (!kernel)
     kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush),
                                            vkg::WorkgroupSize{shader::kCorrelateGroupX, shader::kCorrelateGroupY, 1},
-                                           std::vector<int32_t>{n, search});
+                                           std::vector<int32_t>{n, search, shader::correlateBlock(search)});
+  return *kernel;
+}
+
+const vkg::Kernel& GpuStages::propagateKernel(int steps) const {
+  auto& kernel = propagate_[steps];
+  if (!kernel)
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp", 5, sizeof(shader::PropagatePush),
+                                           vkg::WorkgroupSize{shader::kPropagateGroupX, shader::kPropagateGroupY, 1},
+                                           std::vector<int32_t>{steps});
   return *kernel;
 }
 
@@ -90,27 +98,45 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.noiseEnergy = noiseEnergy(params);
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
-  // One invocation per vertical strip of kCorrelateStrip pixels.
-  const uint32_t correlateStrips = (u(size.height) + shader::kCorrelateStrip - 1) / shader::kCorrelateStrip;
-  correlateKernel(params.n, params.N)
-      .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, u(size.width), correlateStrips);
+  // One invocation per block of correlateBlock() pixels by kCorrelateRows rows.
+  const uint32_t block = u(shader::correlateBlock(params.N));
+  const uint32_t columns = (u(size.width) + block - 1) / block;
+  const uint32_t strips = (u(size.height) + shader::kCorrelateRows - 1) / shader::kCorrelateRows;
+  correlateKernel(params.n, params.N).dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, columns, strips);
   vkg::computeBarrier(cmd);
 }
 
-void GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& current,
-                          const Buffer& next, const Buffer& covariance, LevelSize size, const FlowParams& params,
-                          bool passthrough) const {
+const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& a,
+                                  const Buffer& b, const Buffer& covariance, LevelSize size, const FlowParams& params,
+                                  int iterations) const {
   shader::PropagatePush push{};
   push.width = size.width;
   push.height = size.height;
   push.eps = params.eps;
-  push.passthrough = passthrough ? 1 : 0;
   const auto mask = propagationMask(params);
   std::copy(mask.begin(), mask.end(), push.mask);
-  // One invocation per vertical strip of kStripRows pixels.
-  const uint32_t strips = u((size.height + shader::kStripRows - 1) / shader::kStripRows);
-  propagate_.dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, u(size.width), strips);
-  vkg::computeBarrier(cmd);
+  // One invocation per block of kPropagateBlock columns by kPropagateRows rows.
+  const uint32_t columns = (u(size.width) + shader::kPropagateBlock - 1) / shader::kPropagateBlock;
+  const uint32_t strips = (u(size.height) + shader::kPropagateRows - 1) / shader::kPropagateRows;
+  auto dispatch = [&](int steps, const Buffer& current, const Buffer& next, bool last) {
+    push.writeCovariance = last ? 1 : 0;
+    propagateKernel(steps).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, columns, strips);
+    vkg::computeBarrier(cmd);
+  };
+  if (iterations == 0) {
+    dispatch(0, ucc, a, true);
+    return a;
+  }
+  // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.
+  const Buffer* current = &ucc;
+  for (int done = 0; done < iterations;) {
+    const int steps = std::min(iterations - done, shader::kMaxFused);
+    const Buffer* next = current == &a ? &b : &a;
+    done += steps;
+    dispatch(steps, *current, *next, done == iterations);
+    current = next;
+  }
+  return *current;
 }
 
 void GpuStages::upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,

@@ -11,6 +11,7 @@
 
 #include "flow/params.h"
 #include "flow/pyramid.h"
+#include "flow/shader_limits.h"
 #include "gpu/kernel.h"
 
 namespace facsimile::gpu {
@@ -30,6 +31,7 @@ class GpuStages {
   void prepare(const FlowParams& params) const {
     correlateKernel(params.n, params.N);
     bandpassKernel(params.radius);
+    for (int steps = 0; steps <= shader::kMaxFused; ++steps) propagateKernel(steps);
   }
 
   // BP = G*I - G*(G*I) in four passes through `scratch` and `lowpass` (L1).
@@ -41,10 +43,12 @@ class GpuStages {
   // `prior` may be null (first pass at the coarsest level: no warp, no prior).
   void correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& bp2, const Buffer* prior, const Buffer& ucc,
                  const Buffer& scc, LevelSize size, const FlowParams& params) const;
-  // One Jacobi iteration of eq. 21 (or the K = 0 pass-through when `passthrough`).
-  void propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& current,
-                 const Buffer& next, const Buffer& covariance, LevelSize size, const FlowParams& params,
-                 bool passthrough) const;
+  // `iterations` Jacobi steps of eq. 21 from U = Ucc (K = 0: U = Ucc, covariance
+  // Scc + ε·I), up to kMaxFused per dispatch, ping-ponging between `a` and `b`.
+  // Returns the one that holds the result; `covariance` gets the last step's.
+  const Buffer& propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& a,
+                          const Buffer& b, const Buffer& covariance, LevelSize size, const FlowParams& params,
+                          int iterations) const;
   void upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
                 LevelSize fineSize) const;
 
@@ -53,14 +57,16 @@ class GpuStages {
   const ::facsimile::gpu::Kernel& correlateKernel(int n, int search) const;
   // Band-pass specialised on its radius, likewise.
   const ::facsimile::gpu::Kernel& bandpassKernel(int radius) const;
+  // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused).
+  const ::facsimile::gpu::Kernel& propagateKernel(int steps) const;
 
   const ::facsimile::gpu::Context* context_;
   ::facsimile::gpu::Kernel downsample_;
   ::facsimile::gpu::Kernel warp_;
-  ::facsimile::gpu::Kernel propagate_;
   ::facsimile::gpu::Kernel upsample_;
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
+  mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
 };
 
 }  // namespace facsimile::flow::gpu

@@ -6,15 +6,21 @@
 //   Scc = Σ Rc·((u,v)-Ucc)((u,v)-Ucc)ᵀ / Σ Rc                      (15)
 // Mirrors flow::cpu::correlate operation by operation (same sums in the same order).
 //
-// Speed, where lavapipe runs eight invocations per SIMD instruction:
-//  - both frames' tiles, with the window and search halo, are staged in shared memory
-//    once per workgroup;
-//  - each invocation handles a vertical strip of kCorrelateStrip pixels: for each
-//    displacement it sums the window's rows once (Σ_i d²) and each pixel adds 2n+1 of
-//    them, instead of (2n+1)² terms per pixel;
-//  - eq. 14-15 accumulate in one pass over the displacements with a running minimum
-//    of Ec (responses exp(-k (Ec - min Ec)), sums rescaled when the minimum drops),
-//    and responses below exp(-30) of the best are not summed.
+// Speed. lavapipe runs eight invocations per SIMD instruction, but it turns every
+// load and store of a buffer (or of shared memory) into a loop over the eight lanes,
+// several instructions per lane, while arithmetic on registers costs one instruction
+// for all eight. So each invocation owns a block of kBlock pixels of a row and walks
+// down kCorrelateRows rows, holding both frames' neighbourhoods in registers: a step
+// reads one new row of each frame (about four values per pixel) and everything else
+// is arithmetic on what it already holds.
+//  - Eq. 12 sums the window by columns first: the column sums of a displacement
+//    serve the 2n+1 pixels of the block they overlap.
+//  - All (2N+1)² energies of the block stay in registers, so min Ec is known before
+//    the first response: responses are exp(-k (Ec - min Ec)), the common factor that
+//    eq. 14-15 divide out and that keeps exp from underflowing for a large k.
+//  - Eq. 14-15 accumulate Σ Rc per search column and per search row; the moments
+//    in u and in v follow from those at the end, and only Σ Rc·u·v needs a sum over
+//    every displacement.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
@@ -22,163 +28,160 @@
 layout(local_size_x = kCorrelateGroupX, local_size_y = kCorrelateGroupY) in;
 layout(std430, binding = 0) readonly buffer Bp1 { float bp1[]; };
 layout(std430, binding = 1) readonly buffer Bp2 { float bp2[]; };
-layout(std430, binding = 2) readonly buffer Prior { float prior[]; };
-layout(std430, binding = 3) writeonly buffer Ucc { float ucc[]; };
+layout(std430, binding = 2) readonly buffer Prior { vec2 prior[]; };
+layout(std430, binding = 3) writeonly buffer Ucc { vec2 ucc[]; };
 layout(std430, binding = 4) writeonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(push_constant) uniform Push { CorrelatePush p; };
-// Window and search half-sizes (FlowParams n, N) as specialisation constants,
-// so that the loops over the window have constant bounds and unroll into registers.
+// Window and search half-sizes (FlowParams n, N) and the block width, as
+// specialisation constants: every loop below has constant bounds and unrolls, so
+// every array index is a constant and the arrays live in registers.
 layout(constant_id = 0) const int kWindow = 1;
 layout(constant_id = 1) const int kSearch = 4;
+layout(constant_id = 2) const int kBlock = 4;
 
 const int kSide = 2 * kWindow + 1;
-const int kStrip = int(kCorrelateStrip);
-const int kRows = kStrip + 2 * kWindow;  // window rows a strip touches
-const int kSpan = 2 * (kWindow + kSearch) + 1;  // columns of frame t+1 a search row touches
-const int kBlockW = int(kCorrelateGroupX);
-const int kBlockH = int(kCorrelateGroupY) * kStrip;
-// Frame t needs the window plus one pixel (the self-energy of the relative
-// response); frame t+1 needs the window plus the search range.
-const int kHalo1 = kWindow + 1;
-const int kHalo2 = kWindow + kSearch;
-const int kTile1W = kBlockW + 2 * kHalo1, kTile1H = kBlockH + 2 * kHalo1;
-const int kTile2W = kBlockW + 2 * kHalo2, kTile2H = kBlockH + 2 * kHalo2;
-shared float tile1[kTile1W * kTile1H];
-shared float tile2[kTile2W * kTile2H];
+const int kReach = kWindow + kSearch;
+const int kSearchSide = 2 * kSearch + 1;
+const int kShifts = kSearchSide * kSearchSide;
+// Frame t: the window's rows and columns plus one (the relative response's
+// one-pixel self-energy). Frame t+1: the window plus the search range.
+const int kRows1 = kSide + 1, kCols1 = kBlock + 2 * kWindow + 1;
+const int kRows2 = 2 * kReach + 1, kCols2 = kBlock + 2 * kReach;
+const int kColumnSums = kBlock + 2 * kWindow;
+
+float frame1[kRows1 * kCols1];
+float frame2[kRows2 * kCols2];
+
+// Row y of each frame into the last row of its window, replicate borders.
+void loadRows(int x0, int y) {
+  const int w = p.width, h = p.height;
+  const int row1 = clamp(y + kWindow + 1, 0, h - 1) * w;
+  [[unroll]] for (int c = 0; c < kCols1; ++c)
+    frame1[(kRows1 - 1) * kCols1 + c] = bp1[row1 + clamp(x0 - kWindow + c, 0, w - 1)];
+  const int row2 = clamp(y + kReach, 0, h - 1) * w;
+  [[unroll]] for (int c = 0; c < kCols2; ++c)
+    frame2[(kRows2 - 1) * kCols2 + c] = bp2[row2 + clamp(x0 - kReach + c, 0, w - 1)];
+}
+
+void shiftRows() {
+  [[unroll]] for (int t = 0; t < (kRows1 - 1) * kCols1; ++t) frame1[t] = frame1[t + kCols1];
+  [[unroll]] for (int t = 0; t < (kRows2 - 1) * kCols2; ++t) frame2[t] = frame2[t + kCols2];
+}
 
 void main() {
   const int w = p.width, h = p.height, n = kWindow, N = kSearch;
-  const ivec2 origin = ivec2(gl_WorkGroupID.xy) * ivec2(kBlockW, kBlockH);
-  const int local = int(gl_LocalInvocationIndex);
-  const int threads = int(kCorrelateGroupX * kCorrelateGroupY);
+  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
+  const int y0 = int(gl_GlobalInvocationID.y) * int(kCorrelateRows);
+  if (x0 >= w || y0 >= h) return;
 
-  // Tile position t holds image pixel clamp(origin + t - halo): reading the tile at
-  // x + offset - origin + halo is reading the image at clamp(x + offset), the CPU's
-  // replicate border, with no clamp in the inner loops.
-  for (int t = local; t < kTile1W * kTile1H; t += threads) {
-    const int sx = clamp(origin.x + t % kTile1W - kHalo1, 0, w - 1);
-    const int sy = clamp(origin.y + t / kTile1W - kHalo1, 0, h - 1);
-    tile1[t] = bp1[sy * w + sx];
+  // Fill all but the last row of each window for row y0 (each step loads the last).
+  [[unroll]] for (int r = 0; r < kRows1 - 1; ++r) {
+    const int row = clamp(y0 - n + r, 0, h - 1) * w;
+    [[unroll]] for (int c = 0; c < kCols1; ++c) frame1[r * kCols1 + c] = bp1[row + clamp(x0 - n + c, 0, w - 1)];
   }
-  for (int t = local; t < kTile2W * kTile2H; t += threads) {
-    const int sx = clamp(origin.x + t % kTile2W - kHalo2, 0, w - 1);
-    const int sy = clamp(origin.y + t / kTile2W - kHalo2, 0, h - 1);
-    tile2[t] = bp2[sy * w + sx];
-  }
-  barrier();
-
-  const int lx = int(gl_LocalInvocationID.x), ly = int(gl_LocalInvocationID.y) * kStrip;
-  const int x = origin.x + lx, y0 = origin.y + ly;
-  if (x >= w || y0 >= h) return;
-
-  // Frame t's window rows for the whole strip, in registers.
-  float window[kRows * kSide];
-  [[unroll]] for (int r = 0; r < kRows; ++r)
-    [[unroll]] for (int i = 0; i < kSide; ++i)
-      window[r * kSide + i] = tile1[(ly + r - n + kHalo1) * kTile1W + lx + i - n + kHalo1];
-
-  // Eq. 13's k per pixel: fixed, or relative to the window's own SSD at a one-pixel
-  // shift (mean of x and y), the rise a match one pixel off the peak would show.
-  float k[kStrip];
-  [[unroll]] for (int s = 0; s < kStrip; ++s) {
-    k[s] = p.k;
-    if (p.response == kResponseRelative) {
-      precise float selfEnergy = 0.0;
-      [[unroll]] for (int j = -n; j <= n; ++j) {
-        const int row = (ly + s + j + kHalo1) * kTile1W + lx + kHalo1;
-        [[unroll]] for (int i = -n; i <= n; ++i) {
-          const float c = tile1[row + i];
-          precise float dx = c - tile1[row + i + 1];
-          precise float dy = c - tile1[row + kTile1W + i];
-          selfEnergy += dx * dx + dy * dy;
-        }
-      }
-      precise float relative = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
-      k[s] = relative;
-    }
+  [[unroll]] for (int r = 0; r < kRows2 - 1; ++r) {
+    const int row = clamp(y0 - kReach + r, 0, h - 1) * w;
+    [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = bp2[row + clamp(x0 - kReach + c, 0, w - 1)];
   }
 
-  float eMin[kStrip], sr[kStrip], su[kStrip], sv[kStrip], suu[kStrip], suv[kStrip], svv[kStrip];
-  // Singh's k needs min Ec before any response: one extra pass over the energies.
-  for (int pass = (p.response == kResponseSingh ? 0 : 1); pass < 2; ++pass) {
-    [[unroll]] for (int s = 0; s < kStrip; ++s) {
-      sr[s] = 0.0;
-      su[s] = 0.0;
-      sv[s] = 0.0;
-      suu[s] = 0.0;
-      suv[s] = 0.0;
-      svv[s] = 0.0;
-    }
-    [[unroll]] for (int s = 0; s < kStrip; ++s) eMin[s] = kHugeEnergy;
-    for (int v = -N; v <= N; ++v) {
-      // Frame t+1's rows for this search row, every column any displacement u needs.
-      float rows[kRows * kSpan];
-      const int base = (ly - n + v + kHalo2) * kTile2W + lx - n - N + kHalo2;
-      [[unroll]] for (int r = 0; r < kRows; ++r)
-        [[unroll]] for (int c = 0; c < kSpan; ++c) rows[r * kSpan + c] = tile2[base + r * kTile2W + c];
-      [[unroll]] for (int u = -N; u <= N; ++u) {
-        // Eq. 12 by rows: rowSum[r] = Σ_i d² of window row r, then Ec = Σ_j rowSum.
-        float rowSum[kRows];
-        [[unroll]] for (int r = 0; r < kRows; ++r) {
-          precise float acc = 0.0;
-          [[unroll]] for (int i = 0; i < kSide; ++i) {
-            precise float d = window[r * kSide + i] - rows[r * kSpan + u + N + i];
-            acc += d * d;
-          }
-          rowSum[r] = acc;
-        }
-        const float fu = float(u), fv = float(v);
-        [[unroll]] for (int s = 0; s < kStrip; ++s) {
-          precise float e = 0.0;
-          [[unroll]] for (int j = 0; j < kSide; ++j) e += rowSum[s + j];
-          if (pass == 0) {
-            eMin[s] = min(eMin[s], e);
-            continue;
-          }
-          // Running minimum: the first displacement rescales sums that are still zero.
-          if (e < eMin[s]) {
-            precise float scale = flowExp(-k[s] * (eMin[s] - e));
-            sr[s] *= scale;
-            su[s] *= scale;
-            sv[s] *= scale;
-            suu[s] *= scale;
-            suv[s] *= scale;
-            svv[s] *= scale;
-            eMin[s] = e;
-          }
-          precise float exponent = k[s] * (e - eMin[s]);
-          if (exponent < kNegligibleExponent) {
-            precise float r = flowExp(-exponent);
-            sr[s] += r;
-            su[s] += r * fu;
-            sv[s] += r * fv;
-            suu[s] += (r * fu) * fu;
-            suv[s] += (r * fu) * fv;
-            svv[s] += (r * fv) * fv;
-          }
-        }
-      }
-    }
-    if (pass == 0) {
-      [[unroll]] for (int s = 0; s < kStrip; ++s) {
-        precise float singh = kSinghLogResponse / max(eMin[s], kEnergyFloor);
-        k[s] = singh;
-      }
-    }
-  }
-
-  [[unroll]] for (int s = 0; s < kStrip; ++s) {
+  for (int s = 0; s < int(kCorrelateRows); ++s) {
     const int y = y0 + s;
     if (y >= h) break;
-    precise float mu = su[s] / sr[s], mv = sv[s] / sr[s];
-    const int index = y * w + x;
-    precise float outU = p.hasPrior != 0 ? prior[2 * index] + mu : mu;
-    precise float outV = p.hasPrior != 0 ? prior[2 * index + 1] + mv : mv;
-    ucc[2 * index] = outU;
-    ucc[2 * index + 1] = outV;
-    precise float sxx = max(suu[s] / sr[s] - mu * mu, 0.0);
-    precise float sxy = suv[s] / sr[s] - mu * mv;
-    precise float syy = max(svv[s] / sr[s] - mv * mv, 0.0);
-    scc[index] = vec4(sxx, sxy, syy, 0.0);
+    loadRows(x0, y);
+
+    // Eq. 13's k per pixel: fixed, or relative to the window's own SSD at a
+    // one-pixel shift (mean of x and y), the rise a match one pixel off the peak shows.
+    float k[kBlock];
+    [[unroll]] for (int b = 0; b < kBlock; ++b) {
+      k[b] = p.k;
+      if (p.response == kResponseRelative) {
+        precise float selfEnergy = 0.0;
+        [[unroll]] for (int j = 0; j < kSide; ++j) {
+          [[unroll]] for (int i = 0; i < kSide; ++i) {
+            const float c = frame1[j * kCols1 + b + i];
+            precise float dx = c - frame1[j * kCols1 + b + i + 1];
+            precise float dy = c - frame1[(j + 1) * kCols1 + b + i];
+            selfEnergy += dx * dx + dy * dy;
+          }
+        }
+        precise float relative = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
+        k[b] = relative;
+      }
+    }
+
+    // Eq. 12 for every displacement, v outer and u inner, and the least energy.
+    float energy[kShifts * kBlock];
+    float eMin[kBlock];
+    [[unroll]] for (int b = 0; b < kBlock; ++b) eMin[b] = kHugeEnergy;
+    [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
+      [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
+        float column[kColumnSums];
+        [[unroll]] for (int c = 0; c < kColumnSums; ++c) {
+          precise float acc = 0.0;
+          [[unroll]] for (int j = 0; j < kSide; ++j) {
+            precise float d = frame1[j * kCols1 + c] - frame2[(v + j) * kCols2 + c + u];
+            acc += d * d;
+          }
+          column[c] = acc;
+        }
+        [[unroll]] for (int b = 0; b < kBlock; ++b) {
+          precise float e = 0.0;
+          [[unroll]] for (int i = 0; i < kSide; ++i) e += column[b + i];
+          energy[(v * kSearchSide + u) * kBlock + b] = e;
+          eMin[b] = min(eMin[b], e);
+        }
+      }
+    }
+    if (p.response == kResponseSingh) {
+      [[unroll]] for (int b = 0; b < kBlock; ++b) {
+        precise float singh = kSinghLogResponse / max(eMin[b], kEnergyFloor);
+        k[b] = singh;
+      }
+    }
+
+    // Eq. 13-15: Σ Rc per search column (over v) and per search row (over u), and
+    // Σ Rc·u·v, which has no such shortcut.
+    float byColumn[kSearchSide * kBlock], byRow[kSearchSide * kBlock], suv[kBlock];
+    [[unroll]] for (int t = 0; t < kSearchSide * kBlock; ++t) {
+      byColumn[t] = 0.0;
+      byRow[t] = 0.0;
+    }
+    [[unroll]] for (int b = 0; b < kBlock; ++b) suv[b] = 0.0;
+    [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
+      [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
+        const float uv = float((u - N) * (v - N));
+        [[unroll]] for (int b = 0; b < kBlock; ++b) {
+          precise float exponent = k[b] * (energy[(v * kSearchSide + u) * kBlock + b] - eMin[b]);
+          precise float r = flowExp(-exponent);
+          byColumn[u * kBlock + b] += r;
+          byRow[v * kBlock + b] += r;
+          if (u != N && v != N) suv[b] += r * uv;
+        }
+      }
+    }
+
+    [[unroll]] for (int b = 0; b < kBlock; ++b) {
+      const int x = x0 + b;
+      if (x >= w) break;
+      precise float sr = 0.0, su = 0.0, suu = 0.0, sv = 0.0, svv = 0.0;
+      [[unroll]] for (int t = 0; t < kSearchSide; ++t) {
+        const float f = float(t - N);
+        sr += byColumn[t * kBlock + b];
+        su += f * byColumn[t * kBlock + b];
+        suu += (f * f) * byColumn[t * kBlock + b];
+        sv += f * byRow[t * kBlock + b];
+        svv += (f * f) * byRow[t * kBlock + b];
+      }
+      precise float mu = su / sr, mv = sv / sr;
+      const int index = y * w + x;
+      precise vec2 flow = vec2(mu, mv);
+      if (p.hasPrior != 0) flow = prior[index] + vec2(mu, mv);
+      ucc[index] = flow;
+      precise float sxx = max(suu / sr - mu * mu, 0.0);
+      precise float sxy = suv[b] / sr - mu * mv;
+      precise float syy = max(svv / sr - mv * mv, 0.0);
+      scc[index] = vec4(sxx, sxy, syy, 0.0);
+    }
+    shiftRows();
   }
 }

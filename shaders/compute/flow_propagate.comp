@@ -1,102 +1,206 @@
 #version 450
-// Stage 2 of Singh's method, propagation (paper eq. 16-21; DESIGN §1), one Jacobi step:
+// Stage 2 of Singh's method, propagation (paper eq. 16-21; DESIGN §1): kFused Jacobi
+// steps in one dispatch, each
 //   Un = Σ w·U(q) / Σ w,  Sn = Σ w·(U(q)-Un)(U(q)-Un)ᵀ / Σ w         (16, 17)
 //   U' = [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹·Ucc + Sn⁻¹·Un]                      (21)
 // evaluated as U' = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), with ε·I on both covariances.
-// Also writes the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors flow::cpu::propagate.
+// The last step can also write the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors
+// flow::cpu::propagate: every step is exactly one of its iterations.
 //
-// Speed: on lavapipe each storage-buffer access is a per-lane gather or scatter, so an
-// invocation walks down a strip of kStripRows pixels keeping the 3×3 neighbourhood of
-// U in registers (each step reads one new row of three neighbours instead of nine),
-// and covariances move as one vec4 each.
+// Speed. lavapipe turns each buffer access into a loop over the SIMD lanes while
+// register arithmetic is one instruction for eight lanes, so the steps are fused:
+// an invocation owns kPropagateBlock columns by kPropagateRows rows and sweeps down
+// them once. Step t is computed one row behind step t-1 (a wavefront), from the
+// three rows of step t-1 it holds in registers, over a band of columns that
+// narrows by one on each side per step. So kFused steps read the flow once and
+// write it once, at the price of recomputing the narrowing halo.
+//
+// Borders replicate, as on the CPU: step 0 reads clamped rows and columns; a later
+// step's values left of column 0 or right of column w-1 are overwritten by the edge
+// column's, its row -1 is never read (row 0 stands in) and its rows below h-1 are
+// copies of row h-1.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
 
-layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
+layout(local_size_x = kPropagateGroupX, local_size_y = kPropagateGroupY) in;
 layout(std430, binding = 0) readonly buffer Ucc { vec2 ucc[]; };
 layout(std430, binding = 1) readonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(std430, binding = 2) readonly buffer Current { vec2 current[]; };
 layout(std430, binding = 3) writeonly buffer Next { vec2 next[]; };
 layout(std430, binding = 4) writeonly buffer Covariance { vec4 covariance[]; };
 layout(push_constant) uniform Push { PropagatePush p; };
+// Jacobi steps in this dispatch; 0 passes Ucc through with covariance Scc + ε·I.
+layout(constant_id = 0) const int kFused = 1;
+
+const int kBlock = int(kPropagateBlock);
+const int kSteps = kFused > 0 ? kFused : 1;  // array sizes must be positive
+const int kWidth = kBlock + 2 * kSteps;  // step 0's columns
+// hood[t]: rows r-1, r, r+1 of step t (t < kFused), kWidth columns each, column c
+// being image column x0 - kFused + t + c (step t's band is kWidth - 2t wide).
+vec2 hood[kSteps * 3 * kWidth];
+// What step t (1..kFused) needs at its own row: Ucc and Scc + ε·I, for the columns
+// of step 1's band (image x0 - kFused + 1 + c). measured[t-1] is the row step t
+// computes now; each sweep step loads step 1's row and ages the others by one.
+vec2 prior[kSteps * kWidth];
+vec3 measured[kSteps * kWidth];
+
+int hoodAt(int step, int row, int column) { return (step * 3 + row) * kWidth + column; }
+
+// Eq. 16-21 at one pixel from its 3×3 neighbourhood q[0..8] (row-major).
+vec2 combine(vec2 q[9], vec2 u, vec3 c, float maskSum, out vec3 combined) {
+  const float eps = p.eps;
+  precise float nu = 0.0, nv = 0.0;
+  [[unroll]] for (int k = 0; k < 9; ++k) {
+    nu += p.mask[k] * q[k].x;
+    nv += p.mask[k] * q[k].y;
+  }
+  nu /= maskSum;
+  nv /= maskSum;
+  precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
+  [[unroll]] for (int k = 0; k < 9; ++k) {
+    const float m = p.mask[k];
+    precise float du = q[k].x - nu, dv = q[k].y - nv;
+    nxx += (m * du) * du;
+    nxy += (m * du) * dv;
+    nyy += (m * dv) * dv;
+  }
+  nxx = nxx / maskSum + eps;
+  nxy = nxy / maskSum;
+  nyy = nyy / maskSum + eps;
+
+  const float cxx = c.x, cxy = c.y, cyy = c.z;
+  precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
+  precise float det = sxx * syy - sxy * sxy;
+  precise float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+  precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
+  precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
+  precise float du = nu - u.x, dv = nv - u.y;
+  precise float outU = u.x + (g00 * du + g01 * dv);
+  precise float outV = u.y + (g10 * du + g11 * dv);
+
+  precise float pxx = cxx - (g00 * cxx + g01 * cxy);
+  precise float pxy = cxy - (g00 * cxy + g01 * cyy);
+  precise float pyx = cxy - (g10 * cxx + g11 * cxy);
+  precise float pyy = cyy - (g10 * cxy + g11 * cyy);
+  precise float pxyS = 0.5 * (pxy + pyx);
+  combined = vec3(pxx, pxyS, pyy);
+  return vec2(outU, outV);
+}
+
+vec3 loadMeasured(int index) {
+  const vec4 s = scc[index];
+  precise float cxx = s.x + p.eps;
+  precise float cyy = s.z + p.eps;
+  return vec3(cxx, s.y, cyy);
+}
 
 void main() {
   const int w = p.width, h = p.height;
-  const int x = int(gl_GlobalInvocationID.x);
-  const int y0 = int(gl_GlobalInvocationID.y) * kStripRows;
-  if (x >= w || y0 >= h) return;
-  const float eps = p.eps;
-  const int xl = max(x - 1, 0), xr = min(x + 1, w - 1);
+  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
+  const int y0 = int(gl_GlobalInvocationID.y) * int(kPropagateRows);
+  if (x0 >= w || y0 >= h) return;
+  const int yEnd = min(y0 + int(kPropagateRows), h);
 
-  precise float maskSum = 0.0;
-  [[unroll]] for (int m = 0; m < 9; ++m) maskSum += p.mask[m];
-
-  // Rows y-1, y, y+1 of the neighbourhood (replicate borders), columns x-1, x, x+1.
-  vec2 hood[9];
-  [[unroll]] for (int j = 0; j < 2; ++j) {
-    const int row = clamp(y0 - 1 + j, 0, h - 1) * w;
-    hood[3 * (j + 1) + 0] = current[row + xl];
-    hood[3 * (j + 1) + 1] = current[row + x];
-    hood[3 * (j + 1) + 2] = current[row + xr];
+  if (kFused == 0) {
+    for (int y = y0; y < yEnd; ++y) {
+      [[unroll]] for (int b = 0; b < kBlock; ++b) {
+        if (x0 + b >= w) break;
+        const int index = y * w + x0 + b;
+        next[index] = ucc[index];
+        covariance[index] = vec4(loadMeasured(index), 0.0);
+      }
+    }
+    return;
   }
 
-  for (int s = 0; s < kStripRows; ++s) {
-    const int y = y0 + s;
-    if (y >= h) return;
-    // Slide the neighbourhood down one row.
-    [[unroll]] for (int t = 0; t < 6; ++t) hood[t] = hood[t + 3];
-    const int below = min(y + 1, h - 1) * w;
-    hood[6] = current[below + xl];
-    hood[7] = current[below + x];
-    hood[8] = current[below + xr];
+  precise float maskSum = 0.0;
+  [[unroll]] for (int k = 0; k < 9; ++k) maskSum += p.mask[k];
 
-    const int index = y * w + x;
-    const vec4 measured = scc[index];
-    precise float cxx = measured.x + eps;
-    const float cxy = measured.y;
-    precise float cyy = measured.z + eps;
-    if (p.passthrough != 0) {
-      next[index] = ucc[index];
-      covariance[index] = vec4(cxx, cxy, cyy, 0.0);
-      continue;
+  // Step t's first row: the strip's top less the rows the steps after it need, or
+  // row 0 at the image's top. Step 0 starts kFused rows above the strip.
+  const int top = max(y0 - kFused, 0);
+  const int last = yEnd - 1 + kFused;  // the sweep row at which step kFused writes yEnd-1
+  for (int r0 = top; r0 <= last; ++r0) {
+    // Step 0: row r0 of the current flow, clamped (beyond h-1 it repeats row h-1).
+    [[unroll]] for (int t = 0; t < 2 * kWidth; ++t) hood[hoodAt(0, 0, 0) + t] = hood[hoodAt(0, 1, 0) + t];
+    {
+      const int row = min(r0, h - 1) * w;
+      [[unroll]] for (int c = 0; c < kWidth; ++c)
+        hood[hoodAt(0, 2, c)] = current[row + clamp(x0 - kFused + c, 0, w - 1)];
+    }
+    // Step 1's row r0 - 1: its Ucc and Scc + ε·I; older rows move one step deeper.
+    [[unroll]] for (int t = kSteps - 1; t > 0; --t) {
+      [[unroll]] for (int c = 0; c < kWidth; ++c) {
+        prior[t * kWidth + c] = prior[(t - 1) * kWidth + c];
+        measured[t * kWidth + c] = measured[(t - 1) * kWidth + c];
+      }
+    }
+    if (r0 >= 1) {
+      const int row = min(r0 - 1, h - 1) * w;
+      [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
+        const int index = row + clamp(x0 - kFused + 1 + c, 0, w - 1);
+        prior[c] = ucc[index];
+        measured[c] = loadMeasured(index);
+      }
     }
 
-    precise float nu = 0.0, nv = 0.0;
-    [[unroll]] for (int q = 0; q < 9; ++q) {
-      nu += p.mask[q] * hood[q].x;
-      nv += p.mask[q] * hood[q].y;
+    // Every loop bound below is a constant, never one that depends on an outer
+    // loop's counter, and no loop breaks: otherwise NIR keeps the loop, every index
+    // into the arrays is computed at run time and the arrays leave registers.
+    [[unroll]] for (int t = 1; t <= kFused; ++t) {
+      const bool lastStep = t == kFused;
+      const int r = r0 - t;  // the row step t computes now
+      // Step t's first row: row 0 at the image's top, else the strip's top less the
+      // rows the steps after it need; the last step writes the strip's rows only.
+      const int first = lastStep ? y0 : y0 == 0 ? 0 : y0 - kFused + t;
+      const int width = kWidth - 2 * t;  // step t's band
+      if (r >= first) {
+        if (!lastStep)
+          [[unroll]] for (int i = 0; i < 2 * kWidth; ++i) hood[hoodAt(t, 0, 0) + i] = hood[hoodAt(t, 1, 0) + i];
+        if (!lastStep && r > h - 1) {
+          // Below the image: a copy of row h-1.
+          [[unroll]] for (int c = 0; c < kWidth; ++c) hood[hoodAt(t, 2, c)] = hood[hoodAt(t, 1, c)];
+        } else {
+          // Step t-1's rows r-1, r, r+1; row 0 stands in for row -1 (a select: a
+          // computed array index would also move the array out of registers).
+          const bool atTop = r == 0;
+          vec3 combined[kWidth];
+          vec2 flow[kWidth];
+          [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
+            if (c < width) {
+              vec2 q[9];
+              [[unroll]] for (int i = 0; i < 3; ++i) {
+                q[i] = atTop ? hood[hoodAt(t - 1, 1, c + i)] : hood[hoodAt(t - 1, 0, c + i)];
+                q[3 + i] = hood[hoodAt(t - 1, 1, c + i)];
+                q[6 + i] = hood[hoodAt(t - 1, 2, c + i)];
+              }
+              const int k = (t - 1) * kWidth + c + t - 1;  // step 1's column of this pixel
+              vec3 cov;
+              flow[c] = combine(q, prior[k], measured[k], maskSum, cov);
+              if (lastStep) combined[c] = cov;
+            }
+          }
+          if (lastStep) {
+            [[unroll]] for (int b = 0; b < kBlock; ++b) {
+              if (x0 + b < w) {
+                const int index = r * w + x0 + b;
+                next[index] = flow[b];
+                if (p.writeCovariance != 0) covariance[index] = vec4(combined[b], 0.0);
+              }
+            }
+          } else {
+            // Replicate the edge columns over the band's columns outside the image.
+            const int x = x0 - kFused + t;  // image column of the band's column 0
+            [[unroll]] for (int c = 1; c < kWidth - 2; ++c)
+              if (c < width && x + c > w - 1) flow[c] = flow[c - 1];
+            [[unroll]] for (int c = kWidth - 4; c >= 0; --c)
+              if (c <= width - 2 && x + c < 0) flow[c] = flow[c + 1];
+            [[unroll]] for (int c = 0; c < kWidth - 2; ++c)
+              if (c < width) hood[hoodAt(t, 2, c)] = flow[c];
+          }
+        }
+      }
     }
-    nu /= maskSum;
-    nv /= maskSum;
-    precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
-    [[unroll]] for (int q = 0; q < 9; ++q) {
-      const float m = p.mask[q];
-      precise float du = hood[q].x - nu, dv = hood[q].y - nv;
-      nxx += (m * du) * du;
-      nxy += (m * du) * dv;
-      nyy += (m * dv) * dv;
-    }
-    nxx = nxx / maskSum + eps;
-    nxy = nxy / maskSum;
-    nyy = nyy / maskSum + eps;
-
-    precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-    precise float det = sxx * syy - sxy * sxy;
-    precise float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
-    precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
-    precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
-    const vec2 prior = ucc[index];
-    precise float du = nu - prior.x, dv = nv - prior.y;
-    precise float outU = prior.x + (g00 * du + g01 * dv);
-    precise float outV = prior.y + (g10 * du + g11 * dv);
-    next[index] = vec2(outU, outV);
-
-    precise float pxx = cxx - (g00 * cxx + g01 * cxy);
-    precise float pxy = cxy - (g00 * cxy + g01 * cyy);
-    precise float pyx = cxy - (g10 * cxx + g11 * cxy);
-    precise float pyy = cyy - (g10 * cxy + g11 * cyy);
-    precise float pxyS = 0.5 * (pxy + pyx);
-    covariance[index] = vec4(pxx, pxyS, pyy, 0.0);
   }
 }

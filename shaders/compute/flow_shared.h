@@ -7,12 +7,14 @@
 #ifdef __cplusplus
 #include <cmath>
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 namespace facsimile::flow::shader {
 using std::max;
+using std::min;
 using uint = uint32_t;
 using std::floor;
-using std::ldexp;
+#define FS_BITS_TO_FLOAT(bits) std::bit_cast<float>(static_cast<int32_t>(bits))
 #define FS_CONST constexpr
 #define FS_INLINE inline
 #define FS_PRECISE
@@ -20,26 +22,30 @@ using std::ldexp;
 #define FS_CONST const
 #define FS_INLINE
 #define FS_PRECISE precise
+#define FS_BITS_TO_FLOAT(bits) intBitsToFloat(bits)
 #endif
 
 // The per-pixel stages: workgroups of 16×4 invocations, one pixel each (on lavapipe
 // at 440×330, 16×4 measured ~15% faster than 16×16 and no slower than 8×8 or 32×2).
 FS_CONST uint kGroupX = 16;
 FS_CONST uint kGroupY = 4;
-// Stage 2: each invocation walks down a strip of this many rows (flow_propagate.comp).
-FS_CONST int kStripRows = 8;
+// Stage 2: each invocation owns kPropagateBlock columns by kPropagateRows rows and
+// runs up to kMaxFused Jacobi steps on them per dispatch (flow_propagate.comp).
+FS_CONST uint kPropagateGroupX = 8;
+FS_CONST uint kPropagateGroupY = 4;
+FS_CONST uint kPropagateBlock = 8;
+FS_CONST uint kPropagateRows = 32;
+FS_CONST int kMaxFused = 4;
 // Band-pass: each invocation walks this many pixels along its pass's axis.
 FS_CONST int kBandStrip = 16;
 
-// Stage 1: a workgroup of 16×4 invocations, each a vertical strip of 8 pixels, so
-// that a row of window sums serves all the strip's pixels (flow_correlate.comp).
-FS_CONST uint kCorrelateGroupX = 16;
+// Stage 1: each invocation owns a block of correlateBlock() pixels of a row and walks
+// down kCorrelateRows rows (flow_correlate.comp); workgroups of 8×4 invocations.
+FS_CONST uint kCorrelateGroupX = 8;
 FS_CONST uint kCorrelateGroupY = 4;
-FS_CONST uint kCorrelateStrip = 8;
-// Above any real SSD (49 px × (2·255)² ≈ 1.3e7): the running minimum's start.
+FS_CONST uint kCorrelateRows = 32;
+// Above any real SSD (49 px × (2·255)² ≈ 1.3e7): the minimum's start.
 FS_CONST float kHugeEnergy = 1e30;
-// exp(-30) ≈ 1e-13 of the best match's response: responses below are not summed.
-FS_CONST float kNegligibleExponent = 30.0;
 
 // Largest band-pass radius a push constant carries (weights[0..kMaxRadius]).
 FS_CONST int kMaxRadius = 7;
@@ -91,12 +97,12 @@ struct CorrelatePush {
   int hasPrior;  // add the prior flow (coarse-to-fine / warping) to the residual mean
 };
 
-// Stage 2, eq. 16-21, one Jacobi iteration.
+// Stage 2, eq. 16-21: the Jacobi steps of one dispatch.
 struct PropagatePush {
   int width;
   int height;
   float eps;
-  int passthrough;  // K = 0: U = Ucc and covariance Scc + ε·I, no propagation
+  int writeCovariance;  // the level's last step: also write the combined covariance
   float mask[9];  // Table 1, row-major, normalised by its own sum in the shader
 };
 
@@ -108,20 +114,25 @@ struct UpsamplePush {
   int dstHeight;
 };
 
+// Pixels per invocation of stage 1: the block's (2N+1)² energies are held in
+// registers, so wide searches take narrower blocks.
+FS_INLINE int correlateBlock(int search) { return (2 * search + 1) * (2 * search + 1) <= 25 ? 8 : 4; }
+
 // exp(x) for the responses of eq. 13, written once for both backends out of
-// operations IEEE rounds exactly (add, multiply, floor, ldexp; the C++ build and
-// `precise` forbid contraction), so the CPU and the GPU get the same bits. A libm or
-// GLSL exp may differ by an ulp, and at ill-conditioned pixels stage 2 and the
-// pyramid amplify that past 1e-3 px. Cody–Waite reduction x = m·ln2 + r with a split
-// ln2, then a degree-6 Taylor polynomial on |r| ≤ ln2/2 (error ≈ 1e-7, an ulp).
-// Arguments below -80 are taken as -80 (e^-80 ≈ 2e-35, still a normal float).
+// operations IEEE rounds exactly (add, multiply, floor; the C++ build and `precise`
+// forbid contraction), so the CPU and the GPU get the same bits. A libm or GLSL exp
+// may differ by an ulp, and at ill-conditioned pixels stage 2 and the pyramid
+// amplify that past 1e-3 px. Cody–Waite reduction x = m·ln2 + r with a split ln2,
+// then a degree-6 Taylor polynomial on |r| ≤ ln2/2 (error ≈ 1e-7, an ulp), then
+// p·2^m with 2^m built from its exponent bits (exact: |x| ≤ 80 keeps m within the
+// normal range, and ldexp costs lavapipe a dozen instructions more).
 FS_INLINE float flowExp(float x) {
-  FS_PRECISE float a = max(x, -80.0f);
+  FS_PRECISE float a = min(max(x, -80.0f), 80.0f);
   FS_PRECISE float m = floor(a * 1.44269504f + 0.5f);
   FS_PRECISE float r = (a - m * 0.693145751953125f) - m * 1.428606765330187e-6f;
   FS_PRECISE float p =
       1.0f + r * (1.0f + r * (0.5f + r * (0.16666667f + r * (0.041666668f + r * (0.008333334f + r * 0.0013888889f)))));
-  return ldexp(p, int(m));
+  return p * FS_BITS_TO_FLOAT((int(m) + 127) << 23);
 }
 
 #ifdef __cplusplus
@@ -130,4 +141,5 @@ FS_INLINE float flowExp(float x) {
 #undef FS_CONST
 #undef FS_INLINE
 #undef FS_PRECISE
+#undef FS_BITS_TO_FLOAT
 #endif
