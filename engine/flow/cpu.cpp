@@ -170,9 +170,7 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
 
 FlowField propagate(const Correlation& c, const FlowParams& params) {
   const int w = c.ucc.width, h = c.ucc.height;
-  const auto mask = propagationMask(params);
-  float maskSum = 0.0f;
-  for (float m : mask) maskSum += m;
+  const auto mask = propagationMask(params);  // sums to 1
   const float eps = params.eps;
 
   ImageF current = c.ucc;
@@ -196,8 +194,6 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
             nu += m * current.at(qx, qy, 0);
             nv += m * current.at(qx, qy, 1);
           }
-        nu /= maskSum;
-        nv /= maskSum;
         float nxx = 0.0f, nxy = 0.0f, nyy = 0.0f;
         for (int j = -1; j <= 1; ++j)
           for (int i = -1; i <= 1; ++i) {
@@ -208,16 +204,15 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
             nxy += (m * du) * dv;
             nyy += (m * dv) * dv;
           }
-        nxx = nxx / maskSum + eps;
-        nxy = nxy / maskSum;
-        nyy = nyy / maskSum + eps;
+        nxx += eps;
+        nyy += eps;
 
         // Eq. 21 in the form U = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), which equals
         // [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹ Ucc + Sn⁻¹ Un] with one 2×2 inverse instead of three.
         const float cxx = c.scc.at(x, y, 0) + eps, cxy = c.scc.at(x, y, 1), cyy = c.scc.at(x, y, 2) + eps;
         const float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-        const float det = sxx * syy - sxy * sxy;
-        const float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+        const float inverseDet = 1.0f / (sxx * syy - sxy * sxy);
+        const float ixx = syy * inverseDet, ixy = -sxy * inverseDet, iyy = sxx * inverseDet;
         // G = Scc (Scc + Sn)⁻¹
         const float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
         const float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;

@@ -50,7 +50,6 @@ void GpuFlow::allocate(int width, int height) {
                    "flow upload");
   readback_ = Buffer(*context_, (6 + 2 * kCovarianceChannels) * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                      vkg::MemoryUse::Readback, "flow readback");
-  scratch_ = makeStorage(*context_, pixels, "bandpass scratch");
   lowpass_ = makeStorage(*context_, pixels, "lowpass L1");
   warped_ = makeStorage(*context_, pixels, "warped bandpass2");
   ucc_ = makeStorage(*context_, 2 * pixels, "Ucc");
@@ -93,8 +92,8 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
       stages_.downsample(cmd, levels_[l - 1].gray1, level.gray1, levels_[l - 1].size, level.size);
       stages_.downsample(cmd, levels_[l - 1].gray2, level.gray2, levels_[l - 1].size, level.size);
     }
-    stages_.bandpass(cmd, level.gray1, scratch_, lowpass_, level.bp1, level.size, params_);
-    stages_.bandpass(cmd, level.gray2, scratch_, lowpass_, level.bp2, level.size, params_);
+    stages_.bandpass(cmd, level.gray1, lowpass_, level.bp1, level.size, params_);
+    stages_.bandpass(cmd, level.gray2, lowpass_, level.bp2, level.size, params_);
   }
   mark(cmd, Category::Bandpass);
 
@@ -198,11 +197,11 @@ ImageF StageRunner::download(const Buffer& buffer, int width, int height, int ch
 
 ImageF StageRunner::bandpass(const ImageF& gray, const FlowParams& params) {
   const Buffer in = upload(gray, "gray");
-  const Buffer scratch = storage(gray.pixels(), "scratch"), lowpass = storage(gray.pixels(), "lowpass");
+  const Buffer lowpass = storage(gray.pixels(), "lowpass");
   const Buffer out = storage(gray.pixels(), "bandpass");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
-  stages_.bandpass(cmd, in, scratch, lowpass, out, {gray.width, gray.height}, params);
+  stages_.bandpass(cmd, in, lowpass, out, {gray.width, gray.height}, params);
   submission_.submitAndWait();
   return download(out, gray.width, gray.height, 1);
 }

@@ -52,7 +52,7 @@ class GpuFlow {
   int width_ = 0, height_ = 0;
   std::vector<Level> levels_;
   Buffer upload_, readback_;
-  Buffer scratch_, lowpass_, warped_;
+  Buffer lowpass_, warped_;
   Buffer ucc_, scc_, covariance_;
   Buffer flowA_, flowB_, flowC_;  // ping-pong for eq. 21 and the upsampled prior
 };

@@ -17,14 +17,16 @@ uint32_t u(int v) { return static_cast<uint32_t>(v); }
 
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
-      downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush), kGroup),
+      downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush),
+                  {shader::kDownsampleGroupX, shader::kDownsampleGroupY, 1}),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
 
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
   auto& kernel = bandpass_[radius];
   if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush), kGroup,
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush),
+                                           vkg::WorkgroupSize{shader::kBandGroupX, shader::kBandGroupY, 1},
                                            std::vector<int32_t>{radius});
   return *kernel;
 }
@@ -47,34 +49,32 @@ const vkg::Kernel& GpuStages::propagateKernel(int steps) const {
   return *kernel;
 }
 
-void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
-                         const Buffer& out, LevelSize size, const FlowParams& params) const {
+void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out,
+                         LevelSize size, const FlowParams& params) const {
   shader::BandpassPush push{};
   push.width = size.width;
   push.height = size.height;
   const auto weights = gaussianWeights(params);
   std::copy(weights.begin(), weights.end(), push.weights);
-
-  auto pass = [&](const Buffer& src, const Buffer& dst, int direction, const Buffer* minuend) {
-    push.direction = direction;
-    push.subtract = minuend ? 1 : 0;
-    // One invocation per strip of kBandStrip pixels along the pass's axis.
-    auto strips = [](int length) { return u((length + shader::kBandStrip - 1) / shader::kBandStrip); };
-    const uint32_t tx = direction == 0 ? strips(size.width) : u(size.width);
-    const uint32_t ty = direction == 0 ? u(size.height) : strips(size.height);
-    bandpassKernel(params.radius).dispatch(cmd, {&src, &dst, minuend ? minuend : &src}, push, tx, ty);
-    vkg::computeBarrier(cmd);
-  };
-  pass(gray, scratch, 0, nullptr);
-  pass(scratch, lowpass, 1, nullptr);
-  pass(lowpass, scratch, 0, nullptr);
-  pass(scratch, out, 1, &lowpass);
+  // One invocation per block of kBandBlock columns by kBandRows rows.
+  const uint32_t columns = (u(size.width) + shader::kBandBlock - 1) / shader::kBandBlock;
+  const uint32_t strips = (u(size.height) + shader::kBandRows - 1) / shader::kBandRows;
+  const auto& kernel = bandpassKernel(params.radius);
+  push.subtract = 0;
+  kernel.dispatch(cmd, {&gray, &lowpass, &gray}, push, columns, strips);  // L1 = G*I
+  vkg::computeBarrier(cmd);
+  push.subtract = 1;
+  kernel.dispatch(cmd, {&lowpass, &out, &lowpass}, push, columns, strips);  // BP = L1 - G*L1
+  vkg::computeBarrier(cmd);
 }
 
 void GpuStages::downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                            LevelSize dstSize) const {
   const shader::DownsamplePush push{srcSize.width, srcSize.height, dstSize.width, dstSize.height};
-  downsample_.dispatch(cmd, {&src, &dst}, push, u(dstSize.width), u(dstSize.height));
+  // One invocation per block of kDownsampleBlock by kDownsampleRows output pixels.
+  const uint32_t columns = (u(dstSize.width) + shader::kDownsampleBlock - 1) / shader::kDownsampleBlock;
+  const uint32_t strips = (u(dstSize.height) + shader::kDownsampleRows - 1) / shader::kDownsampleRows;
+  downsample_.dispatch(cmd, {&src, &dst}, push, columns, strips);
   vkg::computeBarrier(cmd);
 }
 

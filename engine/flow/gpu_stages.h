@@ -34,8 +34,8 @@ class GpuStages {
     for (int steps = 0; steps <= shader::kMaxFused; ++steps) propagateKernel(steps);
   }
 
-  // BP = G*I - G*(G*I) in four passes through `scratch` and `lowpass` (L1).
-  void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& scratch, const Buffer& lowpass,
+  // BP = G*I - G*(G*I) in two dispatches, G*I kept in `lowpass` (L1).
+  void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass,
                 const Buffer& out, LevelSize size, const FlowParams& params) const;
   void downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                   LevelSize dstSize) const;

@@ -79,7 +79,8 @@ std::string responseName(Response response);
 
 // K at pyramid level `level` (0 = full resolution).
 int iterationsAt(const FlowParams& params, int level);
-// The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre.
+// The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre, normalised to
+// sum 1 (the weights of eq. 16-17's weighted mean and covariance).
 std::array<float, 9> propagationMask(const FlowParams& params);
 // Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the
 // self-energy of Response::Relative so that a flat, textureless window gets a flat

@@ -1,16 +1,20 @@
 #version 450
-// Band-pass, one separable Gaussian pass (paper §4.2.1; DESIGN §1):
-// out = G*src along one axis, or minuend - G*src for the final difference BP = L1 - L2.
-// Mirrors flow::cpu::bandpassPass; `precise` keeps the CPU's rounding order.
+// Band-pass, one separable Gaussian low-pass in both directions (paper §4.2.1;
+// DESIGN §1): out = G*src, or minuend - G*src for the final difference
+// BP = L1 - L2. G*src is the pass along rows, then the pass along columns of its
+// result, each summed over the taps -r..r in order, exactly as flow::cpu::bandpassPass
+// does it twice (`precise` keeps the CPU's rounding order).
 //
-// Speed: each invocation walks a strip of kBandStrip pixels along the pass's axis with
-// the 2r+1 taps in registers, reading one new pixel per step instead of 2r+1 (on
-// lavapipe every storage-buffer read is a per-lane gather).
+// Speed: lavapipe turns each buffer access into a loop over the SIMD lanes, so both
+// passes run in one dispatch and the row pass's results never leave registers. An
+// invocation owns kBandBlock columns by kBandRows rows and sweeps down them: each
+// step reads one new source row (kBandBlock + 2r values), blurs it along the row,
+// and sums the last 2r+1 blurred rows down the column.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
 
-layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
+layout(local_size_x = kBandGroupX, local_size_y = kBandGroupY) in;
 layout(std430, binding = 0) readonly buffer Src { float src[]; };
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
 layout(std430, binding = 2) readonly buffer Minuend { float minuend[]; };
@@ -18,31 +22,47 @@ layout(push_constant) uniform Push { BandpassPush p; };
 // The radius (FlowParams::radius) as a specialisation constant: the taps unroll.
 layout(constant_id = 0) const int kRadius = 3;
 const int kTaps = 2 * kRadius + 1;
+const int kBlock = int(kBandBlock);
+
+// The row pass's results for the last kTaps rows, oldest first.
+float blurred[kTaps * kBlock];
+
+// The row pass over row y (clamped) for the block's columns, into the newest slot.
+void blurRow(int x0, int y) {
+  const int w = p.width;
+  const int row = clamp(y, 0, p.height - 1) * w;
+  float taps[kBlock + 2 * kRadius];
+  [[unroll]] for (int c = 0; c < kBlock + 2 * kRadius; ++c) taps[c] = src[row + clamp(x0 - kRadius + c, 0, w - 1)];
+  [[unroll]] for (int b = 0; b < kBlock; ++b) {
+    precise float sum = 0.0;
+    [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * taps[b + t];
+    blurred[(kTaps - 1) * kBlock + b] = sum;
+  }
+}
 
 void main() {
   const int w = p.width, h = p.height;
-  const bool alongRows = p.direction == 0;
-  // Along rows: invocation (strip, y) covers x = strip·kBandStrip …; along columns: (x, strip).
-  const int strip = int(alongRows ? gl_GlobalInvocationID.x : gl_GlobalInvocationID.y);
-  const int across = int(alongRows ? gl_GlobalInvocationID.y : gl_GlobalInvocationID.x);
-  const int length = alongRows ? w : h;
-  if (across >= (alongRows ? h : w) || strip * kBandStrip >= length) return;
-  const int start = strip * kBandStrip;
-  // Pixel i along the axis, replicate border.
-#define AT(i) src[alongRows ? across * w + clamp(i, 0, w - 1) : clamp(i, 0, h - 1) * w + across]
+  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
+  const int y0 = int(gl_GlobalInvocationID.y) * int(kBandRows);
+  if (x0 >= w || y0 >= h) return;
+  const int yEnd = min(y0 + int(kBandRows), h);
 
-  float taps[kTaps];
-  [[unroll]] for (int t = 1; t < kTaps; ++t) taps[t] = AT(start - kRadius + t - 1);
-  [[unroll]] for (int s = 0; s < kBandStrip; ++s) {
-    const int at = start + s;
-    if (at >= length) return;
-    [[unroll]] for (int t = 0; t + 1 < kTaps; ++t) taps[t] = taps[t + 1];
-    taps[kTaps - 1] = AT(at + kRadius);
-    precise float sum = 0.0;
-    [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * taps[t];
-    const int index = alongRows ? across * w + at : at * w + across;
-    precise float result = p.subtract != 0 ? minuend[index] - sum : sum;
-    dst[index] = result;
+  // Rows y0-r .. y0+r-1 into slots 0..kTaps-2; each step adds row y+r as the newest.
+  [[unroll]] for (int t = 1; t < kTaps; ++t) {
+    blurRow(x0, y0 - kRadius + t - 1);
+    [[unroll]] for (int i = 0; i < (kTaps - 1) * kBlock; ++i) blurred[i] = blurred[i + kBlock];
   }
-#undef AT
+  for (int y = y0; y < yEnd; ++y) {
+    blurRow(x0, y + kRadius);
+    [[unroll]] for (int b = 0; b < kBlock; ++b) {
+      precise float sum = 0.0;
+      [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * blurred[t * kBlock + b];
+      if (x0 + b < w) {
+        const int index = y * w + x0 + b;
+        precise float result = p.subtract != 0 ? minuend[index] - sum : sum;
+        dst[index] = result;
+      }
+    }
+    [[unroll]] for (int i = 0; i < (kTaps - 1) * kBlock; ++i) blurred[i] = blurred[i + kBlock];
+  }
 }

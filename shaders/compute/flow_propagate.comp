@@ -13,7 +13,9 @@
 // them once. Step t is computed one row behind step t-1 (a wavefront), from the
 // three rows of step t-1 it holds in registers, over a band of columns that
 // narrows by one on each side per step. So kFused steps read the flow once and
-// write it once, at the price of recomputing the narrowing halo.
+// write it once, at the price of recomputing the narrowing halo. The rows live in
+// rings of three slots, and the sweep is unrolled by three so that every slot
+// index is a constant: shifting the rows instead cost three quarters of the time.
 //
 // Borders replicate, as on the CPU: step 0 reads clamped rows and columns; a later
 // step's values left of column 0 or right of column w-1 are overwritten by the edge
@@ -36,27 +38,29 @@ layout(constant_id = 0) const int kFused = 1;
 const int kBlock = int(kPropagateBlock);
 const int kSteps = kFused > 0 ? kFused : 1;  // array sizes must be positive
 const int kWidth = kBlock + 2 * kSteps;  // step 0's columns
-// hood[t]: rows r-1, r, r+1 of step t (t < kFused), kWidth columns each, column c
-// being image column x0 - kFused + t + c (step t's band is kWidth - 2t wide).
-vec2 hood[kSteps * 3 * kWidth];
-// What step t (1..kFused) needs at its own row: Ucc and Scc + ε·I, for the columns
-// of step 1's band (image x0 - kFused + 1 + c). measured[t-1] is the row step t
-// computes now; each sweep step loads step 1's row and ages the others by one.
-vec2 prior[kSteps * kWidth];
-vec3 measured[kSteps * kWidth];
+const int kRing = 3;
+// hood: the last three rows of each step t < kFused, kWidth columns each, column c
+// being image column x0 - kFused + t + c (step t's band is kWidth - 2t wide). All
+// steps put the row they compute at sweep row r0 into the same slot, r0's phase.
+vec2 hood[kSteps * kRing * kWidth];
+// Ucc and Scc + ε·I for the columns of step 1's band (image x0 - kFused + 1 + c):
+// loaded for step 1's row, then used by step t (t-1) sweep rows later.
+vec2 prior[kRing * kWidth];
+vec3 measured[kRing * kWidth];
 
-int hoodAt(int step, int row, int column) { return (step * 3 + row) * kWidth + column; }
+int hoodAt(int step, int slot, int column) { return (step * kRing + slot) * kWidth + column; }
+// The slot of the row `back` rows above the one in slot `phase`.
+int slotAbove(int phase, int back) { return (phase - back + 2 * kRing) % kRing; }
 
-// Eq. 16-21 at one pixel from its 3×3 neighbourhood q[0..8] (row-major).
-vec2 combine(vec2 q[9], vec2 u, vec3 c, float maskSum, out vec3 combined) {
+// Eq. 16-21 at one pixel from its 3×3 neighbourhood q[0..8] (row-major); the
+// mask sums to 1 (flow::propagationMask).
+vec2 combine(vec2 q[9], vec2 u, vec3 c, out vec3 combined) {
   const float eps = p.eps;
   precise float nu = 0.0, nv = 0.0;
   [[unroll]] for (int k = 0; k < 9; ++k) {
     nu += p.mask[k] * q[k].x;
     nv += p.mask[k] * q[k].y;
   }
-  nu /= maskSum;
-  nv /= maskSum;
   precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
   [[unroll]] for (int k = 0; k < 9; ++k) {
     const float m = p.mask[k];
@@ -65,14 +69,13 @@ vec2 combine(vec2 q[9], vec2 u, vec3 c, float maskSum, out vec3 combined) {
     nxy += (m * du) * dv;
     nyy += (m * dv) * dv;
   }
-  nxx = nxx / maskSum + eps;
-  nxy = nxy / maskSum;
-  nyy = nyy / maskSum + eps;
+  nxx += eps;
+  nyy += eps;
 
   const float cxx = c.x, cxy = c.y, cyy = c.z;
   precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-  precise float det = sxx * syy - sxy * sxy;
-  precise float ixx = syy / det, ixy = -sxy / det, iyy = sxx / det;
+  precise float inverseDet = 1.0 / (sxx * syy - sxy * sxy);
+  precise float ixx = syy * inverseDet, ixy = -sxy * inverseDet, iyy = sxx * inverseDet;
   precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
   precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;
   precise float du = nu - u.x, dv = nv - u.y;
@@ -95,6 +98,84 @@ vec3 loadMeasured(int index) {
   return vec3(cxx, s.y, cyy);
 }
 
+// One row of the sweep: step 0 reads row r0, step t computes row r0 - t. `phase`
+// is a constant at each call, so every slot index below is one.
+void sweepRow(const int phase, const int r0, const int x0, const int y0) {
+  const int w = p.width, h = p.height;
+  // Step 0: row r0 of the current flow, clamped (beyond h-1 it repeats row h-1).
+  {
+    const int row = min(r0, h - 1) * w;
+    [[unroll]] for (int c = 0; c < kWidth; ++c)
+      hood[hoodAt(0, phase, c)] = current[row + clamp(x0 - kFused + c, 0, w - 1)];
+  }
+  // Step 1's row r0 - 1: its Ucc and Scc + ε·I.
+  if (r0 >= 1) {
+    const int row = min(r0 - 1, h - 1) * w;
+    [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
+      const int index = row + clamp(x0 - kFused + 1 + c, 0, w - 1);
+      prior[phase * kWidth + c] = ucc[index];
+      measured[phase * kWidth + c] = loadMeasured(index);
+    }
+  }
+
+  // Every loop bound below is a constant, never one that depends on an outer
+  // loop's counter, and no loop breaks: otherwise NIR keeps the loop, every index
+  // into the arrays is computed at run time and the arrays leave registers.
+  [[unroll]] for (int t = 1; t <= kFused; ++t) {
+    const bool lastStep = t == kFused;
+    const int r = r0 - t;  // the row step t computes now
+    // Step t's first row: row 0 at the image's top, else the strip's top less the
+    // rows the steps after it need; the last step writes the strip's rows only.
+    const int first = lastStep ? y0 : y0 == 0 ? 0 : y0 - kFused + t;
+    const int width = kWidth - 2 * t;  // step t's band
+    const int below = phase, centre = slotAbove(phase, 1), above = slotAbove(phase, 2);
+    if (r >= first) {
+      if (!lastStep && r > h - 1) {
+        // Below the image: a copy of row h-1.
+        [[unroll]] for (int c = 0; c < kWidth; ++c) hood[hoodAt(t, phase, c)] = hood[hoodAt(t, centre, c)];
+      } else {
+        // Step t-1's rows r-1, r, r+1; row 0 stands in for row -1 (a select: a
+        // computed array index would also move the array out of registers).
+        const bool atTop = r == 0;
+        const int constants = slotAbove(phase, t - 1) * kWidth + t - 1;  // step 1's column 0
+        vec3 combined[kWidth];
+        vec2 flow[kWidth];
+        [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
+          if (c < width) {
+            vec2 q[9];
+            [[unroll]] for (int i = 0; i < 3; ++i) {
+              q[i] = atTop ? hood[hoodAt(t - 1, centre, c + i)] : hood[hoodAt(t - 1, above, c + i)];
+              q[3 + i] = hood[hoodAt(t - 1, centre, c + i)];
+              q[6 + i] = hood[hoodAt(t - 1, below, c + i)];
+            }
+            vec3 cov;
+            flow[c] = combine(q, prior[constants + c], measured[constants + c], cov);
+            if (lastStep) combined[c] = cov;
+          }
+        }
+        if (lastStep) {
+          [[unroll]] for (int b = 0; b < kBlock; ++b) {
+            if (x0 + b < w) {
+              const int index = r * w + x0 + b;
+              next[index] = flow[b];
+              if (p.writeCovariance != 0) covariance[index] = vec4(combined[b], 0.0);
+            }
+          }
+        } else {
+          // Replicate the edge columns over the band's columns outside the image.
+          const int x = x0 - kFused + t;  // image column of the band's column 0
+          [[unroll]] for (int c = 1; c < kWidth - 2; ++c)
+            if (c < width && x + c > w - 1) flow[c] = flow[c - 1];
+          [[unroll]] for (int c = kWidth - 4; c >= 0; --c)
+            if (c <= width - 2 && x + c < 0) flow[c] = flow[c + 1];
+          [[unroll]] for (int c = 0; c < kWidth - 2; ++c)
+            if (c < width) hood[hoodAt(t, phase, c)] = flow[c];
+        }
+      }
+    }
+  }
+}
+
 void main() {
   const int w = p.width, h = p.height;
   const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
@@ -114,93 +195,13 @@ void main() {
     return;
   }
 
-  precise float maskSum = 0.0;
-  [[unroll]] for (int k = 0; k < 9; ++k) maskSum += p.mask[k];
-
-  // Step t's first row: the strip's top less the rows the steps after it need, or
-  // row 0 at the image's top. Step 0 starts kFused rows above the strip.
+  // Step 0 starts kFused rows above the strip (or at row 0); the sweep ends when
+  // the last step reaches the strip's last row.
   const int top = max(y0 - kFused, 0);
-  const int last = yEnd - 1 + kFused;  // the sweep row at which step kFused writes yEnd-1
-  for (int r0 = top; r0 <= last; ++r0) {
-    // Step 0: row r0 of the current flow, clamped (beyond h-1 it repeats row h-1).
-    [[unroll]] for (int t = 0; t < 2 * kWidth; ++t) hood[hoodAt(0, 0, 0) + t] = hood[hoodAt(0, 1, 0) + t];
-    {
-      const int row = min(r0, h - 1) * w;
-      [[unroll]] for (int c = 0; c < kWidth; ++c)
-        hood[hoodAt(0, 2, c)] = current[row + clamp(x0 - kFused + c, 0, w - 1)];
-    }
-    // Step 1's row r0 - 1: its Ucc and Scc + ε·I; older rows move one step deeper.
-    [[unroll]] for (int t = kSteps - 1; t > 0; --t) {
-      [[unroll]] for (int c = 0; c < kWidth; ++c) {
-        prior[t * kWidth + c] = prior[(t - 1) * kWidth + c];
-        measured[t * kWidth + c] = measured[(t - 1) * kWidth + c];
-      }
-    }
-    if (r0 >= 1) {
-      const int row = min(r0 - 1, h - 1) * w;
-      [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
-        const int index = row + clamp(x0 - kFused + 1 + c, 0, w - 1);
-        prior[c] = ucc[index];
-        measured[c] = loadMeasured(index);
-      }
-    }
-
-    // Every loop bound below is a constant, never one that depends on an outer
-    // loop's counter, and no loop breaks: otherwise NIR keeps the loop, every index
-    // into the arrays is computed at run time and the arrays leave registers.
-    [[unroll]] for (int t = 1; t <= kFused; ++t) {
-      const bool lastStep = t == kFused;
-      const int r = r0 - t;  // the row step t computes now
-      // Step t's first row: row 0 at the image's top, else the strip's top less the
-      // rows the steps after it need; the last step writes the strip's rows only.
-      const int first = lastStep ? y0 : y0 == 0 ? 0 : y0 - kFused + t;
-      const int width = kWidth - 2 * t;  // step t's band
-      if (r >= first) {
-        if (!lastStep)
-          [[unroll]] for (int i = 0; i < 2 * kWidth; ++i) hood[hoodAt(t, 0, 0) + i] = hood[hoodAt(t, 1, 0) + i];
-        if (!lastStep && r > h - 1) {
-          // Below the image: a copy of row h-1.
-          [[unroll]] for (int c = 0; c < kWidth; ++c) hood[hoodAt(t, 2, c)] = hood[hoodAt(t, 1, c)];
-        } else {
-          // Step t-1's rows r-1, r, r+1; row 0 stands in for row -1 (a select: a
-          // computed array index would also move the array out of registers).
-          const bool atTop = r == 0;
-          vec3 combined[kWidth];
-          vec2 flow[kWidth];
-          [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
-            if (c < width) {
-              vec2 q[9];
-              [[unroll]] for (int i = 0; i < 3; ++i) {
-                q[i] = atTop ? hood[hoodAt(t - 1, 1, c + i)] : hood[hoodAt(t - 1, 0, c + i)];
-                q[3 + i] = hood[hoodAt(t - 1, 1, c + i)];
-                q[6 + i] = hood[hoodAt(t - 1, 2, c + i)];
-              }
-              const int k = (t - 1) * kWidth + c + t - 1;  // step 1's column of this pixel
-              vec3 cov;
-              flow[c] = combine(q, prior[k], measured[k], maskSum, cov);
-              if (lastStep) combined[c] = cov;
-            }
-          }
-          if (lastStep) {
-            [[unroll]] for (int b = 0; b < kBlock; ++b) {
-              if (x0 + b < w) {
-                const int index = r * w + x0 + b;
-                next[index] = flow[b];
-                if (p.writeCovariance != 0) covariance[index] = vec4(combined[b], 0.0);
-              }
-            }
-          } else {
-            // Replicate the edge columns over the band's columns outside the image.
-            const int x = x0 - kFused + t;  // image column of the band's column 0
-            [[unroll]] for (int c = 1; c < kWidth - 2; ++c)
-              if (c < width && x + c > w - 1) flow[c] = flow[c - 1];
-            [[unroll]] for (int c = kWidth - 4; c >= 0; --c)
-              if (c <= width - 2 && x + c < 0) flow[c] = flow[c + 1];
-            [[unroll]] for (int c = 0; c < kWidth - 2; ++c)
-              if (c < width) hood[hoodAt(t, 2, c)] = flow[c];
-          }
-        }
-      }
-    }
+  const int last = yEnd - 1 + kFused;
+  for (int r0 = top; r0 <= last; r0 += kRing) {
+    sweepRow(0, r0, x0, y0);
+    if (r0 + 1 <= last) sweepRow(1, r0 + 1, x0, y0);
+    if (r0 + 2 <= last) sweepRow(2, r0 + 2, x0, y0);
   }
 }

@@ -32,13 +32,23 @@ FS_CONST uint kGroupY = 4;
 // Stage 2: each invocation owns kPropagateBlock columns by kPropagateRows rows and
 // runs up to kMaxFused Jacobi steps on them per dispatch (flow_propagate.comp).
 FS_CONST uint kPropagateGroupX = 8;
-FS_CONST uint kPropagateGroupY = 4;
-FS_CONST uint kPropagateBlock = 8;
-FS_CONST uint kPropagateRows = 32;
-FS_CONST int kMaxFused = 4;
-// Band-pass: each invocation walks this many pixels along its pass's axis.
-FS_CONST int kBandStrip = 16;
+FS_CONST uint kPropagateGroupY = 1;
+FS_CONST uint kPropagateBlock = 16;
+FS_CONST uint kPropagateRows = 64;
+FS_CONST int kMaxFused = 3;
+// Band-pass: each invocation owns kBandBlock columns by kBandRows rows
+// (flow_bandpass.comp).
+FS_CONST uint kBandGroupX = 8;
+FS_CONST uint kBandGroupY = 1;
+FS_CONST uint kBandBlock = 16;
+FS_CONST uint kBandRows = 64;
 
+// Pyramid: each invocation owns kDownsampleBlock output columns by kDownsampleRows
+// output rows (flow_downsample.comp).
+FS_CONST uint kDownsampleGroupX = 8;
+FS_CONST uint kDownsampleGroupY = 1;
+FS_CONST uint kDownsampleBlock = 8;
+FS_CONST uint kDownsampleRows = 32;
 // Stage 1: each invocation owns a block of correlateBlock() pixels of a row and walks
 // down kCorrelateRows rows (flow_correlate.comp); workgroups of 8×4 invocations.
 FS_CONST uint kCorrelateGroupX = 8;
@@ -62,12 +72,11 @@ FS_CONST int kResponseFixed = 0;
 FS_CONST int kResponseSingh = 1;
 FS_CONST int kResponseRelative = 2;
 
-// One separable Gaussian pass: out = blur(src) along `direction`, or, with
-// `subtract`, out = minuend - blur(src) (the band-pass difference of eq. §4.2.1).
+// One Gaussian low-pass, along rows then columns: out = G*src, or, with
+// `subtract`, out = minuend - G*src (the band-pass difference of §4.2.1).
 struct BandpassPush {
   int width;
   int height;
-  int direction;  // 0: along rows (x), 1: along columns (y)
   int subtract;
   float weights[8];  // weights[|i|], i = -radius..radius
 };
@@ -103,7 +112,7 @@ struct PropagatePush {
   int height;
   float eps;
   int writeCovariance;  // the level's last step: also write the combined covariance
-  float mask[9];  // Table 1, row-major, normalised by its own sum in the shader
+  float mask[9];  // Table 1, row-major, summing to 1
 };
 
 // Coarse flow → fine flow: bilinear at (x/2, y/2), times 2.

@@ -48,6 +48,7 @@ TEST(FlowParams, OverridesReachEveryField) {
   EXPECT_EQ(p.levels, 2);
   EXPECT_EQ(p.warps, 3);
   EXPECT_FLOAT_EQ(propagationMask(p)[4], 0.0f);
+  EXPECT_FLOAT_EQ(propagationMask(p)[1], 2.0f / 12.0f);  // still sums to 1
 }
 
 TEST(FlowParams, BadOverridesAreRefusedByName) {
