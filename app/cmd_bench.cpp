@@ -88,12 +88,13 @@ void runFlowBench(const BenchCommand& c) {
   for (const std::string name : {"paper", "facsimile"}) {
     const flow::FlowParams params = flow::preset(name);
     flow::gpu::GpuFlow gpu(*context, params);
-    gpu.compute(a, b);  // warm-up
+    flow::FlowField out;  // reused, as a video loop would
+    gpu.compute(a, b, out);  // warm-up
     const flow::StageTimes g = medianStages(c.repeat, [&] {
-      gpu.compute(a, b);
+      gpu.compute(a, b, out);
       return gpu.lastTimes();
     });
-    const double gpuWall = medianMs(c.repeat, [&] { gpu.compute(a, b); });
+    const double gpuWall = medianMs(c.repeat, [&] { gpu.compute(a, b, out); });
     auto row = [&](const char* backend, const flow::StageTimes& t, double wall) {
       std::printf("%-10s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %9.2f\n", name.c_str(), backend, t.bandpass,
                   t.correlation, t.propagation, t.transfer, wall, wall / disMs, wall / farnebackMs);

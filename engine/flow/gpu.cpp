@@ -69,6 +69,12 @@ void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
 }
 
 FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* trace) {
+  FlowField result;
+  compute(gray1, gray2, result, trace);
+  return result;
+}
+
+void GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowField& result, FlowTrace* trace) {
   checkFramePair(gray1, gray2, params_);
   allocate(gray1.width, gray1.height);
   const size_t pixels = gray1.pixels();
@@ -139,7 +145,11 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
   submission_.submitAndWait();
 
   const int w = gray1.width, h = gray1.height;
-  FlowField result{ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)};
+  auto reuse = [&](ImageF& image, int channels) {
+    if (image.width != w || image.height != h || image.channels != channels) image = ImageF(w, h, channels);
+  };
+  reuse(result.flow, 2);
+  reuse(result.covariance, kCovarianceChannels);
   readback_.read(result.flow.data.data(), 2 * plane, 0);
   readback_.read(result.covariance.data.data(), kC * plane, covarianceAt * plane);
   if (trace) {
@@ -163,7 +173,6 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
     }
     times_.valid = true;
   }
-  return result;
 }
 
 // --- StageRunner -------------------------------------------------------------------

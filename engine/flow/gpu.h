@@ -24,6 +24,9 @@ class GpuFlow {
 
   // Flow from gray1 to gray2 (0..255 grey, same size); fills `trace` if given.
   FlowField compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* trace = nullptr);
+  // The same into `result`, whose images are reused when they already have the
+  // frame's size: a video loop then allocates (and page-faults) nothing per frame.
+  void compute(const ImageF& gray1, const ImageF& gray2, FlowField& result, FlowTrace* trace = nullptr);
 
   // GPU time of the last compute() by stage, from device timestamps (valid = false
   // where the queue has none).

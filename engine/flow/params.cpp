@@ -31,8 +31,11 @@ FlowParams paperPreset() { return FlowParams{}; }
 //  - levels: the pyramid lets a small search follow large motions; 4 levels with
 //    N = 2 follow 2·(1+2+4+8) = 30 px, and a smaller search offers fewer false
 //    matches than N = 4 (3 levels, N = 4: 0.253 px; N = 3: 0.223; 4 levels, N = 2: 0.211).
-//  - iterations 40 at every level: propagation is what fills weakly textured skin
-//    (10: 0.354 px; 10 at full resolution and 40 above: 0.299; 20 above: 0.271).
+//  - propagation is what fills weakly textured skin, and it is most of the time:
+//    40 iterations at every level gave 0.161 px in 57 ms of stage 2 on lavapipe,
+//    against Farnebäck's ~40 ms for the whole flow. 6 at full resolution and 18
+//    above (multiples of the 3 steps one dispatch fuses) keep 0.229 px in 17 ms
+//    (10/10: 0.244 px, 20 ms; 5/25: 0.219, 20 ms; 10/40: 0.189, 30 ms).
 //  - kappa 2.5, σ = 1.5 (radius 5): once the search is small the response can be
 //    softer (kappa 4: 0.211 → 2: 0.159) and the band narrower (σ 2 → 1.5: 0.140).
 //  - warps 1: re-warping at the same level re-used noisy flow and made it worse
@@ -48,7 +51,8 @@ FlowParams facsimilePreset() {
   p.n = 3;
   p.N = 2;
   p.levels = 4;
-  p.iterations = 40;
+  p.iterations = 6;
+  p.coarseIterations = 18;
   return p;
 }
 
