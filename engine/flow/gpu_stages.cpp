@@ -1,6 +1,7 @@
 #include "flow/gpu_stages.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "flow/shader_limits.h"
 #include "gpu/buffer.h"
@@ -13,7 +14,24 @@ namespace vkg = ::facsimile::gpu;
 namespace {
 constexpr vkg::WorkgroupSize kGroup{shader::kGroupX, shader::kGroupY, 1};
 uint32_t u(int v) { return static_cast<uint32_t>(v); }
+
+// How K Jacobi steps split into dispatches: kMaxFused each, the remainder last
+// (K = 0: one pass-through dispatch, 0 steps).
+std::vector<int> dispatchSteps(int iterations) {
+  std::vector<int> steps;
+  for (int done = 0; done < iterations; done += steps.back())
+    steps.push_back(std::min(iterations - done, shader::kMaxFused));
+  if (steps.empty()) steps.push_back(0);
+  return steps;
+}
 }  // namespace
+
+void GpuStages::prepare(const FlowParams& params) const {
+  correlateKernel(params.n, params.N);
+  bandpassKernel(params.radius);
+  for (int level = 0; level < std::min(params.levels, 2); ++level)
+    for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps);
+}
 
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
@@ -123,17 +141,12 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
     propagateKernel(steps).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, columns, strips);
     vkg::computeBarrier(cmd);
   };
-  if (iterations == 0) {
-    dispatch(0, ucc, a, true);
-    return a;
-  }
   // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.
+  const std::vector<int> chunks = dispatchSteps(iterations);
   const Buffer* current = &ucc;
-  for (int done = 0; done < iterations;) {
-    const int steps = std::min(iterations - done, shader::kMaxFused);
+  for (size_t i = 0; i < chunks.size(); ++i) {
     const Buffer* next = current == &a ? &b : &a;
-    done += steps;
-    dispatch(steps, *current, *next, done == iterations);
+    dispatch(chunks[i], *current, *next, i + 1 == chunks.size());
     current = next;
   }
   return *current;

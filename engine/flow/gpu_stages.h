@@ -11,7 +11,6 @@
 
 #include "flow/params.h"
 #include "flow/pyramid.h"
-#include "flow/shader_limits.h"
 #include "gpu/kernel.h"
 
 namespace facsimile::gpu {
@@ -28,11 +27,7 @@ class GpuStages {
   explicit GpuStages(const ::facsimile::gpu::Context& context);
 
   // Builds the kernels `params` needs now rather than on first record.
-  void prepare(const FlowParams& params) const {
-    correlateKernel(params.n, params.N);
-    bandpassKernel(params.radius);
-    for (int steps = 0; steps <= shader::kMaxFused; ++steps) propagateKernel(steps);
-  }
+  void prepare(const FlowParams& params) const;
 
   // BP = G*I - G*(G*I) in two dispatches, G*I kept in `lowpass` (L1).
   void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass,

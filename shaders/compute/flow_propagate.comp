@@ -13,9 +13,10 @@
 // them once. Step t is computed one row behind step t-1 (a wavefront), from the
 // three rows of step t-1 it holds in registers, over a band of columns that
 // narrows by one on each side per step. So kFused steps read the flow once and
-// write it once, at the price of recomputing the narrowing halo. The rows live in
-// rings of three slots, and the sweep is unrolled by three so that every slot
-// index is a constant: shifting the rows instead cost three quarters of the time.
+// write it once, at the price of recomputing the narrowing halo (3 steps measured
+// fastest: 2 read too much, 5 or 6 spill too many registers). The rows live in rings
+// of three slots, and the sweep is unrolled by three so that every slot index is a
+// constant (shifting the rows down each step instead measured ~12% slower).
 //
 // Borders replicate, as on the CPU: step 0 reads clamped rows and columns; a later
 // step's values left of column 0 or right of column w-1 are overwritten by the edge

@@ -57,22 +57,27 @@ std::vector<Image> images() {
 
 TEST(FlowAccuracy, FacsimilePresetFollowsKnownMotions) {
   const FlowParams params = preset("facsimile");
-  double sum = 0.0;
+  const FlowParams paper = preset("paper");
+  double sum = 0.0, paperSum = 0.0;
   int count = 0;
-  std::printf("%-16s %-26s %9s %9s\n", "image", "motion", "EPE", "DIS med");
+  // The paper preset's EPE is printed beside, measured as it is (not bounded here).
+  std::printf("%-16s %-26s %9s %9s %9s\n", "image", "motion", "EPE", "DIS med", "paper");
   for (const auto& image : images()) {
     for (const auto& c : cases()) {
       const WarpedPair pair = warpPair(image.gray, c.motion);
       const FlowField result = cpu::computeFlow(pair.frame1, pair.frame2, params);
       const double epe = meanEndpointError(result.flow, pair.truth, kBorder);
       const double dis = meanEndpointError(peers::disMedium(pair.frame1, pair.frame2), pair.truth, kBorder);
-      std::printf("%-16s %-26s %9.3f %9.3f\n", image.name.c_str(), c.name.c_str(), epe, dis);
+      const double paperEpe =
+          meanEndpointError(cpu::computeFlow(pair.frame1, pair.frame2, paper).flow, pair.truth, kBorder);
+      std::printf("%-16s %-26s %9.3f %9.3f %9.3f\n", image.name.c_str(), c.name.c_str(), epe, dis, paperEpe);
+      paperSum += paperEpe;
       EXPECT_LE(epe, c.bound) << image.name << ", " << c.name;
       sum += epe;
       ++count;
     }
   }
-  std::printf("mean EPE %.3f over %d cases\n", sum / count, count);
+  std::printf("mean EPE %.3f over %d cases (paper preset: %.3f)\n", sum / count, count, paperSum / count);
   // The target is 0.25 px; measured 0.229 (OpenCV DIS medium: 0.11 on the same pairs).
   EXPECT_LE(sum / count, 0.25);
 }
