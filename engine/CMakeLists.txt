@@ -31,3 +31,11 @@ add_library(facsimile_flow STATIC
 target_include_directories(facsimile_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(facsimile_flow PUBLIC facsimile_gpu)
 target_link_libraries(facsimile_flow PUBLIC facsimile_io)
+
+# Region motion (paper §4.1-4.4): parametric models, fitting, regions. CPU only.
+add_library(facsimile_motion STATIC
+  motion/model.cpp
+  motion/normal_equations.cpp
+  motion/region_pixels.cpp
+  motion/fit.cpp)
+target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,7 +9,7 @@ packages=(
   # Vulkan: loader, headers, Mesa's lavapipe (Vulkan on the CPU), validation layer, glslc
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
-  libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+  libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
   # real test data: the Middlebury pairs and Megamind.avi
   opencv-doc
 )

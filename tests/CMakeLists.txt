@@ -1,6 +1,7 @@
 # Tests: tests/cpu need no Vulkan device; tests/gpu run on lavapipe for real, with the
 # Khronos validation layer on (FACSIMILE_VALIDATE=1) — any validation error fails.
 find_package(GTest REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Real images from Debian's opencv-doc (installed by scripts/setup.sh).
 set(FACSIMILE_TEST_IMAGES "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "opencv-doc example data")
@@ -32,6 +33,8 @@ facsimile_test(flow_stage_parity_test LABEL gpu SOURCES gpu/flow_stage_parity_te
 facsimile_test(flow_parity_test LABEL gpu SOURCES gpu/flow_parity_test.cpp)
 facsimile_test(context_test LABEL gpu SOURCES gpu/context_test.cpp)
 facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
+facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
+target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu
 # because flow defaults to the GPU backend (and it links gpu_main's context).

@@ -1,0 +1,43 @@
+// Linear least squares in at most kMaxParameters unknowns, as the normal equations
+// H θ = g accumulated one weighted residual at a time, and solved by conjugate
+// gradient from a starting point (paper eq. 26-27: E is quadratic in the model's
+// parameters, so CG on the normal equations is exact in ≤ dim steps).
+#pragma once
+
+#include <array>
+
+#include "motion/model.h"
+
+namespace facsimile::motion {
+
+class NormalEquations {
+ public:
+  explicit NormalEquations(int unknowns);
+
+  // One pixel's residual (uRow·θ - bu, vRow·θ - bv) weighted by the symmetric 2×2
+  // W = [[wuu, wuv], [wuv, wvv]]: adds Aᵀ W A to H and Aᵀ W b to g.
+  void add(const double* uRow, const double* vRow, double bu, double bv, double wuu, double wuv, double wvv);
+
+  [[nodiscard]] int unknowns() const { return n_; }
+  [[nodiscard]] double h(int row, int column) const { return h_[row * kMaxParameters + column]; }
+  [[nodiscard]] double g(int row) const { return g_[row]; }
+
+ private:
+  int n_;
+  std::array<double, kMaxParameters * kMaxParameters> h_{};
+  std::array<double, kMaxParameters> g_{};
+};
+
+struct CgSolution {
+  std::array<double, kMaxParameters> theta{};
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Conjugate gradient with a Jacobi preconditioner on H θ = g from θ0, until the
+// residual is below `tolerance` relative to |g| or after `maxIterations` (the
+// default, 4·dim, leaves room for rounding beyond the exact dim steps).
+CgSolution conjugateGradient(const NormalEquations& equations, const double* theta0, double tolerance = 1e-13,
+                             int maxIterations = 0);
+
+}  // namespace facsimile::motion
