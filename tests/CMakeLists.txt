@@ -6,10 +6,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Real images from Debian's opencv-doc (installed by scripts/setup.sh).
 set(FACSIMILE_TEST_IMAGES "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "opencv-doc example data")
 
-add_library(facsimile_testing STATIC support/test_images.cpp)
+add_library(facsimile_testing STATIC support/test_images.cpp support/region_sequence.cpp)
 target_include_directories(facsimile_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(facsimile_testing PUBLIC FACSIMILE_TEST_IMAGES="${FACSIMILE_TEST_IMAGES}")
-target_link_libraries(facsimile_testing PUBLIC facsimile_flow facsimile_io GTest::gtest)
+target_link_libraries(facsimile_testing PUBLIC facsimile_flow facsimile_io facsimile_motion GTest::gtest)
 
 # facsimile_test(NAME LABEL cpu|gpu SOURCES ...)
 function(facsimile_test name)
@@ -35,6 +35,7 @@ facsimile_test(context_test LABEL gpu SOURCES gpu/context_test.cpp)
 facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
 target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
+facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu
 # because flow defaults to the GPU backend (and it links gpu_main's context).

@@ -1,0 +1,116 @@
+// Region tracking from exact flow: a real face image moved by a known head motion
+// and known eye, brow and mouth motions over 60 frames. Every fit must return the
+// scripted parameters and every region must land on its true position. Also: the
+// regions file's errors.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "motion/region_tracker.h"
+#include "motion/regions_json.h"
+#include "support/region_sequence.h"
+#include "support/test_images.h"
+
+using namespace facsimile;
+using namespace facsimile::motion;
+
+namespace {
+
+double worstCornerError(const FaceRegions& a, const FaceRegions& b) {
+  double worst = 0.0;
+  for (RegionId id : kRegions)
+    for (size_t i = 0; i < a[id].size(); ++i)
+      worst = std::max({worst, std::abs(a[id][i].x - b[id][i].x), std::abs(a[id][i].y - b[id][i].y)});
+  return worst;
+}
+
+}  // namespace
+
+TEST(RegionTracker, RecoversEveryScriptedParameterFromExactFlow) {
+  const ImageF face = facsimile::testing::megamindFace(30);
+  const auto script = facsimile::testing::expressionScript(60);
+  const auto seq = facsimile::testing::makeRegionSequence(face, facsimile::testing::megamindRegions(), script);
+  RegionTracker tracker(seq.truth[0], face.width, face.height);
+  double worstParameter = 0.0, worstCorner = 0.0;
+  for (size_t t = 0; t < script.size(); ++t) {
+    tracker.step(seq.flows[t], nullptr);
+    for (RegionId id : kRegions) {
+      const FitResult& fit = tracker.fit(id);
+      ASSERT_TRUE(fit.ok) << regionName(id) << " frame " << t;
+      const MotionParams& want = id == RegionId::Face ? script[t].face : script[t].own[static_cast<int>(id)];
+      double g[kMaxParameters], w[kMaxParameters];
+      toVector(modelFor(id), fit.params, g);
+      toVector(modelFor(id), want, w);
+      for (int k = 0; k < parameterCount(modelFor(id)); ++k) worstParameter = std::max(worstParameter, std::abs(g[k] - w[k]));
+    }
+    worstCorner = std::max(worstCorner, worstCornerError(tracker.regions(), seq.truth[t + 1]));
+  }
+  std::printf("exact flow, 60 frames: worst parameter error %.2e, worst corner error %.2e px\n", worstParameter,
+              worstCorner);
+  EXPECT_LE(worstParameter, 1e-6);
+  EXPECT_LE(worstCorner, 1e-3);
+}
+
+TEST(RegionTracker, RefusesBadInitialRegions) {
+  FaceRegions r = facsimile::testing::megamindRegions();
+  r[RegionId::Mouth][2] = {500, 228};
+  EXPECT_THROW(RegionTracker(r, 440, 330), InputError);
+}
+
+class RegionsFile : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    const std::string path = ::testing::TempDir() + "regions_test.json";
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string errorOf(const std::string& text) {
+    try {
+      readRegionsFile(write(text), 440, 330);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::string valid() { return regionsToJson(facsimile::testing::megamindRegions()).dump(); }
+};
+
+TEST_F(RegionsFile, RoundTrips) {
+  const FaceRegions back = readRegionsFile(write(valid()), 440, 330);
+  EXPECT_EQ(worstCornerError(back, facsimile::testing::megamindRegions()), 0.0);
+}
+
+TEST_F(RegionsFile, NamesWhatIsWrong) {
+  EXPECT_NE(errorOf("{\"face\": [[1, 2]").find("malformed JSON"), std::string::npos);
+  EXPECT_NE(errorOf("[1, 2]").find("expected an object"), std::string::npos);
+  auto json = nlohmann::json::parse(valid());
+  json["nose"] = json["mouth"];
+  EXPECT_NE(errorOf(json.dump()).find("unknown region 'nose'"), std::string::npos);
+  json = nlohmann::json::parse(valid());
+  json.erase("brow_left");
+  EXPECT_NE(errorOf(json.dump()).find("'brow_left' is missing"), std::string::npos);
+  json = nlohmann::json::parse(valid());
+  json["eye_left"].erase(0);
+  EXPECT_NE(errorOf(json.dump()).find("'eye_left' needs 4 corners"), std::string::npos);
+  json = nlohmann::json::parse(valid());
+  json["mouth"][1] = {900, 20};
+  EXPECT_NE(errorOf(json.dump()).find("'mouth' lies outside the 440x330 image"), std::string::npos);
+  json = nlohmann::json::parse(valid());
+  json["eye_right"] = {{100, 100}, {104, 100}, {104, 103}, {100, 103}};
+  const std::string small = errorOf(json.dump());
+  EXPECT_NE(small.find("'eye_right' covers"), std::string::npos) << small;
+  EXPECT_NE(small.find("fewer than the 30"), std::string::npos) << small;
+  json = nlohmann::json::parse(valid());
+  json["face"][0] = {"a", 1};
+  EXPECT_NE(errorOf(json.dump()).find("point 0 is not [x, y]"), std::string::npos);
+  EXPECT_NE(errorOf("").find("malformed JSON"), std::string::npos);
+  try {
+    readRegionsFile("/nonexistent/regions.json", 440, 330);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+}
