@@ -7,47 +7,15 @@
 
 namespace facsimile::motion {
 
-RegionTracker::RegionTracker(const FaceRegions& initial, int width, int height, const FitOptions& fit)
-    : width_(width), height_(height), options_(fit), current_(initial) {
-  validateRegions(initial, width, height, "initial regions");
-}
-
-void RegionTracker::step(const ImageF& flow, const ImageF* covariance) {
-  if (flow.width != width_ || flow.height != height_)
-    throw Error("RegionTracker: flow is " + std::to_string(flow.width) + "x" + std::to_string(flow.height) +
-                ", the regions' frames " + std::to_string(width_) + "x" + std::to_string(height_));
-  auto fitOne = [&](RegionId id, const RegionPixels& pixels, const BaseMotion* base) {
-    const int i = static_cast<int>(id);
-    FitResult fit = fitRegion(flow, covariance, pixels, modelFor(id), fits_[i].params, options_, base);
-    if (!fit.ok) fit.params = {};  // no usable flow: no motion of its own this frame
-    fits_[i] = fit;
-    centres_[i] = pixels.centre;
-  };
-
-  // The face first, over its quadrilateral less the features (whose expressions are
-  // not head motion); its flow is then taken out of each feature's.
-  std::array<RegionPixels, kRegionCount> pixels;
-  for (RegionId id : kRegions) pixels[static_cast<int>(id)] = rasterize(current_[id], width_, height_);
-  std::vector<uint8_t> feature(static_cast<size_t>(width_) * height_, 0);
-  for (RegionId id : kRegions)
-    if (id != RegionId::Face)
-      for (const Pixel& p : pixels[static_cast<int>(id)].pixels) feature[static_cast<size_t>(p.y) * width_ + p.x] = 1;
-  RegionPixels skin;
-  for (const Pixel& p : pixels[0].pixels)
-    if (!feature[static_cast<size_t>(p.y) * width_ + p.x]) skin.pixels.push_back(p);
-  skin.centre = pixels[0].centre;  // the face's coordinates stay centred on the whole face
-  fitOne(RegionId::Face, skin, nullptr);
-  const BaseMotion face{ModelKind::Planar, fits_[0].params, centres_[0]};
-  for (RegionId id : kRegions)
-    if (id != RegionId::Face) fitOne(id, pixels[static_cast<int>(id)], &face);
-
-  auto faceFlow = [&](const Point& p) { return modelFlow(ModelKind::Planar, face.params, p.x - face.centre.x, p.y - face.centre.y); };
+FaceRegions RegionFits::moved(const FaceRegions& regions) const {
+  FaceRegions out = regions;
+  const FitResult& face = fits[0];
   for (RegionId id : kRegions) {
     const int i = static_cast<int>(id);
-    for (Point& p : current_[id]) {
-      Flow2 f = faceFlow(p);
+    for (Point& p : out[id]) {
+      Flow2 f = modelFlow(ModelKind::Planar, face.params, p.x - centres[0].x, p.y - centres[0].y);
       if (id != RegionId::Face) {
-        const Flow2 own = modelFlow(modelFor(id), fits_[i].params, p.x - centres_[i].x, p.y - centres_[i].y);
+        const Flow2 own = modelFlow(modelFor(id), fits[i].params, p.x - centres[i].x, p.y - centres[i].y);
         f.u += own.u;
         f.v += own.v;
       }
@@ -55,6 +23,63 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance) {
       p.y += f.v;
     }
   }
+  return out;
+}
+
+RegionFits fitHierarchy(const ImageF& flow, const ImageF* covariance, const FaceRegions& regions, int width,
+                        int height, const RegionFits& start, const TrackerOptions& options) {
+  RegionFits out;
+  auto fitOne = [&](RegionId id, const RegionPixels& pixels, const BaseMotion* base) {
+    const int i = static_cast<int>(id);
+    const FitOptions& fitOptions = id == RegionId::Face ? options.face : options.features;
+    FitResult fit = fitRegion(flow, covariance, pixels, modelFor(id), start.fits[i].params, fitOptions, base);
+    if (!fit.ok) fit.params = {};  // no usable flow: no motion of its own
+    out.fits[i] = fit;
+    out.centres[i] = pixels.centre;
+  };
+  std::array<RegionPixels, kRegionCount> pixels;
+  for (RegionId id : kRegions) pixels[static_cast<int>(id)] = rasterize(regions[id], width, height);
+  // The face over its skin: its quadrilateral less every feature's pixels.
+  std::vector<uint8_t> feature(static_cast<size_t>(width) * height, 0);
+  for (RegionId id : kRegions)
+    if (id != RegionId::Face)
+      for (const Pixel& p : pixels[static_cast<int>(id)].pixels) feature[static_cast<size_t>(p.y) * width + p.x] = 1;
+  RegionPixels skin;
+  for (const Pixel& p : pixels[0].pixels)
+    if (!feature[static_cast<size_t>(p.y) * width + p.x]) skin.pixels.push_back(p);
+  skin.centre = pixels[0].centre;  // the face's coordinates stay centred on the whole face
+  fitOne(RegionId::Face, skin, nullptr);
+  const BaseMotion face{ModelKind::Planar, out.fits[0].params, out.centres[0]};
+  for (RegionId id : kRegions)
+    if (id != RegionId::Face) fitOne(id, pixels[static_cast<int>(id)], &face);
+  return out;
+}
+
+RegionTracker::RegionTracker(const FaceRegions& initial, int width, int height, const TrackerOptions& options)
+    : width_(width), height_(height), options_(options), initial_(initial), current_(initial) {
+  validateRegions(initial, width, height, "initial regions");
+}
+
+void RegionTracker::checkSize(const ImageF& flow) const {
+  if (flow.width != width_ || flow.height != height_)
+    throw Error("RegionTracker: flow is " + std::to_string(flow.width) + "x" + std::to_string(flow.height) +
+                ", the regions' frames " + std::to_string(width_) + "x" + std::to_string(height_));
+}
+
+void RegionTracker::step(const ImageF& flow, const ImageF* covariance) {
+  checkSize(flow);
+  velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
+  current_ = velocities_.moved(current_);
+  ++frames_;
+}
+
+void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst,
+                         const ImageF* fromFirstCovariance) {
+  checkSize(flow);
+  checkSize(fromFirst);
+  velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
+  accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, initial_, width_, height_, accumulated_, options_);
+  current_ = accumulated_.moved(initial_);
   ++frames_;
 }
 

@@ -1,9 +1,17 @@
-// Region tracking over a sequence (paper §4.4, DESIGN §2): each frame, the face's
+// Region tracking over a sequence (paper §4.4, DESIGN §2). Each frame, the face's
 // planar model is fitted to the flow first — over the face less the feature
 // regions, so that an expression is not read as head motion — then each eye, brow
-// and the mouth to the flow minus the face's, each fit started from that region's parameters of the
-// frame before (eq. 27). Then every region moves into the next frame: the face's
-// corners by the face model, the others' points by the face model plus their own.
+// and the mouth to the flow minus the face's, each fit started from that region's
+// parameters of the frame before (eq. 27). Points move by the face model plus, for
+// a feature, its own: the face's and eyes' corners, the brows' and mouth's outlines.
+//
+// Drift. Summing frame-to-frame motions integrates their errors: on the synthetic
+// 60-frame sequence with the project's own flow the corners wandered 16-22 px. So
+// the tracker can be anchored: given also the flow from the first (neutral) frame
+// to the next one, it fits the same hierarchy to that on the first frame's regions
+// and places the regions from it — the accumulated motion since the neutral frame,
+// which is also what drives the AU intensities (DESIGN §3). The frame-to-frame fits
+// remain the per-frame velocities of eq. 7-11 and Table 2.
 #pragma once
 
 #include <array>
@@ -14,30 +22,59 @@
 
 namespace facsimile::motion {
 
+// One fit of the whole hierarchy: each region's model, in coordinates centred on
+// the region's pixels in the frame it was fitted on.
+struct RegionFits {
+  std::array<FitResult, kRegionCount> fits{};
+  std::array<Point, kRegionCount> centres{};
+
+  [[nodiscard]] const FitResult& operator[](RegionId id) const { return fits[static_cast<int>(id)]; }
+  // Where `regions` (the geometry the fit was made on) move under these motions.
+  [[nodiscard]] FaceRegions moved(const FaceRegions& regions) const;
+};
+
+// How the face and the features are fitted. The defaults were chosen on the
+// synthetic 60-frame sequence with the project's flow (tests/gpu/region_tracking_test):
+// the robust fit places the face best (its skin pixels near a moving feature follow
+// the feature, and robust weights drop them), least squares the features.
+struct TrackerOptions {
+  FitOptions face{FitMethod::Robust};
+  FitOptions features{FitMethod::LeastSquares};
+};
+
+// Fits the hierarchy to `flow` over `regions` (width×height frames), starting each
+// region from `start` (eq. 27). A region with too few usable pixels gets no motion
+// of its own (and a failed face none at all); its FitResult says ok = false.
+RegionFits fitHierarchy(const ImageF& flow, const ImageF* covariance, const FaceRegions& regions, int width,
+                        int height, const RegionFits& start, const TrackerOptions& options);
+
 class RegionTracker {
  public:
-  RegionTracker(const FaceRegions& initial, int width, int height, const FitOptions& fit = {});
+  RegionTracker(const FaceRegions& initial, int width, int height, const TrackerOptions& options = {});
 
-  // Fits every region to `flow` (frame t → t+1; 2 channels; `covariance` as for
-  // fitRegion) and moves the regions into frame t+1. A region whose fit fails
-  // (too few usable pixels) is given no motion of its own that frame: it moves with
-  // the face (and the face, failing, stays where it is).
+  // Frame t → t+1 from the flow between them alone: fits and moves every region.
   void step(const ImageF& flow, const ImageF* covariance);
+  // The same, anchored: `fromFirst` is the flow from the first frame to frame t+1,
+  // which places the regions (see above); `flow` still gives the velocities.
+  void step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst, const ImageF* fromFirstCovariance);
 
-  // The regions in the current frame (after `frames()` steps).
-  [[nodiscard]] const FaceRegions& regions() const { return current_; }
-  // The last step's fit of a region (parameters in that region's coordinates).
-  [[nodiscard]] const FitResult& fit(RegionId id) const { return fits_[static_cast<int>(id)]; }
-  // The centre of the region's pixels in the frame the last fit was made on.
-  [[nodiscard]] Point fitCentre(RegionId id) const { return centres_[static_cast<int>(id)]; }
+  [[nodiscard]] const FaceRegions& regions() const { return current_; }  // in frame frames()
+  [[nodiscard]] const FaceRegions& initial() const { return initial_; }
+  // The last step's frame-to-frame fits (velocities).
+  [[nodiscard]] const RegionFits& velocities() const { return velocities_; }
+  [[nodiscard]] const FitResult& fit(RegionId id) const { return velocities_[id]; }
+  // Anchored steps only: the motion from the first frame to the current one, on the
+  // first frame's regions.
+  [[nodiscard]] const RegionFits& accumulated() const { return accumulated_; }
   [[nodiscard]] int frames() const { return frames_; }
 
  private:
+  void checkSize(const ImageF& flow) const;
+
   int width_, height_;
-  FitOptions options_;
-  FaceRegions current_;
-  std::array<FitResult, kRegionCount> fits_{};
-  std::array<Point, kRegionCount> centres_{};
+  TrackerOptions options_;
+  FaceRegions initial_, current_;
+  RegionFits velocities_, accumulated_;
   int frames_ = 0;
 };
 

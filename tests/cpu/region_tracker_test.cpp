@@ -54,6 +54,24 @@ TEST(RegionTracker, RecoversEveryScriptedParameterFromExactFlow) {
   EXPECT_LE(worstCorner, 1e-3);
 }
 
+// Anchored to the first frame, the regions are placed by models fitted to the
+// accumulated motion, which the per-frame models only approximate (a planar motion
+// of planar motions is not planar, and pixels near a feature's edge change hands as
+// it moves): close, not exact.
+TEST(RegionTracker, AnchoredTrackingFollowsExactFlow) {
+  const ImageF face = facsimile::testing::megamindFace(30);
+  const auto script = facsimile::testing::expressionScript(60);
+  const auto seq = facsimile::testing::makeRegionSequence(face, facsimile::testing::megamindRegions(), script);
+  RegionTracker tracker(seq.truth[0], face.width, face.height);
+  double worstCorner = 0.0;
+  for (size_t t = 0; t < script.size(); ++t) {
+    tracker.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr);
+    worstCorner = std::max(worstCorner, worstCornerError(tracker.regions(), seq.truth[t + 1]));
+  }
+  std::printf("exact flow, anchored, 60 frames: worst corner error %.3f px\n", worstCorner);
+  EXPECT_LE(worstCorner, 0.7);  // measured 0.566
+}
+
 TEST(RegionTracker, RefusesBadInitialRegions) {
   FaceRegions r = facsimile::testing::megamindRegions();
   r[RegionId::Mouth][2] = {500, 228};

@@ -12,10 +12,12 @@ using namespace motion;
 namespace {
 
 // The displacement field of one step on frame t's grid, and its value anywhere
-// (membership of the nearest pixel, models evaluated exactly).
+// (the nearest pixel's region weights, models evaluated exactly).
 struct StepField {
   int width, height;
-  std::vector<int8_t> owner;  // feature region per pixel, -1 for none
+  std::vector<int8_t> owner;  // feature region per pixel, -1 for none (hard edges)
+  // With a falloff: per feature, its weight per pixel (1 inside, fading outside).
+  std::array<std::vector<float>, kRegionCount> weight;
   std::array<Point, kRegionCount> centres;
   const RegionStep* step;
 
@@ -23,11 +25,13 @@ struct StepField {
     Flow2 d = modelFlow(ModelKind::Planar, step->face, x - centres[0].x, y - centres[0].y);
     const int px = std::clamp(static_cast<int>(std::lround(x)), 0, width - 1);
     const int py = std::clamp(static_cast<int>(std::lround(y)), 0, height - 1);
-    const int r = owner[static_cast<size_t>(py) * width + px];
-    if (r > 0) {
+    const size_t i = static_cast<size_t>(py) * width + px;
+    for (int r = 1; r < kRegionCount; ++r) {
+      const double w = weight[r].empty() ? (owner[i] == r ? 1.0 : 0.0) : weight[r][i];
+      if (w <= 0.0) continue;
       const Flow2 own = modelFlow(modelFor(kRegions[r]), step->own[r], x - centres[r].x, y - centres[r].y);
-      d.u += own.u;
-      d.v += own.v;
+      d.u += w * own.u;
+      d.v += w * own.v;
     }
     return d;
   }
@@ -35,7 +39,8 @@ struct StepField {
 
 }  // namespace
 
-RegionSequence makeRegionSequence(const ImageF& base, const FaceRegions& initial, const std::vector<RegionStep>& steps) {
+RegionSequence makeRegionSequence(const ImageF& base, const FaceRegions& initial, const std::vector<RegionStep>& steps,
+                                  double falloff) {
   const int w = base.width, h = base.height;
   RegionSequence seq;
   seq.frames.push_back(base);
@@ -45,15 +50,33 @@ RegionSequence makeRegionSequence(const ImageF& base, const FaceRegions& initial
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) mapX.at<float>(y, x) = static_cast<float>(x), mapY.at<float>(y, x) = static_cast<float>(y);
 
+  // Where each pixel of frame 0 is in the current frame.
+  std::vector<Point> position(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) position[static_cast<size_t>(y) * w + x] = {double(x), double(y)};
+
   for (const RegionStep& step : steps) {
     const FaceRegions& regions = seq.truth.back();
-    StepField field{w, h, std::vector<int8_t>(static_cast<size_t>(w) * h, -1), {}, &step};
+    StepField field{w, h, std::vector<int8_t>(static_cast<size_t>(w) * h, -1), {}, {}, &step};
     for (RegionId id : kRegions) {
       const RegionPixels pixels = rasterize(regions[id], w, h);
       const int r = static_cast<int>(id);
       field.centres[r] = pixels.centre;
-      if (id != RegionId::Face)
-        for (const Pixel& p : pixels.pixels) field.owner[static_cast<size_t>(p.y) * w + p.x] = static_cast<int8_t>(r);
+      if (id == RegionId::Face) continue;
+      for (const Pixel& p : pixels.pixels) field.owner[static_cast<size_t>(p.y) * w + p.x] = static_cast<int8_t>(r);
+      if (falloff > 0.0) {
+        // Skin is elastic: the feature's motion fades out over `falloff` px around it.
+        cv::Mat outside(h, w, CV_8U, cv::Scalar(1)), distance;
+        for (const Pixel& p : pixels.pixels) outside.at<uint8_t>(p.y, p.x) = 0;
+        cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+        auto& weight = field.weight[r];
+        weight.resize(static_cast<size_t>(w) * h);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            const double t = std::clamp(1.0 - distance.at<float>(y, x) / falloff, 0.0, 1.0);
+            weight[static_cast<size_t>(y) * w + x] = static_cast<float>(t * t * (3.0 - 2.0 * t));
+          }
+      }
     }
     ImageF flow(w, h, 2);
     for (int y = 0; y < h; ++y)
@@ -63,6 +86,17 @@ RegionSequence makeRegionSequence(const ImageF& base, const FaceRegions& initial
         flow.at(x, y, 1) = static_cast<float>(d.v);
       }
     seq.flows.push_back(flow);
+    ImageF fromFirst(w, h, 2);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        Point& p = position[static_cast<size_t>(y) * w + x];
+        const Flow2 d = field.at(p.x, p.y);
+        p.x += d.u;
+        p.y += d.v;
+        fromFirst.at(x, y, 0) = static_cast<float>(p.x - x);
+        fromFirst.at(x, y, 1) = static_cast<float>(p.y - y);
+      }
+    seq.fromFirst.push_back(fromFirst);
 
     // A region's points move with the face and with the region's own motion, even
     // those that fall outside its pixels (its outline's corners).

@@ -22,11 +22,15 @@ struct RegionStep {
 struct RegionSequence {
   std::vector<ImageF> frames;               // frames[0] is the base image
   std::vector<ImageF> flows;                // flows[t]: exact flow from frame t to t+1
+  std::vector<ImageF> fromFirst;            // fromFirst[t]: exact flow from frame 0 to t+1
   std::vector<motion::FaceRegions> truth;   // truth[t]: the regions in frame t
 };
 
+// `falloff` 0: each feature's motion stops at its outline (exactly the tracker's
+// model: the fits can be checked to the last digit). `falloff` > 0: it fades out
+// smoothly over that many pixels around the feature, as skin does.
 RegionSequence makeRegionSequence(const ImageF& base, const motion::FaceRegions& initial,
-                                  const std::vector<RegionStep>& steps);
+                                  const std::vector<RegionStep>& steps, double falloff = 0.0);
 
 // Regions placed by hand on megamindFace(30) (subject's left is image right), far
 // enough apart that expressionScript() never makes two features overlap (a pixel
