@@ -15,6 +15,10 @@
 #include "flow/peers.h"
 #include "flow/synthetic.h"
 #include "io/image_io.h"
+#include "motion/anthropometric.h"
+#include "motion/region_tracker.h"
+
+#include <opencv2/core.hpp>
 
 namespace facsimile::app {
 
@@ -117,6 +121,47 @@ void runFlowBench(const BenchCommand& c) {
   std::printf("GPU stage columns are device timestamps; wall includes submit, wait and host copies.\n");
 }
 
+// Fitting the six regions of one frame (the region tracker's per-frame work, one
+// hierarchy), single-threaded, on a 440×330 frame with anthropometric regions and a
+// head-motion flow with noise, for each fit method.
+void runRegionsBench(int repeat) {
+  if (repeat < 1 || repeat > 100000) throw InputError("--repeat " + std::to_string(repeat) + ": expected 1..100000");
+  const int w = 440, h = 330;
+  const motion::FaceRegions regions = motion::anthropometricRegions({140, 60, 160, 200});
+  motion::MotionParams head;
+  head.a = {0.8, 0.01, -0.004, -0.3, 0.004, 0.01};
+  head.p0 = 1e-5;
+  ImageF flow(w, h, 2), covariance(w, h, 4);
+  cv::RNG rng(5);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const motion::Flow2 f = motion::modelFlow(motion::ModelKind::Planar, head, x - 220.0, y - 165.0);
+      flow.at(x, y, 0) = static_cast<float>(f.u + rng.gaussian(0.1));
+      flow.at(x, y, 1) = static_cast<float>(f.v + rng.gaussian(0.1));
+      covariance.at(x, y, 0) = covariance.at(x, y, 2) = 0.01f;
+    }
+  size_t pixels = 0;
+  for (motion::RegionId id : motion::kRegions) pixels += motion::rasterize(regions[id], w, h).pixels.size();
+  std::printf("bench regions: six regions (%zu pixels) of a %dx%d frame, one thread, median of %d runs\n\n", pixels,
+              w, h, repeat);
+  std::printf("%-14s %-14s %10s\n", "face fit", "feature fit", "ms/frame");
+  using motion::FitMethod;
+  const std::pair<FitMethod, FitMethod> configs[] = {{FitMethod::Robust, FitMethod::LeastSquares},
+                                                     {FitMethod::LeastSquares, FitMethod::LeastSquares},
+                                                     {FitMethod::Weighted, FitMethod::Weighted},
+                                                     {FitMethod::Robust, FitMethod::Robust}};
+  for (const auto& [face, features] : configs) {
+    motion::TrackerOptions options;
+    options.face.method = face;
+    options.features.method = features;
+    motion::RegionFits start;
+    const double ms = medianMs(repeat, [&] { start = motion::fitHierarchy(flow, &covariance, regions, w, h, start, options); });
+    const bool isDefault = face == motion::TrackerOptions{}.face.method && features == motion::TrackerOptions{}.features.method;
+    std::printf("%-14s %-14s %10.3f%s\n", std::string(motion::fitMethodName(face)).c_str(),
+                std::string(motion::fitMethodName(features)).c_str(), ms, isDefault ? "   (default)" : "");
+  }
+}
+
 }  // namespace
 
 void registerBench(CLI::App& app) {
@@ -131,6 +176,10 @@ void registerBench(CLI::App& app) {
   first->needs(second);
   flowBench->add_flag("!--no-cpu", c->cpu, "skip the (slow) CPU reference");
   flowBench->callback([c] { runFlowBench(*c); });
+  auto regionsRepeat = std::make_shared<int>(50);
+  auto* regionsBench = bench->add_subcommand("regions", "ms to fit the six regions of a 440x330 frame, per fit method");
+  regionsBench->add_option("--repeat", *regionsRepeat, "runs per measurement (median)")->capture_default_str();
+  regionsBench->callback([regionsRepeat] { runRegionsBench(*regionsRepeat); });
 }
 
 }  // namespace facsimile::app

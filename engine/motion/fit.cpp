@@ -63,8 +63,11 @@ FitResult fitRegion(const ImageF& flow, const ImageF* covariance, const RegionPi
   }
   const double s = std::max(1.0, std::sqrt(spread / std::max<size_t>(1, region.pixels.size())));
 
-  std::vector<Sample> samples;
-  samples.reserve(region.pixels.size());
+  // Scratch kept between calls: a fresh megabyte per fit is, on a VM, mostly the
+  // page faults of touching it (bench regions: 10 ms a frame instead of 2).
+  thread_local std::vector<Sample> samples;
+  thread_local std::vector<double> robustWeight, r, sorted;
+  samples.clear();
   for (const Pixel& p : region.pixels) {
     if (p.x < 0 || p.y < 0 || p.x >= flow.width || p.y >= flow.height) continue;
     double u = flow.at(p.x, p.y, 0), v = flow.at(p.x, p.y, 1);
@@ -96,10 +99,10 @@ FitResult fitRegion(const ImageF& flow, const ImageF* covariance, const RegionPi
   for (int k = 0; k < n; ++k) theta[k] *= factor[k];
   if (!std::all_of(theta, theta + n, finite)) std::fill(theta, theta + n, 0.0);  // a broken start
 
-  std::vector<double> robustWeight(samples.size(), 1.0);
+  robustWeight.assign(samples.size(), 1.0);
   double uRow[kMaxParameters], vRow[kMaxParameters];
   auto solve = [&] {
-    NormalEquations equations(n);
+    NormalEquations equations(kind);
     for (size_t i = 0; i < samples.size(); ++i) {
       const Sample& q = samples[i];
       const double w = robustWeight[i];
@@ -116,18 +119,18 @@ FitResult fitRegion(const ImageF& flow, const ImageF* covariance, const RegionPi
     out.resize(samples.size());
     for (size_t i = 0; i < samples.size(); ++i) {
       const Flow2 m = modelFlow(kind, scaled, samples[i].x, samples[i].y);
-      out[i] = std::hypot(m.u - samples[i].u, m.v - samples[i].v);
+      const double du = m.u - samples[i].u, dv = m.v - samples[i].v;
+      out[i] = std::sqrt(du * du + dv * dv);
     }
   };
 
   bool converged = solve();
-  std::vector<double> r;
   if (options.method == FitMethod::Robust && converged) {
     // Geman–McClure ρ(r) = r²/(σ² + r²) by IRLS: weight ψ(r)/r ∝ (σ²/(σ² + r²))²,
     // σ fixed from the least-squares residuals (1.4826·median: their spread if most
     // pixels follow the model).
     residuals(r);
-    std::vector<double> sorted = r;
+    sorted = r;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double sigma = std::max(options.robustScaleFloor, 1.4826 * sorted[sorted.size() / 2]);
     for (int round = 0; round < options.robustIterations && converged; ++round) {

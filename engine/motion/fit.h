@@ -22,7 +22,7 @@ std::string_view fitMethodName(FitMethod method);
 
 struct FitOptions {
   FitMethod method = FitMethod::LeastSquares;
-  int robustIterations = 8;
+  int robustIterations = 4;
   // Geman–McClure scale: 1.4826·median residual of the least-squares fit, at least this (px).
   double robustScaleFloor = 0.05;
 };

@@ -4,19 +4,51 @@
 
 namespace facsimile::motion {
 
-NormalEquations::NormalEquations(int unknowns) : n_(unknowns) {}
+NormalEquations::NormalEquations(int unknowns) : n_(unknowns) {
+  for (int i = 0; i < n_; ++i) uIndex_[uCount_++] = vIndex_[vCount_++] = i;
+}
+
+NormalEquations::NormalEquations(ModelKind kind) : n_(parameterCount(kind)) {
+  for (int i : {0, 1, 2}) uIndex_[uCount_++] = i;
+  for (int i : {3, 4, 5}) vIndex_[vCount_++] = i;
+  for (int i = 6; i < n_; ++i) {
+    if (kind == ModelKind::Planar) uIndex_[uCount_++] = i;
+    vIndex_[vCount_++] = i;
+  }
+}
 
 void NormalEquations::add(const double* uRow, const double* vRow, double bu, double bv, double wuu, double wuv,
                           double wvv) {
-  // W·A row by row: (W A)_k = [wuu·u_k + wuv·v_k, wuv·u_k + wvv·v_k].
-  for (int i = 0; i < n_; ++i) {
-    const double wu = wuu * uRow[i] + wuv * vRow[i];
-    const double wv = wuv * uRow[i] + wvv * vRow[i];
-    for (int j = i; j < n_; ++j) h_[i * kMaxParameters + j] += wu * uRow[j] + wv * vRow[j];
-    g_[i] += wu * bu + wv * bv;
+  // H += Aᵀ W A and g += Aᵀ W b over the upper triangle, with A's two rows u and v:
+  // wuu·u uᵀ + wvv·v vᵀ + wuv·(u vᵀ + v uᵀ). Index lists are ascending, so a row's
+  // own product covers the upper triangle from q = p on.
+  auto square = [&](const std::array<int, kMaxParameters>& index, int count, const double* a, double weight) {
+    for (int p = 0; p < count; ++p) {
+      const int i = index[p];
+      const double wa = weight * a[i];
+      double* row = &h_[i * kMaxParameters];
+      for (int q = p; q < count; ++q) row[index[q]] += wa * a[index[q]];
+    }
+  };
+  auto cross = [&](const std::array<int, kMaxParameters>& ia, int na, const double* a,
+                   const std::array<int, kMaxParameters>& ib, int nb, const double* b, double weight) {
+    for (int p = 0; p < na; ++p) {
+      const int i = ia[p];
+      const double wa = weight * a[i];
+      for (int q = 0; q < nb; ++q) {
+        const int j = ib[q];
+        if (j >= i) h_[i * kMaxParameters + j] += wa * b[j];
+      }
+    }
+  };
+  square(uIndex_, uCount_, uRow, wuu);
+  square(vIndex_, vCount_, vRow, wvv);
+  if (wuv != 0.0) {
+    cross(uIndex_, uCount_, uRow, vIndex_, vCount_, vRow, wuv);
+    cross(vIndex_, vCount_, vRow, uIndex_, uCount_, uRow, wuv);
   }
-  for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < i; ++j) h_[i * kMaxParameters + j] = h_[j * kMaxParameters + i];
+  for (int p = 0; p < uCount_; ++p) g_[uIndex_[p]] += (wuu * bu + wuv * bv) * uRow[uIndex_[p]];
+  for (int p = 0; p < vCount_; ++p) g_[vIndex_[p]] += (wuv * bu + wvv * bv) * vRow[vIndex_[p]];
 }
 
 CgSolution conjugateGradient(const NormalEquations& eq, const double* theta0, double tolerance, int maxIterations) {

@@ -12,19 +12,27 @@ namespace facsimile::motion {
 
 class NormalEquations {
  public:
+  // Any linear model in `unknowns` parameters, or one of the region models, whose
+  // rows' zeros (u does not depend on a3..a5, v not on a0..a2) are skipped.
   explicit NormalEquations(int unknowns);
+  explicit NormalEquations(ModelKind kind);
 
   // One pixel's residual (uRow·θ - bu, vRow·θ - bv) weighted by the symmetric 2×2
   // W = [[wuu, wuv], [wuv, wvv]]: adds Aᵀ W A to H and Aᵀ W b to g.
   void add(const double* uRow, const double* vRow, double bu, double bv, double wuu, double wuv, double wvv);
 
   [[nodiscard]] int unknowns() const { return n_; }
-  [[nodiscard]] double h(int row, int column) const { return h_[row * kMaxParameters + column]; }
+  [[nodiscard]] double h(int row, int column) const {
+    return row <= column ? h_[row * kMaxParameters + column] : h_[column * kMaxParameters + row];
+  }
   [[nodiscard]] double g(int row) const { return g_[row]; }
 
  private:
   int n_;
-  std::array<double, kMaxParameters * kMaxParameters> h_{};
+  // Indices where the u and v rows may be non-zero (all of them when unknown).
+  std::array<int, kMaxParameters> uIndex_{}, vIndex_{};
+  int uCount_ = 0, vCount_ = 0;
+  std::array<double, kMaxParameters * kMaxParameters> h_{};  // upper triangle
   std::array<double, kMaxParameters> g_{};
 };
 

@@ -7,7 +7,14 @@ namespace facsimile::motion {
 
 RegionPixels rasterize(const std::vector<Point>& polygon, int width, int height) {
   RegionPixels region;
-  if (polygon.size() < 3 || width <= 0 || height <= 0) return region;
+  rasterize(polygon, width, height, region);
+  return region;
+}
+
+void rasterize(const std::vector<Point>& polygon, int width, int height, RegionPixels& region) {
+  region.pixels.clear();
+  region.centre = {};
+  if (polygon.size() < 3 || width <= 0 || height <= 0) return;
   double top = polygon[0].y, bottom = polygon[0].y;
   for (const Point& p : polygon) {
     top = std::min(top, p.y);
@@ -15,7 +22,7 @@ RegionPixels rasterize(const std::vector<Point>& polygon, int width, int height)
   }
   const int y0 = std::max(0, static_cast<int>(std::ceil(top)));
   const int y1 = std::min(height - 1, static_cast<int>(std::floor(bottom)));
-  std::vector<double> crossings;
+  thread_local std::vector<double> crossings;
   // Scanline fill at pixel centres: the edges crossing row y, sorted, pair up into
   // inside spans; edges are half-open in y so that a vertex is counted once.
   for (int y = y0; y <= y1; ++y) {
@@ -35,7 +42,6 @@ RegionPixels rasterize(const std::vector<Point>& polygon, int width, int height)
     }
   }
   region.centre = centroid(region.pixels);
-  return region;
 }
 
 Point centroid(const std::vector<Pixel>& pixels) {

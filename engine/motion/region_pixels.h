@@ -24,6 +24,8 @@ struct RegionPixels {
 // Not cv::fillPoly: it also fills every pixel its outline touches, about one pixel
 // more on each side, and a region re-rasterised each frame would grow by that.
 RegionPixels rasterize(const std::vector<Point>& polygon, int width, int height);
+// The same into `out`, reusing its storage.
+void rasterize(const std::vector<Point>& polygon, int width, int height, RegionPixels& out);
 
 Point centroid(const std::vector<Pixel>& pixels);
 

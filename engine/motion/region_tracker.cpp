@@ -37,16 +37,21 @@ RegionFits fitHierarchy(const ImageF& flow, const ImageF* covariance, const Face
     out.fits[i] = fit;
     out.centres[i] = pixels.centre;
   };
-  std::array<RegionPixels, kRegionCount> pixels;
-  for (RegionId id : kRegions) pixels[static_cast<int>(id)] = rasterize(regions[id], width, height);
-  // The face over its skin: its quadrilateral less every feature's pixels.
-  std::vector<uint8_t> feature(static_cast<size_t>(width) * height, 0);
+  // Scratch kept between calls (see fit.cpp: fresh memory costs page faults).
+  thread_local std::array<RegionPixels, kRegionCount> pixels;
+  thread_local std::vector<uint8_t> feature;
+  thread_local RegionPixels skin;
+  for (RegionId id : kRegions) rasterize(regions[id], width, height, pixels[static_cast<int>(id)]);
+  // The face over its skin: its quadrilateral less every feature's pixels, on every
+  // other row and column (a planar model needs far fewer than its ~20000 pixels, and
+  // neighbouring flow vectors are not independent anyway: a quarter of the time).
+  feature.assign(static_cast<size_t>(width) * height, 0);
   for (RegionId id : kRegions)
     if (id != RegionId::Face)
       for (const Pixel& p : pixels[static_cast<int>(id)].pixels) feature[static_cast<size_t>(p.y) * width + p.x] = 1;
-  RegionPixels skin;
+  skin.pixels.clear();
   for (const Pixel& p : pixels[0].pixels)
-    if (!feature[static_cast<size_t>(p.y) * width + p.x]) skin.pixels.push_back(p);
+    if (p.x % 2 == 0 && p.y % 2 == 0 && !feature[static_cast<size_t>(p.y) * width + p.x]) skin.pixels.push_back(p);
   skin.centre = pixels[0].centre;  // the face's coordinates stay centred on the whole face
   fitOne(RegionId::Face, skin, nullptr);
   const BaseMotion face{ModelKind::Planar, out.fits[0].params, out.centres[0]};
