@@ -41,6 +41,7 @@ add_library(facsimile_motion STATIC
   motion/face_regions.cpp
   motion/regions_json.cpp
   motion/region_tracker.cpp
-  motion/anthropometric.cpp)
+  motion/anthropometric.cpp
+  motion/action_units.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json)

@@ -1,0 +1,168 @@
+#include "motion/action_units.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace facsimile::motion {
+
+namespace {
+
+// What a frame-to-frame motion must exceed to be visible at all, per quantity:
+// px/frame for translations, 1/frame for the deformations, 1/(px·frame) for c.
+constexpr double kThresholdFloor[kQuantityCount] = {0.05, 0.05, 0.002, 0.002, 0.002, 2e-5};
+
+// OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
+double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
+
+std::array<double, kQuantityCount> quantitiesOf(const MotionParams& p) {
+  const MotionInfo m = motionInfo(p);
+  return {m.horizontal, m.vertical, m.divergence, m.deformation, m.curl, m.curvature};
+}
+
+double length(const Point& a, const Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+}  // namespace
+
+std::string_view quantityName(Quantity q) {
+  static constexpr std::string_view names[] = {"horizontal", "vertical", "divergence", "deformation", "curl", "curvature"};
+  return names[static_cast<int>(q)];
+}
+
+std::string_view actionLabel(Quantity q, double value, double threshold) {
+  static constexpr std::string_view above[] = {"moves right", "moves down", "expands", "stretches horizontally",
+                                               "turns clockwise", "bends down"};
+  static constexpr std::string_view below[] = {"moves left", "moves up", "contracts", "stretches vertically",
+                                               "turns counter-clockwise", "bends up"};
+  if (value > threshold) return above[static_cast<int>(q)];
+  if (value < -threshold) return below[static_cast<int>(q)];
+  return "";
+}
+
+const std::vector<std::string>& actionUnitNames() {
+  static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18",
+                                                 "AU20", "AU24", "AU25", "AU26", "AU27", "AU43", "AU45"};
+  return names;
+}
+
+ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options)
+    : options_(options), initial_(initial), intensities_(actionUnitNames().size(), 0.0) {
+  if (options.neutralFrames < 1) throw InputError("neutral frames must be 1 or more");
+  if (!(options.fps > 0.0)) throw InputError("frame rate must be positive");
+  const auto& face = initial[RegionId::Face];
+  if (face.size() != 4) throw Error("ActionUnitEstimator: the face needs 4 corners");
+  // Corners in order around the quad: the two sides joining top and bottom edges.
+  faceHeight_ = std::max(1.0, 0.5 * (length(face[0], face[3]) + length(face[1], face[2])));
+}
+
+ActionUnitEstimator::Measures ActionUnitEstimator::measure(const RegionFits& acc) const {
+  Measures m;
+  const double midline = acc.centres[0].x;
+  auto v = [&](RegionId id, const Point& p) {
+    const int i = static_cast<int>(id);
+    return modelFlow(modelFor(id), acc.fits[i].params, p.x - acc.centres[i].x, p.y - acc.centres[i].y).v;
+  };
+  for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) {
+    // The outline's points nearest to and farthest from the face's midline.
+    const auto& outline = initial_[id];
+    Point inner = outline[0], outer = outline[0];
+    for (const Point& p : outline) {
+      if (std::abs(p.x - midline) < std::abs(inner.x - midline)) inner = p;
+      if (std::abs(p.x - midline) > std::abs(outer.x - midline)) outer = p;
+    }
+    const Point centre = acc.centres[static_cast<int>(id)];
+    m.innerRaise += -v(id, inner) / faceHeight_ / 2.0;
+    m.outerRaise += -v(id, outer) / faceHeight_ / 2.0;
+    m.browLower += v(id, centre) / faceHeight_ / 2.0;
+  }
+  for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) m.eyeOpen += acc[id].params.a[5] / 2.0;
+  const MotionParams& mouth = acc[RegionId::Mouth].params;
+  double halfWidth = 0.0;
+  for (const Point& p : initial_[RegionId::Mouth])
+    halfWidth = std::max(halfWidth, std::abs(p.x - acc.centres[static_cast<int>(RegionId::Mouth)].x));
+  // v = ... + c·x²: the corners (x = ±halfWidth) against the centre; a4·x cancels
+  // between the two corners.
+  m.cornerLift = -mouth.c * halfWidth * halfWidth / faceHeight_;
+  m.mouthWidth = mouth.a[1];
+  m.mouthHeight = mouth.a[5];
+  return m;
+}
+
+void ActionUnitEstimator::addFrame(const RegionFits& velocities, const RegionFits& accumulated) {
+  for (RegionId id : kRegions) velocity_[static_cast<int>(id)] = quantitiesOf(velocities[id].params);
+  const Measures now = measure(accumulated);
+  ++frames_;
+  if (frames_ <= options_.neutralFrames) {
+    for (int r = 0; r < kRegionCount; ++r)
+      for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
+    baselineSum_.innerRaise += now.innerRaise;
+    baselineSum_.outerRaise += now.outerRaise;
+    baselineSum_.browLower += now.browLower;
+    baselineSum_.eyeOpen += now.eyeOpen;
+    baselineSum_.cornerLift += now.cornerLift;
+    baselineSum_.mouthWidth += now.mouthWidth;
+    baselineSum_.mouthHeight += now.mouthHeight;
+    if (frames_ == options_.neutralFrames) {
+      const double n = options_.neutralFrames;
+      for (int r = 0; r < kRegionCount; ++r)
+        for (int q = 0; q < kQuantityCount; ++q)
+          theta_[r][q] = std::max(3.0 * std::sqrt(sumSquares_[r][q] / n), kThresholdFloor[q]);
+      baseline_ = {baselineSum_.innerRaise / n, baselineSum_.outerRaise / n, baselineSum_.browLower / n,
+                   baselineSum_.eyeOpen / n,    baselineSum_.cornerLift / n, baselineSum_.mouthWidth / n,
+                   baselineSum_.mouthHeight / n};
+    }
+    std::fill(intensities_.begin(), intensities_.end(), 0.0);
+    return;
+  }
+
+  const double innerRaise = now.innerRaise - baseline_.innerRaise, outerRaise = now.outerRaise - baseline_.outerRaise,
+               browLower = now.browLower - baseline_.browLower, eyeOpen = now.eyeOpen - baseline_.eyeOpen,
+               lift = now.cornerLift - baseline_.cornerLift, width = now.mouthWidth - baseline_.mouthWidth,
+               height = now.mouthHeight - baseline_.mouthHeight;
+  const double closure = scale05(-eyeOpen, 0.30);
+  closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
+  const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
+  const double au12 = scale05(lift, 0.03);
+  intensities_ = {
+      scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
+      scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
+      scale05(browLower, 0.03),                  // AU04 brow lowerer
+      scale05(eyeOpen, 0.15),                    // AU05 upper lid raiser
+      au12,                                      // AU12 lip corner puller
+      scale05(-lift, 0.02),                      // AU15 lip corner depressor
+      scale05(-width, 0.20),                     // AU18 lip pucker
+      scale05(width, 0.25) * (1.0 - au12 / 5.0), // AU20 lip stretcher: wider, corners level
+      scale05(-height, 0.20),                    // AU24 lip pressor
+      scale05(height, 0.10),                     // AU25 lips part
+      scale05(height - 0.10, 0.30),              // AU26 jaw drop
+      scale05(height - 0.40, 0.40),              // AU27 mouth stretch
+      blink ? 0.0 : closure,                     // AU43 eyes closed
+      blink ? closure : 0.0,                     // AU45 blink
+  };
+}
+
+std::array<std::string_view, kQuantityCount> ActionUnitEstimator::labels(RegionId id) const {
+  std::array<std::string_view, kQuantityCount> out{};
+  if (!calibrated()) return out;
+  const int r = static_cast<int>(id);
+  for (int q = 0; q < kQuantityCount; ++q) out[q] = actionLabel(static_cast<Quantity>(q), velocity_[r][q], theta_[r][q]);
+  return out;
+}
+
+std::array<double, kQuantityCount> ActionUnitEstimator::quantities(RegionId id) const {
+  return velocity_[static_cast<int>(id)];
+}
+
+double ActionUnitEstimator::threshold(RegionId id, Quantity q) const {
+  return theta_[static_cast<int>(id)][static_cast<int>(q)];
+}
+
+double ActionUnitEstimator::intensity(std::string_view au) const {
+  const auto& names = actionUnitNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == au) return intensities_[i];
+  throw Error("unknown action unit " + std::string(au));
+}
+
+}  // namespace facsimile::motion

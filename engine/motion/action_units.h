@@ -1,0 +1,85 @@
+// From region motion to facial actions (paper §4.5, Tables 2 and 3; DESIGN §3).
+//
+// Table 2: each frame's motion quantities (eq. 7-11, the frame-to-frame fits) are
+// compared with thresholds θ learnt from the first `neutralFrames` frames, where the
+// face is taken to be at rest: θ = max(3 × RMS over those frames, a floor of what
+// is visible at all), per region and quantity.
+//
+// Table 3, extended as FACS describes the movements: AU intensities come from each
+// feature's accumulated motion since the first frame (the anchored tracker's fits,
+// own motion only, head motion taken out), less its mean over the neutral frames,
+// measured in units of the face's height so that the scale does not depend on how
+// big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at the
+// saturation values below). Presence (AUxx_c) is intensity ≥ 1.
+//   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
+//   eyes:   opened wider → AU5; closed → AU45 for the first `blinkSeconds` of a
+//           closure (a blink), AU43 after that (eyes closed)
+//   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
+//           AU20; narrowed → AU18; pressed (thinner) → AU24; opened → AU25, then
+//           AU26, then AU27 as it opens wider
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "motion/face_regions.h"
+#include "motion/region_tracker.h"
+
+namespace facsimile::motion {
+
+// The six quantities of eq. 7-11, in Table 2's order.
+enum class Quantity { Horizontal, Vertical, Divergence, Deformation, Curl, Curvature };
+constexpr int kQuantityCount = 6;
+std::string_view quantityName(Quantity q);  // horizontal, vertical, divergence, ...
+// Table 2's label for a value beyond +θ or below -θ ("" inside).
+std::string_view actionLabel(Quantity q, double value, double threshold);
+
+struct ActionUnitOptions {
+  int neutralFrames = 10;     // frames at rest at the start of a sequence
+  double fps = 25.0;          // for the blink duration
+  double blinkSeconds = 0.5;  // a closure up to this long is a blink (AU45)
+};
+
+// The AUs reported, in OpenFace's naming and order.
+const std::vector<std::string>& actionUnitNames();  // "AU01", "AU02", ...
+
+class ActionUnitEstimator {
+ public:
+  ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options = {});
+
+  // One tracked frame: its frame-to-frame fits and the accumulated ones.
+  void addFrame(const RegionFits& velocities, const RegionFits& accumulated);
+
+  [[nodiscard]] bool calibrated() const { return frames_ >= options_.neutralFrames; }
+  // Table 2 labels of the last frame for one region, per quantity ("" within ±θ or
+  // while calibrating); the quantities themselves.
+  [[nodiscard]] std::array<std::string_view, kQuantityCount> labels(RegionId id) const;
+  [[nodiscard]] std::array<double, kQuantityCount> quantities(RegionId id) const;
+  [[nodiscard]] double threshold(RegionId id, Quantity q) const;
+  // Intensities 0-5 of the last frame, in actionUnitNames() order (0 while calibrating).
+  [[nodiscard]] const std::vector<double>& intensities() const { return intensities_; }
+  [[nodiscard]] double intensity(std::string_view au) const;
+
+ private:
+  // The accumulated measures the AUs are read from, before the neutral baseline.
+  struct Measures {
+    double innerRaise = 0, outerRaise = 0, browLower = 0;  // brows, fractions of face height
+    double eyeOpen = 0;                                     // relative change of eye height
+    double cornerLift = 0;                                  // mouth corners vs centre, face heights
+    double mouthWidth = 0, mouthHeight = 0;                 // relative changes
+  };
+  Measures measure(const RegionFits& accumulated) const;
+
+  ActionUnitOptions options_;
+  FaceRegions initial_;
+  double faceHeight_;
+  int frames_ = 0;
+  int closedFrames_ = 0;
+  std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
+  Measures baseline_{}, baselineSum_{};
+  std::vector<double> intensities_;
+};
+
+}  // namespace facsimile::motion

@@ -1,0 +1,114 @@
+// Motion → Action Units on synthetic sequences with exact flow (the real face image
+// of tests/support/region_sequence.h, the head moving throughout): a brow raise
+// drives AU1 and AU2 and not AU4, an eye closure AU45 then AU43, a smile AU12; and
+// Table 2's labels name the motions.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "motion/action_units.h"
+#include "support/region_sequence.h"
+#include "support/test_images.h"
+
+using namespace facsimile;
+using namespace facsimile::motion;
+using facsimile::testing::RegionStep;
+
+namespace {
+
+constexpr int kNeutral = 10;
+
+// 10 neutral frames, then `active` frames of `expression`, then `hold` at rest;
+// the head drifts and turns slowly all along.
+std::vector<RegionStep> script(int active, int hold, void (*expression)(RegionStep&)) {
+  std::vector<RegionStep> steps(kNeutral + active + hold);
+  for (size_t t = 0; t < steps.size(); ++t) {
+    steps[t].face.a = {0.2, 0.0, -0.001, -0.1, 0.001, 0.0};
+    if (static_cast<int>(t) >= kNeutral && static_cast<int>(t) < kNeutral + active) expression(steps[t]);
+  }
+  return steps;
+}
+
+struct Outcome {
+  std::map<std::string, double> peak;  // per AU, over the sequence
+  std::map<std::string, int> labelled; // "region quantity label" -> frames
+};
+
+Outcome run(const std::vector<RegionStep>& steps) {
+  const ImageF face = facsimile::testing::megamindFace(30);
+  const auto seq = facsimile::testing::makeRegionSequence(face, facsimile::testing::megamindRegions(), steps);
+  RegionTracker tracker(seq.truth[0], face.width, face.height);
+  ActionUnitOptions options;
+  options.neutralFrames = kNeutral;
+  ActionUnitEstimator estimator(seq.truth[0], options);
+  Outcome out;
+  for (size_t t = 0; t < steps.size(); ++t) {
+    tracker.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr);
+    estimator.addFrame(tracker.velocities(), tracker.accumulated());
+    for (size_t i = 0; i < actionUnitNames().size(); ++i)
+      out.peak[actionUnitNames()[i]] = std::max(out.peak[actionUnitNames()[i]], estimator.intensities()[i]);
+    for (RegionId id : kRegions) {
+      const auto labels = estimator.labels(id);
+      for (int q = 0; q < kQuantityCount; ++q)
+        if (!labels[q].empty())
+          ++out.labelled[std::string(regionName(id)) + " " + std::string(quantityName(Quantity(q))) + " " +
+                         std::string(labels[q])];
+    }
+  }
+  for (const auto& [au, value] : out.peak)
+    if (value > 0.0) std::printf("  %s peak %.2f\n", au.c_str(), value);
+  return out;
+}
+
+double peakOf(const Outcome& o, const char* au) { return o.peak.at(au); }
+
+}  // namespace
+
+TEST(ActionUnits, BrowRaiseDrivesAU1AndAU2NotAU4) {
+  const Outcome o = run(script(15, 10, [](RegionStep& s) {
+    for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) s.own[static_cast<int>(id)].a[3] = -0.25;
+  }));
+  EXPECT_GE(peakOf(o, "AU01"), 1.0);
+  EXPECT_GE(peakOf(o, "AU02"), 1.0);
+  EXPECT_LT(peakOf(o, "AU04"), 0.5);
+  EXPECT_LT(peakOf(o, "AU12"), 0.5);
+  EXPECT_LT(peakOf(o, "AU43"), 0.5);
+  EXPECT_GE(o.labelled.count("brow_left vertical moves up"), 1u);
+  EXPECT_EQ(o.labelled.count("brow_left vertical moves down"), 0u);
+}
+
+TEST(ActionUnits, EyeClosureDrivesAU45ThenAU43) {
+  // The lids come down over 8 frames and stay down for a second (25 fps).
+  const Outcome o = run(script(8, 25, [](RegionStep& s) {
+    for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) s.own[static_cast<int>(id)].a[5] = -0.05;
+  }));
+  EXPECT_GE(peakOf(o, "AU45"), 1.0);  // the closure's first half second
+  EXPECT_GE(peakOf(o, "AU43"), 1.0);  // then eyes closed
+  EXPECT_LT(peakOf(o, "AU01"), 0.5);
+  EXPECT_LT(peakOf(o, "AU12"), 0.5);
+  EXPECT_GE(o.labelled.count("eye_left deformation stretches horizontally"), 1u);  // a1 - a5 > 0: squashed
+}
+
+TEST(ActionUnits, SmileDrivesAU12) {
+  const Outcome o = run(script(15, 10, [](RegionStep& s) {
+    MotionParams& m = s.own[static_cast<int>(RegionId::Mouth)];
+    m.c = -3e-4;  // corners up
+    m.a[1] = 0.004;  // and a little wider
+  }));
+  EXPECT_GE(peakOf(o, "AU12"), 1.0);
+  EXPECT_EQ(peakOf(o, "AU15"), 0.0);
+  EXPECT_LT(peakOf(o, "AU01"), 0.5);
+  EXPECT_LT(peakOf(o, "AU43"), 0.5);
+  EXPECT_GE(o.labelled.count("mouth curvature bends up"), 1u);
+}
+
+TEST(ActionUnits, Table2Labels) {
+  EXPECT_EQ(actionLabel(Quantity::Horizontal, 0.3, 0.1), "moves right");
+  EXPECT_EQ(actionLabel(Quantity::Vertical, -0.3, 0.1), "moves up");
+  EXPECT_EQ(actionLabel(Quantity::Divergence, 0.05, 0.1), "");
+  EXPECT_EQ(actionLabel(Quantity::Curvature, -1e-3, 1e-4), "bends up");
+  EXPECT_EQ(actionLabel(Quantity::Curl, 0.2, 0.1), "turns clockwise");
+  EXPECT_EQ(actionLabel(Quantity::Deformation, -0.2, 0.1), "stretches vertically");
+}
