@@ -16,7 +16,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-deprecated-enum-enum-conversion -ffp-contract=off)
 
 find_package(Vulkan REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video objdetect)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_program(GLSLC glslc REQUIRED)

@@ -7,7 +7,9 @@ add_executable(facsimile
   cmd_info.cpp
   cmd_flow.cpp
   cmd_flowcmp.cpp
-  cmd_bench.cpp)
+  cmd_bench.cpp
+  cmd_track.cpp
+  track_outputs.cpp)
 target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_motion facsimile_io nlohmann_json::nlohmann_json)
 # The CLI lands at build/facsimile, where the README says it is.
 set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

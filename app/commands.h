@@ -11,5 +11,6 @@ void registerInfo(CLI::App& app);
 void registerFlow(CLI::App& app);
 void registerFlowCompare(CLI::App& app);
 void registerBench(CLI::App& app);
+void registerTrack(CLI::App& app);
 
 }  // namespace facsimile::app

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   facsimile::app::registerFlow(app);
   facsimile::app::registerFlowCompare(app);
   facsimile::app::registerBench(app);
+  facsimile::app::registerTrack(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -14,7 +14,8 @@ target_link_libraries(facsimile_gpu PUBLIC Vulkan::Vulkan PRIVATE facsimile_shad
 add_library(facsimile_io STATIC
   io/atomic_file.cpp
   io/image_io.cpp
-  io/mat_convert.cpp)
+  io/mat_convert.cpp
+  io/frame_source.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS})
 
@@ -42,6 +43,7 @@ add_library(facsimile_motion STATIC
   motion/regions_json.cpp
   motion/region_tracker.cpp
   motion/anthropometric.cpp
-  motion/action_units.cpp)
+  motion/action_units.cpp
+  motion/face_detector.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})

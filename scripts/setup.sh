@@ -10,6 +10,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
   libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
+  # the Haar cascades of track --init auto
+  opencv-data
   # real test data: the Middlebury pairs and Megamind.avi
   opencv-doc
 )

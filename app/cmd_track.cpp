@@ -1,0 +1,205 @@
+// facsimile track INPUT -o DIR [--regions F | --init auto] [--backend] [--preset]
+// [--set]: the regions of paper §4.3-4.5 tracked through a video (or an image
+// pattern, or a folder of images), with their motion, Table 2's actions and the AUs
+// written frame by frame into DIR (app/track_outputs.h).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "app/flow_options.h"
+#include "app/track_outputs.h"
+#include "core/error.h"
+#include "flow/cpu.h"
+#include "flow/gpu.h"
+#include "io/frame_source.h"
+#include "motion/action_units.h"
+#include "motion/face_detector.h"
+#include "motion/region_tracker.h"
+#include "motion/regions_json.h"
+
+namespace facsimile::app {
+
+namespace {
+
+struct TrackCommand {
+  std::string input, output, regions, init;
+  FlowOptions flow;
+  Backend backend = Backend::Gpu;
+  int neutralFrames = 10;
+  int maxFrames = 0;  // 0: all
+};
+
+// Flow by the chosen backend, reusing its buffers frame after frame.
+class FlowRunner {
+ public:
+  FlowRunner(Backend backend, const flow::FlowParams& params) : params_(params) {
+    if (backend == Backend::Gpu) {
+      context_ = makeContext();
+      gpu_.emplace(*context_, params);
+    }
+  }
+  void compute(const ImageF& a, const ImageF& b, flow::FlowField& out) {
+    if (gpu_) gpu_->compute(a, b, out);
+    else out = flow::cpu::computeFlow(a, b, params_);
+  }
+
+ private:
+  flow::FlowParams params_;
+  std::unique_ptr<gpu::Context> context_;
+  std::optional<flow::gpu::GpuFlow> gpu_;
+};
+
+// A cut: consecutive frames whose mean absolute grey difference exceeds this (a
+// head turning fast changes a 440×330 frame by ~10).
+constexpr double kCutDifference = 30.0;
+// The face is lost when its planar model leaves more than this RMS residual (px).
+constexpr double kLostRmse = 3.0;
+
+double meanAbsoluteDifference(const ImageF& a, const ImageF& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.data.size(); ++i) sum += std::abs(a.data[i] - b.data[i]);
+  return sum / static_cast<double>(a.data.size());
+}
+
+// One stretch of frames with a tracked face, from the frame its regions belong to.
+struct Track {
+  ImageF first;
+  motion::RegionTracker tracker;
+  motion::ActionUnitEstimator actions;
+};
+
+void run(const TrackCommand& c) {
+  if (c.regions.empty() == c.init.empty()) throw InputError("track: give either --regions FILE or --init auto");
+  if (!c.init.empty() && c.init != "auto") throw InputError("--init " + c.init + ": the only automatic mode is 'auto'");
+  if (c.neutralFrames < 1 || c.neutralFrames > 1000) throw InputError("--neutral-frames: expected 1..1000");
+  if (c.maxFrames < 0 || c.maxFrames == 1) throw InputError("--frames: expected 2 or more (0: the whole input)");
+  const bool automatic = c.regions.empty();
+  const flow::FlowParams params = c.flow.params();
+
+  io::FrameSource source(c.input);
+  cv::Mat colour, nextColour;
+  ImageF current, next;
+  if (!source.read(colour, current)) throw InputError("input '" + c.input + "': no frames");
+  if (!source.read(nextColour, next)) throw InputError("input '" + c.input + "': one frame only; tracking needs two or more");
+  try {
+    flow::checkFramePair(current, next, params);
+  } catch (const InputError& e) {
+    throw InputError("input '" + c.input + "': " + e.what());
+  }
+  const int width = current.width, height = current.height;
+  std::optional<motion::FaceRegions> given;
+  if (!automatic) given = motion::readRegionsFile(c.regions, width, height);
+  std::optional<motion::FaceDetector> detector;
+  if (automatic) detector.emplace();
+
+  FlowRunner flow(c.backend, params);
+  TrackOutputs outputs(c.output, source.fps(), colour.size());
+  motion::ActionUnitOptions auOptions;
+  auOptions.neutralFrames = c.neutralFrames;
+  auOptions.fps = source.fps();
+
+  std::unique_ptr<Track> track;
+  auto startTrack = [&](const motion::FaceRegions& regions, const ImageF& frame) {
+    track = std::make_unique<Track>(Track{frame, motion::RegionTracker(regions, width, height),
+                                          motion::ActionUnitEstimator(regions, auOptions)});
+  };
+  // Looks for a face in this frame (automatic mode); starts a track on it.
+  int tracks = 0;
+  auto search = [&](int frame, const cv::Mat& image, const ImageF& gray) {
+    motion::Detection detection;
+    if (!detector->detect(image, detection)) return false;
+    try {
+      motion::validateRegions(detection.regions, width, height, "--init auto");
+    } catch (const InputError&) {
+      return false;  // a face too small or cut by the border: keep looking
+    }
+    startTrack(detection.regions, gray);
+    ++tracks;
+    std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, detection.face.width,
+                detection.face.height, detection.face.x, detection.face.y,
+                detection.eyesFound ? "detected" : "placed by proportion",
+                detection.mouthFound ? "detected" : "placed by proportion");
+    return true;
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  int frame = 1, withFace = 0;
+  flow::FlowField step, fromFirst;
+  ImageF previous;
+  try {
+    // `current` is frame `frame`; `next`, when there is one, the frame after it.
+    for (bool haveNext = true;; ++frame) {
+      bool tracked = false;
+      if (track) {
+        if (meanAbsoluteDifference(previous, current) <= kCutDifference) {
+          flow.compute(previous, current, step);
+          flow.compute(track->first, current, fromFirst);
+          track->tracker.step(step.flow, &step.covariance, fromFirst.flow, &fromFirst.covariance);
+          track->actions.addFrame(track->tracker.velocities(), track->tracker.accumulated());
+          const motion::FitResult& face = track->tracker.velocities()[motion::RegionId::Face];
+          tracked = face.ok && face.rmse <= kLostRmse;
+        }
+        // A cut or a lost face: found regions are looked for again; given ones are
+        // followed to the end (there is nothing to find them again with).
+        if (tracked || !automatic) {
+          tracked = true;
+          outputs.write(frame, colour, &track->tracker.regions(), &track->tracker.velocities(), &track->actions);
+        } else {
+          track.reset();
+        }
+      }
+      if (!track) {
+        if (automatic) search(frame, colour, current);
+        else startTrack(*given, current), ++tracks;
+        tracked = track != nullptr;
+        outputs.write(frame, colour, track ? &track->tracker.regions() : nullptr, nullptr,
+                      track ? &track->actions : nullptr);
+      }
+      if (tracked) ++withFace;
+      if (!haveNext || frame == c.maxFrames) break;
+      std::swap(previous, current);
+      std::swap(current, next);
+      std::swap(colour, nextColour);
+      haveNext = source.read(nextColour, next);
+    }
+  } catch (const Error& e) {
+    outputs.finish();
+    throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
+                     "); the files in '" + c.output + "' hold frames 1-" + std::to_string(frame - 1));
+  }
+  outputs.finish();
+  ++frame;  // one past the last
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote params.csv, actions.csv, aus.csv, "
+              "regions.json, %s in '%s'\n",
+              frame - 1, withFace, tracks, (frame - 1) / std::max(seconds, 1e-9),
+              std::filesystem::path(outputs.videoPath()).filename().c_str(), c.output.c_str());
+  if (withFace == 0)
+    throw InputError("input '" + c.input + "': no face found in any of its " + std::to_string(frame - 1) +
+                     " frames (every row of aus.csv has success 0); give the regions with --regions FILE");
+}
+
+}  // namespace
+
+void registerTrack(CLI::App& app) {
+  auto c = std::make_shared<TrackCommand>();
+  auto* command = app.add_subcommand("track", "track the face's regions through a video: motion, actions, AUs");
+  command->add_option("INPUT", c->input, "video file, printf-style image pattern (frames/%04d.png) or folder of images")
+      ->required();
+  command->add_option("-o,--output", c->output, "output folder (created if missing)")->required();
+  command->add_option("--regions", c->regions, "regions.json with the six regions in the first frame");
+  command->add_option("--init", c->init, "'auto': find the regions with OpenCV's cascades");
+  command->add_option("--neutral-frames", c->neutralFrames, "frames at rest at the start (Table 2's thresholds)")
+      ->capture_default_str();
+  command->add_option("--frames", c->maxFrames, "track only the first N frames (0: all)")->capture_default_str();
+  addFlowOptions(*command, c->flow);
+  addBackendOption(*command, c->backend);
+  command->callback([c] { run(*c); });
+}
+
+}  // namespace facsimile::app

@@ -1,0 +1,50 @@
+// The files `facsimile track` writes into its output folder, frame by frame, so that
+// a run that stops part-way leaves every file complete up to the last frame done:
+//   params.csv   per frame per region: the frame-to-frame model parameters, eq. 7-11's
+//                quantities and the fit's RMS residual
+//   actions.csv  per frame per region: Table 2's label for each quantity
+//   aus.csv      OpenFace FeatureExtraction's layout (frame, face_id, timestamp,
+//                confidence, success, AUxx_r..., AUxx_c...), separator ", "
+//   regions.json every region's outline in every frame (written at the end)
+//   overlay.mp4  the input with the regions drawn (overlay.avi where OpenCV has no
+//                mp4 encoder)
+// Frames are numbered from 1, as OpenFace numbers them.
+#pragma once
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+
+#include "motion/action_units.h"
+#include "motion/region_tracker.h"
+
+namespace facsimile::app {
+
+class TrackOutputs {
+ public:
+  // Creates `folder` if needed and opens every file; InputError naming the file if
+  // one cannot be written.
+  TrackOutputs(const std::string& folder, double fps, cv::Size size);
+
+  // One frame (1-based). `regions` and `actions` are null where no face is tracked
+  // (success 0); `velocities` is null on a track's first frame (no motion yet).
+  void write(int frame, const cv::Mat& colour, const motion::FaceRegions* regions,
+             const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions);
+  // Writes regions.json and closes the video; safe to call more than once.
+  void finish();
+  [[nodiscard]] const std::string& videoPath() const { return videoPath_; }
+
+ private:
+  void check(std::ofstream& out, const std::string& name);
+
+  std::string folder_, videoPath_;
+  double fps_;
+  std::ofstream params_, actions_, aus_;
+  cv::VideoWriter video_;
+  nlohmann::json frames_ = nlohmann::json::array();
+  bool finished_ = false;
+};
+
+}  // namespace facsimile::app

@@ -1,0 +1,74 @@
+#include "io/frame_source.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "io/mat_convert.h"
+
+namespace facsimile::io {
+
+namespace {
+
+bool isImageName(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* known : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm", ".pnm", ".webp"})
+    if (ext == known) return true;
+  return false;
+}
+
+}  // namespace
+
+FrameSource::FrameSource(const std::string& input) : input_(input) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string name = "input '" + input + "'";
+  if (input.find('%') != std::string::npos) {
+    if (!video_.open(input, cv::CAP_IMAGES)) throw InputError(name + ": no image matches the pattern");
+  } else if (fs::is_directory(input, ec)) {
+    for (const auto& entry : fs::directory_iterator(input, ec))
+      if (entry.is_regular_file() && isImageName(entry.path())) files_.push_back(entry.path().string());
+    if (ec) throw InputError(name + ": the folder cannot be read (" + ec.message() + ")");
+    if (files_.empty()) throw InputError(name + ": the folder holds no images (png, jpg, bmp, tif, pgm, ppm, webp)");
+    std::sort(files_.begin(), files_.end());
+    count_ = static_cast<int>(files_.size());
+  } else {
+    if (!fs::exists(input, ec)) throw InputError(name + ": no such file or folder");
+    if (!video_.open(input)) throw InputError(name + ": cannot be opened as a video");
+    const double fps = video_.get(cv::CAP_PROP_FPS);
+    if (fps > 0.0 && fps < 1000.0) fps_ = fps;
+    const double count = video_.get(cv::CAP_PROP_FRAME_COUNT);
+    if (count > 0.0) count_ = static_cast<int>(count);
+  }
+}
+
+bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
+  cv::Mat frame;
+  if (!files_.empty()) {
+    if (read_ >= static_cast<int>(files_.size())) return false;
+    const std::string& file = files_[read_];
+    frame = cv::imread(file, cv::IMREAD_COLOR);
+    if (frame.empty()) throw InputError("input '" + input_ + "': '" + file + "' is not an image OpenCV can read");
+  } else if (!video_.read(frame) || frame.empty()) {
+    return false;
+  }
+  if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
+  if (frame.depth() != CV_8U) frame.convertTo(frame, CV_8U);
+  if (read_ == 0) {
+    size_ = frame.size();
+  } else if (frame.size() != size_) {
+    throw InputError("input '" + input_ + "': frame " + std::to_string(read_ + 1) + " is " +
+                     std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + ", the first was " +
+                     std::to_string(size_.width) + "x" + std::to_string(size_.height));
+  }
+  colour = frame;
+  gray = toGrayF(frame);
+  ++read_;
+  return true;
+}
+
+}  // namespace facsimile::io

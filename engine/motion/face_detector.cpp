@@ -1,0 +1,96 @@
+#include "motion/face_detector.h"
+
+#include <algorithm>
+#include <tuple>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "motion/anthropometric.h"
+
+namespace facsimile::motion {
+
+namespace {
+
+// Where Debian's opencv-data puts the cascades.
+constexpr const char* kCascades = "/usr/share/opencv4/haarcascades/";
+
+void load(cv::CascadeClassifier& cascade, const char* file) {
+  const std::string path = std::string(kCascades) + file;
+  if (!cascade.load(path))
+    throw InputError("--init auto: cannot load the cascade '" + path + "' (apt-get install opencv-data)");
+}
+
+cv::Rect largest(const std::vector<cv::Rect>& boxes) {
+  return *std::max_element(boxes.begin(), boxes.end(), [](const cv::Rect& a, const cv::Rect& b) { return a.area() < b.area(); });
+}
+
+void clampInto(FaceRegions& regions, int width, int height) {
+  for (auto& outline : regions.outlines)
+    for (Point& p : outline) {
+      p.x = std::clamp(p.x, 0.0, width - 1.0);
+      p.y = std::clamp(p.y, 0.0, height - 1.0);
+    }
+}
+
+}  // namespace
+
+FaceDetector::FaceDetector() {
+  load(face_, "haarcascade_frontalface_default.xml");
+  load(eye_, "haarcascade_eye.xml");
+  load(mouth_, "haarcascade_smile.xml");
+}
+
+bool FaceDetector::detect(const cv::Mat& frame, Detection& out) {
+  cv::Mat gray;
+  if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+  else gray = frame;
+  cv::equalizeHist(gray, gray);
+  std::vector<cv::Rect> faces;
+  const int minFace = std::max(24, std::min(gray.cols, gray.rows) / 8);
+  face_.detectMultiScale(gray, faces, 1.1, 4, 0, cv::Size(minFace, minFace));
+  if (faces.empty()) return false;
+  const cv::Rect f = largest(faces);
+  out = {};
+  out.face = f;
+  out.regions = anthropometricRegions({double(f.x), double(f.y), double(f.width), double(f.height)});
+
+  // Eyes in the upper half of the face box, one each side of its midline.
+  const cv::Rect upper(f.x, f.y + f.height / 5, f.width, f.height * 7 / 20);
+  std::vector<cv::Rect> eyes;
+  const int minEye = std::max(8, f.width / 10);
+  eye_.detectMultiScale(gray(upper), eyes, 1.1, 3, 0, cv::Size(minEye, minEye), cv::Size(f.width / 2, f.width / 2));
+  const double mid = f.x + f.width / 2.0;
+  int left = -1, right = -1;  // the subject's left eye is on the image's right
+  for (int i = 0; i < static_cast<int>(eyes.size()); ++i) {
+    eyes[i] += upper.tl();
+    int& side = eyes[i].x + eyes[i].width / 2.0 > mid ? left : right;
+    if (side < 0 || eyes[i].area() > eyes[side].area()) side = i;
+  }
+  if (left >= 0 && right >= 0) {
+    out.eyesFound = true;
+    for (const auto& [id, browId, index] :
+         {std::tuple{RegionId::EyeLeft, RegionId::BrowLeft, left}, std::tuple{RegionId::EyeRight, RegionId::BrowRight, right}}) {
+      // A cascade's eye box is square, lids to brow: the eye is its middle band.
+      const cv::Rect& box = eyes[index];
+      const double cx = box.x + box.width / 2.0, cy = box.y + box.height * 0.55;
+      out.regions[id] = eyeQuad(cx, cy, box.width * 0.95, box.height * 0.45);
+      out.regions[browId] = browOutline(cx, box.y + box.height * 0.12, box.width * 1.1, box.height * 0.28);
+    }
+  }
+  // The mouth in the lower third.
+  const cv::Rect lower(f.x + f.width / 5, f.y + f.height * 13 / 20, f.width * 3 / 5,
+                       std::min(f.height * 2 / 5, gray.rows - (f.y + f.height * 13 / 20)));
+  if (lower.height > 8) {
+    std::vector<cv::Rect> mouths;
+    mouth_.detectMultiScale(gray(lower), mouths, 1.1, 8, 0, cv::Size(f.width / 5, f.width / 10));
+    if (!mouths.empty()) {
+      cv::Rect m = largest(mouths) + lower.tl();
+      out.mouthFound = true;
+      out.regions[RegionId::Mouth] = mouthOutline(m.x + m.width / 2.0, m.y + m.height / 2.0, m.width, m.height * 0.7);
+    }
+  }
+  clampInto(out.regions, gray.cols, gray.rows);
+  return true;
+}
+
+}  // namespace facsimile::motion

@@ -1,0 +1,35 @@
+// Automatic region initialisation (`track --init auto`): OpenCV's Haar cascades from
+// Debian's opencv-data for the face, the eyes and the mouth (the smile cascade;
+// OpenCV 4 ships no mouth cascade of its own), with anthropometric placement inside
+// the face box for every feature its detector does not find. Measured on a 400×300
+// webcam video with a face about 120 px wide: the face cascade finds the face, the
+// eye cascade no eyes — so the fallback is the common case, not the exception.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <opencv2/objdetect.hpp>
+#include <string>
+
+#include "motion/face_regions.h"
+
+namespace facsimile::motion {
+
+struct Detection {
+  FaceRegions regions;
+  cv::Rect face;
+  bool eyesFound = false, mouthFound = false;
+};
+
+class FaceDetector {
+ public:
+  // Loads the cascades; InputError naming the missing file and the package if absent.
+  FaceDetector();
+
+  // The largest face in a colour or grey 8-bit frame; false when there is none.
+  bool detect(const cv::Mat& frame, Detection& out);
+
+ private:
+  cv::CascadeClassifier face_, eye_, mouth_;
+};
+
+}  // namespace facsimile::motion
