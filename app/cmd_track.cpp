@@ -140,7 +140,11 @@ void run(const TrackCommand& c) {
           flow.compute(previous, current, step);
           flow.compute(track->first, current, fromFirst);
           track->tracker.step(step.flow, &step.covariance, fromFirst.flow, &fromFirst.covariance);
-          track->actions.addFrame(track->tracker.velocities(), track->tracker.accumulated());
+          if (track->tracker.anchorStale()) {
+            track->tracker.reanchor();
+            track->first = current;
+          }
+          track->actions.addFrame(track->tracker.velocities(), track->tracker.regions());
           const motion::FitResult& face = track->tracker.velocities()[motion::RegionId::Face];
           tracked = face.ok && face.rmse <= kLostRmse;
         }

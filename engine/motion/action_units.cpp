@@ -56,42 +56,115 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   faceHeight_ = std::max(1.0, 0.5 * (length(face[0], face[3]) + length(face[1], face[2])));
 }
 
-ActionUnitEstimator::Measures ActionUnitEstimator::measure(const RegionFits& acc) const {
-  Measures m;
-  const double midline = acc.centres[0].x;
-  auto v = [&](RegionId id, const Point& p) {
-    const int i = static_cast<int>(id);
-    return modelFlow(modelFor(id), acc.fits[i].params, p.x - acc.centres[i].x, p.y - acc.centres[i].y).v;
+namespace {
+
+// The affine map (least squares over the four corners) that takes `from` onto `to`.
+struct Affine {
+  double m[6] = {1, 0, 0, 0, 1, 0};  // x' = m0 x + m1 y + m2, y' = m3 x + m4 y + m5
+  Point operator()(const Point& p) const { return {m[0] * p.x + m[1] * p.y + m[2], m[3] * p.x + m[4] * p.y + m[5]}; }
+};
+
+Affine fitAffine(const std::vector<Point>& from, const std::vector<Point>& to) {
+  // Normal equations of [x y 1]·(m0 m1 m2) = x' (and the same for y'), 3×3.
+  double a[3][3] = {}, bx[3] = {}, by[3] = {};
+  for (size_t i = 0; i < from.size(); ++i) {
+    const double r[3] = {from[i].x, from[i].y, 1.0};
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < 3; ++k) a[j][k] += r[j] * r[k];
+      bx[j] += r[j] * to[i].x;
+      by[j] += r[j] * to[i].y;
+    }
+  }
+  auto det3 = [](const double q[3][3]) {
+    return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) - q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
   };
+  const double d = det3(a);
+  Affine out;
+  if (std::abs(d) < 1e-12) return out;
+  // Cramer's rule, column by column.
+  auto solve = [&](const double* b, double* x) {
+    for (int c = 0; c < 3; ++c) {
+      double q[3][3];
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k) q[j][k] = k == c ? b[j] : a[j][k];
+      x[c] = det3(q) / d;
+    }
+  };
+  solve(bx, out.m);
+  solve(by, out.m + 3);
+  return out;
+}
+
+double sideHeight(const std::vector<Point>& quad) {
+  return 0.5 * (length(quad[0], quad[3]) + length(quad[1], quad[2]));
+}
+
+}  // namespace
+
+ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions) const {
+  // The head's motion out: every point mapped back by the face's corners.
+  const Affine back = fitAffine(regions[RegionId::Face], initial_[RegionId::Face]);
+  auto neutral = [&](RegionId id) {
+    std::vector<Point> points;
+    for (const Point& p : regions[id]) points.push_back(back(p));
+    return points;
+  };
+  Measures m;
+  double midline = 0.0;
+  for (const Point& p : initial_[RegionId::Face]) midline += p.x / 4.0;
   for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) {
     // The outline's points nearest to and farthest from the face's midline.
-    const auto& outline = initial_[id];
-    Point inner = outline[0], outer = outline[0];
-    for (const Point& p : outline) {
-      if (std::abs(p.x - midline) < std::abs(inner.x - midline)) inner = p;
-      if (std::abs(p.x - midline) > std::abs(outer.x - midline)) outer = p;
+    const auto& first = initial_[id];
+    const auto now = neutral(id);
+    size_t inner = 0, outer = 0;
+    double rise = 0.0;
+    for (size_t i = 0; i < first.size(); ++i) {
+      if (std::abs(first[i].x - midline) < std::abs(first[inner].x - midline)) inner = i;
+      if (std::abs(first[i].x - midline) > std::abs(first[outer].x - midline)) outer = i;
+      rise += (now[i].y - first[i].y) / static_cast<double>(first.size());
     }
-    const Point centre = acc.centres[static_cast<int>(id)];
-    m.innerRaise += -v(id, inner) / faceHeight_ / 2.0;
-    m.outerRaise += -v(id, outer) / faceHeight_ / 2.0;
-    m.browLower += v(id, centre) / faceHeight_ / 2.0;
+    m.innerRaise += -(now[inner].y - first[inner].y) / faceHeight_ / 2.0;
+    m.outerRaise += -(now[outer].y - first[outer].y) / faceHeight_ / 2.0;
+    m.browLower += rise / faceHeight_ / 2.0;
   }
-  for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) m.eyeOpen += acc[id].params.a[5] / 2.0;
-  const MotionParams& mouth = acc[RegionId::Mouth].params;
-  double halfWidth = 0.0;
-  for (const Point& p : initial_[RegionId::Mouth])
-    halfWidth = std::max(halfWidth, std::abs(p.x - acc.centres[static_cast<int>(RegionId::Mouth)].x));
-  // v = ... + c·x²: the corners (x = ±halfWidth) against the centre; a4·x cancels
-  // between the two corners.
-  m.cornerLift = -mouth.c * halfWidth * halfWidth / faceHeight_;
-  m.mouthWidth = mouth.a[1];
-  m.mouthHeight = mouth.a[5];
+  for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight})
+    m.eyeOpen += (sideHeight(neutral(id)) / std::max(1e-9, sideHeight(initial_[id])) - 1.0) / 2.0;
+
+  // Mouth: its corners (the points within 2 px of the outline's left and right ends)
+  // against its middle (the points in the middle third of its width).
+  const auto& first = initial_[RegionId::Mouth];
+  const auto now = neutral(RegionId::Mouth);
+  double left = first[0].x, right = first[0].x, top = first[0].y, bottom = first[0].y;
+  for (const Point& p : first) {
+    left = std::min(left, p.x), right = std::max(right, p.x);
+    top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+  }
+  double cornerRise = 0.0, middleRise = 0.0, nowLeft = 0.0, nowRight = 0.0;
+  int corners = 0, middles = 0, lefts = 0, rights = 0;
+  double nowTop = now[0].y, nowBottom = now[0].y;
+  for (size_t i = 0; i < first.size(); ++i) {
+    const double dy = now[i].y - first[i].y;
+    if (first[i].x <= left + 2.0 || first[i].x >= right - 2.0) {
+      cornerRise += dy, ++corners;
+      if (first[i].x <= left + 2.0) nowLeft += now[i].x, ++lefts;
+      else nowRight += now[i].x, ++rights;
+    } else if (std::abs(first[i].x - 0.5 * (left + right)) <= (right - left) / 6.0) {
+      middleRise += dy, ++middles;
+    }
+    nowTop = std::min(nowTop, now[i].y), nowBottom = std::max(nowBottom, now[i].y);
+  }
+  if (corners > 0 && middles > 0)
+    m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
+  if (lefts > 0 && rights > 0 && right > left)
+    m.mouthWidth = (nowRight / rights - nowLeft / lefts) / (right - left) - 1.0;
+  if (bottom > top) m.mouthHeight = (nowBottom - nowTop) / (bottom - top) - 1.0;
   return m;
 }
 
-void ActionUnitEstimator::addFrame(const RegionFits& velocities, const RegionFits& accumulated) {
+void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions) {
   for (RegionId id : kRegions) velocity_[static_cast<int>(id)] = quantitiesOf(velocities[id].params);
-  const Measures now = measure(accumulated);
+  const Measures now = measure(regions);
   ++frames_;
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)

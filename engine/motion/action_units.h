@@ -6,11 +6,13 @@
 // is visible at all), per region and quantity.
 //
 // Table 3, extended as FACS describes the movements: AU intensities come from each
-// feature's accumulated motion since the first frame (the anchored tracker's fits,
-// own motion only, head motion taken out), less its mean over the neutral frames,
-// measured in units of the face's height so that the scale does not depend on how
-// big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at the
-// saturation values below). Presence (AUxx_c) is intensity ≥ 1.
+// feature's deformation since the first frame — its tracked outline against its
+// first one, after the head's motion is taken out (the affine map that takes the
+// face's corners back onto their first positions) — less its mean over the neutral
+// frames, measured in units of the face's height so that the scale does not depend
+// on how big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at
+// the saturation values below). Presence (AUxx_c) is intensity ≥ 1. Read from the
+// shapes, the AUs do not depend on how the tracker got there (re-anchoring included).
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
 //   eyes:   opened wider → AU5; closed → AU45 for the first `blinkSeconds` of a
 //           closure (a blink), AU43 after that (eyes closed)
@@ -49,8 +51,8 @@ class ActionUnitEstimator {
  public:
   ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options = {});
 
-  // One tracked frame: its frame-to-frame fits and the accumulated ones.
-  void addFrame(const RegionFits& velocities, const RegionFits& accumulated);
+  // One tracked frame: its frame-to-frame fits and the regions in it.
+  void addFrame(const RegionFits& velocities, const FaceRegions& regions);
 
   [[nodiscard]] bool calibrated() const { return frames_ >= options_.neutralFrames; }
   // Table 2 labels of the last frame for one region, per quantity ("" within ±θ or
@@ -70,7 +72,7 @@ class ActionUnitEstimator {
     double cornerLift = 0;                                  // mouth corners vs centre, face heights
     double mouthWidth = 0, mouthHeight = 0;                 // relative changes
   };
-  Measures measure(const RegionFits& accumulated) const;
+  Measures measure(const FaceRegions& regions) const;
 
   ActionUnitOptions options_;
   FaceRegions initial_;

@@ -47,7 +47,7 @@ bool FaceDetector::detect(const cv::Mat& frame, Detection& out) {
   cv::equalizeHist(gray, gray);
   std::vector<cv::Rect> faces;
   const int minFace = std::max(24, std::min(gray.cols, gray.rows) / 8);
-  face_.detectMultiScale(gray, faces, 1.1, 4, 0, cv::Size(minFace, minFace));
+  face_.detectMultiScale(gray, faces, 1.1, 6, 0, cv::Size(minFace, minFace));
   if (faces.empty()) return false;
   const cv::Rect f = largest(faces);
   out = {};

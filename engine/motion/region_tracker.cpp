@@ -1,5 +1,6 @@
 #include "motion/region_tracker.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -61,7 +62,7 @@ RegionFits fitHierarchy(const ImageF& flow, const ImageF* covariance, const Face
 }
 
 RegionTracker::RegionTracker(const FaceRegions& initial, int width, int height, const TrackerOptions& options)
-    : width_(width), height_(height), options_(options), initial_(initial), current_(initial) {
+    : width_(width), height_(height), options_(options), anchor_(initial), current_(initial) {
   validateRegions(initial, width, height, "initial regions");
 }
 
@@ -83,9 +84,20 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
   checkSize(flow);
   checkSize(fromFirst);
   velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
-  accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, initial_, width_, height_, accumulated_, options_);
-  current_ = accumulated_.moved(initial_);
+  accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, accumulated_, options_);
+  current_ = accumulated_.moved(anchor_);
   ++frames_;
+}
+
+bool RegionTracker::anchorStale() const {
+  const FitResult& face = accumulated_[RegionId::Face];
+  if (!face.ok) return frames_ > 0;
+  return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || face.rmse > kReanchorRmse;
+}
+
+void RegionTracker::reanchor() {
+  anchor_ = current_;
+  accumulated_ = {};
 }
 
 }  // namespace facsimile::motion

@@ -54,17 +54,28 @@ class RegionTracker {
 
   // Frame t → t+1 from the flow between them alone: fits and moves every region.
   void step(const ImageF& flow, const ImageF* covariance);
-  // The same, anchored: `fromFirst` is the flow from the first frame to frame t+1,
-  // which places the regions (see above); `flow` still gives the velocities.
+  // The same, anchored: `fromFirst` is the flow from the anchor frame (the first,
+  // until reanchor()) to frame t+1, which places the regions (see above); `flow`
+  // still gives the velocities.
   void step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst, const ImageF* fromFirstCovariance);
 
   [[nodiscard]] const FaceRegions& regions() const { return current_; }  // in frame frames()
-  [[nodiscard]] const FaceRegions& initial() const { return initial_; }
+  // The regions in the anchor frame: the first one, or the last re-anchoring's.
+  [[nodiscard]] const FaceRegions& anchor() const { return anchor_; }
+  // Whether the anchor has stopped serving: the face has moved more than
+  // kReanchorDistance px since it, or its model no longer explains the flow from it
+  // (RMS residual above kReanchorRmse px) — a head turning away, large motion the
+  // flow's pyramid cannot follow. Then the caller re-anchors on the current frame
+  // (and gives flow from that frame from then on); drift restarts from there.
+  [[nodiscard]] bool anchorStale() const;
+  void reanchor();
+  static constexpr double kReanchorDistance = 12.0;
+  static constexpr double kReanchorRmse = 1.5;
   // The last step's frame-to-frame fits (velocities).
   [[nodiscard]] const RegionFits& velocities() const { return velocities_; }
   [[nodiscard]] const FitResult& fit(RegionId id) const { return velocities_[id]; }
-  // Anchored steps only: the motion from the first frame to the current one, on the
-  // first frame's regions.
+  // Anchored steps only: the motion from the anchor frame to the current one, on the
+  // anchor frame's regions.
   [[nodiscard]] const RegionFits& accumulated() const { return accumulated_; }
   [[nodiscard]] int frames() const { return frames_; }
 
@@ -73,7 +84,7 @@ class RegionTracker {
 
   int width_, height_;
   TrackerOptions options_;
-  FaceRegions initial_, current_;
+  FaceRegions anchor_, current_;
   RegionFits velocities_, accumulated_;
   int frames_ = 0;
 };

@@ -46,7 +46,7 @@ Outcome run(const std::vector<RegionStep>& steps) {
   Outcome out;
   for (size_t t = 0; t < steps.size(); ++t) {
     tracker.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr);
-    estimator.addFrame(tracker.velocities(), tracker.accumulated());
+    estimator.addFrame(tracker.velocities(), tracker.regions());
     for (size_t i = 0; i < actionUnitNames().size(); ++i)
       out.peak[actionUnitNames()[i]] = std::max(out.peak[actionUnitNames()[i]], estimator.intensities()[i]);
     for (RegionId id : kRegions) {
