@@ -108,8 +108,18 @@ TEST_F(RegionTracking, FollowsTheScriptWithEachFitMethod) {
   } else {
     const Tracked chained = track("facsimile", defaults.face.method, defaults.features.method, false);
     EXPECT_GT(chained.worstCorner, 5.0);  // why the tracker anchors
+    // The paper preset's flow is nearly zero (tests/cpu/flow_accuracy_test.cpp), so
+    // its errors are the motions themselves: pinned as measured (0.278, 0.003, 0.005,
+    // 0.082, 0.079, 0.006 px per frame; 12.0 px worst corner).
+    const Tracked paper = track("paper", FitMethod::LeastSquares, FitMethod::LeastSquares, true);
+    const double paperBounds[kRegionCount] = {0.33, 0.01, 0.01, 0.10, 0.10, 0.01};
+    for (int r = 0; r < kRegionCount; ++r) EXPECT_LE(paper.translationError[r], paperBounds[r]) << r;
   }
   const Tracked t = track("facsimile", defaults.face.method, defaults.features.method, true);
+  // Measured: 0.038, 0.037, 0.041, 0.285, 0.230, 0.082 px per frame.
+  const double bounds[kRegionCount] = {0.06, 0.06, 0.06, 0.35, 0.30, 0.12};
+  for (int r = 0; r < kRegionCount; ++r)
+    EXPECT_LE(t.translationError[r], bounds[r]) << regionName(kRegions[r]);
   EXPECT_LE(t.regionCorner[static_cast<int>(RegionId::Face)], 0.4);
   EXPECT_LE(t.worstCorner, 2.0);  // the target is 1 px: not reached on the brows yet
 }
