@@ -57,8 +57,6 @@ class FlowRunner {
 // A cut: consecutive frames whose mean absolute grey difference exceeds this (a
 // head turning fast changes a 440×330 frame by ~10).
 constexpr double kCutDifference = 30.0;
-// The face is lost when its planar model leaves more than this RMS residual (px).
-constexpr double kLostRmse = 3.0;
 
 double meanAbsoluteDifference(const ImageF& a, const ImageF& b) {
   double sum = 0.0;
@@ -68,9 +66,10 @@ double meanAbsoluteDifference(const ImageF& a, const ImageF& b) {
 
 // One stretch of frames with a tracked face, from the frame its regions belong to.
 struct Track {
-  ImageF first;
+  ImageF first;  // the anchor frame
   motion::RegionTracker tracker;
   motion::ActionUnitEstimator actions;
+  bool anchoredOnPrevious = false;  // re-anchored on the frame before this one
 };
 
 void run(const TrackCommand& c) {
@@ -131,30 +130,40 @@ void run(const TrackCommand& c) {
   int frame = 1, withFace = 0;
   flow::FlowField step, fromFirst;
   ImageF previous;
+  bool haveNext = true;  // `next` holds frame 2, read ahead to refuse a 1-frame input early
   try {
-    // `current` is frame `frame`; `next`, when there is one, the frame after it.
-    for (bool haveNext = true;; ++frame) {
+    // `current` is frame `frame`. The frame after it is read only once this one is
+    // written, so an error reading frame k leaves the files complete up to k-1.
+    for (;;) {
       bool tracked = false;
       if (track) {
-        if (meanAbsoluteDifference(previous, current) <= kCutDifference) {
+        const bool cut = meanAbsoluteDifference(previous, current) > kCutDifference;
+        if (!cut) {
           flow.compute(previous, current, step);
-          flow.compute(track->first, current, fromFirst);
+          if (track->anchoredOnPrevious) fromFirst = step;  // the same pair
+          else flow.compute(track->first, current, fromFirst);
+          track->anchoredOnPrevious = false;
           track->tracker.step(step.flow, &step.covariance, fromFirst.flow, &fromFirst.covariance);
           if (track->tracker.anchorStale()) {
             track->tracker.reanchor();
             track->first = current;
+            track->anchoredOnPrevious = true;
           }
           track->actions.addFrame(track->tracker.velocities(), track->tracker.regions());
           const motion::FitResult& face = track->tracker.velocities()[motion::RegionId::Face];
           tracked = face.ok && face.rmse <= kLostRmse;
         }
-        // A cut or a lost face: found regions are looked for again; given ones are
-        // followed to the end (there is nothing to find them again with).
-        if (tracked || !automatic) {
-          tracked = true;
+        if (tracked) {
           outputs.write(frame, colour, &track->tracker.regions(), &track->tracker.velocities(), &track->actions);
+        } else if (automatic) {
+          track.reset();  // a cut or a lost face: look for one again, in this frame already
         } else {
-          track.reset();
+          // Given regions have nothing to find them again with: this frame is not
+          // tracked, and tracking goes on from where they are, anchored here.
+          outputs.write(frame, colour, nullptr, nullptr, nullptr);
+          track->tracker.reanchor();
+          track->first = current;
+          track->anchoredOnPrevious = true;
         }
       }
       if (!track) {
@@ -165,13 +174,19 @@ void run(const TrackCommand& c) {
                       track ? &track->actions : nullptr);
       }
       if (tracked) ++withFace;
-      if (!haveNext || frame == c.maxFrames) break;
+      if (frame == c.maxFrames) break;
       std::swap(previous, current);
-      std::swap(current, next);
-      std::swap(colour, nextColour);
-      haveNext = source.read(nextColour, next);
+      ++frame;
+      if (haveNext) {
+        std::swap(current, next);
+        std::swap(colour, nextColour);
+        haveNext = false;
+      } else if (!source.read(colour, current)) {
+        --frame;
+        break;
+      }
     }
-  } catch (const Error& e) {
+  } catch (const std::exception& e) {
     outputs.finish();
     throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
                      "); the files in '" + c.output + "' hold frames 1-" + std::to_string(frame - 1));

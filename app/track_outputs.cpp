@@ -35,7 +35,7 @@ TrackOutputs::TrackOutputs(const std::string& folder, double fps, cv::Size size)
   open(aus_, "aus.csv");
   params_ << "frame, region, a0, a1, a2, a3, a4, a5, p0, p1, c, horizontal, vertical, divergence, curl, deformation, "
              "curvature, fit_rmse\n";
-  actions_ << "frame, region, horizontal, vertical, divergence, deformation, curl, curvature\n";
+  actions_ << "frame, region, horizontal, vertical, divergence, curl, deformation, curvature\n";
   aus_ << "frame, face_id, timestamp, confidence, success";
   for (const auto& au : motion::actionUnitNames()) aus_ << ", " << au << "_r";
   for (const auto& au : motion::actionUnitNames()) aus_ << ", " << au << "_c";
@@ -74,15 +74,25 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
         params_ << ", " << number(v);
       params_ << "\n";
       actions_ << frame << ", " << regionName(id);
-      for (std::string_view label : actions->labels(id)) actions_ << ", " << (label.empty() ? "none" : label);
+      // params.csv's order: horizontal, vertical, divergence, curl, deformation, curvature.
+      const auto labels = actions->labels(id);
+      for (Quantity q : {Quantity::Horizontal, Quantity::Vertical, Quantity::Divergence, Quantity::Curl,
+                         Quantity::Deformation, Quantity::Curvature}) {
+        const std::string_view label = labels[static_cast<int>(q)];
+        actions_ << ", " << (label.empty() ? "none" : label);
+      }
       actions_ << "\n";
     }
   }
   // OpenFace's confidence is its landmark detector's; ours says how well the face's
-  // planar model explains the flow: 1 at a perfect fit, 0 at 2 px RMS residual.
+  // planar model explains the flow: 1 at a perfect fit, 0 at the RMS residual at
+  // which the face counts as lost. A track's first frame (its regions just placed,
+  // no motion fitted yet) says 1.
   const double rmse = velocities ? (*velocities)[RegionId::Face].rmse : 0.0;
-  const double confidence = success ? std::clamp(1.0 - rmse / 2.0, 0.0, 1.0) : 0.0;
-  aus_ << frame << ", 0, " << number((frame - 1) / fps_) << ", " << number(confidence) << ", " << (success ? 1 : 0);
+  const double confidence = success ? std::clamp(1.0 - rmse / kLostRmse, 0.0, 1.0) : 0.0;
+  char timestamp[32];
+  std::snprintf(timestamp, sizeof timestamp, "%.3f", (frame - 1) / fps_);
+  aus_ << frame << ", 0, " << timestamp << ", " << number(confidence) << ", " << (success ? 1 : 0);
   const size_t count = actionUnitNames().size();
   for (size_t i = 0; i < count; ++i) aus_ << ", " << number(success ? actions->intensities()[i] : 0.0);
   for (size_t i = 0; i < count; ++i) aus_ << ", " << (success && actions->intensities()[i] >= 1.0 ? 1 : 0);

@@ -5,9 +5,10 @@
 //   actions.csv  per frame per region: Table 2's label for each quantity
 //   aus.csv      OpenFace FeatureExtraction's layout (frame, face_id, timestamp,
 //                confidence, success, AUxx_r..., AUxx_c...), separator ", "
-//   regions.json every region's outline in every frame (written at the end)
+//   regions.json every region's outline in every frame (written at the end, also
+//                when a run stops on bad input)
 //   overlay.mp4  the input with the regions drawn (overlay.avi where OpenCV has no
-//                mp4 encoder)
+//                mp4 encoder), playable once the run has ended
 // Frames are numbered from 1, as OpenFace numbers them.
 #pragma once
 
@@ -21,6 +22,10 @@
 #include "motion/region_tracker.h"
 
 namespace facsimile::app {
+
+// The face's planar model leaving more RMS residual than this (px) means the face is
+// lost (and confidence 0).
+constexpr double kLostRmse = 3.0;
 
 class TrackOutputs {
  public:

@@ -45,3 +45,10 @@ facsimile_test(cli_test LABEL gpu SOURCES cli/cli_test.cpp)
 target_compile_definitions(cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test facsimile)
+
+# facsimile track run as a child process on small synthetic frame folders and
+# Megamind.avi: its files, their layout and the refusals. Labelled gpu as cli_test.
+facsimile_test(track_cli_test LABEL gpu SOURCES cli/track_cli_test.cpp)
+target_compile_definitions(track_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+target_link_libraries(track_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(track_cli_test facsimile)

@@ -42,7 +42,6 @@ class GpuFlow {
 
   void allocate(int width, int height);
   void mark(VkCommandBuffer cmd, Category category);
-  // Records `iterations` steps of stage 2 from ucc_/scc_; returns the buffer holding the result.
 
   const ::facsimile::gpu::Context* context_;
   FlowParams params_;

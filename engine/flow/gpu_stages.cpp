@@ -15,6 +15,9 @@ namespace {
 constexpr vkg::WorkgroupSize kGroup{shader::kGroupX, shader::kGroupY, 1};
 uint32_t u(int v) { return static_cast<uint32_t>(v); }
 
+// flow_propagate.comp keeps each step's rows, and Ucc/Scc, in rings of three.
+static_assert(shader::kMaxFused >= 1 && shader::kMaxFused <= 3, "flow_propagate.comp's rings hold 3 rows");
+
 // How K Jacobi steps split into dispatches: kMaxFused each, the remainder last
 // (K = 0: one pass-through dispatch, 0 steps).
 std::vector<int> dispatchSteps(int iterations) {

@@ -29,6 +29,9 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
   const std::string name = "input '" + input + "'";
   if (input.find('%') != std::string::npos) {
     if (!video_.open(input, cv::CAP_IMAGES)) throw InputError(name + ": no image matches the pattern");
+    // Known here, and reading past it would make OpenCV log its failed attempt.
+    const double count = video_.get(cv::CAP_PROP_FRAME_COUNT);
+    if (count > 0.0) count_ = static_cast<int>(count);
   } else if (fs::is_directory(input, ec)) {
     for (const auto& entry : fs::directory_iterator(input, ec))
       if (entry.is_regular_file() && isImageName(entry.path())) files_.push_back(entry.path().string());
@@ -53,8 +56,17 @@ bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
     const std::string& file = files_[read_];
     frame = cv::imread(file, cv::IMREAD_COLOR);
     if (frame.empty()) throw InputError("input '" + input_ + "': '" + file + "' is not an image OpenCV can read");
-  } else if (!video_.read(frame) || frame.empty()) {
-    return false;
+  } else {
+    const bool pattern = input_.find('%') != std::string::npos;
+    if (pattern && count_ >= 0 && read_ >= count_) return false;
+    if (!video_.read(frame) || frame.empty()) {
+      // A pattern says how many images match it: one that cannot be read before
+      // that is an error, not the end.
+      if (pattern && count_ >= 0 && read_ < count_)
+        throw InputError("input '" + input_ + "': frame " + std::to_string(read_ + 1) + " of " +
+                         std::to_string(count_) + " cannot be read");
+      return false;
+    }
   }
   if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
   if (frame.depth() != CV_8U) frame.convertTo(frame, CV_8U);

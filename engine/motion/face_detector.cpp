@@ -41,9 +41,10 @@ FaceDetector::FaceDetector() {
 }
 
 bool FaceDetector::detect(const cv::Mat& frame, Detection& out) {
-  cv::Mat gray;
-  if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
-  else gray = frame;
+  cv::Mat gray;  // a copy: equalising must not touch the caller's frame
+  if (frame.channels() == 4) cv::cvtColor(frame, gray, cv::COLOR_BGRA2GRAY);
+  else if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);
+  else frame.copyTo(gray);
   cv::equalizeHist(gray, gray);
   std::vector<cv::Rect> faces;
   const int minFace = std::max(24, std::min(gray.cols, gray.rows) / 8);

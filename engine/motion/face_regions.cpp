@@ -58,6 +58,21 @@ void validateRegions(const FaceRegions& regions, int width, int height, std::str
         throw InputError(name + " lies outside the " + std::to_string(width) + "x" + std::to_string(height) +
                          " image: " + at);
     }
+    if (isQuad(id)) {
+      // Corners top-left, top-right, bottom-right, bottom-left: clockwise on the
+      // screen (y down) without crossing, and the first edge on top — the heights
+      // of face and eyes are read from the edges 0-3 and 1-2.
+      bool clockwise = true;
+      for (int i = 0; i < 4; ++i) {
+        const Point& a = outline[i];
+        const Point& b = outline[(i + 1) % 4];
+        const Point& c = outline[(i + 2) % 4];
+        if ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) <= 0.0) clockwise = false;
+      }
+      if (!clockwise || outline[0].y + outline[1].y >= outline[2].y + outline[3].y)
+        throw InputError(name + ": its 4 corners must be top-left, top-right, bottom-right, bottom-left (a convex "
+                                "quadrilateral, clockwise on screen)");
+    }
     const size_t pixels = rasterize(outline, width, height).pixels.size();
     if (pixels < static_cast<size_t>(kMinRegionPixels))
       throw InputError(name + " covers " + std::to_string(pixels) + " pixels, fewer than the " +

@@ -35,8 +35,9 @@ struct FaceRegions {
 };
 
 // Throws InputError naming `source`, the region and what is wrong: a quad without
-// four corners, an outline with fewer than three points, a point that is not finite
-// or lies outside the width×height image, or fewer than kMinRegionPixels pixels.
+// four corners in the order top-left, top-right, bottom-right, bottom-left (convex),
+// an outline with fewer than three points, a point that is not finite or lies
+// outside the width×height image, or fewer than kMinRegionPixels pixels.
 void validateRegions(const FaceRegions& regions, int width, int height, std::string_view source);
 
 }  // namespace facsimile::motion

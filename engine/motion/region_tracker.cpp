@@ -62,7 +62,7 @@ RegionFits fitHierarchy(const ImageF& flow, const ImageF* covariance, const Face
 }
 
 RegionTracker::RegionTracker(const FaceRegions& initial, int width, int height, const TrackerOptions& options)
-    : width_(width), height_(height), options_(options), anchor_(initial), current_(initial) {
+    : width_(width), height_(height), options_(options), initial_(initial), anchor_(initial), current_(initial) {
   validateRegions(initial, width, height, "initial regions");
 }
 
@@ -90,6 +90,11 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
 }
 
 bool RegionTracker::anchorStale() const {
+  auto height = [](const std::vector<Point>& q) {
+    return 0.5 * (std::hypot(q[0].x - q[3].x, q[0].y - q[3].y) + std::hypot(q[1].x - q[2].x, q[1].y - q[2].y));
+  };
+  for (RegionId eye : {RegionId::EyeLeft, RegionId::EyeRight})
+    if (height(current_[eye]) < kOpenEye * height(initial_[eye])) return false;
   const FitResult& face = accumulated_[RegionId::Face];
   if (!face.ok) return frames_ > 0;
   return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || face.rmse > kReanchorRmse;

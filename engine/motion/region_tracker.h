@@ -6,7 +6,7 @@
 // a feature, its own: the face's and eyes' corners, the brows' and mouth's outlines.
 //
 // Drift. Summing frame-to-frame motions integrates their errors: on the synthetic
-// 60-frame sequence with the project's own flow the corners wandered 16-22 px. So
+// 60-frame sequence with the project's own flow the corners wandered 7-22 px. So
 // the tracker can be anchored: given also the flow from the first (neutral) frame
 // to the next one, it fits the same hierarchy to that on the first frame's regions
 // and places the regions from it — the accumulated motion since the neutral frame,
@@ -66,11 +66,14 @@ class RegionTracker {
   // kReanchorDistance px since it, or its model no longer explains the flow from it
   // (RMS residual above kReanchorRmse px) — a head turning away, large motion the
   // flow's pyramid cannot follow. Then the caller re-anchors on the current frame
-  // (and gives flow from that frame from then on); drift restarts from there.
+  // (and gives flow from that frame from then on); drift restarts from there. Never
+  // while an eye is less than kOpenEye of its first height open: a closed eye as
+  // the anchor would stay closed (its strip of pixels hardly sees the lids reopen).
   [[nodiscard]] bool anchorStale() const;
   void reanchor();
   static constexpr double kReanchorDistance = 12.0;
   static constexpr double kReanchorRmse = 1.5;
+  static constexpr double kOpenEye = 0.6;
   // The last step's frame-to-frame fits (velocities).
   [[nodiscard]] const RegionFits& velocities() const { return velocities_; }
   [[nodiscard]] const FitResult& fit(RegionId id) const { return velocities_[id]; }
@@ -84,7 +87,7 @@ class RegionTracker {
 
   int width_, height_;
   TrackerOptions options_;
-  FaceRegions anchor_, current_;
+  FaceRegions initial_, anchor_, current_;
   RegionFits velocities_, accumulated_;
   int frames_ = 0;
 };

@@ -141,7 +141,8 @@ void main() {
 
     // Eq. 13-15: Σ Rc per search column (over v) and per search row (over u), and
     // Σ Rc·u·v, which has no such shortcut.
-    float byColumn[kSearchSide * kBlock], byRow[kSearchSide * kBlock], suv[kBlock];
+    float byColumn[kSearchSide * kBlock], byRow[kSearchSide * kBlock];
+    precise float suv[kBlock];
     [[unroll]] for (int t = 0; t < kSearchSide * kBlock; ++t) {
       byColumn[t] = 0.0;
       byRow[t] = 0.0;

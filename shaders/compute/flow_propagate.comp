@@ -14,7 +14,8 @@
 // three rows of step t-1 it holds in registers, over a band of columns that
 // narrows by one on each side per step. So kFused steps read the flow once and
 // write it once, at the price of recomputing the narrowing halo (3 steps measured
-// fastest: 2 read too much, 5 or 6 spill too many registers). The rows live in rings
+// fastest: 2 read too much; 5 or 6, with rings to match, spilled too many registers;
+// the rings here hold 3, which gpu_stages.cpp checks). The rows live in rings
 // of three slots, and the sweep is unrolled by three so that every slot index is a
 // constant (shifting the rows down each step instead measured ~12% slower).
 //

@@ -122,6 +122,9 @@ TEST_F(RegionsFile, NamesWhatIsWrong) {
   EXPECT_NE(small.find("'eye_right' covers"), std::string::npos) << small;
   EXPECT_NE(small.find("fewer than the 30"), std::string::npos) << small;
   json = nlohmann::json::parse(valid());
+  std::swap(json["face"][2], json["face"][3]);  // Z order: the quad crosses itself
+  EXPECT_NE(errorOf(json.dump()).find("'face': its 4 corners must be top-left, top-right"), std::string::npos);
+  json = nlohmann::json::parse(valid());
   json["face"][0] = {"a", 1};
   EXPECT_NE(errorOf(json.dump()).find("point 0 is not [x, y]"), std::string::npos);
   EXPECT_NE(errorOf("").find("malformed JSON"), std::string::npos);

@@ -255,8 +255,8 @@ TEST_F(FlowStageParityTest, CorrelateMatchesForEveryResponse) {
 }
 
 // --- Stage 2, propagation (eq. 16-21) -------------------------------------------------
-// Each Jacobi step is products and sums in the CPU's order plus divisions (the mask
-// normalisation and the 2×2 inverse), which a driver may evaluate as x·(1/y). On
+// Each Jacobi step is products and sums in the CPU's order plus one division (the
+// 2×2 inverse's 1/det), which a driver may evaluate less exactly. On
 // lavapipe division is correctly rounded and the stage is bit-exact (0 for every K and
 // mask); on another driver 1e-4 px and 1e-4 px² leave room for an ulp per division.
 // It cannot be looser: the 2×2 inverse at edge pixels is ill-conditioned (up to ~8e3,

@@ -1,0 +1,775 @@
+// `facsimile track` as a user meets it, run as a child process (fork/exec, no shell)
+// in a fresh folder, as tests/cli/cli_test.cpp runs the other subcommands: the exit
+// code, what it printed and the files it left in its output folder.
+//
+// The inputs are made here: a smooth random texture shifted by kStepX pixels a frame
+// (so the face's horizontal motion is known), written as a folder of PNGs or as a
+// printf-style pattern, and a regions.json with the six regions inside it. One real
+// video (Megamind.avi from opencv-doc) exercises --init auto.
+//
+// A refusal made before any work must be exit 1 (bad input) or 2 (bad command line),
+// exactly one stderr line "facsimile: ..." naming what is wrong, nothing on stdout,
+// and no output folder or file left. A failure part-way (a frame of another size)
+// leaves the files complete up to the frame before the bad one.
+//
+// Children run with FACSIMILE_VALIDATE=1, so a Vulkan validation error in the GPU
+// flow shows up on their stderr and fails the test.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace facsimile::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kBadInput = 1;
+constexpr auto kChildTimeout = std::chrono::seconds(120);
+
+// --- running the CLI (as in cli_test.cpp) ------------------------------------------
+
+struct Result {
+  std::string command;
+  bool exited = false;
+  int exitCode = -1;
+  int signal = 0;
+  bool timedOut = false;
+  std::string out, err;
+};
+
+std::ostream& operator<<(std::ostream& os, const Result& r) {
+  os << "command: " << r.command << "\n";
+  if (r.timedOut) os << "timed out, killed\n";
+  if (r.exited)
+    os << "exit code " << r.exitCode << "\n";
+  else
+    os << "killed by signal " << r.signal << "\n";
+  return os << "stdout:\n" << r.out << "\nstderr:\n" << r.err << "\n";
+}
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+// Our environment with FACSIMILE_VALIDATE=1.
+std::vector<std::string> childEnvironment() {
+  std::map<std::string, std::string> vars;
+  for (char** entry = environ; *entry; ++entry) {
+    const std::string_view text(*entry);
+    const auto eq = text.find('=');
+    if (eq != std::string_view::npos) vars[std::string(text.substr(0, eq))] = std::string(text.substr(eq + 1));
+  }
+  vars["FACSIMILE_VALIDATE"] = "1";
+  std::vector<std::string> out;
+  for (const auto& [name, value] : vars) out.push_back(name + "=" + value);
+  return out;
+}
+
+// A fresh folder per test: work/ is the child's working directory (and the only
+// place it may write), io/ holds the captured stdout and stderr.
+class Scratch {
+ public:
+  Scratch() {
+    std::string pattern = (fs::path(::testing::TempDir()) / "facsimile-track-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    root_ = pattern;
+    fs::create_directory(root_ / "work");
+    fs::create_directory(root_ / "io");
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+
+  [[nodiscard]] fs::path dir() const { return root_ / "work"; }
+  [[nodiscard]] fs::path path(const std::string& name) const { return dir() / name; }
+
+  // Everything under work/, hidden entries (temporaries) and sub-folders included.
+  [[nodiscard]] std::set<std::string> files() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::recursive_directory_iterator(dir()))
+      names.insert(fs::relative(entry.path(), dir()).string());
+    return names;
+  }
+
+  [[nodiscard]] Result run(const std::vector<std::string>& args) const;
+
+ private:
+  fs::path root_;
+};
+
+Result Scratch::run(const std::vector<std::string>& args) const {
+  Result r;
+  std::vector<std::string> argStrings{FACSIMILE_CLI};
+  argStrings.insert(argStrings.end(), args.begin(), args.end());
+  for (const auto& a : argStrings) r.command += (r.command.empty() ? "" : " ") + a;
+  const std::vector<std::string> envStrings = childEnvironment();
+  // Everything the child needs is built before fork: after it, only system calls.
+  std::vector<char*> argv, envp;
+  for (const auto& a : argStrings) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  const std::string cwd = dir().string();
+  const fs::path outPath = root_ / "io" / "stdout", errPath = root_ / "io" / "stderr";
+  const int inFd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const int outFd = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  const int errFd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (inFd < 0 || outFd < 0 || errFd < 0) throw std::runtime_error("cannot open the child's stdio files");
+
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
+    if (::dup2(inFd, 0) < 0 || ::dup2(outFd, 1) < 0 || ::dup2(errFd, 2) < 0) ::_exit(126);
+    ::execve(argv[0], argv.data(), envp.data());
+    ::_exit(127);
+  }
+  ::close(inFd);
+  ::close(outFd);
+  ::close(errFd);
+
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      r.timedOut = true;
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  r.exited = WIFEXITED(status);
+  if (r.exited) r.exitCode = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = readAll(outPath);
+  r.err = readAll(errPath);
+  return r;
+}
+
+// Exit `code` and stderr exactly one line that starts "facsimile: " and contains
+// every one of `mentions`; with `quiet`, nothing on stdout either.
+::testing::AssertionResult failedWith(const Result& r, int code, const std::vector<std::string>& mentions,
+                                      bool quiet) {
+  if (r.timedOut || !r.exited) return ::testing::AssertionFailure() << "did not exit normally\n" << r;
+  if (r.exitCode != code) return ::testing::AssertionFailure() << "expected exit code " << code << "\n" << r;
+  if (quiet && !r.out.empty()) return ::testing::AssertionFailure() << "printed on stdout before failing\n" << r;
+  const std::string_view prefix = "facsimile: ";
+  if (r.err.size() < prefix.size() + 1 || !r.err.starts_with(prefix) || r.err.back() != '\n' ||
+      r.err.find('\n') != r.err.size() - 1)
+    return ::testing::AssertionFailure() << "stderr is not one line starting 'facsimile: '\n" << r;
+  for (const auto& m : mentions)
+    if (r.err.find(m) == std::string::npos)
+      return ::testing::AssertionFailure() << "the message does not mention '" << m << "'\n" << r;
+  return ::testing::AssertionSuccess();
+}
+
+// Runs `args`, expects a refusal as above, and that the folder is exactly as before
+// (no output folder, no file, no temporary).
+void expectRefusal(const Scratch& scratch, const std::vector<std::string>& args, int code,
+                   const std::vector<std::string>& mentions) {
+  const std::set<std::string> before = scratch.files();
+  const Result r = scratch.run(args);
+  EXPECT_TRUE(failedWith(r, code, mentions, true));
+  EXPECT_EQ(scratch.files(), before) << "files were left behind by: " << r.command;
+}
+
+::testing::AssertionResult succeeded(const Result& r) {
+  if (r.exited && r.exitCode == 0 && r.err.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected exit 0 and an empty stderr\n" << r;
+}
+
+// --- inputs -------------------------------------------------------------------------
+
+constexpr int kWidth = 160, kHeight = 120;
+constexpr int kFrames = 6;
+// Frame k (1-based) is the texture shifted right by (k - 1)·kStepX: the true flow
+// from each frame to the next is +kStepX everywhere (facsimile's I1(x) = I2(x + U)).
+constexpr double kStepX = 0.75;
+
+// Smooth noise at two scales, stretched to 20..235: texture at every pixel.
+cv::Mat texture(int width, int height, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat fine(height, width, CV_32F), coarse(height, width, CV_32F);
+  rng.fill(fine, cv::RNG::UNIFORM, 0.0, 1.0);
+  rng.fill(coarse, cv::RNG::UNIFORM, 0.0, 1.0);
+  cv::GaussianBlur(fine, fine, cv::Size(), 1.2);
+  cv::GaussianBlur(coarse, coarse, cv::Size(), 4.0);
+  cv::Mat sum = fine + 2.0 * coarse;
+  cv::normalize(sum, sum, 20.0, 235.0, cv::NORM_MINMAX);
+  return sum;
+}
+
+cv::Mat shifted(const cv::Mat& image, double dx, double dy) {
+  const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
+  cv::Mat out;
+  cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  return out;
+}
+
+void writePng(const fs::path& path, const cv::Mat& image) {
+  cv::Mat bytes;
+  image.convertTo(bytes, CV_8U);
+  ASSERT_TRUE(cv::imwrite(path.string(), bytes)) << "cannot write " << path;
+}
+
+std::string frameName(int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%04d.png", frame);
+  return name;
+}
+
+// `folder`/0001.png .. : `count` frames of the shifting texture.
+void writeFrames(const Scratch& scratch, const std::string& folder, int count, std::uint64_t seed = 11) {
+  fs::create_directories(scratch.path(folder));
+  const cv::Mat base = texture(kWidth, kHeight, seed);
+  for (int k = 1; k <= count; ++k) writePng(scratch.path(folder) / frameName(k), shifted(base, (k - 1) * kStepX, 0.0));
+}
+
+using Outline = std::vector<std::pair<double, double>>;
+
+// Six valid regions inside kWidth×kHeight, well clear of each other and of the
+// border (the face moves (kFrames - 1)·kStepX px right). Left and right are the
+// subject's: the left eye is on the image's right. Quads go round (top-left,
+// top-right, bottom-right, bottom-left).
+std::map<std::string, Outline> validRegions() {
+  return {
+      {"face", {{30, 12}, {125, 12}, {125, 110}, {30, 110}}},
+      {"eye_right", {{44, 44}, {72, 44}, {72, 58}, {44, 58}}},
+      {"eye_left", {{84, 44}, {112, 44}, {112, 58}, {84, 58}}},
+      {"brow_right", {{42, 32}, {58, 26}, {74, 30}, {74, 37}, {42, 38}}},
+      {"brow_left", {{82, 30}, {98, 26}, {114, 32}, {114, 38}, {82, 37}}},
+      {"mouth", {{54, 82}, {78, 76}, {102, 82}, {96, 96}, {60, 96}}},
+  };
+}
+
+nlohmann::json regionsJson(const std::map<std::string, Outline>& regions) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, outline] : regions) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const auto& [x, y] : outline) points.push_back({x, y});
+    j[name] = points;
+  }
+  return j;
+}
+
+void writeRegions(const Scratch& scratch, const std::string& name,
+                  const std::map<std::string, Outline>& regions = validRegions()) {
+  writeText(scratch.path(name), regionsJson(regions).dump(1) + "\n");
+}
+
+std::string opencvData(const std::string& name) {
+  const std::string path = std::string(FACSIMILE_TEST_IMAGES) + "/" + name;
+  if (!fs::exists(path)) ADD_FAILURE() << "test data " << path << " is missing: install opencv-doc (scripts/setup.sh)";
+  return path;
+}
+
+// --- reading the outputs ------------------------------------------------------------
+
+const std::vector<std::string> kRegionNames{"face", "eye_left", "eye_right", "brow_left", "brow_right", "mouth"};
+const std::vector<std::string> kParamsHeader{"frame",      "region",   "a0",         "a1",         "a2",
+                                             "a3",         "a4",       "a5",         "p0",         "p1",
+                                             "c",          "horizontal", "vertical", "divergence", "curl",
+                                             "deformation", "curvature", "fit_rmse"};
+
+// A CSV as the command writes it: the header and rows, fields split on ", ".
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string error;  // why it could not be read, if it could not
+
+  [[nodiscard]] int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+};
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(", ", start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 2;
+  }
+  return fields;
+}
+
+// Every line ends in '\n', every row has the header's field count, and no field
+// holds a stray comma or space (the separator is exactly ", ").
+Csv readCsv(const fs::path& path) {
+  Csv csv;
+  if (!fs::is_regular_file(path)) {
+    csv.error = path.string() + " does not exist";
+    return csv;
+  }
+  const std::string text = readAll(path);
+  if (text.empty() || text.back() != '\n') {
+    csv.error = path.string() + " is empty or its last line is not complete";
+    return csv;
+  }
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<std::string> fields = splitFields(line);
+    for (const auto& f : fields)
+      if (f.empty() || f.find_first_of(", \t\r") != std::string::npos) {
+        csv.error = path.string() + " line " + std::to_string(number) + " has a bad field: '" + line + "'";
+        return csv;
+      }
+    if (number == 1) {
+      csv.header = std::move(fields);
+    } else if (fields.size() != csv.header.size()) {
+      csv.error = path.string() + " line " + std::to_string(number) + " has " + std::to_string(fields.size()) +
+                  " fields, the header " + std::to_string(csv.header.size());
+      return csv;
+    } else {
+      csv.rows.push_back(std::move(fields));
+    }
+  }
+  return csv;
+}
+
+double toNumber(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return end && *end == '\0' && end != text.c_str() ? v : std::nan("");
+}
+
+// aus.csv: OpenFace's layout, frames 1..`frames`, and each row's success flag.
+std::vector<int> checkAus(const fs::path& folder, int frames) {
+  SCOPED_TRACE("aus.csv");
+  const Csv aus = readCsv(folder / "aus.csv");
+  EXPECT_TRUE(aus.error.empty()) << aus.error;
+  if (!aus.error.empty()) return {};
+  const std::vector<std::string> fixed{"frame", "face_id", "timestamp", "confidence", "success"};
+  EXPECT_GE(aus.header.size(), fixed.size() + 2);
+  if (aus.header.size() < fixed.size() + 2) return {};
+  EXPECT_EQ(std::vector<std::string>(aus.header.begin(), aus.header.begin() + 5), fixed);
+  // Then AUxx_r for each AU, sorted, then AUxx_c for the same AUs, sorted.
+  const std::vector<std::string> rest(aus.header.begin() + 5, aus.header.end());
+  EXPECT_EQ(rest.size() % 2, 0u);
+  const size_t half = rest.size() / 2;
+  std::vector<std::string> rNames, cNames;
+  for (size_t i = 0; i < rest.size(); ++i) {
+    const std::string& name = rest[i];
+    const std::string suffix = i < half ? "_r" : "_c";
+    const bool shaped = name.size() == 6 && name.starts_with("AU") && std::isdigit(name[2]) && std::isdigit(name[3]) &&
+                        name.ends_with(suffix);
+    EXPECT_TRUE(shaped) << "column " << i + 5 << " is '" << name << "', expected AUxx" << suffix;
+    (i < half ? rNames : cNames).push_back(name.substr(0, 4));
+  }
+  EXPECT_TRUE(std::is_sorted(rNames.begin(), rNames.end()));
+  EXPECT_TRUE(std::adjacent_find(rNames.begin(), rNames.end()) == rNames.end()) << "an AU appears twice";
+  EXPECT_EQ(rNames, cNames) << "the _c columns are not the _r columns' AUs";
+
+  std::vector<int> success;
+  EXPECT_EQ(aus.rows.size(), static_cast<size_t>(frames)) << "one row per frame";
+  for (size_t i = 0; i < aus.rows.size(); ++i) {
+    const auto& row = aus.rows[i];
+    SCOPED_TRACE("aus.csv row " + std::to_string(i + 1));
+    EXPECT_EQ(row[0], std::to_string(i + 1)) << "frames are numbered from 1";
+    EXPECT_EQ(row[1], "0");
+    EXPECT_GE(toNumber(row[2]), 0.0);
+    if (i > 0) {
+      EXPECT_GT(toNumber(row[2]), toNumber(aus.rows[i - 1][2])) << "timestamps rise";
+    }
+    const double confidence = toNumber(row[3]);
+    EXPECT_GE(confidence, 0.0);
+    EXPECT_LE(confidence, 1.0);
+    EXPECT_TRUE(row[4] == "0" || row[4] == "1") << "success is '" << row[4] << "'";
+    success.push_back(row[4] == "1" ? 1 : 0);
+    for (size_t c = 5; c < 5 + half; ++c) {
+      const double v = toNumber(row[c]);
+      EXPECT_GE(v, 0.0) << aus.header[c];  // NaN fails
+      EXPECT_LE(v, 5.0) << aus.header[c];
+      if (row[4] == "0") {
+        EXPECT_EQ(v, 0.0) << aus.header[c] << " without a face";
+      }
+    }
+    for (size_t c = 5 + half; c < row.size(); ++c)
+      EXPECT_TRUE(row[c] == "0" || row[c] == "1") << aus.header[c] << " is '" << row[c] << "'";
+  }
+  return success;
+}
+
+// params.csv: the exact header, the six regions for each of frames 2..`frames`, in
+// that order. Returns the face's horizontal and vertical motion per frame.
+std::vector<std::pair<double, double>> checkParams(const fs::path& folder, int frames) {
+  SCOPED_TRACE("params.csv");
+  const Csv params = readCsv(folder / "params.csv");
+  EXPECT_TRUE(params.error.empty()) << params.error;
+  if (!params.error.empty()) return {};
+  EXPECT_EQ(params.header, kParamsHeader);
+  if (params.header != kParamsHeader) return {};
+  EXPECT_EQ(params.rows.size(), static_cast<size_t>(6 * (frames - 1))) << "six regions a frame from frame 2 on";
+  std::vector<std::pair<double, double>> face;
+  for (size_t i = 0; i < params.rows.size(); ++i) {
+    const auto& row = params.rows[i];
+    SCOPED_TRACE("params.csv row " + std::to_string(i + 1));
+    EXPECT_EQ(row[0], std::to_string(2 + i / 6));
+    EXPECT_EQ(row[1], kRegionNames[i % 6]);
+    for (size_t c = 2; c < row.size(); ++c) EXPECT_TRUE(std::isfinite(toNumber(row[c]))) << params.header[c];
+    EXPECT_GE(toNumber(row[row.size() - 1]), 0.0) << "fit_rmse";
+    if (row[1] == "face") face.emplace_back(toNumber(row[params.column("horizontal")]),
+                                            toNumber(row[params.column("vertical")]));
+  }
+  return face;
+}
+
+// actions.csv: its header and the same frames and regions as params.csv.
+void checkActions(const fs::path& folder, int frames) {
+  SCOPED_TRACE("actions.csv");
+  const Csv actions = readCsv(folder / "actions.csv");
+  EXPECT_TRUE(actions.error.empty()) << actions.error;
+  if (!actions.error.empty()) return;
+  EXPECT_EQ(actions.header, (std::vector<std::string>{"frame", "region", "horizontal", "vertical", "divergence",
+                                                      "curl", "deformation", "curvature"}));
+  EXPECT_EQ(actions.rows.size(), static_cast<size_t>(6 * (frames - 1)));
+  for (size_t i = 0; i < actions.rows.size(); ++i) {
+    EXPECT_EQ(actions.rows[i][0], std::to_string(2 + i / 6)) << "actions.csv row " << i + 1;
+    EXPECT_EQ(actions.rows[i][1], kRegionNames[i % 6]) << "actions.csv row " << i + 1;
+  }
+}
+
+// regions.json: {"frames": [{"frame": 1, "regions": {...} or null}, ...]}. Returns
+// the frames' entries.
+nlohmann::json checkRegionsJson(const fs::path& folder, int frames) {
+  SCOPED_TRACE("regions.json");
+  const std::string text = readAll(folder / "regions.json");
+  EXPECT_TRUE(nlohmann::json::accept(text)) << "regions.json is not JSON:\n" << text.substr(0, 400);
+  if (!nlohmann::json::accept(text)) return nlohmann::json::array();
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_TRUE(j.is_object() && j.contains("frames") && j.at("frames").is_array());
+  if (!(j.is_object() && j.contains("frames") && j.at("frames").is_array())) return nlohmann::json::array();
+  const nlohmann::json& list = j.at("frames");
+  EXPECT_EQ(list.size(), static_cast<size_t>(frames)) << "one entry per frame";
+  for (size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& entry = list[i];
+    SCOPED_TRACE("regions.json entry " + std::to_string(i));
+    EXPECT_TRUE(entry.is_object() && entry.contains("frame") && entry.contains("regions"));
+    if (!(entry.is_object() && entry.contains("frame") && entry.contains("regions"))) continue;
+    EXPECT_EQ(entry.at("frame"), static_cast<int>(i + 1));
+    const nlohmann::json& regions = entry.at("regions");
+    if (regions.is_null()) continue;  // no face in this frame
+    EXPECT_TRUE(regions.is_object());
+    std::set<std::string> keys;
+    for (const auto& item : regions.items()) keys.insert(item.key());
+    EXPECT_EQ(keys, std::set<std::string>(kRegionNames.begin(), kRegionNames.end()));
+    for (const auto& item : regions.items()) {
+      EXPECT_TRUE(item.value().is_array() && item.value().size() >= 3) << item.key();
+      for (const auto& p : item.value())
+        EXPECT_TRUE(p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number()) << item.key();
+    }
+  }
+  return list;
+}
+
+// The overlay video: exactly one of overlay.mp4 and overlay.avi, not empty.
+void checkVideo(const fs::path& folder) {
+  const bool mp4 = fs::is_regular_file(folder / "overlay.mp4"), avi = fs::is_regular_file(folder / "overlay.avi");
+  EXPECT_NE(mp4, avi) << "expected overlay.mp4 or overlay.avi in " << folder;
+  if (mp4 != avi) {
+    EXPECT_GT(fs::file_size(folder / (mp4 ? "overlay.mp4" : "overlay.avi")), 0u);
+  }
+}
+
+std::set<std::string> outputNames(const fs::path& folder) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) names.insert(entry.path().filename().string());
+  return names;
+}
+
+void expectOutputFiles(const fs::path& folder) {
+  std::set<std::string> names = outputNames(folder);
+  const std::set<std::string> csvs{"actions.csv", "aus.csv", "params.csv", "regions.json"};
+  for (const auto& name : csvs) EXPECT_TRUE(names.count(name)) << name << " is missing from " << folder;
+  std::set<std::string> videos;
+  for (const auto& name : names)
+    if (!csvs.count(name)) videos.insert(name);
+  EXPECT_TRUE(videos == std::set<std::string>{"overlay.mp4"} || videos == std::set<std::string>{"overlay.avi"})
+      << "besides the CSVs and regions.json, expected exactly one overlay video; found " << videos.size()
+      << " other entries";
+  checkVideo(folder);
+}
+
+// The whole run's outputs for a successful --regions run over `frames` frames of the
+// shifting texture: every file, every frame tracked, the face moving kStepX a frame.
+void expectTrackedTexture(const fs::path& out, int frames) {
+  expectOutputFiles(out);
+  const std::vector<int> success = checkAus(out, frames);
+  EXPECT_EQ(success, std::vector<int>(frames, 1)) << "every frame has the given regions";
+  const auto face = checkParams(out, frames);
+  checkActions(out, frames);
+  ASSERT_EQ(face.size(), static_cast<size_t>(frames - 1));
+  for (size_t i = 0; i < face.size(); ++i) {
+    EXPECT_NEAR(face[i].first, kStepX, 0.3) << "the face's horizontal motion into frame " << i + 2;
+    EXPECT_NEAR(face[i].second, 0.0, 0.3) << "the face's vertical motion into frame " << i + 2;
+  }
+  // The regions follow the texture: the face's corners in the last frame lie
+  // (frames - 1)·kStepX px right of where they were given.
+  const nlohmann::json list = checkRegionsJson(out, frames);
+  ASSERT_EQ(list.size(), static_cast<size_t>(frames));
+  const Outline given = validRegions().at("face");
+  for (int k : {0, frames - 1}) {
+    SCOPED_TRACE("regions.json frame " + std::to_string(k + 1));
+    const nlohmann::json& corners = list[k].at("regions").at("face");
+    ASSERT_EQ(corners.size(), 4u);
+    for (size_t i = 0; i < 4; ++i) {
+      EXPECT_NEAR(corners[i][0].get<double>(), given[i].first + k * kStepX, 0.5) << "corner " << i << " x";
+      EXPECT_NEAR(corners[i][1].get<double>(), given[i].second, 0.5) << "corner " << i << " y";
+    }
+  }
+}
+
+// --- success --------------------------------------------------------------------------
+
+TEST(CliTrack, RegionsOnAFolderOfFrames) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", kFrames);
+  writeRegions(scratch, "regions.json");
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find(std::to_string(kFrames) + " frames, " + std::to_string(kFrames) + " with a tracked face"),
+            std::string::npos)
+      << r;
+  expectTrackedTexture(scratch.path("out"), kFrames);
+}
+
+TEST(CliTrack, RegionsOnAnImagePattern) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", kFrames);
+  writeRegions(scratch, "regions.json");
+  const Result r = scratch.run({"track", "frames/%04d.png", "-o", "out", "--regions", "regions.json"});
+  ASSERT_TRUE(r.exited && r.exitCode == 0) << r;
+  // As every successful command: nothing on stderr, OpenCV's own warnings included.
+  EXPECT_EQ(r.err, "") << "a successful run printed on stderr";
+  expectTrackedTexture(scratch.path("out"), kFrames);
+}
+
+TEST(CliTrack, FramesLimitsTheRows) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", kFrames);
+  writeRegions(scratch, "regions.json");
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "3"});
+  ASSERT_TRUE(succeeded(r));
+  expectTrackedTexture(scratch.path("out"), 3);
+}
+
+// --frames N tracks the first N frames: a frame after them is not the run's business
+// (here frame 3 has another size, and --frames 2 must not read it).
+TEST(CliTrack, FramesLimitIgnoresTheFramesAfterIt) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 4);
+  writePng(scratch.path("frames") / frameName(3), texture(120, 90, 5));
+  writeRegions(scratch, "regions.json");
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "2"});
+  ASSERT_TRUE(succeeded(r));
+  expectTrackedTexture(scratch.path("out"), 2);
+}
+
+// --- refusals before any work -----------------------------------------------------------
+
+TEST(CliTrackRefusal, RegionsOrInitExactlyOnce) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 2);
+  writeRegions(scratch, "regions.json");
+  expectRefusal(scratch, {"track", "frames", "-o", "out"}, kBadInput, {"--regions", "--init auto"});
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json", "--init", "auto"}, kBadInput,
+                {"--regions", "--init auto"});
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--init", "manual"}, kBadInput, {"--init manual", "'auto'"});
+}
+
+TEST(CliTrackRefusal, FramesAndNeutralFramesOutOfRange) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 2);
+  writeRegions(scratch, "regions.json");
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "1"}, kBadInput,
+                {"--frames"});
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "-3"}, kBadInput,
+                {"--frames"});
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json", "--neutral-frames", "0"},
+                kBadInput, {"--neutral-frames"});
+}
+
+TEST(CliTrackRefusal, MissingInput) {
+  Scratch scratch;
+  writeRegions(scratch, "regions.json");
+  expectRefusal(scratch, {"track", "nothing-here", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'nothing-here'", "no such file"});
+  expectRefusal(scratch, {"track", "nothing/%04d.png", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'nothing/%04d.png'"});
+}
+
+TEST(CliTrackRefusal, EmptyFolder) {
+  Scratch scratch;
+  writeRegions(scratch, "regions.json");
+  fs::create_directory(scratch.path("frames"));
+  writeText(scratch.path("frames") / "notes.txt", "not an image\n");
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'frames'", "no images"});
+}
+
+TEST(CliTrackRefusal, OneFrameOnly) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 1);
+  writeRegions(scratch, "regions.json");
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'frames'", "one frame only"});
+}
+
+// The second frame is read before anything is written: refused cleanly.
+TEST(CliTrackRefusal, SecondFrameOfAnotherSize) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 3);
+  writePng(scratch.path("frames") / frameName(2), texture(120, 90, 5));
+  writeRegions(scratch, "regions.json");
+  expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'frames'", "frame 2 is 120x90", "the first was 160x120"});
+}
+
+TEST(CliTrackRefusal, BadRegionsFiles) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 2);
+  const std::vector<std::string> track{"track", "frames", "-o", "out", "--regions"};
+  auto with = [&](const std::string& file) {
+    std::vector<std::string> args = track;
+    args.push_back(file);
+    return args;
+  };
+  expectRefusal(scratch, with("absent.json"), kBadInput, {"'absent.json'", "cannot open"});
+
+  writeText(scratch.path("malformed.json"), "{\"face\": [[30, 12], [125, 12],\n");
+  expectRefusal(scratch, with("malformed.json"), kBadInput, {"'malformed.json'", "malformed JSON"});
+
+  auto regions = validRegions();
+  regions["nose"] = {{70, 60}, {90, 60}, {80, 75}};
+  writeRegions(scratch, "unknown.json", regions);
+  expectRefusal(scratch, with("unknown.json"), kBadInput, {"'unknown.json'", "unknown region 'nose'"});
+
+  regions = validRegions();
+  regions.erase("mouth");
+  writeRegions(scratch, "missing.json", regions);
+  expectRefusal(scratch, with("missing.json"), kBadInput, {"'missing.json'", "'mouth'", "missing"});
+
+  regions = validRegions();
+  regions["eye_left"][1] = {160.5, 44};  // x beyond the last column (159)
+  writeRegions(scratch, "outside.json", regions);
+  expectRefusal(scratch, with("outside.json"), kBadInput, {"'outside.json'", "'eye_left'", "outside the 160x120"});
+
+  regions = validRegions();
+  regions["brow_left"] = {{90, 30}, {94, 30}, {94, 33}, {90, 33}};  // about 16 pixels
+  writeRegions(scratch, "small.json", regions);
+  expectRefusal(scratch, with("small.json"), kBadInput, {"'small.json'", "'brow_left'", "fewer than the 30"});
+
+  regions = validRegions();
+  regions["eye_right"].pop_back();  // a quad with three corners
+  writeRegions(scratch, "corners.json", regions);
+  expectRefusal(scratch, with("corners.json"), kBadInput, {"'corners.json'", "'eye_right'", "4 corners"});
+}
+
+// --- a failure part-way ------------------------------------------------------------------
+
+// Frame 4 of 5 has another size. It is found after frames were written, so the
+// command fails with the bad frame named and leaves complete files for frames 1-3.
+TEST(CliTrackPartWay, FrameOfAnotherSizeStopsAfterTheFramesBeforeIt) {
+  constexpr int kBad = 4;
+  Scratch scratch;
+  writeFrames(scratch, "frames", 5);
+  writePng(scratch.path("frames") / frameName(kBad), texture(120, 90, 5));
+  writeRegions(scratch, "regions.json");
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
+  EXPECT_TRUE(failedWith(r, kBadInput,
+                         {"'frames'", "frame 4 is 120x90", "the first was 160x120", "track stopped at frame 4",
+                          "frames 1-3"},
+                         false));
+  const fs::path out = scratch.path("out");
+  expectOutputFiles(out);
+  const std::vector<int> success = checkAus(out, kBad - 1);
+  EXPECT_EQ(std::count(success.begin(), success.end(), 0), 0) << "a frame before the bad one has success 0";
+  checkParams(out, kBad - 1);
+  checkActions(out, kBad - 1);
+  checkRegionsJson(out, kBad - 1);
+  for (const auto& name : outputNames(out)) EXPECT_FALSE(name.starts_with(".")) << "a temporary left: " << name;
+}
+
+// --- --init auto -------------------------------------------------------------------------
+
+// Megamind.avi opens on a frame without a face; the cascades find one a few frames on.
+TEST(CliTrackAuto, FindsTheFaceInMegamind) {
+  Scratch scratch;
+  const std::string video = opencvData("Megamind.avi");
+  const Result r = scratch.run({"track", video, "-o", "out", "--init", "auto", "--frames", "12"});
+  ASSERT_TRUE(succeeded(r));
+  EXPECT_NE(r.out.find("12 frames, "), std::string::npos) << r;
+  EXPECT_NE(r.out.find(": face "), std::string::npos) << "no 'frame N: face WxH at ...' line\n" << r;
+  const fs::path out = scratch.path("out");
+  expectOutputFiles(out);
+  const std::vector<int> success = checkAus(out, 12);
+  ASSERT_EQ(success.size(), 12u);
+  EXPECT_EQ(success[0], 0) << "frame 1 of Megamind.avi has no face";
+  EXPECT_NE(std::count(success.begin() + 1, success.end(), 1), 0) << "no later frame has a face";
+  const nlohmann::json list = checkRegionsJson(out, 12);
+  ASSERT_EQ(list.size(), 12u);
+  for (size_t i = 0; i < 12; ++i)
+    EXPECT_EQ(list[i].at("regions").is_null(), success[i] == 0) << "regions.json and aus.csv disagree on frame "
+                                                                   << i + 1;
+}
+
+// A texture without a face: every frame is written with success 0, and the command
+// then fails, saying so and pointing at --regions.
+TEST(CliTrackAuto, NoFaceAnywhereFailsAfterWritingTheFrames) {
+  Scratch scratch;
+  writeFrames(scratch, "frames", 4);
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--init", "auto"});
+  EXPECT_TRUE(failedWith(r, kBadInput, {"'frames'", "no face found", "--regions"}, false));
+  const fs::path out = scratch.path("out");
+  expectOutputFiles(out);
+  const std::vector<int> success = checkAus(out, 4);
+  EXPECT_EQ(success, std::vector<int>(4, 0));
+  checkParams(out, 1);  // header only
+  const nlohmann::json list = checkRegionsJson(out, 4);
+  for (const auto& entry : list) EXPECT_TRUE(entry.at("regions").is_null());
+}
+
+}  // namespace
+}  // namespace facsimile::cli
