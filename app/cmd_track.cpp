@@ -151,7 +151,7 @@ void run(const TrackCommand& c) {
           }
           track->actions.addFrame(track->tracker.velocities(), track->tracker.regions());
           const motion::FitResult& face = track->tracker.velocities()[motion::RegionId::Face];
-          tracked = face.ok && face.rmse <= kLostRmse;
+          tracked = face.ok && face.rmse <= lostResidual(face);
         }
         if (tracked) {
           outputs.write(frame, colour, &track->tracker.regions(), &track->tracker.velocities(), &track->actions);

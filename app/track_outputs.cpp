@@ -1,5 +1,6 @@
 #include "app/track_outputs.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -9,6 +10,10 @@
 #include "motion/regions_json.h"
 
 namespace facsimile::app {
+
+double lostResidual(const motion::FitResult& face) {
+  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
+}
 
 namespace {
 
@@ -88,8 +93,11 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
   // planar model explains the flow: 1 at a perfect fit, 0 at the RMS residual at
   // which the face counts as lost. A track's first frame (its regions just placed,
   // no motion fitted yet) says 1.
-  const double rmse = velocities ? (*velocities)[RegionId::Face].rmse : 0.0;
-  const double confidence = success ? std::clamp(1.0 - rmse / kLostRmse, 0.0, 1.0) : 0.0;
+  const double confidence =
+      success && velocities
+          ? std::clamp(1.0 - (*velocities)[RegionId::Face].rmse / lostResidual((*velocities)[RegionId::Face]), 0.0, 1.0)
+      : success ? 1.0
+                : 0.0;
   char timestamp[32];
   std::snprintf(timestamp, sizeof timestamp, "%.3f", (frame - 1) / fps_);
   aus_ << frame << ", 0, " << timestamp << ", " << number(confidence) << ", " << (success ? 1 : 0);

@@ -23,9 +23,11 @@
 
 namespace facsimile::app {
 
-// The face's planar model leaving more RMS residual than this (px) means the face is
-// lost (and confidence 0).
-constexpr double kLostRmse = 3.0;
+// The face is lost (confidence 0) when its planar model leaves more RMS residual
+// than 3 px plus half its motion in that frame: flow errors grow with the motion,
+// and on Megamind's fast head turns (5-6 px a frame, 300-px faces) a fixed 3 px
+// dropped a well-tracked face a dozen times.
+double lostResidual(const motion::FitResult& face);
 
 class TrackOutputs {
  public:

@@ -44,6 +44,7 @@ add_library(facsimile_motion STATIC
   motion/region_tracker.cpp
   motion/anthropometric.cpp
   motion/action_units.cpp
-  motion/face_detector.cpp)
+  motion/face_detector.cpp
+  motion/affine_map.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "motion/affine_map.h"
 
 namespace facsimile::motion {
 
@@ -58,44 +59,6 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
 
 namespace {
 
-// The affine map (least squares over the four corners) that takes `from` onto `to`.
-struct Affine {
-  double m[6] = {1, 0, 0, 0, 1, 0};  // x' = m0 x + m1 y + m2, y' = m3 x + m4 y + m5
-  Point operator()(const Point& p) const { return {m[0] * p.x + m[1] * p.y + m[2], m[3] * p.x + m[4] * p.y + m[5]}; }
-};
-
-Affine fitAffine(const std::vector<Point>& from, const std::vector<Point>& to) {
-  // Normal equations of [x y 1]·(m0 m1 m2) = x' (and the same for y'), 3×3.
-  double a[3][3] = {}, bx[3] = {}, by[3] = {};
-  for (size_t i = 0; i < from.size(); ++i) {
-    const double r[3] = {from[i].x, from[i].y, 1.0};
-    for (int j = 0; j < 3; ++j) {
-      for (int k = 0; k < 3; ++k) a[j][k] += r[j] * r[k];
-      bx[j] += r[j] * to[i].x;
-      by[j] += r[j] * to[i].y;
-    }
-  }
-  auto det3 = [](const double q[3][3]) {
-    return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) - q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
-           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
-  };
-  const double d = det3(a);
-  Affine out;
-  if (std::abs(d) < 1e-12) return out;
-  // Cramer's rule, column by column.
-  auto solve = [&](const double* b, double* x) {
-    for (int c = 0; c < 3; ++c) {
-      double q[3][3];
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) q[j][k] = k == c ? b[j] : a[j][k];
-      x[c] = det3(q) / d;
-    }
-  };
-  solve(bx, out.m);
-  solve(by, out.m + 3);
-  return out;
-}
-
 double sideHeight(const std::vector<Point>& quad) {
   return 0.5 * (length(quad[0], quad[3]) + length(quad[1], quad[2]));
 }
@@ -104,7 +67,7 @@ double sideHeight(const std::vector<Point>& quad) {
 
 ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions) const {
   // The head's motion out: every point mapped back by the face's corners.
-  const Affine back = fitAffine(regions[RegionId::Face], initial_[RegionId::Face]);
+  const AffineMap back = fitAffineMap(regions[RegionId::Face], initial_[RegionId::Face]);
   auto neutral = [&](RegionId id) {
     std::vector<Point> points;
     for (const Point& p : regions[id]) points.push_back(back(p));

@@ -1,10 +1,12 @@
 #include "motion/region_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "core/error.h"
+#include "motion/affine_map.h"
 
 namespace facsimile::motion {
 
@@ -84,25 +86,73 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
   checkSize(flow);
   checkSize(fromFirst);
   velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
+  const RegionFits previous = accumulated_;
   accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, accumulated_, options_);
+  // A feature whose motion since the anchor is no face's — stretched or sheared by
+  // more than half, moved by more than half its own size, bent by more than its
+  // height — is a bad fit (a lip corner lost in shadow, the jaw's flow taken in),
+  // not an expression: it keeps its last plausible motion.
+  for (RegionId id : kRegions) {
+    if (id == RegionId::Face) continue;
+    const int i = static_cast<int>(id);
+    double left = anchor_[id][0].x, right = left, top = anchor_[id][0].y, bottom = top;
+    for (const Point& p : anchor_[id]) {
+      left = std::min(left, p.x), right = std::max(right, p.x);
+      top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+    }
+    const double halfWidth = 0.5 * (right - left), halfHeight = 0.5 * (bottom - top);
+    const MotionParams& p = accumulated_.fits[i].params;
+    const bool plausible = std::abs(p.a[1]) <= 0.5 && std::abs(p.a[2]) <= 0.5 && std::abs(p.a[4]) <= 0.5 &&
+                           std::abs(p.a[5]) <= 0.5 && std::abs(p.a[0]) <= halfWidth && std::abs(p.a[3]) <= 2.0 * halfHeight &&
+                           std::abs(p.c) * halfWidth * halfWidth <= 2.0 * halfHeight;
+    if (!plausible) {
+      accumulated_.fits[i] = previous.fits[i];
+      accumulated_.fits[i].ok = false;
+      accumulated_.centres[i] = previous.centres[i];
+    }
+  }
   current_ = accumulated_.moved(anchor_);
+  freshAnchor_ = false;
   ++frames_;
 }
 
+bool RegionTracker::drifted(RegionId id, std::vector<Point>* expected) const {
+  const auto& face0 = initial_[RegionId::Face];
+  const double faceHeight =
+      0.5 * (std::hypot(face0[0].x - face0[3].x, face0[0].y - face0[3].y) + std::hypot(face0[1].x - face0[2].x, face0[1].y - face0[2].y));
+  const AffineMap head = fitAffineMap(initial_[RegionId::Face], current_[RegionId::Face]);
+  double worst = 0.0;
+  std::vector<Point> where;
+  for (size_t i = 0; i < initial_[id].size(); ++i) {
+    where.push_back(head(initial_[id][i]));
+    worst = std::max(worst, std::hypot(where[i].x - current_[id][i].x, where[i].y - current_[id][i].y));
+  }
+  if (expected) *expected = where;
+  return worst > kFeatureDrift * faceHeight;
+}
+
 bool RegionTracker::anchorStale() const {
+  if (freshAnchor_) return false;
   auto height = [](const std::vector<Point>& q) {
     return 0.5 * (std::hypot(q[0].x - q[3].x, q[0].y - q[3].y) + std::hypot(q[1].x - q[2].x, q[1].y - q[2].y));
   };
   for (RegionId eye : {RegionId::EyeLeft, RegionId::EyeRight})
     if (height(current_[eye]) < kOpenEye * height(initial_[eye])) return false;
+  for (RegionId id : kRegions)
+    if (id != RegionId::Face && drifted(id)) return true;
   const FitResult& face = accumulated_[RegionId::Face];
-  if (!face.ok) return frames_ > 0;
+  if (!face.ok) return true;  // no usable flow from the anchor
   return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || face.rmse > kReanchorRmse;
 }
 
 void RegionTracker::reanchor() {
+  for (RegionId id : kRegions) {
+    std::vector<Point> expected;
+    if (id != RegionId::Face && drifted(id, &expected)) current_[id] = expected;
+  }
   anchor_ = current_;
   accumulated_ = {};
+  freshAnchor_ = true;
 }
 
 }  // namespace facsimile::motion

@@ -69,8 +69,13 @@ class RegionTracker {
   // (and gives flow from that frame from then on); drift restarts from there. Never
   // while an eye is less than kOpenEye of its first height open: a closed eye as
   // the anchor would stay closed (its strip of pixels hardly sees the lids reopen).
+  // Also when a feature has drifted: it lies, somewhere along its outline, more
+  // than kFeatureDrift face heights from where the head's motion alone (the face
+  // corners' affine map) would have taken its first outline. reanchor() then puts
+  // such a feature back there — an expression's deformation is smaller than that.
   [[nodiscard]] bool anchorStale() const;
   void reanchor();
+  static constexpr double kFeatureDrift = 0.12;
   static constexpr double kReanchorDistance = 12.0;
   static constexpr double kReanchorRmse = 1.5;
   static constexpr double kOpenEye = 0.6;
@@ -84,12 +89,15 @@ class RegionTracker {
 
  private:
   void checkSize(const ImageF& flow) const;
+  // Whether a feature has drifted (see anchorStale), and where the head alone puts it.
+  [[nodiscard]] bool drifted(RegionId id, std::vector<Point>* expected = nullptr) const;
 
   int width_, height_;
   TrackerOptions options_;
   FaceRegions initial_, anchor_, current_;
   RegionFits velocities_, accumulated_;
   int frames_ = 0;
+  bool freshAnchor_ = true;  // no anchored step since the (re-)anchoring
 };
 
 }  // namespace facsimile::motion

@@ -72,6 +72,24 @@ TEST(RegionTracker, AnchoredTrackingFollowsExactFlow) {
   EXPECT_LE(worstCorner, 0.7);  // measured 0.566
 }
 
+// A feature that runs off on its own (here the mouth, 30 px down while the head
+// stays) marks the anchor stale, and re-anchoring puts it back where the head's
+// motion alone would have it.
+TEST(RegionTracker, ReanchoringPutsADriftedFeatureBack) {
+  const FaceRegions start = facsimile::testing::megamindRegions();
+  RegionTracker tracker(start, 440, 330);
+  ImageF flow(440, 330, 2);
+  const RegionPixels mouth = rasterize(start[RegionId::Mouth], 440, 330);
+  for (const Pixel& p : mouth.pixels) flow.at(p.x, p.y, 1) = 30.0f;
+  tracker.step(flow, nullptr, flow, nullptr);
+  EXPECT_GT(tracker.regions()[RegionId::Mouth][0].y, start[RegionId::Mouth][0].y + 25.0);
+  ASSERT_TRUE(tracker.anchorStale());
+  tracker.reanchor();
+  EXPECT_LT(worstCornerError(tracker.regions(), start), 1e-6);  // the head did not move
+  EXPECT_LT(worstCornerError(tracker.anchor(), start), 1e-6);
+  EXPECT_FALSE(tracker.anchorStale());
+}
+
 TEST(RegionTracker, RefusesBadInitialRegions) {
   FaceRegions r = facsimile::testing::megamindRegions();
   r[RegionId::Mouth][2] = {500, 228};
