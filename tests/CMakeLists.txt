@@ -41,14 +41,16 @@ facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu
 # because flow defaults to the GPU backend (and it links gpu_main's context).
-facsimile_test(cli_test LABEL gpu SOURCES cli/cli_test.cpp)
+# cli/cli_support.cpp (the child process and the refusal checks) is compiled into
+# both CLI tests, each with its own FACSIMILE_CLI.
+facsimile_test(cli_test LABEL gpu SOURCES cli/cli_test.cpp cli/cli_support.cpp)
 target_compile_definitions(cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test facsimile)
 
 # facsimile track run as a child process on small synthetic frame folders and
 # Megamind.avi: its files, their layout and the refusals. Labelled gpu as cli_test.
-facsimile_test(track_cli_test LABEL gpu SOURCES cli/track_cli_test.cpp)
+facsimile_test(track_cli_test LABEL gpu SOURCES cli/track_cli_test.cpp cli/cli_support.cpp)
 target_compile_definitions(track_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(track_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(track_cli_test facsimile)

@@ -7,80 +7,36 @@
 // Children run with FACSIMILE_VALIDATE=1, so a Vulkan validation error in any GPU
 // path shows up on their stderr and fails the test; the no-Vulkan tests unset it,
 // as a user without a driver would not have it set.
-#include <fcntl.h>
+//
+// The child process, its environment and the refusal checks are in cli_support.h.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <string>
-#include <string_view>
 #include <system_error>
-#include <thread>
-#include <utility>
 #include <vector>
 
+#include "cli/cli_support.h"
 #include "support/gpu_test.h"
-
-extern char** environ;
 
 namespace facsimile::cli {
 namespace {
 
+using namespace facsimile::testing::cli;
 namespace fs = std::filesystem;
 
-constexpr int kBadInput = 1;
 constexpr int kBadCommandLine = 2;
-// Far above any case here (the slowest takes a few seconds): a hung CLI fails its
-// test instead of hanging the run.
-constexpr auto kChildTimeout = std::chrono::seconds(120);
 constexpr const char* kMissingIcd = "/nonexistent/facsimile-no-such-icd.json";
-
-// The child's environment: ours, with changes.
-class Environment {
- public:
-  Environment() {
-    for (char** entry = environ; *entry; ++entry) {
-      const std::string_view text(*entry);
-      const auto eq = text.find('=');
-      if (eq != std::string_view::npos) vars_[std::string(text.substr(0, eq))] = std::string(text.substr(eq + 1));
-    }
-    set("FACSIMILE_VALIDATE", "1");
-  }
-  Environment& set(const std::string& name, const std::string& value) {
-    vars_[name] = value;
-    return *this;
-  }
-  Environment& unset(const std::string& name) {
-    vars_.erase(name);
-    return *this;
-  }
-  [[nodiscard]] std::vector<std::string> entries() const {
-    std::vector<std::string> out;
-    for (const auto& [name, value] : vars_) out.push_back(name + "=" + value);
-    return out;
-  }
-
- private:
-  std::map<std::string, std::string> vars_;
-};
 
 // As if Mesa's lavapipe (and every other driver) were not installed.
 Environment withoutVulkan() {
@@ -89,193 +45,7 @@ Environment withoutVulkan() {
   return env;
 }
 
-struct RunOptions {
-  Environment env;
-  rlim_t addressSpaceBytes = 0;  // RLIMIT_AS for the child; 0 leaves it alone
-};
-
-struct Result {
-  std::string command;
-  bool exited = false;
-  int exitCode = -1;
-  int signal = 0;
-  bool timedOut = false;
-  std::string out, err;
-};
-
-std::ostream& operator<<(std::ostream& os, const Result& r) {
-  os << "command: " << r.command << "\n";
-  if (r.timedOut) os << "timed out, killed\n";
-  if (r.exited)
-    os << "exit code " << r.exitCode << "\n";
-  else
-    os << "killed by signal " << r.signal << "\n";
-  return os << "stdout:\n" << r.out << "\nstderr:\n" << r.err << "\n";
-}
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeBytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
-// A fresh folder per test: work/ is the child's working directory (and the only
-// place it may write), io/ holds the captured stdout and stderr.
-class Scratch {
- public:
-  Scratch() {
-    std::string pattern = (fs::path(::testing::TempDir()) / "facsimile-cli-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
-    root_ = pattern;
-    fs::create_directory(root_ / "work");
-    fs::create_directory(root_ / "io");
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  [[nodiscard]] fs::path dir() const { return root_ / "work"; }
-  [[nodiscard]] fs::path path(const std::string& name) const { return dir() / name; }
-
-  // Everything under work/, hidden entries (temporaries) and sub-folders included.
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::recursive_directory_iterator(dir()))
-      names.insert(fs::relative(entry.path(), dir()).string());
-    return names;
-  }
-
-  Result run(const std::vector<std::string>& args, const RunOptions& options = {}) const;
-
- private:
-  fs::path root_;
-};
-
-Result Scratch::run(const std::vector<std::string>& args, const RunOptions& options) const {
-  Result r;
-  std::vector<std::string> argStrings{FACSIMILE_CLI};
-  argStrings.insert(argStrings.end(), args.begin(), args.end());
-  for (const auto& a : argStrings) r.command += (r.command.empty() ? "" : " ") + a;
-  const std::vector<std::string> envStrings = options.env.entries();
-  // Everything the child needs is built before fork: after it, only system calls.
-  std::vector<char*> argv, envp;
-  for (const auto& a : argStrings) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
-  envp.push_back(nullptr);
-  const std::string cwd = dir().string();
-  const fs::path outPath = root_ / "io" / "stdout", errPath = root_ / "io" / "stderr";
-  const int inFd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-  const int outFd = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  const int errFd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  if (inFd < 0 || outFd < 0 || errFd < 0) throw std::runtime_error("cannot open the child's stdio files");
-  const rlim_t limit = options.addressSpaceBytes;
-
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-    if (::dup2(inFd, 0) < 0 || ::dup2(outFd, 1) < 0 || ::dup2(errFd, 2) < 0) ::_exit(126);
-    if (limit != 0) {
-      const rlimit lim{limit, limit};
-      if (::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
-    }
-    ::execve(argv[0], argv.data(), envp.data());
-    ::_exit(127);
-  }
-  ::close(inFd);
-  ::close(outFd);
-  ::close(errFd);
-
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      r.timedOut = true;
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  r.exited = WIFEXITED(status);
-  if (r.exited) r.exitCode = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = readAll(outPath);
-  r.err = readAll(errPath);
-  return r;
-}
-
-// Exit `code`, nothing on stdout, and stderr exactly one line that starts
-// "facsimile: " and contains every one of `mentions`.
-::testing::AssertionResult refused(const Result& r, int code, const std::vector<std::string>& mentions) {
-  if (r.timedOut || !r.exited) return ::testing::AssertionFailure() << "did not exit normally\n" << r;
-  if (r.exitCode != code) return ::testing::AssertionFailure() << "expected exit code " << code << "\n" << r;
-  if (!r.out.empty()) return ::testing::AssertionFailure() << "printed on stdout before failing\n" << r;
-  const std::string_view prefix = "facsimile: ";
-  if (r.err.size() < prefix.size() + 1 || !r.err.starts_with(prefix) || r.err.back() != '\n' ||
-      r.err.find('\n') != r.err.size() - 1)
-    return ::testing::AssertionFailure() << "stderr is not one line starting 'facsimile: '\n" << r;
-  for (const auto& m : mentions)
-    if (r.err.find(m) == std::string::npos)
-      return ::testing::AssertionFailure() << "the message does not mention '" << m << "'\n" << r;
-  return ::testing::AssertionSuccess();
-}
-
-// Runs `args`, expects a refusal as above, and that the folder is exactly as before.
-void expectRefusal(const Scratch& scratch, const std::vector<std::string>& args, int code,
-                   const std::vector<std::string>& mentions, const RunOptions& options = {}) {
-  const std::set<std::string> before = scratch.files();
-  const Result r = scratch.run(args, options);
-  EXPECT_TRUE(refused(r, code, mentions));
-  EXPECT_EQ(scratch.files(), before) << "files were left behind by: " << r.command;
-}
-
-::testing::AssertionResult succeeded(const Result& r) {
-  if (r.exited && r.exitCode == 0 && r.err.empty()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "expected exit 0 and an empty stderr\n" << r;
-}
-
 // --- inputs -------------------------------------------------------------------
-
-// Smooth noise at two scales, stretched to 20..235: texture at every pixel, so the
-// flow is defined everywhere. Fixed seed.
-cv::Mat texture(int width, int height, std::uint64_t seed) {
-  cv::RNG rng(seed);
-  cv::Mat fine(height, width, CV_32F), coarse(height, width, CV_32F);
-  rng.fill(fine, cv::RNG::UNIFORM, 0.0, 1.0);
-  rng.fill(coarse, cv::RNG::UNIFORM, 0.0, 1.0);
-  cv::GaussianBlur(fine, fine, cv::Size(), 1.2);
-  cv::GaussianBlur(coarse, coarse, cv::Size(), 4.0);
-  cv::Mat sum = fine + 2.0 * coarse;
-  cv::normalize(sum, sum, 20.0, 235.0, cv::NORM_MINMAX);
-  return sum;
-}
-
-// frame2(x) = frame1(x - d): the true flow from frame 1 to frame 2 is +d everywhere
-// (facsimile's convention I1(x) = I2(x + U)).
-cv::Mat shifted(const cv::Mat& image, double dx, double dy) {
-  const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-  cv::Mat out;
-  cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  return out;
-}
-
-void writePng(const fs::path& path, const cv::Mat& image) {
-  cv::Mat bytes;
-  image.convertTo(bytes, CV_8U);
-  ASSERT_TRUE(cv::imwrite(path.string(), bytes)) << "cannot write " << path;
-}
 
 constexpr int kWidth = 112, kHeight = 96;  // above the facsimile preset's 88-px minimum
 constexpr double kShiftX = 1.5, kShiftY = 0.0;
@@ -285,12 +55,6 @@ void writeShiftedPair(const Scratch& scratch) {
   const cv::Mat a = texture(kWidth, kHeight, 11);
   writePng(scratch.path("a.png"), a);
   writePng(scratch.path("b.png"), shifted(a, kShiftX, kShiftY));
-}
-
-std::string opencvImage(const std::string& name) {
-  const std::string path = std::string(FACSIMILE_TEST_IMAGES) + "/" + name;
-  if (!fs::exists(path)) ADD_FAILURE() << "test image " << path << " is missing: install opencv-doc (scripts/setup.sh)";
-  return path;
 }
 
 // Little-endian 32-bit words, for hand-made .flo headers.
@@ -470,7 +234,7 @@ TEST(CliFlowcmp, JsonWithGroundTruthReportsEpe) {
 
 TEST(CliFlowcmp, JsonWithoutGroundTruthHasNoEpe) {
   Scratch scratch;
-  const std::string first = opencvImage("rubberwhale1.png"), second = opencvImage("rubberwhale2.png");
+  const std::string first = opencvData("rubberwhale1.png", "image"), second = opencvData("rubberwhale2.png", "image");
   const cv::Mat image = cv::imread(first, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(image.empty());
   const Result r = scratch.run({"flowcmp", first, second, "--preset", "paper", "--json"});
@@ -555,7 +319,7 @@ TEST(CliBadInput, TextFileNamedPng) {
 TEST(CliBadInput, ImagesOfDifferentSizes) {
   Scratch scratch;
   writeShiftedPair(scratch);
-  const std::string real = opencvImage("rubberwhale1.png");
+  const std::string real = opencvData("rubberwhale1.png", "image");
   expectRefusal(scratch, flowArgs(real, "a.png"), kBadInput, {"rubberwhale1.png", "a.png", "differ in size"});
 }
 

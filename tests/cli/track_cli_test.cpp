@@ -14,205 +14,36 @@
 //
 // Children run with FACSIMILE_VALIDATE=1, so a Vulkan validation error in the GPU
 // flow shows up on their stderr and fails the test.
-#include <fcntl.h>
+//
+// The child process and the refusal checks are cli_test.cpp's, in cli_support.h.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
 #include <string>
-#include <string_view>
-#include <thread>
+#include <utility>
 #include <vector>
 
-extern char** environ;
+#include "cli/cli_support.h"
 
 namespace facsimile::cli {
 namespace {
 
+using namespace facsimile::testing::cli;
 namespace fs = std::filesystem;
 
-constexpr int kBadInput = 1;
-constexpr auto kChildTimeout = std::chrono::seconds(120);
-
-// --- running the CLI (as in cli_test.cpp) ------------------------------------------
-
-struct Result {
-  std::string command;
-  bool exited = false;
-  int exitCode = -1;
-  int signal = 0;
-  bool timedOut = false;
-  std::string out, err;
-};
-
-std::ostream& operator<<(std::ostream& os, const Result& r) {
-  os << "command: " << r.command << "\n";
-  if (r.timedOut) os << "timed out, killed\n";
-  if (r.exited)
-    os << "exit code " << r.exitCode << "\n";
-  else
-    os << "killed by signal " << r.signal << "\n";
-  return os << "stdout:\n" << r.out << "\nstderr:\n" << r.err << "\n";
-}
-
-std::string readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-}
-
-// Our environment with FACSIMILE_VALIDATE=1.
-std::vector<std::string> childEnvironment() {
-  std::map<std::string, std::string> vars;
-  for (char** entry = environ; *entry; ++entry) {
-    const std::string_view text(*entry);
-    const auto eq = text.find('=');
-    if (eq != std::string_view::npos) vars[std::string(text.substr(0, eq))] = std::string(text.substr(eq + 1));
-  }
-  vars["FACSIMILE_VALIDATE"] = "1";
-  std::vector<std::string> out;
-  for (const auto& [name, value] : vars) out.push_back(name + "=" + value);
-  return out;
-}
-
-// A fresh folder per test: work/ is the child's working directory (and the only
-// place it may write), io/ holds the captured stdout and stderr.
-class Scratch {
- public:
-  Scratch() {
-    std::string pattern = (fs::path(::testing::TempDir()) / "facsimile-track-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
-    root_ = pattern;
-    fs::create_directory(root_ / "work");
-    fs::create_directory(root_ / "io");
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-
-  [[nodiscard]] fs::path dir() const { return root_ / "work"; }
-  [[nodiscard]] fs::path path(const std::string& name) const { return dir() / name; }
-
-  // Everything under work/, hidden entries (temporaries) and sub-folders included.
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::recursive_directory_iterator(dir()))
-      names.insert(fs::relative(entry.path(), dir()).string());
-    return names;
-  }
-
-  [[nodiscard]] Result run(const std::vector<std::string>& args) const;
-
- private:
-  fs::path root_;
-};
-
-Result Scratch::run(const std::vector<std::string>& args) const {
-  Result r;
-  std::vector<std::string> argStrings{FACSIMILE_CLI};
-  argStrings.insert(argStrings.end(), args.begin(), args.end());
-  for (const auto& a : argStrings) r.command += (r.command.empty() ? "" : " ") + a;
-  const std::vector<std::string> envStrings = childEnvironment();
-  // Everything the child needs is built before fork: after it, only system calls.
-  std::vector<char*> argv, envp;
-  for (const auto& a : argStrings) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
-  envp.push_back(nullptr);
-  const std::string cwd = dir().string();
-  const fs::path outPath = root_ / "io" / "stdout", errPath = root_ / "io" / "stderr";
-  const int inFd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-  const int outFd = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  const int errFd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-  if (inFd < 0 || outFd < 0 || errFd < 0) throw std::runtime_error("cannot open the child's stdio files");
-
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-    if (::dup2(inFd, 0) < 0 || ::dup2(outFd, 1) < 0 || ::dup2(errFd, 2) < 0) ::_exit(126);
-    ::execve(argv[0], argv.data(), envp.data());
-    ::_exit(127);
-  }
-  ::close(inFd);
-  ::close(outFd);
-  ::close(errFd);
-
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      r.timedOut = true;
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  r.exited = WIFEXITED(status);
-  if (r.exited) r.exitCode = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  r.out = readAll(outPath);
-  r.err = readAll(errPath);
-  return r;
-}
-
-// Exit `code` and stderr exactly one line that starts "facsimile: " and contains
-// every one of `mentions`; with `quiet`, nothing on stdout either.
-::testing::AssertionResult failedWith(const Result& r, int code, const std::vector<std::string>& mentions,
-                                      bool quiet) {
-  if (r.timedOut || !r.exited) return ::testing::AssertionFailure() << "did not exit normally\n" << r;
-  if (r.exitCode != code) return ::testing::AssertionFailure() << "expected exit code " << code << "\n" << r;
-  if (quiet && !r.out.empty()) return ::testing::AssertionFailure() << "printed on stdout before failing\n" << r;
-  const std::string_view prefix = "facsimile: ";
-  if (r.err.size() < prefix.size() + 1 || !r.err.starts_with(prefix) || r.err.back() != '\n' ||
-      r.err.find('\n') != r.err.size() - 1)
-    return ::testing::AssertionFailure() << "stderr is not one line starting 'facsimile: '\n" << r;
-  for (const auto& m : mentions)
-    if (r.err.find(m) == std::string::npos)
-      return ::testing::AssertionFailure() << "the message does not mention '" << m << "'\n" << r;
-  return ::testing::AssertionSuccess();
-}
-
-// Runs `args`, expects a refusal as above, and that the folder is exactly as before
-// (no output folder, no file, no temporary).
-void expectRefusal(const Scratch& scratch, const std::vector<std::string>& args, int code,
-                   const std::vector<std::string>& mentions) {
-  const std::set<std::string> before = scratch.files();
-  const Result r = scratch.run(args);
-  EXPECT_TRUE(failedWith(r, code, mentions, true));
-  EXPECT_EQ(scratch.files(), before) << "files were left behind by: " << r.command;
-}
-
-::testing::AssertionResult succeeded(const Result& r) {
-  if (r.exited && r.exitCode == 0 && r.err.empty()) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "expected exit 0 and an empty stderr\n" << r;
-}
+// This binary's scratch folders: facsimile-track-XXXXXX.
+constexpr const char* kScratchPrefix = "facsimile-track";
 
 // --- inputs -------------------------------------------------------------------------
 
@@ -221,32 +52,6 @@ constexpr int kFrames = 6;
 // Frame k (1-based) is the texture shifted right by (k - 1)·kStepX: the true flow
 // from each frame to the next is +kStepX everywhere (facsimile's I1(x) = I2(x + U)).
 constexpr double kStepX = 0.75;
-
-// Smooth noise at two scales, stretched to 20..235: texture at every pixel.
-cv::Mat texture(int width, int height, std::uint64_t seed) {
-  cv::RNG rng(seed);
-  cv::Mat fine(height, width, CV_32F), coarse(height, width, CV_32F);
-  rng.fill(fine, cv::RNG::UNIFORM, 0.0, 1.0);
-  rng.fill(coarse, cv::RNG::UNIFORM, 0.0, 1.0);
-  cv::GaussianBlur(fine, fine, cv::Size(), 1.2);
-  cv::GaussianBlur(coarse, coarse, cv::Size(), 4.0);
-  cv::Mat sum = fine + 2.0 * coarse;
-  cv::normalize(sum, sum, 20.0, 235.0, cv::NORM_MINMAX);
-  return sum;
-}
-
-cv::Mat shifted(const cv::Mat& image, double dx, double dy) {
-  const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy);
-  cv::Mat out;
-  cv::warpAffine(image, out, m, image.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  return out;
-}
-
-void writePng(const fs::path& path, const cv::Mat& image) {
-  cv::Mat bytes;
-  image.convertTo(bytes, CV_8U);
-  ASSERT_TRUE(cv::imwrite(path.string(), bytes)) << "cannot write " << path;
-}
 
 std::string frameName(int frame) {
   char name[32];
@@ -290,13 +95,7 @@ nlohmann::json regionsJson(const std::map<std::string, Outline>& regions) {
 
 void writeRegions(const Scratch& scratch, const std::string& name,
                   const std::map<std::string, Outline>& regions = validRegions()) {
-  writeText(scratch.path(name), regionsJson(regions).dump(1) + "\n");
-}
-
-std::string opencvData(const std::string& name) {
-  const std::string path = std::string(FACSIMILE_TEST_IMAGES) + "/" + name;
-  if (!fs::exists(path)) ADD_FAILURE() << "test data " << path << " is missing: install opencv-doc (scripts/setup.sh)";
-  return path;
+  writeBytes(scratch.path(name), regionsJson(regions).dump(1) + "\n");
 }
 
 // --- reading the outputs ------------------------------------------------------------
@@ -564,7 +363,7 @@ void expectTrackedTexture(const fs::path& out, int frames) {
 // --- success --------------------------------------------------------------------------
 
 TEST(CliTrack, RegionsOnAFolderOfFrames) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", kFrames);
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
@@ -576,7 +375,7 @@ TEST(CliTrack, RegionsOnAFolderOfFrames) {
 }
 
 TEST(CliTrack, RegionsOnAnImagePattern) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", kFrames);
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames/%04d.png", "-o", "out", "--regions", "regions.json"});
@@ -587,7 +386,7 @@ TEST(CliTrack, RegionsOnAnImagePattern) {
 }
 
 TEST(CliTrack, FramesLimitsTheRows) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", kFrames);
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "3"});
@@ -598,7 +397,7 @@ TEST(CliTrack, FramesLimitsTheRows) {
 // --frames N tracks the first N frames: a frame after them is not the run's business
 // (here frame 3 has another size, and --frames 2 must not read it).
 TEST(CliTrack, FramesLimitIgnoresTheFramesAfterIt) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 4);
   writePng(scratch.path("frames") / frameName(3), texture(120, 90, 5));
   writeRegions(scratch, "regions.json");
@@ -610,7 +409,7 @@ TEST(CliTrack, FramesLimitIgnoresTheFramesAfterIt) {
 // --- refusals before any work -----------------------------------------------------------
 
 TEST(CliTrackRefusal, RegionsOrInitExactlyOnce) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 2);
   writeRegions(scratch, "regions.json");
   expectRefusal(scratch, {"track", "frames", "-o", "out"}, kBadInput, {"--regions", "--init auto"});
@@ -620,7 +419,7 @@ TEST(CliTrackRefusal, RegionsOrInitExactlyOnce) {
 }
 
 TEST(CliTrackRefusal, FramesAndNeutralFramesOutOfRange) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 2);
   writeRegions(scratch, "regions.json");
   expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "1"}, kBadInput,
@@ -632,7 +431,7 @@ TEST(CliTrackRefusal, FramesAndNeutralFramesOutOfRange) {
 }
 
 TEST(CliTrackRefusal, MissingInput) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeRegions(scratch, "regions.json");
   expectRefusal(scratch, {"track", "nothing-here", "-o", "out", "--regions", "regions.json"}, kBadInput,
                 {"'nothing-here'", "no such file"});
@@ -641,16 +440,16 @@ TEST(CliTrackRefusal, MissingInput) {
 }
 
 TEST(CliTrackRefusal, EmptyFolder) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeRegions(scratch, "regions.json");
   fs::create_directory(scratch.path("frames"));
-  writeText(scratch.path("frames") / "notes.txt", "not an image\n");
+  writeBytes(scratch.path("frames") / "notes.txt", "not an image\n");
   expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
                 {"'frames'", "no images"});
 }
 
 TEST(CliTrackRefusal, OneFrameOnly) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 1);
   writeRegions(scratch, "regions.json");
   expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
@@ -659,7 +458,7 @@ TEST(CliTrackRefusal, OneFrameOnly) {
 
 // The second frame is read before anything is written: refused cleanly.
 TEST(CliTrackRefusal, SecondFrameOfAnotherSize) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 3);
   writePng(scratch.path("frames") / frameName(2), texture(120, 90, 5));
   writeRegions(scratch, "regions.json");
@@ -668,7 +467,7 @@ TEST(CliTrackRefusal, SecondFrameOfAnotherSize) {
 }
 
 TEST(CliTrackRefusal, BadRegionsFiles) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 2);
   const std::vector<std::string> track{"track", "frames", "-o", "out", "--regions"};
   auto with = [&](const std::string& file) {
@@ -678,7 +477,7 @@ TEST(CliTrackRefusal, BadRegionsFiles) {
   };
   expectRefusal(scratch, with("absent.json"), kBadInput, {"'absent.json'", "cannot open"});
 
-  writeText(scratch.path("malformed.json"), "{\"face\": [[30, 12], [125, 12],\n");
+  writeBytes(scratch.path("malformed.json"), "{\"face\": [[30, 12], [125, 12],\n");
   expectRefusal(scratch, with("malformed.json"), kBadInput, {"'malformed.json'", "malformed JSON"});
 
   auto regions = validRegions();
@@ -713,7 +512,7 @@ TEST(CliTrackRefusal, BadRegionsFiles) {
 // command fails with the bad frame named and leaves complete files for frames 1-3.
 TEST(CliTrackPartWay, FrameOfAnotherSizeStopsAfterTheFramesBeforeIt) {
   constexpr int kBad = 4;
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 5);
   writePng(scratch.path("frames") / frameName(kBad), texture(120, 90, 5));
   writeRegions(scratch, "regions.json");
@@ -736,7 +535,7 @@ TEST(CliTrackPartWay, FrameOfAnotherSizeStopsAfterTheFramesBeforeIt) {
 
 // Megamind.avi opens on a frame without a face; the cascades find one a few frames on.
 TEST(CliTrackAuto, FindsTheFaceInMegamind) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   const std::string video = opencvData("Megamind.avi");
   const Result r = scratch.run({"track", video, "-o", "out", "--init", "auto", "--frames", "12"});
   ASSERT_TRUE(succeeded(r));
@@ -758,7 +557,7 @@ TEST(CliTrackAuto, FindsTheFaceInMegamind) {
 // A texture without a face: every frame is written with success 0, and the command
 // then fails, saying so and pointing at --regions.
 TEST(CliTrackAuto, NoFaceAnywhereFailsAfterWritingTheFrames) {
-  Scratch scratch;
+  Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 4);
   const Result r = scratch.run({"track", "frames", "-o", "out", "--init", "auto"});
   EXPECT_TRUE(failedWith(r, kBadInput, {"'frames'", "no face found", "--regions"}, false));
