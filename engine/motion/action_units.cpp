@@ -22,8 +22,6 @@ std::array<double, kQuantityCount> quantitiesOf(const MotionParams& p) {
   return {m.horizontal, m.vertical, m.divergence, m.deformation, m.curl, m.curvature};
 }
 
-double length(const Point& a, const Point& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
 }  // namespace
 
 std::string_view quantityName(Quantity q) {
@@ -54,14 +52,11 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   const auto& face = initial[RegionId::Face];
   if (face.size() != 4) throw Error("ActionUnitEstimator: the face needs 4 corners");
   // Corners in order around the quad: the two sides joining top and bottom edges.
-  faceHeight_ = std::max(1.0, 0.5 * (length(face[0], face[3]) + length(face[1], face[2])));
+  faceHeight_ = std::max(1.0, quadHeight(face));
 }
 
 namespace {
 
-double sideHeight(const std::vector<Point>& quad) {
-  return 0.5 * (length(quad[0], quad[3]) + length(quad[1], quad[2]));
-}
 
 }  // namespace
 
@@ -92,7 +87,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     m.browLower += rise / faceHeight_ / 2.0;
   }
   for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight})
-    m.eyeOpen += (sideHeight(neutral(id)) / std::max(1e-9, sideHeight(initial_[id])) - 1.0) / 2.0;
+    m.eyeOpen += (quadHeight(neutral(id)) / std::max(1e-9, quadHeight(initial_[id])) - 1.0) / 2.0;
 
   // Mouth: its corners (the points within 2 px of the outline's left and right ends)
   // against its middle (the points in the middle third of its width).

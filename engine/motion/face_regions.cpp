@@ -39,6 +39,10 @@ ModelKind modelFor(RegionId id) {
   }
 }
 
+double quadHeight(const std::vector<Point>& q) {
+  return 0.5 * (std::hypot(q[0].x - q[3].x, q[0].y - q[3].y) + std::hypot(q[1].x - q[2].x, q[1].y - q[2].y));
+}
+
 bool isQuad(RegionId id) { return id == RegionId::Face || id == RegionId::EyeLeft || id == RegionId::EyeRight; }
 
 void validateRegions(const FaceRegions& regions, int width, int height, std::string_view source) {

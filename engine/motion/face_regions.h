@@ -34,6 +34,9 @@ struct FaceRegions {
   const std::vector<Point>& operator[](RegionId id) const { return outlines[static_cast<int>(id)]; }
 };
 
+// A quad's height: the mean length of its left (0-3) and right (1-2) edges.
+double quadHeight(const std::vector<Point>& quad);
+
 // Throws InputError naming `source`, the region and what is wrong: a quad without
 // four corners in the order top-left, top-right, bottom-right, bottom-left (convex),
 // an outline with fewer than three points, a point that is not finite or lies

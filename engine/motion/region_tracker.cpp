@@ -117,9 +117,7 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
 }
 
 bool RegionTracker::drifted(RegionId id, std::vector<Point>* expected) const {
-  const auto& face0 = initial_[RegionId::Face];
-  const double faceHeight =
-      0.5 * (std::hypot(face0[0].x - face0[3].x, face0[0].y - face0[3].y) + std::hypot(face0[1].x - face0[2].x, face0[1].y - face0[2].y));
+  const double faceHeight = quadHeight(initial_[RegionId::Face]);
   const AffineMap head = fitAffineMap(initial_[RegionId::Face], current_[RegionId::Face]);
   double worst = 0.0;
   std::vector<Point> where;
@@ -133,11 +131,8 @@ bool RegionTracker::drifted(RegionId id, std::vector<Point>* expected) const {
 
 bool RegionTracker::anchorStale() const {
   if (freshAnchor_) return false;
-  auto height = [](const std::vector<Point>& q) {
-    return 0.5 * (std::hypot(q[0].x - q[3].x, q[0].y - q[3].y) + std::hypot(q[1].x - q[2].x, q[1].y - q[2].y));
-  };
   for (RegionId eye : {RegionId::EyeLeft, RegionId::EyeRight})
-    if (height(current_[eye]) < kOpenEye * height(initial_[eye])) return false;
+    if (quadHeight(current_[eye]) < kOpenEye * quadHeight(initial_[eye])) return false;
   for (RegionId id : kRegions)
     if (id != RegionId::Face && drifted(id)) return true;
   const FitResult& face = accumulated_[RegionId::Face];
