@@ -38,6 +38,7 @@ target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
 facsimile_test(region_tracking_test LABEL gpu SOURCES gpu/region_tracking_test.cpp)
 facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
+facsimile_test(action_units_flow_test LABEL gpu SOURCES gpu/action_units_flow_test.cpp)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu
 # because flow defaults to the GPU backend (and it links gpu_main's context).
