@@ -127,30 +127,33 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)
       for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
-    baselineSum_.innerRaise += now.innerRaise;
-    baselineSum_.outerRaise += now.outerRaise;
-    baselineSum_.browLower += now.browLower;
-    baselineSum_.eyeOpen += now.eyeOpen;
-    baselineSum_.cornerLift += now.cornerLift;
-    baselineSum_.mouthWidth += now.mouthWidth;
-    baselineSum_.mouthHeight += now.mouthHeight;
+    for (auto field : kFields) {
+      baselineSum_.*field += now.*field;
+      baselineSquares_.*field += now.*field * now.*field;
+    }
     if (frames_ == options_.neutralFrames) {
       const double n = options_.neutralFrames;
       for (int r = 0; r < kRegionCount; ++r)
         for (int q = 0; q < kQuantityCount; ++q)
           theta_[r][q] = std::max(3.0 * std::sqrt(sumSquares_[r][q] / n), kThresholdFloor[q]);
-      baseline_ = {baselineSum_.innerRaise / n, baselineSum_.outerRaise / n, baselineSum_.browLower / n,
-                   baselineSum_.eyeOpen / n,    baselineSum_.cornerLift / n, baselineSum_.mouthWidth / n,
-                   baselineSum_.mouthHeight / n};
+      for (auto field : kFields) {
+        const double mean = baselineSum_.*field / n;
+        baseline_.*field = mean;
+        deadZone_.*field = 3.0 * std::sqrt(std::max(0.0, baselineSquares_.*field / n - mean * mean));
+      }
     }
     std::fill(intensities_.begin(), intensities_.end(), 0.0);
     return;
   }
 
-  const double innerRaise = now.innerRaise - baseline_.innerRaise, outerRaise = now.outerRaise - baseline_.outerRaise,
-               browLower = now.browLower - baseline_.browLower, eyeOpen = now.eyeOpen - baseline_.eyeOpen,
-               lift = now.cornerLift - baseline_.cornerLift, width = now.mouthWidth - baseline_.mouthWidth,
-               height = now.mouthHeight - baseline_.mouthHeight;
+  // Each measure from its neutral mean, less its dead zone.
+  Measures d;
+  for (auto field : kFields) {
+    const double v = now.*field - baseline_.*field, zone = deadZone_.*field;
+    d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
+  }
+  const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen,
+               lift = d.cornerLift, width = d.mouthWidth, height = d.mouthHeight;
   const double closure = scale05(-eyeOpen, 0.30);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));

@@ -11,8 +11,11 @@
 // face's corners back onto their first positions) — less its mean over the neutral
 // frames, measured in units of the face's height so that the scale does not depend
 // on how big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at
-// the saturation values below). Presence (AUxx_c) is intensity ≥ 1. Read from the
-// shapes, the AUs do not depend on how the tracker got there (re-anchoring included).
+// the saturation values below). Each measure first loses a dead zone of 3× its
+// spread over the neutral frames: a small face in a noisy webcam picture shakes
+// its eyes' shapes by more than a small expression would. Presence (AUxx_c) is
+// intensity ≥ 1. Read from the shapes, the AUs do not depend on how the tracker
+// got there (re-anchoring included).
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
 //   eyes:   opened wider → AU5; closed → AU45 for the first `blinkSeconds` of a
 //           closure (a blink), AU43 after that (eyes closed)
@@ -72,6 +75,9 @@ class ActionUnitEstimator {
     double cornerLift = 0;                                  // mouth corners vs centre, face heights
     double mouthWidth = 0, mouthHeight = 0;                 // relative changes
   };
+  static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
+                                                  &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
+                                                  &Measures::mouthHeight};
   Measures measure(const FaceRegions& regions) const;
 
   ActionUnitOptions options_;
@@ -80,7 +86,7 @@ class ActionUnitEstimator {
   int frames_ = 0;
   int closedFrames_ = 0;
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
-  Measures baseline_{}, baselineSum_{};
+  Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};
   std::vector<double> intensities_;
 };
 
