@@ -20,15 +20,8 @@ namespace {
 
 constexpr int kNeutral = 10;
 
-// 10 neutral frames, then `active` frames of `expression`, then `hold` at rest;
-// the head drifts and turns slowly all along.
 std::vector<RegionStep> script(int active, int hold, void (*expression)(RegionStep&)) {
-  std::vector<RegionStep> steps(kNeutral + active + hold);
-  for (size_t t = 0; t < steps.size(); ++t) {
-    steps[t].face.a = {0.2, 0.0, -0.001, -0.1, 0.001, 0.0};
-    if (static_cast<int>(t) >= kNeutral && static_cast<int>(t) < kNeutral + active) expression(steps[t]);
-  }
-  return steps;
+  return facsimile::testing::heldExpression(kNeutral, active, hold, expression);
 }
 
 struct Outcome {

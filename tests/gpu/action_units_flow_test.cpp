@@ -24,12 +24,7 @@ constexpr int kNeutral = 10;
 constexpr double kFalloff = 8.0;  // px over which a feature's motion fades into the skin
 
 std::vector<RegionStep> script(int active, int hold, void (*expression)(RegionStep&)) {
-  std::vector<RegionStep> steps(kNeutral + active + hold);
-  for (size_t t = 0; t < steps.size(); ++t) {
-    steps[t].face.a = {0.2, 0.0, -0.001, -0.1, 0.001, 0.0};
-    if (static_cast<int>(t) >= kNeutral && static_cast<int>(t) < kNeutral + active) expression(steps[t]);
-  }
-  return steps;
+  return facsimile::testing::heldExpression(kNeutral, active, hold, expression);
 }
 
 class ActionUnitsFromFlow : public facsimile::testing::GpuTest {

@@ -153,6 +153,15 @@ FaceRegions megamindRegions() {
   return r;
 }
 
+std::vector<RegionStep> heldExpression(int neutral, int active, int hold, void (*expression)(RegionStep&)) {
+  std::vector<RegionStep> steps(neutral + active + hold);
+  for (int t = 0; t < static_cast<int>(steps.size()); ++t) {
+    steps[t].face.a = {0.2, 0.0, -0.001, -0.1, 0.001, 0.0};
+    if (t >= neutral && t < neutral + active) expression(steps[t]);
+  }
+  return steps;
+}
+
 std::vector<RegionStep> expressionScript(int steps) {
   std::vector<RegionStep> script(steps);
   for (int t = 0; t < steps; ++t) {

@@ -37,6 +37,10 @@ RegionSequence makeRegionSequence(const ImageF& base, const motion::FaceRegions&
 // then belongs to one region only, as the exact flow assumes).
 motion::FaceRegions megamindRegions();
 
+// `neutral` steps at rest, then `active` steps of `expression`, then `hold` at rest;
+// the head drifts and turns slowly all along.
+std::vector<RegionStep> heldExpression(int neutral, int active, int hold, void (*expression)(RegionStep&));
+
 // A 60-step script: the head turns, nods and drifts; the brows rise and fall, the
 // eyes close and open, the mouth smiles and opens.
 std::vector<RegionStep> expressionScript(int steps = 60);
