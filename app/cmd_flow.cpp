@@ -9,10 +9,8 @@
 #include "app/commands.h"
 #include "app/flow_options.h"
 #include "core/error.h"
-#include "flow/cpu.h"
 #include "flow/flow_color.h"
 #include "flow/flow_io.h"
-#include "flow/gpu.h"
 #include "io/image_io.h"
 
 namespace facsimile::app {
@@ -63,13 +61,7 @@ void run(const FlowCommand& c) {
     throw InputError("'" + c.first + "' and '" + c.second + "': " + e.what());
   }
   flow::FlowField result;
-  if (c.backend == Backend::Cpu) {
-    result = flow::cpu::computeFlow(a, b, params);
-  } else {
-    const auto context = makeContext();
-    flow::gpu::GpuFlow gpuFlow(*context, params);
-    result = gpuFlow.compute(a, b);
-  }
+  FlowRunner(c.backend, params).compute(a, b, result);
   if (c.png.empty()) {
     flow::writeFlo(c.output, result.flow);
     return;

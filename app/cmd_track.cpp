@@ -14,8 +14,7 @@
 #include "app/flow_options.h"
 #include "app/track_outputs.h"
 #include "core/error.h"
-#include "flow/cpu.h"
-#include "flow/gpu.h"
+#include "flow/metrics.h"
 #include "io/frame_source.h"
 #include "motion/action_units.h"
 #include "motion/face_detector.h"
@@ -34,35 +33,9 @@ struct TrackCommand {
   int maxFrames = 0;  // 0: all
 };
 
-// Flow by the chosen backend, reusing its buffers frame after frame.
-class FlowRunner {
- public:
-  FlowRunner(Backend backend, const flow::FlowParams& params) : params_(params) {
-    if (backend == Backend::Gpu) {
-      context_ = makeContext();
-      gpu_.emplace(*context_, params);
-    }
-  }
-  void compute(const ImageF& a, const ImageF& b, flow::FlowField& out) {
-    if (gpu_) gpu_->compute(a, b, out);
-    else out = flow::cpu::computeFlow(a, b, params_);
-  }
-
- private:
-  flow::FlowParams params_;
-  std::unique_ptr<gpu::Context> context_;
-  std::optional<flow::gpu::GpuFlow> gpu_;
-};
-
 // A cut: consecutive frames whose mean absolute grey difference exceeds this (a
 // head turning fast changes a 440×330 frame by ~10).
 constexpr double kCutDifference = 30.0;
-
-double meanAbsoluteDifference(const ImageF& a, const ImageF& b) {
-  double sum = 0.0;
-  for (size_t i = 0; i < a.data.size(); ++i) sum += std::abs(a.data[i] - b.data[i]);
-  return sum / static_cast<double>(a.data.size());
-}
 
 // One stretch of frames with a tracked face, from the frame its regions belong to.
 struct Track {
@@ -137,7 +110,7 @@ void run(const TrackCommand& c) {
     for (;;) {
       bool tracked = false;
       if (track) {
-        const bool cut = meanAbsoluteDifference(previous, current) > kCutDifference;
+        const bool cut = flow::compareImages(previous, current).meanAbs > kCutDifference;
         if (!cut) {
           flow.compute(previous, current, step);
           if (track->anchoredOnPrevious) fromFirst = step;  // the same pair

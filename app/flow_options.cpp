@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "core/error.h"
+#include "flow/cpu.h"
 
 namespace facsimile::app {
 
@@ -35,6 +36,18 @@ std::unique_ptr<gpu::Context> makeContext() {
   gpu::ContextOptions options;
   options.device = deviceOption();
   return std::make_unique<gpu::Context>(options);
+}
+
+FlowRunner::FlowRunner(Backend backend, const flow::FlowParams& params) : params_(params) {
+  if (backend == Backend::Gpu) {
+    context_ = makeContext();
+    gpu_.emplace(*context_, params);
+  }
+}
+
+void FlowRunner::compute(const ImageF& a, const ImageF& b, flow::FlowField& out) {
+  if (gpu_) gpu_->compute(a, b, out);
+  else out = flow::cpu::computeFlow(a, b, params_);
 }
 
 void parseSize(const std::string& text, const std::string& what, int& width, int& height) {
