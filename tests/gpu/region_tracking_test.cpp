@@ -24,6 +24,7 @@ struct Tracked {
   std::array<double, kRegionCount> translationError{};  // mean |(a0, a3) - truth| per frame, px
   double worstCorner = 0.0;                             // px, over every region and frame
   std::array<double, kRegionCount> regionCorner{};      // px, worst per region
+  std::array<double, kRegionCount> regionMean{};        // px, mean over frames and points
 };
 
 // The features' motion fades out over this many pixels around them (skin).
@@ -63,11 +64,14 @@ class RegionTracking : public facsimile::testing::GpuTest {
         const MotionParams& got = tracker.fit(id).params;
         out.translationError[static_cast<int>(id)] +=
             std::hypot(got.a[0] - want.a[0], got.a[3] - want.a[3]) / static_cast<double>(script_->size());
-        for (size_t i = 0; i < tracker.regions()[id].size(); ++i) {
+        const size_t points = tracker.regions()[id].size();
+        for (size_t i = 0; i < points; ++i) {
           const Point& a = tracker.regions()[id][i];
           const Point& b = seq_->truth[t + 1][id][i];
-          out.worstCorner = std::max(out.worstCorner, std::hypot(a.x - b.x, a.y - b.y));
-          out.regionCorner[static_cast<int>(id)] = std::max(out.regionCorner[static_cast<int>(id)], std::hypot(a.x - b.x, a.y - b.y));
+          const double error = std::hypot(a.x - b.x, a.y - b.y);
+          out.worstCorner = std::max(out.worstCorner, error);
+          out.regionCorner[static_cast<int>(id)] = std::max(out.regionCorner[static_cast<int>(id)], error);
+          out.regionMean[static_cast<int>(id)] += error / static_cast<double>(points * script_->size());
         }
       }
     }
@@ -76,6 +80,8 @@ class RegionTracking : public facsimile::testing::GpuTest {
     for (double e : out.translationError) std::printf(" %8.4f", e);
     std::printf("   worst corner %.3f px (", out.worstCorner);
     for (double e : out.regionCorner) std::printf(" %.2f", e);
+    std::printf(")  mean (");
+    for (double e : out.regionMean) std::printf(" %.2f", e);
     std::printf(")\n");
     return out;
   }
@@ -89,12 +95,14 @@ facsimile::testing::RegionSequence* RegionTracking::seq_ = nullptr;
 
 }  // namespace
 
-// Measured (facsimile preset, robust face, least-squares features, anchored):
-// worst corner 1.58 px over 60 frames, on brow_left; the face's corners 0.22 px,
-// eyes 0.73, mouth 1.13. Frame-to-frame chaining alone drifts to 7-22 px. The
-// brows lose most: thin regions of smooth skin and one dark line, whose motion the
-// flow's 7×7 window spreads into the skin around. FACSIMILE_TRACKING_MATRIX=1 prints
-// every combination of fit methods, chained and anchored, and the paper preset.
+// Measured (facsimile preset, robust face, least-squares features, anchored), over
+// 60 frames: the quadrilaterals' corners stay within 1 px — face 0.23 px, eyes 0.73
+// and 0.52 at worst. The masks' outline points are within 0.35-0.51 px on average,
+// but a brow's outer end reaches 1.58 px and the mouth's 1.13: thin regions of
+// smooth skin and one dark line, whose motion the flow's 7×7 window spreads into
+// the skin around, and whose curvature then swings the ends. Frame-to-frame chaining
+// alone drifts to 7-17 px. FACSIMILE_TRACKING_MATRIX=1 prints every combination of
+// fit methods, chained and anchored, and the paper preset.
 TEST_F(RegionTracking, FollowsTheScriptWithEachFitMethod) {
   std::printf("preset    face fit      feature fit   tracking   mean |translation error| per frame (px): face eye_l "
               "eye_r brow_l brow_r mouth\n");
@@ -120,6 +128,13 @@ TEST_F(RegionTracking, FollowsTheScriptWithEachFitMethod) {
   const double bounds[kRegionCount] = {0.06, 0.06, 0.06, 0.35, 0.30, 0.12};
   for (int r = 0; r < kRegionCount; ++r)
     EXPECT_LE(t.translationError[r], bounds[r]) << regionName(kRegions[r]);
-  EXPECT_LE(t.regionCorner[static_cast<int>(RegionId::Face)], 0.4);
-  EXPECT_LE(t.worstCorner, 2.0);  // the target is 1 px: not reached on the brows yet
+  for (RegionId id : kRegions) {
+    const int r = static_cast<int>(id);
+    if (isQuad(id)) {
+      EXPECT_LE(t.regionCorner[r], id == RegionId::Face ? 0.4 : 1.0) << regionName(id);
+    } else {
+      EXPECT_LE(t.regionMean[r], 0.6) << regionName(id);
+      EXPECT_LE(t.regionCorner[r], 2.0) << regionName(id);  // the brows' ends: see above
+    }
+  }
 }
