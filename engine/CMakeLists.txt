@@ -48,3 +48,17 @@ add_library(facsimile_motion STATIC
   motion/affine_map.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+
+# The 3D face (paper §3, DESIGN §4): the generic mesh, its Action Units, measurements.
+add_library(facsimile_face STATIC
+  face/face_mesh.cpp)
+target_include_directories(facsimile_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_json)
+
+# Modules with their own list file: render/ (Vulkan graphics pass), fit/ (fit to a
+# photo), export/ (glTF).
+foreach(module render fit export)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

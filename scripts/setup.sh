@@ -10,6 +10,10 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
   libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
+  # the 3D face: maths, the viewer's window, glTF export (tinygltf reads PNGs with stb)
+  libglm-dev libglfw3-dev libtinygltf-dev libstb-dev
+  # the window tests run under a virtual X server
+  xvfb xauth
   # the Haar cascades of track --init auto
   opencv-data
   # real test data: the Middlebury pairs and Megamind.avi
