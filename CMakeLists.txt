@@ -31,7 +31,13 @@ facsimile_embed_shaders(facsimile_shaders
   shaders/compute/flow_warp.comp
   shaders/compute/flow_correlate.comp
   shaders/compute/flow_propagate.comp
-  shaders/compute/flow_upsample.comp)
+  shaders/compute/flow_upsample.comp
+  shaders/graphics/face_flat.vert
+  shaders/graphics/face_textured.vert
+  shaders/graphics/face_solid.vert
+  shaders/graphics/face_flat.frag
+  shaders/graphics/face_textured.frag
+  shaders/graphics/face_solid.frag)
 
 add_subdirectory(engine)
 add_subdirectory(app)

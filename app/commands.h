@@ -12,5 +12,8 @@ void registerFlow(CLI::App& app);
 void registerFlowCompare(CLI::App& app);
 void registerBench(CLI::App& app);
 void registerTrack(CLI::App& app);
+void registerShow(CLI::App& app);
+void registerFit(CLI::App& app);
+void registerFace(CLI::App& app);
 
 }  // namespace facsimile::app

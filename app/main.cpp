@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   facsimile::app::registerFlowCompare(app);
   facsimile::app::registerBench(app);
   facsimile::app::registerTrack(app);
+  facsimile::app::registerShow(app);
+  facsimile::app::registerFit(app);
+  facsimile::app::registerFace(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,7 +7,8 @@ add_library(facsimile_gpu STATIC
   gpu/buffer.cpp
   gpu/shader_library.cpp
   gpu/kernel.cpp
-  gpu/submission.cpp)
+  gpu/submission.cpp
+  gpu/image.cpp)
 target_include_directories(facsimile_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(facsimile_gpu PUBLIC Vulkan::Vulkan PRIVATE facsimile_shaders)
 
@@ -15,7 +16,8 @@ add_library(facsimile_io STATIC
   io/atomic_file.cpp
   io/image_io.cpp
   io/mat_convert.cpp
-  io/frame_source.cpp)
+  io/frame_source.cpp
+  io/color_image.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS})
 
@@ -51,7 +53,21 @@ target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${Ope
 
 # The 3D face (paper §3, DESIGN §4): the generic mesh, its Action Units, measurements.
 add_library(facsimile_face STATIC
-  face/face_mesh.cpp)
+  face/skin_texture.cpp
+  face/face_mesh.cpp
+  face/delaunay.cpp
+  face/face_shape.cpp
+  face/generic_face.cpp
+  face/face_asset.cpp
+  face/embedded_face.cpp
+  face/harmonic_fill.cpp
+  face/au_catalog.cpp
+  face/action_units.cpp
+  face/expressions.cpp
+  face/measurements.cpp)
+include(face/EmbedFaceAsset.cmake)
+facsimile_embed_face_asset(facsimile_face ${PROJECT_SOURCE_DIR}/assets/face/generic_face.obj
+  ${PROJECT_SOURCE_DIR}/assets/face/generic_face.json)
 target_include_directories(facsimile_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_json)
 

@@ -55,3 +55,36 @@ facsimile_test(track_cli_test LABEL gpu SOURCES cli/track_cli_test.cpp cli/cli_s
 target_compile_definitions(track_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(track_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(track_cli_test facsimile)
+
+# The graphics pass (engine/render): goldens under data/golden (regenerate with
+# FACSIMILE_UPDATE_GOLDEN=1), properties, refusals; `facsimile show` under xvfb-run.
+facsimile_test(render_offscreen_test LABEL gpu SOURCES gpu/render_offscreen_test.cpp gpu/render_test_support.cpp)
+target_link_libraries(render_offscreen_test PRIVATE facsimile_render)
+target_compile_definitions(render_offscreen_test PRIVATE FACSIMILE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
+facsimile_test(render_show_test LABEL gpu SOURCES gpu/render_show_test.cpp gpu/render_test_support.cpp)
+target_link_libraries(render_show_test PRIVATE facsimile_window)
+target_compile_definitions(render_show_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>"
+  FACSIMILE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
+add_dependencies(render_show_test facsimile)
+
+# The generic face, its asset, Action Units and measurements (paper §3, DESIGN §4).
+facsimile_test(face_mesh_test LABEL cpu SOURCES cpu/face_mesh_test.cpp)
+target_link_libraries(face_mesh_test PRIVATE facsimile_face)
+facsimile_test(face_asset_test LABEL cpu SOURCES cpu/face_asset_test.cpp)
+target_link_libraries(face_asset_test PRIVATE facsimile_face)
+target_compile_definitions(face_asset_test PRIVATE FACSIMILE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets/face")
+facsimile_test(face_au_test LABEL cpu SOURCES cpu/face_au_test.cpp)
+target_link_libraries(face_au_test PRIVATE facsimile_face)
+facsimile_test(face_measurements_test LABEL cpu SOURCES cpu/face_measurements_test.cpp)
+target_link_libraries(face_measurements_test PRIVATE facsimile_face)
+
+# Fit to a photo (engine/fit), the skin texture, the glTF export (engine/export).
+foreach(t pts_file_test fit_landmark_map_test fit_photo_fit_test fit_detect_points_test fit_skin_texture_test gltf_export_test)
+  facsimile_test(${t} LABEL cpu SOURCES cpu/${t}.cpp)
+  target_link_libraries(${t} PRIVATE facsimile_fit facsimile_export)
+endforeach()
+# facsimile fit run as a child process; cpu: the fit uses no GPU.
+facsimile_test(fit_cli_test LABEL cpu SOURCES cpu/fit_cli_test.cpp cli/cli_support.cpp)
+target_compile_definitions(fit_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+target_link_libraries(fit_cli_test PRIVATE facsimile_fit facsimile_export)
+add_dependencies(fit_cli_test facsimile)

@@ -53,15 +53,17 @@ bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
   });
 }
 
-// A family that does graphics and compute (and so, by the spec, transfer).
-bool findUniversalQueue(VkPhysicalDevice device, uint32_t& family) {
+// A family that does graphics and compute (and so, by the spec, transfer) and, when
+// `canPresent` is given, can present too.
+bool findUniversalQueue(VkPhysicalDevice device, uint32_t& family,
+                        const std::function<bool(uint32_t)>& canPresent = nullptr) {
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
   std::vector<VkQueueFamilyProperties> families(count);
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
   for (uint32_t i = 0; i < count; ++i) {
     const VkQueueFlags need = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-    if ((families[i].queueFlags & need) == need) {
+    if ((families[i].queueFlags & need) == need && (!canPresent || canPresent(i))) {
       family = i;
       return true;
     }
@@ -121,7 +123,9 @@ Context::DeviceOwner::~DeviceOwner() {
   if (handle) vkDestroyDevice(handle, nullptr);
 }
 
-Context::Context(const ContextOptions& options) : validation_(options.validation) {
+Context::Context(const ContextOptions& options)
+    : validation_(options.validation),
+      presentation_{options.presentation, options.instanceExtensions, options.canPresent} {
   createInstance();
   enumerateDevices();
   chosen_ = chooseDevice(options.device);
@@ -149,6 +153,10 @@ void Context::createInstance() {
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  if (presentation_.enabled)
+    for (const std::string& name : presentation_.instanceExtensions)
+      if (std::none_of(extensions.begin(), extensions.end(), [&](const char* e) { return name == e; }))
+        extensions.push_back(name.c_str());
 
   VkDebugUtilsMessengerCreateInfoEXT messenger{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger.messageSeverity =
@@ -216,6 +224,10 @@ void Context::enumerateDevices() {
       d.unsuitableReason = "no queue family with graphics and compute";
     else if (!hasDeviceExtension(physicalDevices_[i], VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME))
       d.unsuitableReason = "no VK_KHR_push_descriptor";
+    else if (presentation_.enabled && !hasDeviceExtension(physicalDevices_[i], VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+      d.unsuitableReason = "no VK_KHR_swapchain, so it cannot show a window";
+    else if (presentation_.enabled && !findUniversalQueue(physicalDevices_[i], family, presentQueue(i)))
+      d.unsuitableReason = "no queue family with graphics and compute that can present to this display";
     d.suitable = d.unsuitableReason.empty();
     devices_.push_back(std::move(d));
   }
@@ -237,7 +249,15 @@ uint32_t Context::chooseDevice(const std::string& request) const {
       if (d.isLavapipe() && d.suitable) return d.index;
     for (const auto& d : devices_)
       if (d.suitable) return d.index;
-    throw Error("no suitable Vulkan device (" + available() + "): " + kInstallLavapipe);
+    // Say why each device was passed over; the install hint only helps without lavapipe.
+    std::string reasons;
+    bool haveLavapipe = false;
+    for (const auto& d : devices_) {
+      reasons += (reasons.empty() ? "" : ", ") + std::to_string(d.index) + ": " + d.name + ": " + d.unsuitableReason;
+      haveLavapipe = haveLavapipe || d.isLavapipe();
+    }
+    throw Error("no suitable Vulkan device (" + reasons + ")" +
+                (haveLavapipe ? "" : std::string(": ") + kInstallLavapipe));
   }
 
   unsigned index = 0;
@@ -259,7 +279,7 @@ void Context::createDevice() {
   vkGetPhysicalDeviceProperties(physical_, &properties);
   limits_ = properties.limits;
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
-  findUniversalQueue(physical_, queueFamily_);
+  findUniversalQueue(physical_, queueFamily_, presentation_.enabled ? presentQueue(chosen_) : nullptr);
 
   uint32_t familyCount = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -273,12 +293,13 @@ void Context::createDevice() {
   queueInfo.queueCount = 1;
   queueInfo.pQueuePriorities = &priority;
 
-  const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+  if (presentation_.enabled) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queueInfo;
-  info.enabledExtensionCount = 1;
-  info.ppEnabledExtensionNames = extensions;
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   FACSIMILE_VK_CHECK(vkCreateDevice(physical_, &info, nullptr, &device_.handle));
   vkGetDeviceQueue(device_.handle, queueFamily_, 0, &queue_);
 
@@ -292,6 +313,12 @@ void Context::createDevice() {
   VkCommandPool handle = VK_NULL_HANDLE;
   FACSIMILE_VK_CHECK(vkCreateCommandPool(device_.handle, &pool, nullptr, &handle));
   commandPool_ = CommandPool(device_.handle, handle);
+}
+
+std::function<bool(uint32_t)> Context::presentQueue(uint32_t deviceIndex) const {
+  if (!presentation_.canPresent) return nullptr;  // the window checks its own surface
+  const VkPhysicalDevice device = physicalDevices_[deviceIndex];
+  return [this, device](uint32_t family) { return presentation_.canPresent(instance_.handle, device, family); };
 }
 
 bool Context::hasMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required) const {

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <typeindex>
@@ -39,9 +40,19 @@ struct DeviceInfo {
   [[nodiscard]] std::string driverVersionString() const;  // decoded per vendor convention
 };
 
+// Whether queue `family` of `device` can present to the display a window will open on
+// (GLFW's glfwGetPhysicalDevicePresentationSupport); the context stays free of GLFW.
+using PresentSupport = std::function<bool(VkInstance instance, VkPhysicalDevice device, uint32_t family)>;
+
 struct ContextOptions {
   std::string device;  // "" = lavapipe if present, else the first suitable device
   bool validation = validationRequestedByEnvironment();
+  // Presentation to a window (render/window.h): the instance gets the window system's
+  // extensions, the device VK_KHR_swapchain, and the queue must be able to present
+  // (per `canPresent`, when given). Off by default: headless work needs none of it.
+  bool presentation = false;
+  std::vector<std::string> instanceExtensions;
+  PresentSupport canPresent;
 };
 
 class Context {
@@ -61,6 +72,8 @@ class Context {
   [[nodiscard]] const std::vector<DeviceInfo>& devices() const { return devices_; }
   [[nodiscard]] const VkPhysicalDeviceLimits& limits() const { return limits_; }
   [[nodiscard]] bool validationEnabled() const { return validation_; }
+  // VK_KHR_swapchain is enabled and the queue can present (ContextOptions::presentation).
+  [[nodiscard]] bool presentationEnabled() const { return presentation_.enabled; }
   [[nodiscard]] const ValidationCounter& validation() const { return *counter_; }
   // Outlives the context: counts what the layer reports while the device is torn down.
   [[nodiscard]] std::shared_ptr<const ValidationCounter> sharedValidation() const { return counter_; }
@@ -106,11 +119,18 @@ class Context {
   void enumerateDevices();
   uint32_t chooseDevice(const std::string& request) const;
   void createDevice();
+  // The presentation check for one device's queue families; empty when none is asked.
+  [[nodiscard]] std::function<bool(uint32_t)> presentQueue(uint32_t deviceIndex) const;
 
   // Declared in destruction order, last destroyed first: the counter outlives the
   // messenger that writes to it, the instance outlives everything made from it.
   std::shared_ptr<ValidationCounter> counter_ = std::make_shared<ValidationCounter>();
   bool validation_ = false;
+  struct Presentation {
+    bool enabled = false;
+    std::vector<std::string> instanceExtensions;
+    PresentSupport canPresent;
+  } presentation_;
   InstanceOwner instance_;
   MessengerOwner messenger_;
   std::vector<DeviceInfo> devices_;

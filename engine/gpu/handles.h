@@ -51,5 +51,12 @@ using DeviceMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
 using CommandPool = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceHandle<VkFence, vkDestroyFence>;
 using QueryPool = DeviceHandle<VkQueryPool, vkDestroyQueryPool>;
+using ImageHandle = DeviceHandle<VkImage, vkDestroyImage>;
+using ImageView = DeviceHandle<VkImageView, vkDestroyImageView>;
+using Sampler = DeviceHandle<VkSampler, vkDestroySampler>;
+using RenderPass = DeviceHandle<VkRenderPass, vkDestroyRenderPass>;
+using Framebuffer = DeviceHandle<VkFramebuffer, vkDestroyFramebuffer>;
+using Semaphore = DeviceHandle<VkSemaphore, vkDestroySemaphore>;
+using Swapchain = DeviceHandle<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 }  // namespace facsimile::gpu

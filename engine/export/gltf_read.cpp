@@ -1,0 +1,189 @@
+#include "export/gltf_read.h"
+
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace facsimile::gltf {
+
+namespace {
+
+class Reader {
+ public:
+  Reader(const tinygltf::Model& model, const std::string& path) : model_(model), path_(path) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError("'" + path_ + "': " + what); }
+
+  // The accessor's elements as floats, `width` components each (FLOAT only).
+  std::vector<float> floats(int index, int width) const {
+    const tinygltf::Accessor& a = accessor(index);
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("accessor " + std::to_string(index) + " is not float");
+    if (tinygltf::GetNumComponentsInType(a.type) != width) fail("accessor " + std::to_string(index) + " has the wrong type");
+    std::vector<float> out(a.count * width);
+    copy(a, out.data(), sizeof(float) * width);
+    return out;
+  }
+
+  std::vector<uint32_t> indices(int index) const {
+    const tinygltf::Accessor& a = accessor(index);
+    std::vector<uint32_t> out(a.count);
+    const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
+    if (a.type != TINYGLTF_TYPE_SCALAR || (size != 1 && size != 2 && size != 4)) fail("the indices are not unsigned integers");
+    std::vector<unsigned char> raw(a.count * size);
+    copy(a, raw.data(), size);
+    for (size_t i = 0; i < a.count; ++i) {
+      if (size == 1) out[i] = raw[i];
+      else if (size == 2) out[i] = uint16_t(raw[2 * i] | (raw[2 * i + 1] << 8));
+      else std::memcpy(&out[i], &raw[4 * i], 4);
+    }
+    return out;
+  }
+
+  std::vector<glm::vec3> vec3s(int index) const {
+    const std::vector<float> f = floats(index, 3);
+    std::vector<glm::vec3> out(f.size() / 3);
+    std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
+    return out;
+  }
+
+ private:
+  const tinygltf::Accessor& accessor(int index) const {
+    if (index < 0 || index >= static_cast<int>(model_.accessors.size())) fail("accessor " + std::to_string(index) + " does not exist");
+    const tinygltf::Accessor& a = model_.accessors[index];
+    if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model_.bufferViews.size()) || a.sparse.isSparse)
+      fail("accessor " + std::to_string(index) + " has no plain buffer view");
+    return a;
+  }
+
+  // Copies count elements of `elementSize` bytes, honouring the view's stride.
+  void copy(const tinygltf::Accessor& a, void* out, size_t elementSize) const {
+    const tinygltf::BufferView& view = model_.bufferViews[a.bufferView];
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size())) fail("a buffer view names no buffer");
+    const std::vector<unsigned char>& data = model_.buffers[view.buffer].data;
+    const size_t stride = view.byteStride ? view.byteStride : elementSize;
+    const size_t start = view.byteOffset + a.byteOffset;
+    if (a.count > 0 && start + stride * (a.count - 1) + elementSize > data.size()) fail("an accessor runs past its buffer");
+    for (size_t i = 0; i < a.count; ++i)
+      std::memcpy(static_cast<unsigned char*>(out) + i * elementSize, data.data() + start + i * stride, elementSize);
+  }
+
+  const tinygltf::Model& model_;
+  std::string path_;
+};
+
+ImageRGBA toRgba(const tinygltf::Image& image) {
+  ImageRGBA out(image.width, image.height);
+  const int c = image.component;
+  if (image.bits != 8 || c < 1 || c > 4 || image.image.size() != out.pixels() * c) return {};
+  for (size_t i = 0; i < out.pixels(); ++i) {
+    const unsigned char* src = &image.image[i * c];
+    uint8_t* dst = &out.data[i * 4];
+    dst[0] = src[0];
+    dst[1] = c >= 3 ? src[1] : src[0];
+    dst[2] = c >= 3 ? src[2] : src[0];
+    dst[3] = c == 4 ? src[3] : c == 2 ? src[1] : 255;
+  }
+  return out;
+}
+
+void readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector<MorphTarget>& targets) {
+  if (!extras.IsObject()) return;
+  const tinygltf::Value& names = extras.Get("targetNames");
+  if (names.IsArray())
+    for (size_t i = 0; i < names.ArrayLen() && i < targets.size(); ++i)
+      if (names.Get(int(i)).IsString()) targets[i].name = names.Get(int(i)).Get<std::string>();
+  const tinygltf::Value& ours = extras.Get("facsimile");
+  if (!ours.IsObject()) return;
+  const tinygltf::Value& parts = ours.Get("parts");
+  if (parts.IsArray() && parts.ArrayLen() == mesh.vertexCount())
+    for (size_t i = 0; i < parts.ArrayLen(); ++i) mesh.parts[i] = static_cast<face::Part>(parts.Get(int(i)).GetNumberAsInt());
+  const tinygltf::Value& features = ours.Get("features");
+  if (features.IsArray())
+    for (size_t i = 0; i < features.ArrayLen(); ++i) {
+      const tinygltf::Value& f = features.Get(int(i));
+      if (f.IsArray() && f.ArrayLen() == 2 && f.Get(0).IsString())
+        mesh.features.push_back({f.Get(0).Get<std::string>(), static_cast<uint32_t>(f.Get(1).GetNumberAsInt())});
+    }
+}
+
+}  // namespace
+
+GlbFace readGlb(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("'" + path + "': cannot be opened for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string bytes = text.str();
+
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  if (!loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                   static_cast<unsigned int>(bytes.size()), ""))
+    throw InputError("'" + path + "': not a glTF binary tinygltf can read (" + err + ")");
+  const Reader r(model, path);
+  if (model.meshes.size() != 1 || model.meshes[0].primitives.size() != 1) r.fail("expected one mesh with one primitive");
+  const tinygltf::Mesh& m = model.meshes[0];
+  const tinygltf::Primitive& p = m.primitives[0];
+  if (p.mode != TINYGLTF_MODE_TRIANGLES) r.fail("the mesh is not made of triangles");
+  auto attribute = [&](const std::map<std::string, int>& attributes, const std::string& name) {
+    const auto it = attributes.find(name);
+    if (it == attributes.end()) r.fail("the mesh has no " + name);
+    return it->second;
+  };
+
+  GlbFace face;
+  face.mesh.positions = r.vec3s(attribute(p.attributes, "POSITION"));
+  const size_t n = face.mesh.vertexCount();
+  const std::vector<float> uv = r.floats(attribute(p.attributes, "TEXCOORD_0"), 2);
+  if (uv.size() != 2 * n) r.fail("TEXCOORD_0 and POSITION differ in length");
+  face.mesh.uvs.resize(n);
+  std::memcpy(face.mesh.uvs.data(), uv.data(), uv.size() * sizeof(float));
+  if (p.attributes.count("NORMAL")) face.normals = r.vec3s(p.attributes.at("NORMAL"));
+  if (p.indices < 0) r.fail("the mesh has no indices");
+  face.mesh.indices = r.indices(p.indices);
+  for (uint32_t i : face.mesh.indices)
+    if (i >= n) r.fail("a triangle index is beyond the vertices");
+  face.mesh.parts.assign(n, face::Part::Skin);
+
+  for (size_t t = 0; t < p.targets.size(); ++t) {
+    MorphTarget target{"target_" + std::to_string(t), r.vec3s(attribute(p.targets[t], "POSITION"))};
+    if (target.positions.size() != n) r.fail("morph target " + std::to_string(t) + " differs in length from POSITION");
+    face.targets.push_back(std::move(target));
+  }
+  readExtras(m.extras, face.mesh, face.targets);
+  for (double w : m.weights) face.weights.push_back(static_cast<float>(w));
+
+  if (p.material >= 0 && p.material < static_cast<int>(model.materials.size())) {
+    const int t = model.materials[p.material].pbrMetallicRoughness.baseColorTexture.index;
+    if (t >= 0 && t < static_cast<int>(model.textures.size())) {
+      const int source = model.textures[t].source;
+      if (source >= 0 && source < static_cast<int>(model.images.size())) face.texture = toRgba(model.images[source]);
+    }
+  }
+
+  for (const tinygltf::Animation& a : model.animations)
+    for (const tinygltf::AnimationChannel& c : a.channels) {
+      if (c.target_path != "weights" || c.sampler < 0 || c.sampler >= static_cast<int>(a.samplers.size())) continue;
+      const std::vector<float> times = r.floats(a.samplers[c.sampler].input, 1);
+      const std::vector<float> values = r.floats(a.samplers[c.sampler].output, 1);
+      const size_t width = face.targets.size();
+      if (times.empty() || width == 0 || values.size() != times.size() * width) r.fail("the weight animation's sizes do not match");
+      face.animation.name = a.name;
+      face.animation.fps = times.size() > 1 ? (times.size() - 1) / double(times.back() - times.front()) : 0.0;
+      for (size_t f = 0; f < times.size(); ++f)
+        face.animation.weightsPerFrame.emplace_back(values.begin() + f * width, values.begin() + (f + 1) * width);
+      return face;
+    }
+  return face;
+}
+
+}  // namespace facsimile::gltf

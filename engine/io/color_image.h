@@ -1,0 +1,23 @@
+// Colour pictures on disk as the engine's ImageRGBA: the photo a face is fitted to,
+// the textures the face carries, rendered frames. Errors name the file and the fault.
+#pragma once
+
+#include <string>
+
+#include "core/image_rgba.h"
+
+namespace facsimile::io {
+
+// Any image OpenCV decodes (grey, colour, with or without alpha, 8 or 16 bit), as
+// 8-bit RGBA (alpha 255 where the file has none). InputError "'<path>': ..." for a
+// missing file, a folder, an unreadable file or one that is not a decodable image.
+ImageRGBA loadColor(const std::string& path);
+
+// Writes `image` in the format its extension names (.png keeps the alpha), through
+// the atomic writer: a failed write leaves no file and whatever was there untouched.
+void saveColor(const std::string& path, const ImageRGBA& image);
+
+// The encoded bytes of `image` as a PNG (what glTF embeds); Error if OpenCV cannot.
+std::string encodePng(const ImageRGBA& image);
+
+}  // namespace facsimile::io
