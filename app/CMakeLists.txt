@@ -9,19 +9,14 @@ add_executable(facsimile
   cmd_flowcmp.cpp
   cmd_bench.cpp
   cmd_track.cpp
-  track_outputs.cpp)
-target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_motion facsimile_io nlohmann_json::nlohmann_json)
+  track_outputs.cpp
+  face_source.cpp
+  cmd_face.cpp
+  cmd_fit.cpp
+  cmd_render.cpp
+  cmd_show.cpp)
+# facsimile_window (GLFW) is for `show` alone; every other command is headless.
+target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_motion facsimile_io
+  facsimile_face facsimile_fit facsimile_export facsimile_render facsimile_window nlohmann_json::nlohmann_json)
 # The CLI lands at build/facsimile, where the README says it is.
 set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-
-# facsimile fit: the generic face fitted to a photo, written as .glb.
-target_sources(facsimile PRIVATE cmd_fit.cpp)
-target_link_libraries(facsimile PRIVATE facsimile_fit facsimile_export)
-
-# facsimile show: the generic face in a GLFW window (the only command that links GLFW).
-target_sources(facsimile PRIVATE cmd_show.cpp)
-target_link_libraries(facsimile PRIVATE facsimile_window facsimile_face)
-
-# facsimile face: the generic face's asset rebuilt from its generator.
-target_sources(facsimile PRIVATE cmd_face.cpp)
-target_link_libraries(facsimile PRIVATE facsimile_face facsimile_io)

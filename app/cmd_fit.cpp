@@ -8,14 +8,10 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/face_source.h"
 #include "core/error.h"
 #include "export/gltf_export.h"
-#include "face/generic_face.h"
-#include "fit/detect_points.h"
-#include "fit/landmark_map.h"
-#include "fit/photo_fit.h"
-#include "fit/pts_file.h"
-#include "io/color_image.h"
+#include "face/action_units.h"
 
 namespace facsimile::app {
 
@@ -25,11 +21,6 @@ struct FitCommand {
   std::string photo, points, output;
 };
 
-// The Action Unit basis as morph targets, one per AU (and per side where FACS has
-// one-sided action). The fitted face keeps the generic's vertices and their order,
-// so the basis, defined in face units on the generic, applies to it unchanged.
-std::vector<gltf::MorphTarget> actionUnitTargets(const face::FaceMesh& /*fitted*/) { return {}; }
-
 bool endsWithGlb(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -38,25 +29,15 @@ bool endsWithGlb(const std::string& path) {
 
 void run(const FitCommand& c) {
   if (!endsWithGlb(c.output)) throw InputError("-o '" + c.output + "': the face is written as binary glTF; name it .glb");
-  const ImageRGBA photo = io::loadColor(c.photo);
-  const face::FaceMesh generic = face::buildGenericFace();
-  fit::FittingPoints points{};
-  std::string source;
-  if (!c.points.empty()) {
-    points = fit::fittingPointsFromIbug(fit::readPts(c.points), fit::contourFractions(generic));
-    source = c.points;
-  } else {
-    const fit::DetectedPoints detected = fit::detectFittingPoints(photo, generic, c.photo);
-    points = detected.points;
-    source = std::string("the cascades (eyes ") + (detected.eyesFound ? "found" : "from proportions") + ", mouth " +
-             (detected.mouthFound ? "found" : "from proportions") + ")";
-  }
-  const fit::PhotoFit fitted = fit::fitToPhoto(generic, points, photo, c.photo);
-  const std::vector<gltf::MorphTarget> targets = actionUnitTargets(fitted.mesh);
+  FaceAssets fitted = fitPhoto(c.photo, c.points);
+  // One morph target per basis target (and per side where FACS has one-sided
+  // action); the basis is built on the person's own shape, so a wider mouth opens
+  // over its own width. Head movements (AU51-56) are rotations, not morphs.
+  std::vector<gltf::MorphTarget> targets;
+  for (face::AuTarget& t : fitted.basis.targets) targets.push_back({std::move(t.name), std::move(t.delta)});
   gltf::writeGlb(c.output, fitted.mesh, fitted.texture, targets);
-  std::printf("%s: %zu vertices, %zu morph targets, %dx%d texture; points from %s%s\n", c.output.c_str(),
-              fitted.mesh.vertexCount(), targets.size(), photo.width, photo.height, source.c_str(),
-              fitted.repairs ? (", " + std::to_string(fitted.repairs) + " crossed lid or lip pair(s) moved apart").c_str() : "");
+  std::printf("%s: %zu vertices, %zu morph targets, %dx%d texture; %s\n", c.output.c_str(), fitted.mesh.vertexCount(),
+              targets.size(), fitted.texture.width, fitted.texture.height, fitted.description.c_str());
 }
 
 }  // namespace

@@ -172,7 +172,10 @@ void run(const ShowCommand& c) {
     const bool last = frames > 0 && shown + 1 == frames;
     const bool presented =
         presenter.present(renderer, positions, state.view, last && !c.screenshot.empty() ? &shot : nullptr);
-    if (!presented) continue;  // minimised or resized: try again with the new size
+    if (!presented) {  // minimised, or resized meanwhile: wait a little for the window system
+      window.waitEventsFor(0.05);
+      continue;
+    }
     state.changed = false;
     if (++shown == frames) break;
   }

@@ -15,5 +15,6 @@ void registerTrack(CLI::App& app);
 void registerShow(CLI::App& app);
 void registerFit(CLI::App& app);
 void registerFace(CLI::App& app);
+void registerRender(CLI::App& app);
 
 }  // namespace facsimile::app

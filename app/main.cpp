@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   facsimile::app::registerShow(app);
   facsimile::app::registerFit(app);
   facsimile::app::registerFace(app);
+  facsimile::app::registerRender(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

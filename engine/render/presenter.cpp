@@ -57,6 +57,7 @@ void Presenter::recreate() {
   const VkExtent2D size = window_->framebufferSize();
   if (size.width == 0 || size.height == 0) return;  // minimised: keep the old one (or none)
   FACSIMILE_VK_CHECK(vkDeviceWaitIdle(context_->device()));
+  madeFor_ = size;
   std::unique_ptr<Swapchain> old = std::move(swapchain_);
   swapchain_ = std::make_unique<Swapchain>(*context_, window_->surface(), size, old ? old->handle() : VK_NULL_HANDLE);
   old.reset();
@@ -118,10 +119,11 @@ void Presenter::recordCopy(VkCommandBuffer cmd, const Renderer& renderer, VkImag
 }
 
 bool Presenter::present(Renderer& renderer, std::span<const glm::vec3> positions, View view, ImageRGBA* capture) {
-  if (stale_ || !swapchain_) recreate();
-  if (!swapchain_ || stale_) return false;  // minimised
+  // Not every window system reports a resize as an out-of-date swapchain: compare too.
   const VkExtent2D now = window_->framebufferSize();
-  if (now.width == 0 || now.height == 0) return false;
+  if (now.width == 0 || now.height == 0) return false;  // minimised
+  if (stale_ || !swapchain_ || now.width != madeFor_.width || now.height != madeFor_.height) recreate();
+  if (!swapchain_ || stale_) return false;
 
   waitIdle();  // the previous frame is done with the vertex buffer and the target
   uint32_t index = 0;

@@ -57,8 +57,9 @@ class Presenter {
   std::vector<gpu::Semaphore> renderDone_;  // one per swapchain image
   std::unique_ptr<Swapchain> swapchain_;
   gpu::Buffer capture_;
-  bool blit_ = false;   // formats differ: vkCmdBlitImage converts, else a plain copy
-  bool stale_ = false;  // recreate before the next frame
+  bool blit_ = false;     // formats differ: vkCmdBlitImage converts, else a plain copy
+  bool stale_ = false;    // recreate before the next frame
+  VkExtent2D madeFor_{};  // the window size the swapchain was made for
   int swapchainsMade_ = 0;
 };
 

@@ -145,6 +145,9 @@ void Window::pollEvents() {
 void Window::waitEvents() {
   glfwWaitEvents();
 }
+void Window::waitEventsFor(double seconds) {
+  glfwWaitEventsTimeout(seconds);
+}
 
 std::vector<InputEvent> Window::takeInput() {
   std::vector<InputEvent> events;

@@ -62,6 +62,7 @@ class Window {
   // Processes pending window-system events (waitEvents blocks until there is one).
   void pollEvents();
   void waitEvents();
+  void waitEventsFor(double seconds);
   // The input since the last call, in order.
   std::vector<InputEvent> takeInput();
 

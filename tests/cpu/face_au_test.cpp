@@ -180,7 +180,9 @@ TEST(ActionUnits, OneSidedVariantsMoveOnlyTheirSide) {
     float own = 0;
     for (size_t v = 0; v < t.delta.size(); ++v) {
       const float x = mesh().positions[v].x;
-      if ((left && x < 0) || (right && x > 0)) EXPECT_EQ(t.delta[v], glm::vec3(0.0f)) << t.name << " vertex " << v;
+      if ((left && x < 0) || (right && x > 0)) {
+        EXPECT_EQ(t.delta[v], glm::vec3(0.0f)) << t.name << " vertex " << v;
+      }
       if ((left && x > 0) || (right && x < 0)) own = std::max(own, glm::length(t.delta[v]));
     }
     EXPECT_GT(own, 0.004f) << t.name;
