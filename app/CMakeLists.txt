@@ -12,6 +12,7 @@ add_executable(facsimile
   track_outputs.cpp
   face_source.cpp
   cmd_face.cpp
+  face_figures.cpp
   cmd_fit.cpp
   cmd_render.cpp
   cmd_show.cpp)

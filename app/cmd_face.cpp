@@ -3,12 +3,14 @@
 // assets/face/ can always be remade from the code; both written atomically.
 // facsimile face aus: every Action Unit name the face accepts, with what it does.
 // facsimile face bench: the time of one deform() (target ≤ 0.1 ms).
+// facsimile face figures -o DIR: the README's pictures of the face (app/face_figures.h).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "app/commands.h"
+#include "app/face_figures.h"
 #include "core/error.h"
 #include "face/action_units.h"
 #include "face/au_catalog.h"
@@ -80,6 +82,10 @@ void registerFace(CLI::App& app) {
   gen->callback([] { generate(folder); });
   command->add_subcommand("aus", "list the Action Units, their one-sided variants and the expressions")
       ->callback(listAus);
+  auto* figures = command->add_subcommand("figures", "render the labelled fitting points and the expression sheet");
+  static std::string figuresFolder;
+  figures->add_option("-o,--output", figuresFolder, "folder to write into (e.g. docs)")->required();
+  figures->callback([] { writeFaceFigures(figuresFolder); });
   command->add_subcommand("bench", "time deform() of the generic face (target <= 0.1 ms)")->callback(bench);
 }
 
