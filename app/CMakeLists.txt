@@ -8,6 +8,7 @@ add_executable(facsimile
   cmd_flow.cpp
   cmd_flowcmp.cpp
   cmd_bench.cpp
+  bench_face.cpp
   cmd_track.cpp
   track_outputs.cpp
   face_source.cpp

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/bench_face.h"
 #include "app/commands.h"
 #include "app/flow_options.h"
 #include "app/timing.h"
@@ -180,6 +181,7 @@ void registerBench(CLI::App& app) {
   auto* regionsBench = bench->add_subcommand("regions", "ms to fit the six regions of a 440x330 frame, per fit method");
   regionsBench->add_option("--repeat", *regionsRepeat, "runs per measurement (median)")->capture_default_str();
   regionsBench->callback([regionsRepeat] { runRegionsBench(*regionsRepeat); });
+  addFaceBench(*bench);
 }
 
 }  // namespace facsimile::app

@@ -2,9 +2,8 @@
 // (generic_face.obj + generic_face.json, paper §3.1) from the generator, so that
 // assets/face/ can always be remade from the code; both written atomically.
 // facsimile face aus: every Action Unit name the face accepts, with what it does.
-// facsimile face bench: the time of one deform() (target ≤ 0.1 ms).
+// (deform()'s time is measured by `facsimile bench face`.)
 // facsimile face figures -o DIR: the README's pictures of the face (app/face_figures.h).
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -49,32 +48,10 @@ void listAus() {
   std::printf("\n");
 }
 
-// Mean wall time of deform() over many calls, for a preset and for every target at once.
-void bench() {
-  const face::FaceMesh& mesh = face::genericFace();
-  const face::AuBasis& basis = face::genericAuBasis();
-  std::vector<glm::vec3> out(mesh.vertexCount());
-  face::AuIntensities all;
-  for (const face::AuTarget& t : basis.targets) all[t.name] = 0.3f;
-  all["AU51"] = 0.5f;
-  const std::pair<const char*, face::AuIntensities> cases[] = {
-      {"happiness (2 AUs)", face::expression("happiness")},
-      {"fear (7 AUs) + head turn", [] { auto a = face::expression("fear"); a["AU51"] = 0.4f; return a; }()},
-      {"all targets + head", all}};
-  constexpr int kRuns = 2000;
-  for (const auto& [label, aus] : cases) {
-    face::deform(mesh, basis, aus, out);  // warm
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < kRuns; ++i) face::deform(mesh, basis, aus, out);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
-    std::printf("deform %zu vertices, %-26s %.4f ms\n", mesh.vertexCount(), label, ms);
-  }
-}
-
 }  // namespace
 
 void registerFace(CLI::App& app) {
-  auto* command = app.add_subcommand("face", "the generic 3D face: rebuild its asset, list its Action Units, time deform");
+  auto* command = app.add_subcommand("face", "the generic 3D face: rebuild its asset, list its Action Units, draw its figures");
   command->require_subcommand(1);
   auto* gen = command->add_subcommand("generate", "write generic_face.obj and generic_face.json into a folder");
   static std::string folder;
@@ -86,7 +63,6 @@ void registerFace(CLI::App& app) {
   static std::string figuresFolder;
   figures->add_option("-o,--output", figuresFolder, "folder to write into (e.g. docs)")->required();
   figures->callback([] { writeFaceFigures(figuresFolder); });
-  command->add_subcommand("bench", "time deform() of the generic face (target <= 0.1 ms)")->callback(bench);
 }
 
 }  // namespace facsimile::app
