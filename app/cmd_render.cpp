@@ -1,7 +1,9 @@
 // facsimile render: one picture of a face — the generic one, a fitted .glb or a photo
 // fitted on the spot — with Action Units or an expression, in any of the renderer's
 // modes and from any angle, headless (engine/render's offscreen pass).
+#include <cmath>
 #include <cstdio>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +35,8 @@ void run(const RenderCommand& c) {
   parseSize(c.size, "--size", width, height);
   io::checkImageWritable(c.output);
   const render::RenderMode mode = render::parseRenderMode(c.mode);
+  for (const auto& [name, degrees] : {std::pair{"--yaw", c.yaw}, std::pair{"--pitch", c.pitch}})
+    if (!std::isfinite(degrees)) throw InputError(std::string(name) + " " + std::to_string(degrees) + ": expected degrees");
   if (c.scale != "unit" && c.scale != "openface")
     throw InputError("--scale '" + c.scale + "': expected unit (0-1) or openface (0-5)");
   face::AuIntensities intensities;

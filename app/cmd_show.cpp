@@ -1,5 +1,6 @@
-// facsimile show [--mode M] [--size WxH] [--expression E] [--frames N --screenshot F.png]: the generic
-// face in a window (engine/render: Window, Presenter over the offscreen Renderer).
+// facsimile show [--face F | --photo P [--points F]] [--mode M] [--size WxH] [--expression E]
+// [--frames N --screenshot F.png]: a face (app/face_source.h; the generic one by
+// default) in a window (engine/render: Window, Presenter over the offscreen Renderer).
 // Keys: 1/2/3 wire/flat/textured, E next expression, N neutral, arrows or a drag with
 // the left button orbit, scroll or +/- zoom, Esc or Q quit. --frames renders that many
 // frames and exits (with --screenshot, saving the last one as the window showed it),
@@ -13,12 +14,11 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/face_source.h"
 #include "app/flow_options.h"
 #include "core/error.h"
 #include "face/action_units.h"
 #include "face/expressions.h"
-#include "face/generic_face.h"
-#include "face/skin_texture.h"
 #include "io/color_image.h"
 #include "io/image_io.h"
 #include "render/presenter.h"
@@ -30,6 +30,7 @@ namespace facsimile::app {
 namespace {
 
 struct ShowCommand {
+  FaceSourceOptions source;
   std::string mode = "textured";
   std::string size = "800x800";
   int frames = 0;  // 0: until closed
@@ -134,13 +135,14 @@ void run(const ShowCommand& c) {
   options.device = deviceOption();
   const gpu::Context context(system->contextOptions(options));
 
-  const face::FaceMesh& mesh = face::genericFace();
-  const face::AuBasis& basis = face::genericAuBasis();
+  const FaceAssets face = loadFace(c.source);
+  const face::FaceMesh& mesh = face.mesh;
+  const face::AuBasis& basis = face.basis;
   std::vector<glm::vec3> positions = mesh.positions;
   int shownExpression = -1;
   render::Renderer renderer(context);
   renderer.setMesh(mesh);
-  renderer.setTexture(face::generateSkinTexture(mesh, 1024));
+  renderer.setTexture(face.texture);
   state.view.camera = render::Camera::framing(mesh.positions, static_cast<float>(width) / height);
 
   render::Window window(*system, context, width, height, "facsimile show");
@@ -190,7 +192,8 @@ void run(const ShowCommand& c) {
 
 void registerShow(CLI::App& app) {
   auto c = std::make_shared<ShowCommand>();
-  auto* command = app.add_subcommand("show", "open a window with the generic face (needs a display)");
+  auto* command = app.add_subcommand("show", "open a window with a face (needs a display)");
+  addFaceSourceOptions(*command, c->source);
   command->add_option("--mode", c->mode, "wire, flat or textured")->capture_default_str();
   command->add_option("--size", c->size, "window size WxH")->capture_default_str();
   command->add_option("--expression", c->expression, "start with this expression (happiness, sadness, ...)");

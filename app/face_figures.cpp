@@ -140,7 +140,7 @@ void writeFaceFigures(const std::string& folder) {
   const face::FaceMesh& mesh = face::genericFace();
   render::Renderer renderer(*context);
   renderer.setMesh(mesh);
-  renderer.setTexture(face::generateSkinTexture(mesh, 1024));
+  renderer.setTexture(face::generateSkinTexture(mesh));
   const std::filesystem::path dir(folder);
   io::saveColor((dir / "fitting_points.png").string(), fittingPoints(renderer, mesh));
   io::saveColor((dir / "expressions.png").string(), expressionSheet(renderer, mesh, face::genericAuBasis()));

@@ -14,6 +14,7 @@ target_link_libraries(facsimile_gpu PUBLIC Vulkan::Vulkan PRIVATE facsimile_shad
 
 add_library(facsimile_io STATIC
   io/atomic_file.cpp
+  io/input_file.cpp
   io/image_io.cpp
   io/mat_convert.cpp
   io/frame_source.cpp
@@ -69,7 +70,7 @@ include(face/EmbedFaceAsset.cmake)
 facsimile_embed_face_asset(facsimile_face ${PROJECT_SOURCE_DIR}/assets/face/generic_face.obj
   ${PROJECT_SOURCE_DIR}/assets/face/generic_face.json)
 target_include_directories(facsimile_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 # Modules with their own list file: render/ (Vulkan graphics pass), fit/ (fit to a
 # photo), export/ (glTF).

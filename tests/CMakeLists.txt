@@ -75,6 +75,8 @@ target_link_libraries(face_asset_test PRIVATE facsimile_face)
 target_compile_definitions(face_asset_test PRIVATE FACSIMILE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets/face")
 facsimile_test(face_au_test LABEL cpu SOURCES cpu/face_au_test.cpp)
 target_link_libraries(face_au_test PRIVATE facsimile_face)
+facsimile_test(face_au_combination_test LABEL cpu SOURCES cpu/face_au_combination_test.cpp)
+target_link_libraries(face_au_combination_test PRIVATE facsimile_face)
 facsimile_test(face_measurements_test LABEL cpu SOURCES cpu/face_measurements_test.cpp)
 target_link_libraries(face_measurements_test PRIVATE facsimile_face)
 
@@ -88,3 +90,10 @@ facsimile_test(fit_cli_test LABEL cpu SOURCES cpu/fit_cli_test.cpp cli/cli_suppo
 target_compile_definitions(fit_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(fit_cli_test PRIVATE facsimile_fit facsimile_export)
 add_dependencies(fit_cli_test facsimile)
+
+# facsimile render run as a child process: pictures, AUs and expressions, a fitted
+# face, and the refusals. Labelled gpu: it renders on lavapipe.
+facsimile_test(render_cli_test LABEL gpu SOURCES cli/render_cli_test.cpp cli/cli_support.cpp)
+target_compile_definitions(render_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+target_link_libraries(render_cli_test PRIVATE facsimile_face)
+add_dependencies(render_cli_test facsimile)

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace facsimile::gltf {
 
@@ -25,6 +26,7 @@ class Reader {
     const tinygltf::Accessor& a = accessor(index);
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("accessor " + std::to_string(index) + " is not float");
     if (tinygltf::GetNumComponentsInType(a.type) != width) fail("accessor " + std::to_string(index) + " has the wrong type");
+    checkBounds(a, sizeof(float) * width);  // before allocating: the count is the file's word
     std::vector<float> out(a.count * width);
     copy(a, out.data(), sizeof(float) * width);
     return out;
@@ -32,9 +34,10 @@ class Reader {
 
   std::vector<uint32_t> indices(int index) const {
     const tinygltf::Accessor& a = accessor(index);
-    std::vector<uint32_t> out(a.count);
     const int size = tinygltf::GetComponentSizeInBytes(a.componentType);
     if (a.type != TINYGLTF_TYPE_SCALAR || (size != 1 && size != 2 && size != 4)) fail("the indices are not unsigned integers");
+    checkBounds(a, static_cast<size_t>(size));
+    std::vector<uint32_t> out(a.count);
     std::vector<unsigned char> raw(a.count * size);
     copy(a, raw.data(), size);
     for (size_t i = 0; i < a.count; ++i) {
@@ -61,14 +64,26 @@ class Reader {
     return a;
   }
 
-  // Copies count elements of `elementSize` bytes, honouring the view's stride.
-  void copy(const tinygltf::Accessor& a, void* out, size_t elementSize) const {
+  // That count elements of `elementSize` bytes, at the view's stride, lie inside the
+  // buffer — in arithmetic that cannot overflow, whatever count the file claims.
+  void checkBounds(const tinygltf::Accessor& a, size_t elementSize) const {
     const tinygltf::BufferView& view = model_.bufferViews[a.bufferView];
     if (view.buffer < 0 || view.buffer >= static_cast<int>(model_.buffers.size())) fail("a buffer view names no buffer");
+    const size_t bytes = model_.buffers[view.buffer].data.size();
+    const size_t stride = view.byteStride ? view.byteStride : elementSize;
+    const size_t start = view.byteOffset + a.byteOffset;
+    if (a.count == 0) return;
+    if (start > bytes || elementSize > bytes - start || (a.count - 1) > (bytes - start - elementSize) / stride)
+      fail("an accessor runs past its buffer");
+  }
+
+  // Copies count elements of `elementSize` bytes, honouring the view's stride.
+  void copy(const tinygltf::Accessor& a, void* out, size_t elementSize) const {
+    checkBounds(a, elementSize);
+    const tinygltf::BufferView& view = model_.bufferViews[a.bufferView];
     const std::vector<unsigned char>& data = model_.buffers[view.buffer].data;
     const size_t stride = view.byteStride ? view.byteStride : elementSize;
     const size_t start = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && start + stride * (a.count - 1) + elementSize > data.size()) fail("an accessor runs past its buffer");
     for (size_t i = 0; i < a.count; ++i)
       std::memcpy(static_cast<unsigned char*>(out) + i * elementSize, data.data() + start + i * stride, elementSize);
   }
@@ -92,7 +107,10 @@ ImageRGBA toRgba(const tinygltf::Image& image) {
   return out;
 }
 
-void readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector<MorphTarget>& targets) {
+// Parts and feature points are taken only when they are valid for this mesh (a part
+// code we know, a vertex that exists): a file's extras are not trusted further.
+void readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector<MorphTarget>& targets,
+                const Reader& reader) {
   if (!extras.IsObject()) return;
   const tinygltf::Value& names = extras.Get("targetNames");
   if (names.IsArray())
@@ -102,26 +120,28 @@ void readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector
   if (!ours.IsObject()) return;
   const tinygltf::Value& parts = ours.Get("parts");
   if (parts.IsArray() && parts.ArrayLen() == mesh.vertexCount())
-    for (size_t i = 0; i < parts.ArrayLen(); ++i) mesh.parts[i] = static_cast<face::Part>(parts.Get(int(i)).GetNumberAsInt());
+    for (size_t i = 0; i < parts.ArrayLen(); ++i) {
+      const int code = parts.Get(int(i)).GetNumberAsInt();
+      if (code < 0 || code > static_cast<int>(face::Part::Nose)) reader.fail("extras: unknown part code " + std::to_string(code));
+      mesh.parts[i] = static_cast<face::Part>(code);
+    }
   const tinygltf::Value& features = ours.Get("features");
   if (features.IsArray())
     for (size_t i = 0; i < features.ArrayLen(); ++i) {
       const tinygltf::Value& f = features.Get(int(i));
-      if (f.IsArray() && f.ArrayLen() == 2 && f.Get(0).IsString())
-        mesh.features.push_back({f.Get(0).Get<std::string>(), static_cast<uint32_t>(f.Get(1).GetNumberAsInt())});
+      if (!f.IsArray() || f.ArrayLen() != 2 || !f.Get(0).IsString()) continue;
+      const int vertex = f.Get(1).GetNumberAsInt();
+      if (vertex < 0 || static_cast<size_t>(vertex) >= mesh.vertexCount())
+        reader.fail("extras: feature point '" + f.Get(0).Get<std::string>() + "' names vertex " + std::to_string(vertex) +
+                    " of " + std::to_string(mesh.vertexCount()));
+      mesh.features.push_back({f.Get(0).Get<std::string>(), static_cast<uint32_t>(vertex)});
     }
 }
 
 }  // namespace
 
 GlbFace readGlb(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("'" + path + "': cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string bytes = text.str();
+  const std::string bytes = io::readInputFile(path, "a .glb file");
 
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
@@ -159,7 +179,7 @@ GlbFace readGlb(const std::string& path) {
     if (target.positions.size() != n) r.fail("morph target " + std::to_string(t) + " differs in length from POSITION");
     face.targets.push_back(std::move(target));
   }
-  readExtras(m.extras, face.mesh, face.targets);
+  readExtras(m.extras, face.mesh, face.targets, r);
   for (double w : m.weights) face.weights.push_back(static_cast<float>(w));
 
   if (p.material >= 0 && p.material < static_cast<int>(model.materials.size())) {

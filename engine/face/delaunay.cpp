@@ -1,30 +1,41 @@
-// Bowyer-Watson Delaunay triangulation (see delaunay.h). The in-circle test is the
-// usual 3x3 determinant in doubles, points relative to the query to keep it well
-// conditioned; ties on cocircular points (grids) resolve by insertion order.
+// Delaunay triangulation through cv::Subdiv2D (see delaunay.h).
+//
+// Subdiv2D works in float inside an integer rectangle and closes the subdivision
+// with three virtual vertices at three times the rectangle's size. The points are
+// therefore moved to the origin and scaled by a power of two (exact in float) to
+// lie within ±1, inside a rectangle of ±kHalfRect: the virtual vertices end up
+// thousands of point-set widths away, far enough that they do not cut off the
+// thin triangles along the convex hull. Triangles are read off the quad-edge
+// structure by vertex id, so no float coordinate is ever compared to map back.
 #include "face/delaunay.h"
 
 #include <glm/common.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <map>
+#include <cmath>
 #include <string>
-#include <utility>
 
 #include "core/error.h"
 
 namespace facsimile::face {
 namespace {
 
+constexpr int kHalfRect = 4096;
+
+// Subdiv2D keeps its quad-edges protected; the count and the free flag are all
+// that is read, to walk every live edge once.
+class Subdivision : public cv::Subdiv2D {
+ public:
+  using cv::Subdiv2D::Subdiv2D;
+  int quadEdgeCount() const { return static_cast<int>(qedges.size()); }
+  bool isLive(int quadEdge) const { return !qedges[static_cast<size_t>(quadEdge)].isfree(); }
+};
+
 double orient(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
-
-// > 0 when d lies strictly inside the circumcircle of the counter-clockwise a, b, c.
-double inCircle(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c, const glm::dvec2& d) {
-  const glm::dvec2 ad = a - d, bd = b - d, cd = c - d;
-  const double a2 = ad.x * ad.x + ad.y * ad.y, b2 = bd.x * bd.x + bd.y * bd.y, c2 = cd.x * cd.x + cd.y * cd.y;
-  return ad.x * (bd.y * c2 - b2 * cd.y) - ad.y * (bd.x * c2 - b2 * cd.x) + a2 * (bd.x * cd.y - bd.y * cd.x);
-}
+glm::dvec2 toDouble(const cv::Point2f& p) { return {p.x, p.y}; }
 
 }  // namespace
 
@@ -32,56 +43,77 @@ std::vector<std::array<uint32_t, 3>> delaunayTriangulate(const std::vector<glm::
   if (input.size() < 3) throw Error("delaunay: needs at least 3 points, got " + std::to_string(input.size()));
   glm::dvec2 lo = input[0], hi = input[0];
   for (const auto& p : input) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Error("delaunay: a point is not finite");
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
-  const double span = std::max(hi.x - lo.x, hi.y - lo.y) + 1.0;
   const glm::dvec2 mid = 0.5 * (lo + hi);
-  std::vector<glm::dvec2> pts = input;
-  const auto n = static_cast<uint32_t>(input.size());
-  // A super-triangle far outside every point; its corners are n, n+1, n+2.
-  pts.push_back(mid + glm::dvec2(-20.0 * span, -10.0 * span));
-  pts.push_back(mid + glm::dvec2(20.0 * span, -10.0 * span));
-  pts.push_back(mid + glm::dvec2(0.0, 20.0 * span));
-  std::vector<std::array<uint32_t, 3>> tris{{n, n + 1, n + 2}};
+  const double half = std::max(hi.x - lo.x, hi.y - lo.y) / 2.0;
+  if (half == 0.0) throw Error("delaunay: points 0 and 1 coincide");
+  const double scale = std::ldexp(1.0, -std::ilogb(half) - 1);  // half * scale in [0.5, 1)
 
-  for (uint32_t i = 0; i < n; ++i) {
-    const glm::dvec2 p = pts[i];
-    for (uint32_t j = 0; j < i; ++j)
-      if (pts[j] == p) throw Error("delaunay: points " + std::to_string(j) + " and " + std::to_string(i) + " coincide");
-    // The cavity: triangles whose circumcircle holds p. Its boundary edges are the
-    // edges that belong to exactly one removed triangle.
-    std::map<std::pair<uint32_t, uint32_t>, int> edgeCount;
-    std::vector<std::array<uint32_t, 3>> kept;
-    kept.reserve(tris.size() + 2);
-    for (const auto& t : tris) {
-      if (inCircle(pts[t[0]], pts[t[1]], pts[t[2]], p) > 0.0) {
-        for (int e = 0; e < 3; ++e) {
-          const uint32_t a = t[e], b = t[(e + 1) % 3];
-          ++edgeCount[{std::min(a, b), std::max(a, b)}];
-        }
-      } else {
-        kept.push_back(t);
-      }
-    }
-    // Re-fan the boundary from p, keeping the removed triangles' orientation.
-    std::vector<std::array<uint32_t, 3>> added;
-    for (const auto& t : tris) {
-      if (inCircle(pts[t[0]], pts[t[1]], pts[t[2]], p) <= 0.0) continue;
-      for (int e = 0; e < 3; ++e) {
-        const uint32_t a = t[e], b = t[(e + 1) % 3];
-        if (edgeCount[{std::min(a, b), std::max(a, b)}] != 1) continue;
-        if (orient(pts[a], pts[b], p) <= 0.0)
-          throw Error("delaunay: point " + std::to_string(i) + " is degenerate with its neighbours");
-        added.push_back({a, b, i});
-      }
-    }
-    kept.insert(kept.end(), added.begin(), added.end());
-    tris = std::move(kept);
+  const auto n = static_cast<uint32_t>(input.size());
+  std::vector<cv::Point2f> scaled;
+  scaled.reserve(n);
+  for (const auto& p : input) {
+    const glm::dvec2 q = (p - mid) * scale;
+    scaled.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
   }
+
+  Subdivision subdiv(cv::Rect(-kHalfRect, -kHalfRect, 2 * kHalfRect, 2 * kHalfRect));
+  // Subdiv2D vertex id -> input index; its own virtual vertices stay at n.
+  std::vector<uint32_t> inputOf;
+  try {
+    for (uint32_t i = 0; i < n; ++i) {
+      const int id = subdiv.insert(scaled[i]);
+      if (id < 0) throw Error("delaunay: Subdiv2D could not insert point " + std::to_string(i));
+      if (static_cast<size_t>(id) >= inputOf.size()) inputOf.resize(static_cast<size_t>(id) + 1, n);
+      // insert() returns the existing vertex for a point it locates on one.
+      if (inputOf[static_cast<size_t>(id)] != n)
+        throw Error("delaunay: points " + std::to_string(inputOf[static_cast<size_t>(id)]) + " and " +
+                    std::to_string(i) + " coincide");
+      inputOf[static_cast<size_t>(id)] = i;
+    }
+  } catch (const cv::Exception& e) {
+    throw Error(std::string("delaunay: Subdiv2D failed: ") + e.what());
+  }
+  const auto indexOf = [&](int id) { return static_cast<size_t>(id) < inputOf.size() ? inputOf[static_cast<size_t>(id)] : n; };
+
+  // Every face of the subdivision is the left face of its edges; a triangle is
+  // taken once, from the edge leaving its lowest input index.
   std::vector<std::array<uint32_t, 3>> out;
-  for (const auto& t : tris)
-    if (t[0] < n && t[1] < n && t[2] < n) out.push_back(t);
+  for (int q = 1; q < subdiv.quadEdgeCount(); ++q) {
+    if (!subdiv.isLive(q)) continue;
+    for (const int edge : {4 * q, 4 * q + 2}) {  // the two primal directions
+      const int e1 = subdiv.getEdge(edge, cv::Subdiv2D::NEXT_AROUND_LEFT);
+      const int e2 = subdiv.getEdge(e1, cv::Subdiv2D::NEXT_AROUND_LEFT);
+      if (subdiv.getEdge(e2, cv::Subdiv2D::NEXT_AROUND_LEFT) != edge) continue;  // not a triangle
+      cv::Point2f fa, fb, fc;
+      const std::array<uint32_t, 3> t{indexOf(subdiv.edgeOrg(edge, &fa)), indexOf(subdiv.edgeOrg(e1, &fb)),
+                                      indexOf(subdiv.edgeOrg(e2, &fc))};
+      if (t[0] == n || t[1] == n || t[2] == n) continue;  // touches a virtual vertex
+      if (t[0] > t[1] || t[0] > t[2]) continue;            // taken from another edge
+      // Orient by Subdiv2D's own float geometry, then confirm in the input's doubles.
+      const bool ccw = orient(toDouble(fa), toDouble(fb), toDouble(fc)) > 0.0;
+      const std::array<uint32_t, 3> tri = ccw ? t : std::array<uint32_t, 3>{t[0], t[2], t[1]};
+      if (!(orient(input[tri[0]], input[tri[1]], input[tri[2]]) > 0.0))
+        throw Error("delaunay: triangle " + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
+                    std::to_string(tri[2]) + " is degenerate at float precision");
+      out.push_back(tri);
+    }
+  }
+
+  // The triangles must tile the convex hull: their areas add up to the hull's.
+  std::vector<int> hull;
+  cv::convexHull(scaled, hull, /*clockwise=*/false, /*returnPoints=*/false);
+  double hullArea = 0.0, area = 0.0;
+  for (size_t i = 0; i < hull.size(); ++i)
+    hullArea += orient(mid, input[static_cast<size_t>(hull[i])], input[static_cast<size_t>(hull[(i + 1) % hull.size()])]);
+  for (const auto& t : out) area += orient(input[t[0]], input[t[1]], input[t[2]]);
+  if (out.empty()) throw Error("delaunay: all " + std::to_string(n) + " points are collinear");
+  if (std::abs(area - std::abs(hullArea)) > 1e-6 * std::abs(hullArea))
+    throw Error("delaunay: the triangles cover " + std::to_string(area / 2.0) + " of the convex hull's " +
+                std::to_string(std::abs(hullArea) / 2.0) + " (collinear or near-degenerate points)");
   return out;
 }
 

@@ -15,7 +15,7 @@
 namespace facsimile::face {
 
 // Bumped whenever the generator's output changes; recorded in the sidecar.
-inline constexpr int kGenericFaceVersion = 1;
+inline constexpr int kGenericFaceVersion = 2;
 
 // The measurement points that follow the 39 fitting points in FaceMesh::features.
 inline constexpr const char* kMeasurementPoints[] = {

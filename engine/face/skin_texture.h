@@ -15,6 +15,6 @@ namespace facsimile::face {
 // v down). Deterministic: the same mesh and size give the same bytes on every run
 // and machine (integer hashing, no library random numbers). Error if the mesh lacks
 // a fitting point, or size is outside 16..8192.
-ImageRGBA generateSkinTexture(const FaceMesh& mesh, int size = 512);
+ImageRGBA generateSkinTexture(const FaceMesh& mesh, int size = 1024);
 
 }  // namespace facsimile::face

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace facsimile::fit {
 
@@ -137,14 +138,7 @@ IbugPoints parsePts(const std::string& text, const std::string& name) {
 }
 
 IbugPoints readPts(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "': is a directory, not a .pts file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("'" + path + "': cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parsePts(text.str(), path);
+  return parsePts(io::readInputFile(path, "a .pts file"), path);
 }
 
 }  // namespace facsimile::fit

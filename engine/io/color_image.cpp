@@ -11,15 +11,12 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/image_io.h"
+#include "io/input_file.h"
 
 namespace facsimile::io {
 
 namespace {
-
-std::string trimmed(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text;
-}
 
 // 8-bit RGBA from any decoded Mat: 16-bit scaled by 1/257, float taken as 0..1.
 ImageRGBA fromMat(const cv::Mat& decoded) {
@@ -56,7 +53,7 @@ std::vector<uchar> encode(const std::string& extension, const ImageRGBA& image, 
   try {
     encoded = cv::imencode(extension, toBgra(image), bytes);
   } catch (const cv::Exception& e) {
-    throw InputError(what + ": cannot encode an image with this extension (" + trimmed(e.msg) + ")");
+    throw InputError(what + ": cannot encode an image with this extension (" + trimmedMessage(e.msg) + ")");
   }
   if (!encoded) throw InputError(what + ": OpenCV could not encode the image");
   return bytes;
@@ -65,27 +62,14 @@ std::vector<uchar> encode(const std::string& extension, const ImageRGBA& image, 
 }  // namespace
 
 ImageRGBA loadColor(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "': is a directory, not an image");
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw InputError("'" + path + "': cannot be opened for reading");
-  }
-  cv::Mat mat;
-  try {
-    mat = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not decode it (" + trimmed(e.msg) + ")");
-  }
-  if (mat.empty()) throw InputError("'" + path + "': not an image OpenCV can decode");
+  const cv::Mat mat = readImage(path, cv::IMREAD_UNCHANGED);
   try {
     if (!cv::checkRange(mat)) throw InputError("has NaN or infinite pixels");
     return fromMat(mat);
   } catch (const InputError& e) {
     throw InputError("'" + path + "': " + e.what());
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not convert it to colour (" + trimmed(e.msg) + ")");
+    throw InputError("'" + path + "': OpenCV could not convert it to colour (" + trimmedMessage(e.msg) + ")");
   }
 }
 

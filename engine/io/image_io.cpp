@@ -12,36 +12,31 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "io/mat_convert.h"
 
 namespace facsimile::io {
 
 namespace {
-std::string trimmed(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text;
-}
-
 bool allFinite(const ImageF& image) {
   return std::all_of(image.data.begin(), image.data.end(), [](float value) { return std::isfinite(value); });
 }
 }  // namespace
 
-ImageF loadGray(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError("'" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError("'" + path + "': is a directory, not an image");
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw InputError("'" + path + "': cannot be opened for reading");
-  }
+cv::Mat readImage(const std::string& path, int flags) {
+  (void)openInputFile(path, "an image");  // imread says only "empty" for all of these
   cv::Mat mat;
   try {
-    mat = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+    mat = cv::imread(path, flags);
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not decode it (" + trimmed(e.msg) + ")");
+    throw InputError("'" + path + "': OpenCV could not decode it (" + trimmedMessage(e.msg) + ")");
   }
   if (mat.empty()) throw InputError("'" + path + "': not an image OpenCV can decode");
+  return mat;
+}
+
+ImageF loadGray(const std::string& path) {
+  const cv::Mat mat = readImage(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
   ImageF gray;
   try {
     // Float formats (TIFF, PFM, EXR) can hold NaN and infinities, which no stage of
@@ -51,7 +46,7 @@ ImageF loadGray(const std::string& path) {
   } catch (const InputError& e) {
     throw InputError("'" + path + "': " + e.what());
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not convert it to grey (" + trimmed(e.msg) + ")");
+    throw InputError("'" + path + "': OpenCV could not convert it to grey (" + trimmedMessage(e.msg) + ")");
   }
   // A finite double can still be too large for a float.
   if (!allFinite(gray)) throw InputError("'" + path + "': has pixel values beyond the range of 32-bit floats");
@@ -76,7 +71,7 @@ void saveImage(const std::string& path, const ImageF& image) {
   try {
     encoded = cv::imencode(std::filesystem::path(path).extension().string(), mat, bytes);
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': cannot encode an image with this extension (" + trimmed(e.msg) + ")");
+    throw InputError("'" + path + "': cannot encode an image with this extension (" + trimmedMessage(e.msg) + ")");
   }
   if (!encoded) throw InputError("'" + path + "': OpenCV could not encode the image");
   writeFileAtomically(path, std::span(reinterpret_cast<const char*>(bytes.data()), bytes.size()));

@@ -2,11 +2,16 @@
 // that name the file and what was wrong with it.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "core/image.h"
 
 namespace facsimile::io {
+
+// The decoded image, as cv::imread(path, flags) gives it, after the checks of
+// io/input_file.h; InputError naming the file when OpenCV cannot decode it.
+cv::Mat readImage(const std::string& path, int flags);
 
 // Any image OpenCV decodes (grey, colour, 8 or 16 bit, float), as grey 0..255 floats;
 // images with NaN or infinite pixels are refused (InputError naming the file).

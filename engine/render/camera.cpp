@@ -24,12 +24,13 @@ Camera Camera::framing(std::span<const glm::vec3> points, float aspect) {
 }
 
 void Camera::orbit(float yawDegrees, float pitchDegrees) {
+  if (!std::isfinite(yawDegrees) || !std::isfinite(pitchDegrees)) return;  // a NaN would blank every frame after
   yaw = std::fmod(yaw + yawDegrees, 360.0f);
   pitch = std::clamp(pitch + pitchDegrees, -kMaxPitch, kMaxPitch);
 }
 
 void Camera::zoom(float factor) {
-  if (factor > 0.0f) distance = std::max(distance / factor, kMinDistance);
+  if (factor > 0.0f && std::isfinite(factor)) distance = std::max(distance / factor, kMinDistance);
 }
 
 glm::vec3 Camera::eye() const {

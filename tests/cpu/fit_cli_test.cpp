@@ -14,6 +14,7 @@
 #include "cli/cli_support.h"
 #include "cpu/fit_test_face.h"
 #include "export/gltf_read.h"
+#include "face/action_units.h"
 #include "face/generic_face.h"
 #include "fit/photo_fit.h"
 
@@ -52,6 +53,10 @@ TEST(FitCli, FitsAPhotoWithItsPointsAndWritesAGlb) {
   EXPECT_EQ(face.texture.width, 400);
   EXPECT_EQ(face.texture.height, 360);
   EXPECT_EQ(face.targets.size(), face.weights.size());
+  // One morph target per Action Unit target of the basis, by the basis's names.
+  const face::AuBasis& basis = face::genericAuBasis();
+  ASSERT_EQ(face.targets.size(), basis.targets.size());
+  for (size_t i = 0; i < basis.targets.size(); ++i) EXPECT_EQ(face.targets[i].name, basis.targets[i].name);
   // The points land where the .pts put them (uv × photo size, half a pixel in).
   const glm::vec2 uv = face.mesh.uvs[face.mesh.vertex("nose_tip")];
   const glm::vec3& tip = generic.point("nose_tip");

@@ -89,7 +89,7 @@ TEST_F(RenderShow, ScreenshotUnderXvfbShowsTheFace) {
   const face::FaceMesh mesh = face::genericFace();
   render::Renderer renderer(gpuContext());
   renderer.setMesh(mesh);
-  renderer.setTexture(face::generateSkinTexture(mesh, 1024));
+  renderer.setTexture(face::generateSkinTexture(mesh));
   render::View view;
   view.mode = render::RenderMode::Textured;
   view.width = 320;
