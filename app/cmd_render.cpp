@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "face/action_units.h"
 #include "face/expressions.h"
+#include "io/atomic_file.h"
 #include "io/color_image.h"
 #include "io/image_io.h"
 #include "render/renderer.h"
@@ -34,6 +35,7 @@ void run(const RenderCommand& c) {
   int width = 0, height = 0;
   parseSize(c.size, "--size", width, height);
   io::checkImageWritable(c.output);
+  io::checkWritable(c.output);
   const render::RenderMode mode = render::parseRenderMode(c.mode);
   for (const auto& [name, degrees] : {std::pair{"--yaw", c.yaw}, std::pair{"--pitch", c.pitch}})
     if (!std::isfinite(degrees)) throw InputError(std::string(name) + " " + std::to_string(degrees) + ": expected degrees");

@@ -56,6 +56,7 @@ target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${Ope
 add_library(facsimile_face STATIC
   face/skin_texture.cpp
   face/face_mesh.cpp
+  face/mesh_normals.cpp
   face/delaunay.cpp
   face/face_shape.cpp
   face/generic_face.cpp

@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
+#include "face/mesh_normals.h"
 #include "io/atomic_file.h"
 #include "io/color_image.h"
 
@@ -152,20 +153,6 @@ void addAnimation(tinygltf::Model& model, const WeightAnimation& a, size_t targe
 
 }  // namespace
 
-std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
-  std::vector<glm::vec3> normals(positions.size(), glm::vec3(0.0f));
-  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const glm::vec3 &a = positions[indices[t]], &b = positions[indices[t + 1]], &c = positions[indices[t + 2]];
-    const glm::vec3 n = glm::cross(b - a, c - a);  // length = twice the area: area weighting
-    for (int k = 0; k < 3; ++k) normals[indices[t + k]] += n;
-  }
-  for (glm::vec3& n : normals) {
-    const float l = glm::length(n);
-    n = l > 0.0f ? n / l : glm::vec3(0, 0, 1);
-  }
-  return normals;
-}
-
 std::string encodeGlb(const face::FaceMesh& mesh, const ImageRGBA& texture, const std::vector<MorphTarget>& targets,
                       const GlbOptions& options) {
   validate(mesh, texture, targets, options);
@@ -176,7 +163,7 @@ std::string encodeGlb(const face::FaceMesh& mesh, const ImageRGBA& texture, cons
 
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  const std::vector<glm::vec3> normals = vertexNormals(mesh.positions, mesh.indices);
+  const std::vector<glm::vec3> normals = face::vertexNormals(mesh.positions, mesh.indices);
   primitive.attributes["POSITION"] = addVec3(model, mesh.positions, true);
   primitive.attributes["NORMAL"] = addVec3(model, normals, false);
   const int uvView = addView(model, mesh.uvs.data(), mesh.uvs.size() * sizeof(glm::vec2), kArrayBuffer);
@@ -192,7 +179,7 @@ std::string encodeGlb(const face::FaceMesh& mesh, const ImageRGBA& texture, cons
   std::vector<glm::vec3> moved(mesh.vertexCount()), normalDeltas(mesh.vertexCount());
   for (const MorphTarget& t : targets) {
     for (size_t v = 0; v < moved.size(); ++v) moved[v] = mesh.positions[v] + t.positions[v];
-    const std::vector<glm::vec3> n = vertexNormals(moved, mesh.indices);
+    const std::vector<glm::vec3> n = face::vertexNormals(moved, mesh.indices);
     for (size_t v = 0; v < moved.size(); ++v) normalDeltas[v] = n[v] - normals[v];
     primitive.targets.push_back({{"POSITION", addVec3(model, t.positions, true)}, {"NORMAL", addVec3(model, normalDeltas, false)}});
   }

@@ -51,7 +51,4 @@ std::string encodeGlb(const face::FaceMesh& mesh, const ImageRGBA& texture, cons
 void writeGlb(const std::string& path, const face::FaceMesh& mesh, const ImageRGBA& texture,
               const std::vector<MorphTarget>& targets, const GlbOptions& options = {});
 
-// Area-weighted vertex normals (unit length; a vertex in no triangle gets +z).
-std::vector<glm::vec3> vertexNormals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices);
-
 }  // namespace facsimile::gltf

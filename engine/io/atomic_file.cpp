@@ -74,4 +74,14 @@ void writeFileAtomically(const std::string& path, std::span<const char> bytes) {
   }
 }
 
+void checkWritable(const std::string& path) {
+  std::error_code ec;
+  const fs::path target(path);
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::exists(folder, ec)) fail(path, "folder '" + folder.string() + "' does not exist");
+  if (!fs::is_directory(folder, ec)) fail(path, "'" + folder.string() + "' is not a folder");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) fail(path, reasonOf(errno));
+  if (fs::is_directory(target, ec)) fail(path, "it is a folder");
+}
+
 }  // namespace facsimile::io

@@ -15,4 +15,9 @@ namespace facsimile::io {
 // "'<path>': could not be written (<reason>)" carries the system's reason.
 void writeFileAtomically(const std::string& path, std::span<const char> bytes);
 
+// Checks, before a command does its work, that writeFileAtomically(path, ...) could
+// create its temporary: `path`'s folder exists, is a folder and is writable, and
+// `path` itself is not a folder. InputError worded as writeFileAtomically's.
+void checkWritable(const std::string& path);
+
 }  // namespace facsimile::io

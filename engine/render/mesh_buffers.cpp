@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "face/face_mesh.h"
+#include "face/mesh_normals.h"
 #include "render/mesh_geometry.h"
 
 namespace facsimile::render {
@@ -66,7 +67,7 @@ void MeshBuffers::setPositions(std::span<const glm::vec3> positions, bool normal
   if (positions.size() != vertexCount_)
     throw InputError("face positions: " + std::to_string(positions.size()) + " for a mesh of " +
                      std::to_string(vertexCount_) + " vertices");
-  if (normals) vertexNormals(positions, triangles_, normals_);
+  if (normals) face::vertexNormals(positions, triangles_, normals_);
   auto* out = static_cast<DynamicVertex*>(dynamic_.mapped());
   for (size_t i = 0; i < positions.size(); ++i) {
     out[i].position = positions[i];

@@ -1,8 +1,8 @@
 // `facsimile render` run as a child process (tests/cli/cli_support.h): pictures of
 // the generic face, of a fitted .glb and of a photo fitted on the spot, with AUs
 // and expressions; and the refusals — a size of zero or beyond the device, an
-// unknown AU or expression, an intensity out of range, a bad mode, unreadable
-// faces and photos, an output OpenCV cannot write — each one stderr line, exit 1
+// unknown AU or expression, an intensity out of range, a bad mode or angle,
+// unreadable faces and photos, an output OpenCV cannot write or no folder to hold it — each one stderr line, exit 1
 // (2 for a command line that does not parse), and no file left behind.
 #include <gtest/gtest.h>
 
@@ -112,6 +112,8 @@ TEST(RenderCli, Refusals) {
   expectRefusal(scratch, {"render", "--photo", "none.png", "-o", "out.png"}, kBadInput, {"none.png"});
   expectRefusal(scratch, {"render", "--photo", "notes.png", "-o", "out.png"}, kBadInput, {"notes.png"});
   expectRefusal(scratch, {"render", "-o", "out.unknown"}, kBadInput, {"out.unknown"});
+  expectRefusal(scratch, {"render", "-o", "no-such-folder/out.png"}, kBadInput, {"no-such-folder/out.png", "could not be written"});
+  expectRefusal(scratch, {"render", "--yaw", "nan", "-o", "out.png"}, kBadInput, {"--yaw"});
   expectRefusal(scratch, {"render", "--points", "me.pts", "-o", "out.png"}, 2, {"--points"});
   expectRefusal(scratch, {"render", "--face", "notes.glb", "--photo", "notes.png", "-o", "out.png"}, 2, {"--face"});
   expectRefusal(scratch, {"render"}, 2, {"-o"});

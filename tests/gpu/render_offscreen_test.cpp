@@ -18,6 +18,7 @@
 #include "face/generic_face.h"
 #include "face/skin_texture.h"
 #include "render/camera.h"
+#include "face/mesh_normals.h"
 #include "render/mesh_geometry.h"
 #include "render/renderer.h"
 #include "render_test_support.h"
@@ -372,13 +373,13 @@ TEST(RenderGeometry, VertexNormalsFollowTheSurface) {
   face::FaceMesh tilted = square(0.0f, face::Part::Skin);
   for (glm::vec3& p : tilted.positions) p.z = 0.5f * p.x;  // rises to the right: normal leans left
   std::vector<glm::vec3> normals(4);
-  render::vertexNormals(tilted.positions, tilted.indices, normals);
+  face::vertexNormals(tilted.positions, tilted.indices, normals);
   const glm::vec3 expected = glm::normalize(glm::vec3(-0.5f, 0.0f, 1.0f));
   for (const glm::vec3& n : normals) EXPECT_NEAR(glm::dot(n, expected), 1.0f, 1e-5f);
   std::vector<glm::vec3> lone(5);
   std::vector<glm::vec3> positions = tilted.positions;
   positions.emplace_back(9.0f, 9.0f, 9.0f);  // on no triangle
-  render::vertexNormals(positions, tilted.indices, lone);
+  face::vertexNormals(positions, tilted.indices, lone);
   EXPECT_EQ(lone[4], glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
