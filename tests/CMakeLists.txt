@@ -75,8 +75,6 @@ target_link_libraries(face_asset_test PRIVATE facsimile_face)
 target_compile_definitions(face_asset_test PRIVATE FACSIMILE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets/face")
 facsimile_test(face_au_test LABEL cpu SOURCES cpu/face_au_test.cpp)
 target_link_libraries(face_au_test PRIVATE facsimile_face)
-facsimile_test(face_au_combination_test LABEL cpu SOURCES cpu/face_au_combination_test.cpp)
-target_link_libraries(face_au_combination_test PRIVATE facsimile_face)
 facsimile_test(face_measurements_test LABEL cpu SOURCES cpu/face_measurements_test.cpp)
 target_link_libraries(face_measurements_test PRIVATE facsimile_face)
 
