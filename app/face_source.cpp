@@ -51,6 +51,7 @@ FaceAssets loadFace(const FaceSourceOptions& options) {
     gltf::GlbFace glb = gltf::readGlb(options.face);
     for (gltf::MorphTarget& t : glb.targets) out.basis.targets.push_back({std::move(t.name), std::move(t.positions)});
     out.mesh = std::move(glb.mesh);
+    face::prepareAuBasis(out.mesh, out.basis);  // the combination limits, once rather than per deform()
     // A .glb without a texture (not one of ours) still gets skin to show.
     out.texture = glb.texture.empty() ? face::generateSkinTexture(out.mesh) : std::move(glb.texture);
     out.description = "'" + options.face + "'";

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "face/generic_face.h"
 
 namespace facsimile::face {
 namespace {
@@ -327,15 +328,22 @@ const std::map<std::string_view, Rule>& rules() {
   return table;
 }
 
-// How much of a one-sided AU a vertex at neutral x carries.
-double sideMask(double x, int side) {
-  if (side == 0) return 1.0;
-  constexpr double kMidline = 1e-6;
-  if (std::abs(x) <= kMidline) return 0.5;
-  return (x > 0) == (side > 0) ? 1.0 : 0.0;
+}  // namespace
+
+std::vector<int> vertexSides(const FaceMesh& mesh) {
+  const FaceMesh& generic = genericFace();
+  const std::vector<glm::vec3>& at = generic.vertexCount() == mesh.vertexCount() ? generic.positions : mesh.positions;
+  constexpr float kMidline = 1e-6f;
+  std::vector<int> sides(at.size());
+  for (size_t v = 0; v < at.size(); ++v) sides[v] = at[v].x > kMidline ? 1 : at[v].x < -kMidline ? -1 : 0;
+  return sides;
 }
 
-}  // namespace
+double sideShare(int vertexSide, int side) {
+  if (side == 0) return 1.0;
+  if (vertexSide == 0) return 0.5;
+  return vertexSide == side ? 1.0 : 0.0;
+}
 
 const std::vector<AuDefinition>& auDefinitions() {
   static const std::vector<AuDefinition> list = {
@@ -375,10 +383,11 @@ KeyDisplacements auKeys(const FaceMesh& mesh, std::string_view code, int side) {
   const auto it = rules().find(code);
   if (it == rules().end()) throw Error("action units: no rule for '" + std::string(code) + "'");
   const std::map<uint32_t, Key> keys = describeKeys(mesh);
+  const std::vector<int> sides = vertexSides(mesh);
   KeyDisplacements out{std::vector<dvec3>(mesh.vertexCount(), dvec3(0.0)), std::vector<bool>(mesh.vertexCount(), false)};
   for (const auto& [v, k] : keys) {
     out.pinned[v] = true;
-    if (k.kind != Kind::Interior) out.delta[v] = sideMask(k.p.x, side) * it->second(k);
+    if (k.kind != Kind::Interior) out.delta[v] = sideShare(sides[v], side) * it->second(k);
   }
   // The mouth interior follows the lips: its top row the upper lip's middle, its lower
   // rows the lower lip's, the row between half of each; so an open mouth shows inside.
@@ -394,7 +403,7 @@ KeyDisplacements auKeys(const FaceMesh& mesh, std::string_view code, int side) {
   for (const auto& [v, k] : keys)
     if (k.kind == Kind::Interior) {
       const double w = weightUp[k.interiorRow];
-      out.delta[v] = sideMask(k.p.x, side) * (w * up + (1.0 - w) * down);
+      out.delta[v] = sideShare(sides[v], side) * (w * up + (1.0 - w) * down);
       out.delta[v].x = 0.0;  // it only needs to stay behind the opening
     }
   return out;

@@ -42,7 +42,20 @@ struct KeyDisplacements {
 
 // Key displacements of `code` at unit intensity on a mesh carrying the generic
 // face's rows. side: 0 both sides, +1 the subject's left only, -1 the right only
-// (vertices on the midline move half). Throws Error for an unknown code.
+// (vertices on the midline move half, see sideShare). Throws Error for an unknown code.
 KeyDisplacements auKeys(const FaceMesh& mesh, std::string_view code, int side);
+
+// The side of each vertex: +1 the subject's left, -1 the right, 0 the midline
+// (|x| <= 1e-6). Decided on the generic face's x, not the mesh's: a face fitted to a
+// photo (fit/photo_fit.h) keeps the generic's vertices in the same order, but its
+// midline need not lie on x = 0, and a lip or nose vertex there must still split
+// between an AU's _L and _R targets as it does on the generic face. A mesh with
+// another vertex count is split on its own x. The one midline test used by the key
+// displacements (auKeys) and by the one-sided harmonic fills (action_units.cpp).
+std::vector<int> vertexSides(const FaceMesh& mesh);
+// How much of an AU on `side` (+1 left only, -1 right only, 0 both) a vertex on
+// `vertexSide` carries: all on its own side or for a bilateral AU, none on the
+// other side, half on the midline.
+double sideShare(int vertexSide, int side);
 
 }  // namespace facsimile::face

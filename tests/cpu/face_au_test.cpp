@@ -17,6 +17,7 @@
 #include "face/expressions.h"
 #include "face/generic_face.h"
 #include "face/measurements.h"
+#include "face_test_support.h"
 
 namespace facsimile::face {
 namespace {
@@ -207,30 +208,8 @@ TEST(ActionUnits, BilateralTargetsAreSymmetric) {
   }
 }
 
-// Every triangle of skin, lids and lips keeps a positive frontal area, upper lip
-// margins stay above the lower ones, upper lid margins at or above the lower ones.
-std::vector<std::string> faults(const std::vector<glm::vec3>& p) {
-  std::vector<std::string> out;
-  const FaceMesh& m = mesh();
-  for (size_t t = 0; t < m.triangleCount(); ++t) {
-    const uint32_t a = m.indices[3 * t], b = m.indices[3 * t + 1], c = m.indices[3 * t + 2];
-    bool surface = true;
-    for (uint32_t v : {a, b, c}) surface = surface && m.parts[v] != Part::Eyeball && m.parts[v] != Part::MouthInterior;
-    if (!surface) continue;
-    const double area = (double(p[b].x) - p[a].x) * (double(p[c].y) - p[a].y) - (double(p[b].y) - p[a].y) * (double(p[c].x) - p[a].x);
-    if (area <= 0) out.push_back("triangle " + std::to_string(t) + " flips (area " + std::to_string(area) + ")");
-  }
-  auto ordered = [&](const char* upper, const char* lower, double slack) {
-    const auto& u = m.row(upper);
-    const auto& l = m.row(lower);
-    for (size_t i = 1; i + 1 < u.size(); ++i)
-      if (p[u[i]].y - p[l[i]].y < -slack) out.push_back(std::string(upper) + " crosses below " + lower + " at " + std::to_string(i));
-  };
-  ordered("mouth_inner_upper", "mouth_inner_lower", -1e-5);  // strictly above
-  ordered("eye_left_margin_upper", "eye_left_margin_lower", 1e-6);
-  ordered("eye_right_margin_upper", "eye_right_margin_lower", 1e-6);
-  return out;
-}
+// The soundness checks (face_test_support.h) on the generic face.
+std::vector<std::string> faults(const std::vector<glm::vec3>& p) { return test_support::faults(mesh(), p); }
 
 TEST(ActionUnits, NoAuAtAnyIntensityFlipsATriangleOrCrossesALipOrLid) {
   EXPECT_TRUE(faults(mesh().positions).empty());
