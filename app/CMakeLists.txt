@@ -16,9 +16,10 @@ add_executable(facsimile
   face_figures.cpp
   cmd_fit.cpp
   cmd_render.cpp
-  cmd_show.cpp)
+  cmd_show.cpp
+  track_pipeline.cpp synth_folder.cpp cmd_synth.cpp cmd_demo.cpp)
 # facsimile_window (GLFW) is for `show` alone; every other command is headless.
 target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_motion facsimile_io
-  facsimile_face facsimile_fit facsimile_export facsimile_render facsimile_window nlohmann_json::nlohmann_json)
+  facsimile_face facsimile_fit facsimile_export facsimile_render facsimile_window facsimile_synth nlohmann_json::nlohmann_json)
 # The CLI lands at build/facsimile, where the README says it is.
 set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

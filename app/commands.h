@@ -16,5 +16,7 @@ void registerShow(CLI::App& app);
 void registerFit(CLI::App& app);
 void registerFace(CLI::App& app);
 void registerRender(CLI::App& app);
+void registerSynth(CLI::App& app);
+void registerDemo(CLI::App& app);
 
 }  // namespace facsimile::app

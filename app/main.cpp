@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   facsimile::app::registerFit(app);
   facsimile::app::registerFace(app);
   facsimile::app::registerRender(app);
+  facsimile::app::registerSynth(app);
+  facsimile::app::registerDemo(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

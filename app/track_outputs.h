@@ -13,7 +13,10 @@
 #pragma once
 
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
@@ -28,6 +31,24 @@ namespace facsimile::app {
 // and on Megamind's fast head turns (5-6 px a frame, 300-px faces) a fixed 3 px
 // dropped a well-tracked face a dozen times.
 double lostResidual(const motion::FitResult& face);
+
+// aus.csv's layout, the one writer of it: `track` writes what it read, `synth` the
+// truth it rendered (truth_aus.csv), so the two compare column for column.
+void writeAusHeader(std::ostream& out);
+// One row; `intensities` (0-5) in motion::actionUnitNames() order, written as 0 when
+// !success. Presence (AUxx_c) is intensity >= 1.
+void writeAusRow(std::ostream& out, int frame, double fps, double confidence, bool success,
+                 const std::vector<double>& intensities);
+
+// An aus.csv read back: per frame its success flag, per AU its intensity curve.
+struct AusTable {
+  std::vector<std::string> header;  // the column names, as written
+  std::vector<bool> success;
+  std::map<std::string, std::vector<double>> intensities;  // "AU01" → per frame
+};
+// InputError naming the file for a missing file, a header other than
+// writeAusHeader's or a malformed row.
+AusTable readAusCsv(const std::string& path);
 
 class TrackOutputs {
  public:

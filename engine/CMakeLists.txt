@@ -75,7 +75,7 @@ target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_jso
 
 # Modules with their own list file: render/ (Vulkan graphics pass), fit/ (fit to a
 # photo), export/ (glTF).
-foreach(module render fit export)
+foreach(module render fit export synth)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

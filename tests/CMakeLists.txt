@@ -97,3 +97,15 @@ facsimile_test(render_cli_test LABEL gpu SOURCES cli/render_cli_test.cpp cli/cli
 target_compile_definitions(render_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(render_cli_test PRIVATE facsimile_face)
 add_dependencies(render_cli_test facsimile)
+
+# The closed loop (issue 5, engine/synth): scripted timelines and their scoring (cpu);
+# facsimile synth and facsimile demo run as child processes (gpu: they render and
+# track on lavapipe).
+facsimile_test(synth_timeline_test LABEL cpu SOURCES cpu/synth_timeline_test.cpp)
+target_link_libraries(synth_timeline_test PRIVATE facsimile_synth)
+foreach(t synth_cli_test demo_loop_test)
+  facsimile_test(${t} LABEL gpu SOURCES gpu/${t}.cpp cli/cli_support.cpp)
+  target_compile_definitions(${t} PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+  target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(${t} facsimile)
+endforeach()

@@ -99,7 +99,8 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     top = std::min(top, p.y), bottom = std::max(bottom, p.y);
   }
   double cornerRise = 0.0, middleRise = 0.0, nowLeft = 0.0, nowRight = 0.0;
-  int corners = 0, middles = 0, lefts = 0, rights = 0;
+  double upperRise = 0.0, lowerRise = 0.0;
+  int corners = 0, middles = 0, lefts = 0, rights = 0, uppers = 0, lowers = 0;
   double nowTop = now[0].y, nowBottom = now[0].y;
   for (size_t i = 0; i < first.size(); ++i) {
     const double dy = now[i].y - first[i].y;
@@ -109,11 +110,27 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
       else nowRight += now[i].x, ++rights;
     } else if (std::abs(first[i].x - 0.5 * (left + right)) <= (right - left) / 6.0) {
       middleRise += dy, ++middles;
+      if (first[i].y < 0.5 * (top + bottom)) upperRise += dy, ++uppers;
+      else lowerRise += dy, ++lowers;
     }
     nowTop = std::min(nowTop, now[i].y), nowBottom = std::max(nowBottom, now[i].y);
   }
-  if (corners > 0 && middles > 0)
+  if (corners > 0 && uppers > 0 && lowers > 0) {
+    // The corners against each lip's middle: a smile (AU12) lifts them above both,
+    // AU15 drops them below both; a jaw opening drops them below the upper lip but
+    // leaves them above the lower one — an opening, not a corner movement (closed
+    // loop of issue 5: measured against the middle's mean, the surprise's jaw drop
+    // read as AU12 2.5). Only where both agree does the smaller lift count.
+    const double corner = cornerRise / corners;
+    const double againstUpper = -(corner - upperRise / uppers), againstLower = -(corner - lowerRise / lowers);
+    m.cornerLift = againstUpper * againstLower <= 0.0             ? 0.0
+                   : std::abs(againstUpper) < std::abs(againstLower) ? againstUpper
+                                                                    : againstLower;
+    m.cornerLift /= faceHeight_;
+  } else if (corners > 0 && middles > 0) {
+    // An outline with no lower-lip point in its middle third (anthropometric.h's).
     m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
+  }
   if (lefts > 0 && rights > 0 && right > left)
     m.mouthWidth = (nowRight / rights - nowLeft / lefts) / (right - left) - 1.0;
   if (bottom > top) m.mouthHeight = (nowBottom - nowTop) / (bottom - top) - 1.0;
@@ -158,6 +175,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
   const double au12 = scale05(lift, 0.03);
+  // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
+  // with the lips together. So narrowing counts as AU18 only as far as the lips have
+  // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
+  // issue 5: surprise read AU18 1.3 from its jaw drop alone).
+  const double au25 = scale05(height, 0.10);
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
@@ -165,10 +187,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(eyeOpen, 0.15),                    // AU05 upper lid raiser
       au12,                                      // AU12 lip corner puller
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
-      scale05(-width, 0.20),                     // AU18 lip pucker
+      scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0), // AU20 lip stretcher: wider, corners level
       scale05(-height, 0.20),                    // AU24 lip pressor
-      scale05(height, 0.10),                     // AU25 lips part
+      au25,                                      // AU25 lips part
       scale05(height - 0.10, 0.30),              // AU26 jaw drop
       scale05(height - 0.40, 0.40),              // AU27 mouth stretch
       blink ? 0.0 : closure,                     // AU43 eyes closed

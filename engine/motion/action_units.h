@@ -20,8 +20,10 @@
 //   eyes:   opened wider → AU5; closed → AU45 for the first `blinkSeconds` of a
 //           closure (a blink), AU43 after that (eyes closed)
 //   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
-//           AU20; narrowed → AU18; pressed (thinner) → AU24; opened → AU25, then
-//           AU26, then AU27 as it opens wider
+//           AU20; narrowed with the lips together → AU18; pressed (thinner) → AU24;
+//           opened → AU25, then AU26, then AU27 as it opens wider. The corners
+//           count as up or down only against both lips' middles alike (an opening
+//           jaw drops them below the upper lip but not the lower).
 #pragma once
 
 #include <array>

@@ -1,0 +1,180 @@
+// facsimile demo [-o DIR] [--length-scale S]: the closed loop of issue 5. Each of the
+// paper's three sequences (surprise, smile, blink; engine/synth/au_timeline.h) is
+// rendered on the 3D face (app/synth_folder.h) into DIR/<sequence>/, tracked
+// in-process from its known first-frame regions into DIR/<sequence>/track/ (the
+// files of `facsimile track`), and what the tracker read is scored against the truth
+// (engine/synth/loop_metrics.h). The table goes to stdout and, with the numbers, to
+// DIR/demo.json. Exit 0 whether or not the targets are met: the table says which.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/face_source.h"
+#include "app/flow_options.h"
+#include "app/synth_folder.h"
+#include "app/track_outputs.h"
+#include "app/track_pipeline.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "synth/au_timeline.h"
+#include "synth/loop_metrics.h"
+
+namespace facsimile::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DemoCommand {
+  std::string output = "demo";
+  FaceSourceOptions source;
+  double lengthScale = 1.0;
+};
+
+struct SequenceRun {
+  std::string name;
+  synth::SequenceScore score;
+  int frames = 0, withFace = 0, reanchors = 0;
+  double trackFps = 0.0, synthFps = 0.0;
+};
+
+std::string numberOrNa(double v, const char* format) {
+  if (!std::isfinite(v)) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+void printTable(const std::vector<SequenceRun>& runs) {
+  std::printf("\n%-9s %-5s %7s %6s %6s %6s  %s\n", "sequence", "AU", "r", "MAE", "truth", "read", "target r >= 0.9");
+  std::printf("%-9s %-5s %7s %6s %6s %6s\n", "", "", "", "(0-5)", "peak", "peak");
+  for (const SequenceRun& run : runs) {
+    for (const synth::DrivenScore& s : run.score.driven) {
+      if (!s.read) {
+        std::printf("%-9s %-5s %7s %6s %6.2f %6s  not read: the tracker has no %s column (no target)\n",
+                    run.name.c_str(), s.au.c_str(), "-", "-", s.truthPeak, "-", s.au.c_str());
+        continue;
+      }
+      std::printf("%-9s %-5s %7s %6.2f %6.2f %6.2f  %s\n", run.name.c_str(), s.au.c_str(),
+                  numberOrNa(s.correlation, "%.3f").c_str(), s.meanAbsError, s.truthPeak, s.recoveredPeak,
+                  std::isfinite(s.correlation) ? (s.met() ? "met" : "MISSED")
+                                               : "MISSED (a flat curve has no correlation)");
+    }
+    std::printf("%-9s leakage: highest AU not driven %s %.2f (target <= 1.0: %s)", run.name.c_str(),
+                run.score.leakAu.empty() ? "-" : run.score.leakAu.c_str(), run.score.leak,
+                run.score.leakageMet() ? "met" : "MISSED");
+    if (!run.score.coupledAu.empty())
+      std::printf("; %s %.2f is read off the same measure as a driven AU, not counted", run.score.coupledAu.c_str(),
+                  run.score.coupled);
+    std::printf("\n%-9s %d frames, %d tracked, %d re-anchorings; track %.1f fps, synth %.1f fps\n",
+                run.name.c_str(), run.frames, run.withFace, run.reanchors, run.trackFps, run.synthFps);
+  }
+}
+
+void run(const DemoCommand& c) {
+  if (!(c.lengthScale >= 0.1 && c.lengthScale <= 10.0))
+    throw InputError("--length-scale " + std::to_string(c.lengthScale) + ": expected 0.1..10");
+  checkOutputFolder(c.output);
+  const FaceAssets face = loadFace(c.source);
+  std::vector<SequenceRun> runs;
+  nlohmann::json report = nlohmann::json::object();
+  report["face"] = face.description;
+  report["targets"] = {{"correlation", synth::kTargetCorrelation}, {"leakage", synth::kTargetLeakage}};
+  bool allMet = true;
+  for (const std::string& name : synth::sequenceNames()) {
+    const synth::Sequence sequence = synth::parseSequence(name);
+    const int frames = std::max(2, static_cast<int>(std::lround(synth::defaultFrames(sequence) * c.lengthScale)));
+    const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, frames);
+    const fs::path folder = fs::path(c.output) / name;
+    SynthResult made;
+    {
+      // The renderer's context goes before the tracker makes its own.
+      const std::unique_ptr<gpu::Context> context = makeContext();
+      made = writeSynthFolder(*context, face, timeline, folder.string());
+    }
+    TrackSettings settings;
+    settings.input = (folder / "frames").string();
+    settings.output = (folder / "track").string();
+    settings.regions = (folder / "regions.json").string();
+    settings.flow = FlowOptions{}.params();
+    // The thresholds and baselines learn from the neutral lead-in: frames 2.. of it
+    // (the first frame has no motion yet).
+    settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
+    settings.fps = synth::kFrameRate;
+    const TrackSummary tracked = trackSequence(settings);
+
+    const AusTable truth = readAusCsv((folder / "truth_aus.csv").string());
+    const AusTable read = readAusCsv((folder / "track" / "aus.csv").string());
+    synth::AuCurves truthCurves;
+    for (const std::string& au : timeline.driven()) {
+      const auto found = truth.intensities.find(au);
+      // A driven AU with no column (AU06) is scored as not read, from the timeline.
+      if (found != truth.intensities.end()) {
+        truthCurves[au] = found->second;
+      } else {
+        std::vector<double>& curve = truthCurves[au];
+        for (float v : timeline.curves.at(au)) curve.push_back(5.0 * v);
+      }
+    }
+    SequenceRun r;
+    r.name = name;
+    r.score = synth::scoreSequence(truthCurves, read.intensities, read.success);
+    r.frames = tracked.frames;
+    r.withFace = tracked.withFace;
+    r.reanchors = tracked.reanchors;
+    r.trackFps = tracked.fps();
+    r.synthFps = timeline.frames / std::max(made.seconds, 1e-9);
+    const bool met = r.score.correlationMet() && r.score.leakageMet() && r.withFace == r.frames;
+    allMet = allMet && met;
+
+    nlohmann::json driven = nlohmann::json::array();
+    for (const synth::DrivenScore& s : r.score.driven)
+      driven.push_back({{"au", s.au},
+                        {"read", s.read},
+                        {"correlation", std::isfinite(s.correlation) ? nlohmann::json(s.correlation) : nlohmann::json()},
+                        {"mae", s.meanAbsError},
+                        {"truth_peak", s.truthPeak},
+                        {"read_peak", s.recoveredPeak},
+                        {"met", s.met()}});
+    report["sequences"][name] = {{"frames", r.frames},
+                                 {"tracked_frames", r.withFace},
+                                 {"reanchors", r.reanchors},
+                                 {"driven", driven},
+                                 {"leak_au", r.score.leakAu},
+                                 {"leak", r.score.leak},
+                                 {"coupled_au", r.score.coupledAu},
+                                 {"coupled", r.score.coupled},
+                                 {"track_fps", r.trackFps},
+                                 {"synth_fps", r.synthFps},
+                                 {"met", met}};
+    runs.push_back(r);
+  }
+  report["all_met"] = allMet;
+  const std::string text = report.dump(1) + "\n";
+  io::writeFileAtomically((fs::path(c.output) / "demo.json").string(), {text.data(), text.size()});
+  printTable(runs);
+  std::printf("\ntargets (r >= %.1f for every driven AU read, no AU not driven above %.1f, every frame tracked): %s\n",
+              synth::kTargetCorrelation, synth::kTargetLeakage, allMet ? "all met" : "NOT all met (see MISSED above)");
+  std::printf("wrote %s/<sequence>/{frames,truth_aus.csv,regions.json,track/} and %s/demo.json\n", c.output.c_str(),
+              c.output.c_str());
+}
+
+}  // namespace
+
+void registerDemo(CLI::App& app) {
+  auto c = std::make_shared<DemoCommand>();
+  auto* command =
+      app.add_subcommand("demo", "the closed loop: synthesise surprise, smile and blink, track them, score the AUs");
+  command->add_option("-o,--output", c->output, "output folder (created if missing)")->capture_default_str();
+  addFaceSourceOptions(*command, c->source);
+  command->add_option("--length-scale", c->lengthScale, "stretch (>1) or shorten (<1) every sequence")
+      ->capture_default_str();
+  command->callback([c] { run(*c); });
+}
+
+}  // namespace facsimile::app

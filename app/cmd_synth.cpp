@@ -1,0 +1,53 @@
+// facsimile synth --sequence surprise|smile|blink [--photo P [--points F]] [--frames N]
+// -o DIR: the closed loop's input — the textured face driven by a scripted AU
+// timeline (engine/synth/au_timeline.h) rendered into 440×330 grey frames, with the
+// truth and the first frame's regions (app/synth_folder.h).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "app/face_source.h"
+#include "app/flow_options.h"
+#include "app/synth_folder.h"
+#include "core/error.h"
+#include "synth/au_timeline.h"
+
+namespace facsimile::app {
+
+namespace {
+
+struct SynthCommand {
+  std::string sequence, output;
+  FaceSourceOptions source;
+  int frames = 0;
+};
+
+void run(const SynthCommand& c) {
+  // Everything a user can get wrong is refused before a face is loaded or a frame drawn.
+  const synth::Sequence sequence = synth::parseSequence(c.sequence);
+  if (c.frames != 0 && c.frames < 2) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more");
+  const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, c.frames);
+  checkOutputFolder(c.output);
+  const std::unique_ptr<gpu::Context> context = makeContext();
+  const FaceAssets face = loadFace(c.source);
+  const SynthResult result = writeSynthFolder(*context, face, timeline, c.output);
+  std::printf("%s: %d frames %dx%d grey (%s), %.1f fps; wrote frames/, truth_aus.csv, regions.json in '%s'\n",
+              c.sequence.c_str(), timeline.frames, synth::kFrameWidth, synth::kFrameHeight, face.description.c_str(),
+              timeline.frames / std::max(result.seconds, 1e-9), c.output.c_str());
+}
+
+}  // namespace
+
+void registerSynth(CLI::App& app) {
+  auto c = std::make_shared<SynthCommand>();
+  auto* command = app.add_subcommand("synth", "render a scripted AU sequence on the 3D face: frames, truth, regions");
+  command->add_option("--sequence", c->sequence, "surprise (60 frames), smile (30) or blink (42)")->required();
+  addFaceSourceOptions(*command, c->source);
+  command->add_option("--frames", c->frames, "frames (the sequence's shape stretched to fit; 0: its own length)")
+      ->capture_default_str();
+  command->add_option("-o,--output", c->output, "output folder (created if missing)")->required();
+  command->callback([c] { run(*c); });
+}
+
+}  // namespace facsimile::app

@@ -1,0 +1,44 @@
+// The loop of `facsimile track`, callable in-process: frames in, the six regions
+// tracked (paper §4.3-4.4), their motion, Table 2's actions and the AUs (§4.5) out,
+// frame by frame into the output folder (app/track_outputs.h). `track` parses its
+// command line into TrackSettings and calls it; `demo` calls it on each synthetic
+// sequence.
+//
+// Frames with a tracked face get success 1; a scene cut or a lost face starts a new
+// search (--init auto) or, with given regions, re-anchors where they are. A failure
+// part-way throws InputError and leaves the files complete up to the frame before.
+#pragma once
+
+#include <algorithm>
+#include <string>
+
+#include "app/flow_options.h"
+#include "flow/params.h"
+
+namespace facsimile::app {
+
+struct TrackSettings {
+  std::string input, output;
+  std::string regions;  // regions.json of the first frame, or
+  std::string init;     // "auto": the cascades find them
+  flow::FlowParams flow;
+  Backend backend = Backend::Gpu;
+  int neutralFrames = 10;  // Table 2's thresholds and the AU baselines come from these
+  int maxFrames = 0;       // 0: all
+  double fps = 0.0;        // 0: the input's own (25 for image folders)
+};
+
+struct TrackSummary {
+  int frames = 0;    // frames read and written
+  int withFace = 0;  // of them, with a tracked face
+  int tracks = 0;    // stretches of tracking (a cut or a lost face ends one)
+  int reanchors = 0; // times the tracker's anchor went stale and moved to a later frame
+  double seconds = 0.0;
+  std::string videoPath;  // the overlay video written
+  [[nodiscard]] double fps() const { return frames / std::max(seconds, 1e-9); }
+};
+
+// Refuses bad settings (InputError, one line) before any file is written.
+TrackSummary trackSequence(const TrackSettings& settings);
+
+}  // namespace facsimile::app

@@ -1,0 +1,111 @@
+#include "synth/au_timeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace facsimile::synth {
+
+namespace {
+
+// One rise-hold-fall of an AU, in frames of the default length.
+struct Pulse {
+  double start, rise, hold, fall, peak;
+};
+
+// Raised cosine from 0 at t=0 to 1 at t=1: zero slope at both ends.
+double ease(double t) { return 0.5 - 0.5 * std::cos(std::numbers::pi * std::clamp(t, 0.0, 1.0)); }
+
+double pulseAt(const Pulse& p, double t) {
+  if (t <= p.start) return 0.0;
+  const double top = p.start + p.rise, down = top + p.hold, end = down + p.fall;
+  if (t < top) return p.peak * ease((t - p.start) / p.rise);
+  if (t <= down) return p.peak;
+  if (t < end) return p.peak * (1.0 - ease((t - down) / p.fall));
+  return 0.0;
+}
+
+struct Script {
+  int frames;
+  std::vector<std::pair<std::string, std::vector<Pulse>>> aus;
+};
+
+Script scriptOf(Sequence sequence) {
+  switch (sequence) {
+    case Sequence::Surprise: {
+      const auto rise = [](double peak) { return std::vector<Pulse>{{8, 12, 20, 12, peak}}; };
+      return {60, {{"AU01", rise(1.0)}, {"AU02", rise(1.0)}, {"AU05", rise(0.8)}, {"AU26", rise(0.7)}}};
+    }
+    case Sequence::Smile: {
+      const auto rise = [](double peak) { return std::vector<Pulse>{{6, 8, 8, 6, peak}}; };
+      return {30, {{"AU12", rise(1.0)}, {"AU06", rise(0.6)}}};
+    }
+    case Sequence::Blink:
+      return {42, {{"AU45", {{8, 3, 1, 3, 1.0}, {19, 3, 1, 3, 1.0}, {30, 3, 1, 3, 1.0}}}}};
+  }
+  throw Error("scriptOf: unknown sequence");
+}
+
+}  // namespace
+
+const std::vector<std::string>& sequenceNames() {
+  static const std::vector<std::string> names = {"surprise", "smile", "blink"};
+  return names;
+}
+
+std::string_view sequenceName(Sequence sequence) { return sequenceNames()[static_cast<int>(sequence)]; }
+
+Sequence parseSequence(std::string_view name) {
+  const auto& names = sequenceNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<Sequence>(i);
+  throw InputError("--sequence '" + std::string(name) + "': expected surprise, smile or blink");
+}
+
+int defaultFrames(Sequence sequence) { return scriptOf(sequence).frames; }
+
+face::AuIntensities AuTimeline::at(int index) const {
+  face::AuIntensities out;
+  for (const auto& [name, curve] : curves)
+    if (index >= 0 && index < static_cast<int>(curve.size()) && curve[index] > 0.0f) out[name] = curve[index];
+  return out;
+}
+
+std::vector<std::string> AuTimeline::driven() const {
+  std::vector<std::string> names;
+  for (const auto& [name, curve] : curves) names.push_back(name);
+  return names;
+}
+
+int AuTimeline::neutralLeadIn() const {
+  for (int i = 0; i < frames; ++i)
+    if (!at(i).empty()) return i;
+  return frames;
+}
+
+AuTimeline scriptedTimeline(Sequence sequence, int frames) {
+  const Script script = scriptOf(sequence);
+  if (frames == 0) frames = script.frames;
+  if (frames < 2 || frames > 100000)
+    throw InputError("--frames " + std::to_string(frames) + ": expected 2..100000 (0: the sequence's own length)");
+  AuTimeline timeline;
+  timeline.sequence = sequence;
+  timeline.frames = frames;
+  // Frame i of the asked length sits at i·scale on the script's clock, so the shape
+  // stretches or shrinks with the length and its last frame is the script's last.
+  const double scale = frames > 1 ? (script.frames - 1.0) / (frames - 1.0) : 1.0;
+  for (const auto& [name, pulses] : script.aus) {
+    std::vector<float>& curve = timeline.curves[name];
+    curve.resize(frames);
+    for (int i = 0; i < frames; ++i) {
+      double v = 0.0;
+      for (const Pulse& p : pulses) v = std::max(v, pulseAt(p, i * scale));
+      curve[i] = static_cast<float>(std::clamp(v, 0.0, 1.0));
+    }
+  }
+  return timeline;
+}
+
+}  // namespace facsimile::synth

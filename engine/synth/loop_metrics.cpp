@@ -1,0 +1,103 @@
+#include "synth/loop_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+
+namespace facsimile::synth {
+
+double pearson(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw Error("pearson: series of different lengths");
+  const double n = static_cast<double>(a.size());
+  if (a.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double ma = 0, mb = 0;
+  for (size_t i = 0; i < a.size(); ++i) ma += a[i] / n, mb += b[i] / n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  if (saa <= 1e-12 || sbb <= 1e-12) return std::numeric_limits<double>::quiet_NaN();
+  return sab / std::sqrt(saa * sbb);
+}
+
+double meanAbsError(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) throw Error("meanAbsError: series of different lengths");
+  if (a.empty()) return 0.0;
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - b[i]);
+  return sum / static_cast<double>(a.size());
+}
+
+std::vector<std::string> coupledAus(const std::string& au) {
+  // engine/motion/action_units.cpp: AU25/26/27 are stages of the mouth's opening,
+  // AU43/45 one closure split by its duration.
+  if (au == "AU25") return {"AU26", "AU27"};
+  if (au == "AU26") return {"AU25", "AU27"};
+  if (au == "AU27") return {"AU25", "AU26"};
+  if (au == "AU43") return {"AU45"};
+  if (au == "AU45") return {"AU43"};
+  return {};
+}
+
+bool SequenceScore::correlationMet() const {
+  return std::all_of(driven.begin(), driven.end(), [](const DrivenScore& s) { return s.met(); });
+}
+
+SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, const std::vector<bool>& use) {
+  size_t frames = 0;
+  for (const auto& [name, curve] : recovered) frames = std::max(frames, curve.size());
+  for (const auto& [name, curve] : recovered)
+    if (curve.size() != frames) throw Error("scoreSequence: recovered " + name + " has another length");
+  for (const auto& [name, curve] : truth)
+    if (curve.size() != frames) throw Error("scoreSequence: truth " + name + " has " + std::to_string(curve.size()) +
+                                            " frames, the recovered curves " + std::to_string(frames));
+  if (!use.empty() && use.size() != frames) throw Error("scoreSequence: frame mask of another length");
+  auto kept = [&](const std::vector<double>& curve) {
+    std::vector<double> out;
+    for (size_t i = 0; i < curve.size(); ++i)
+      if (use.empty() || use[i]) out.push_back(curve[i]);
+    return out;
+  };
+  auto peak = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+
+  SequenceScore score;
+  score.frames = static_cast<int>(kept(std::vector<double>(frames)).size());
+  std::vector<std::string> driven, coupled;
+  for (const auto& [name, curve] : truth) {
+    if (peak(curve) <= 0.0) continue;
+    driven.push_back(name);
+    for (const auto& c : coupledAus(name)) coupled.push_back(c);
+    DrivenScore s;
+    s.au = name;
+    const std::vector<double> t = kept(curve);
+    s.truthPeak = peak(t);
+    const auto found = recovered.find(name);
+    s.read = found != recovered.end();
+    if (s.read) {
+      const std::vector<double> r = kept(found->second);
+      s.correlation = pearson(t, r);
+      s.meanAbsError = meanAbsError(t, r);
+      s.recoveredPeak = peak(r);
+    }
+    score.driven.push_back(s);
+  }
+  auto in = [](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+  };
+  for (const auto& [name, curve] : recovered) {
+    if (in(driven, name)) continue;
+    const double p = peak(kept(curve));
+    if (in(coupled, name)) {
+      if (score.coupledAu.empty() || p > score.coupled) score.coupledAu = name, score.coupled = p;
+    } else if (score.leakAu.empty() || p > score.leak) {
+      score.leakAu = name, score.leak = p;
+    }
+  }
+  return score;
+}
+
+}  // namespace facsimile::synth

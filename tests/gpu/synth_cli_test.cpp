@@ -1,0 +1,152 @@
+// `facsimile synth` as a user meets it, run as a child process (tests/cli/cli_support.h):
+// its refusals before any work (one line, nothing left behind) and what a run leaves —
+// the frame count, 440×330 single-channel 8-bit frames, a truth_aus.csv whose header is
+// aus.csv's (the one writer, app/track_outputs.h) and whose curve is the scripted one,
+// and a regions.json that `track --regions` accepts. Labelled gpu: it renders on lavapipe.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/cli_support.h"
+
+namespace facsimile::cli {
+namespace {
+
+using namespace facsimile::testing::cli;
+namespace fs = std::filesystem;
+
+constexpr const char* kScratchPrefix = "facsimile-synth";
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) {
+    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+    out.push_back(cell);
+  }
+  return out;
+}
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST(CliSynthRefusal, BadArguments) {
+  Scratch scratch(kScratchPrefix);
+  expectRefusal(scratch, {"synth", "--sequence", "anger", "-o", "out"}, kBadInput, {"--sequence 'anger'", "surprise"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile", "--frames", "1", "-o", "out"}, kBadInput, {"--frames 1"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile", "--frames", "-4", "-o", "out"}, kBadInput, {"--frames -4"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile"}, 2, {"--output"});
+  expectRefusal(scratch, {"synth", "-o", "out"}, 2, {"--sequence"});
+}
+
+TEST(CliSynthRefusal, UnwritableFolder) {
+  Scratch scratch(kScratchPrefix);
+  writeBytes(scratch.path("taken"), "a file, not a folder\n");
+  const auto before = scratch.files();
+  const Result r = scratch.run({"synth", "--sequence", "blink", "-o", "taken"});
+  EXPECT_TRUE(failedWith(r, kBadInput, {"-o 'taken'", "not a folder"}, true)) << r;
+  const Result below = scratch.run({"synth", "--sequence", "blink", "-o", "taken/out"});
+  EXPECT_TRUE(failedWith(below, kBadInput, {"-o 'taken/out'", "not a folder"}, true)) << below;
+  EXPECT_EQ(scratch.files(), before);
+}
+
+TEST(CliSynth, WritesFramesTruthAndRegions) {
+  Scratch scratch(kScratchPrefix);
+  constexpr int kFrames = 12;
+  const Result r = scratch.run({"synth", "--sequence", "blink", "--frames", std::to_string(kFrames), "-o", "out"});
+  ASSERT_TRUE(succeeded(r)) << r;
+  const fs::path out = scratch.path("out");
+
+  // Frames 0001..0012, 440×330, one 8-bit channel, not blank.
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(out / "frames")) {
+    (void)entry;
+    ++count;
+  }
+  EXPECT_EQ(count, kFrames);
+  for (int k : {1, kFrames}) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%04d.png", k);
+    const cv::Mat frame = cv::imread((out / "frames" / name).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(frame.empty()) << name;
+    EXPECT_EQ(frame.cols, 440);
+    EXPECT_EQ(frame.rows, 330);
+    EXPECT_EQ(frame.type(), CV_8UC1) << name << ": expected a grey 8-bit frame";
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(frame, &lo, &hi);
+    EXPECT_GT(hi - lo, 100) << name << ": the face should be there, with contrast";
+  }
+  EXPECT_FALSE(fs::exists(out / "frames" / "0013.png"));
+
+  // truth_aus.csv: aus.csv's header exactly, one row a frame, AU45 rising to 5
+  // (the scripted blink, ×5) and every other AU at 0.
+  const auto truth = lines(readAll(out / "truth_aus.csv"));
+  ASSERT_EQ(truth.size(), kFrames + 1u);
+  std::string expectedHeader = "frame, face_id, timestamp, confidence, success";
+  for (const char* suffix : {"_r", "_c"})
+    for (const char* au : {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18", "AU20", "AU24", "AU25", "AU26",
+                           "AU27", "AU43", "AU45"})
+      expectedHeader += std::string(", ") + au + suffix;
+  EXPECT_EQ(truth[0], expectedHeader);
+  const auto header = cells(truth[0]);
+  const int au45 = column(header, "AU45_r"), au01 = column(header, "AU01_r");
+  double peak = 0;
+  for (size_t i = 1; i < truth.size(); ++i) {
+    const auto row = cells(truth[i]);
+    ASSERT_EQ(row.size(), header.size()) << "row " << i;
+    EXPECT_EQ(std::stoi(row[0]), static_cast<int>(i));
+    EXPECT_EQ(row[4], "1");
+    peak = std::max(peak, std::stod(row[au45]));
+    EXPECT_EQ(std::stod(row[au01]), 0.0);
+  }
+  EXPECT_NEAR(peak, 5.0, 1e-3);
+  EXPECT_EQ(std::stod(cells(truth[1])[au45]), 0.0) << "the sequence starts neutral";
+
+  // regions.json: the six regions, the subject's left eye on the image's right, and
+  // track accepts it on these frames.
+  const auto regions = nlohmann::json::parse(readAll(out / "regions.json"));
+  for (const char* name : {"face", "eye_left", "eye_right", "brow_left", "brow_right", "mouth"})
+    EXPECT_TRUE(regions.contains(name)) << name;
+  EXPECT_GT(regions["eye_left"][0][0].get<double>(), regions["eye_right"][0][0].get<double>());
+  EXPECT_LT(regions["brow_left"][0][1].get<double>(), regions["eye_left"][0][1].get<double>());
+  EXPECT_GT(regions["mouth"][0][1].get<double>(), regions["eye_left"][2][1].get<double>());
+  const Result tracked = scratch.run({"track", "out/frames", "-o", "tracked", "--regions", "out/regions.json",
+                                      "--neutral-frames", "5"});
+  ASSERT_TRUE(succeeded(tracked)) << tracked;
+  EXPECT_EQ(lines(readAll(scratch.path("tracked") / "aus.csv"))[0], truth[0])
+      << "truth_aus.csv and track's aus.csv must share one layout";
+}
+
+// Written again, shorter, into the same folder: no frame of the longer run is left
+// for `track frames/` to read.
+TEST(CliSynth, RewritingAFolderLeavesNoStaleFrames) {
+  Scratch scratch(kScratchPrefix);
+  ASSERT_TRUE(succeeded(scratch.run({"synth", "--sequence", "smile", "--frames", "6", "-o", "out"})));
+  ASSERT_TRUE(succeeded(scratch.run({"synth", "--sequence", "smile", "--frames", "3", "-o", "out"})));
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(scratch.path("out") / "frames")) (void)entry, ++count;
+  EXPECT_EQ(count, 3);
+  EXPECT_EQ(lines(readAll(scratch.path("out") / "truth_aus.csv")).size(), 4u);
+}
+
+}  // namespace
+}  // namespace facsimile::cli
