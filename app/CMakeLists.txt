@@ -11,6 +11,7 @@ add_executable(facsimile
   bench_face.cpp
   cmd_track.cpp
   track_outputs.cpp
+  au_plot.cpp
   face_source.cpp
   cmd_face.cpp
   face_figures.cpp

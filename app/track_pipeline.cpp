@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "app/au_plot.h"
 #include "app/track_outputs.h"
 #include "core/error.h"
 #include "flow/metrics.h"
@@ -61,6 +63,12 @@ TrackSummary trackSequence(const TrackSettings& c) {
   FlowRunner flow(c.backend, params);
   const double fps = c.fps > 0.0 ? c.fps : source.fps();
   TrackOutputs outputs(c.output, fps, colour.size());
+  // aus.png from aus.csv as written: the plot shows exactly what the file holds.
+  auto plotAus = [&] {
+    const std::filesystem::path folder(c.output);
+    writeAuPlot((folder / "aus.png").string(), readAusCsv((folder / "aus.csv").string()), fps,
+                "AU intensities of " + c.input);
+  };
   motion::ActionUnitOptions auOptions;
   auOptions.neutralFrames = c.neutralFrames;
   auOptions.fps = fps;
@@ -152,10 +160,16 @@ TrackSummary trackSequence(const TrackSettings& c) {
     }
   } catch (const std::exception& e) {
     outputs.finish();
+    try {
+      plotAus();  // the frames before the failure, like every other file
+    } catch (const std::exception&) {
+      // The failure that stopped the run is the one to report.
+    }
     throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
                      "); the files in '" + c.output + "' hold frames 1-" + std::to_string(frame - 1));
   }
   outputs.finish();
+  plotAus();
   TrackSummary summary;
   summary.frames = frame;
   summary.withFace = withFace;

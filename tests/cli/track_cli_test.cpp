@@ -28,6 +28,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -320,13 +321,17 @@ std::set<std::string> outputNames(const fs::path& folder) {
 
 void expectOutputFiles(const fs::path& folder) {
   std::set<std::string> names = outputNames(folder);
-  const std::set<std::string> csvs{"actions.csv", "aus.csv", "params.csv", "regions.json"};
+  const std::set<std::string> csvs{"actions.csv", "aus.csv", "aus.png", "params.csv", "regions.json"};
   for (const auto& name : csvs) EXPECT_TRUE(names.count(name)) << name << " is missing from " << folder;
+  // aus.png: the curves drawn, a picture of the plot's size.
+  const cv::Mat plot = cv::imread((folder / "aus.png").string());
+  EXPECT_EQ(plot.cols, 1200) << folder;
+  EXPECT_EQ(plot.rows, 480) << folder;
   std::set<std::string> videos;
   for (const auto& name : names)
     if (!csvs.count(name)) videos.insert(name);
   EXPECT_TRUE(videos == std::set<std::string>{"overlay.mp4"} || videos == std::set<std::string>{"overlay.avi"})
-      << "besides the CSVs and regions.json, expected exactly one overlay video; found " << videos.size()
+      << "besides the CSVs, aus.png and regions.json, expected exactly one overlay video; found " << videos.size()
       << " other entries";
   checkVideo(folder);
 }
