@@ -35,7 +35,7 @@ void run(const TrackCommand& c) {
   settings.neutralFrames = c.neutralFrames;
   settings.maxFrames = c.maxFrames;
   const TrackSummary s = trackSequence(settings);
-  std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote params.csv, actions.csv, aus.csv, "
+  std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote params.csv, actions.csv, aus.csv, aus.png, "
               "regions.json, %s in '%s'\n",
               s.frames, s.withFace, s.tracks, s.fps(), std::filesystem::path(s.videoPath).filename().c_str(),
               c.output.c_str());
