@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "core/image_rgba.h"
 #include "io/color_image.h"
 
 namespace facsimile::app {
@@ -80,14 +79,7 @@ void writeAuPlot(const std::string& path, const AusTable& table, double fps, con
   }
   if (legend == 0) text(image, "no AU above 0.5", {plot.x + plot.width + 16, plot.y + 12}, 0.45, cv::Scalar(60, 60, 60));
 
-  ImageRGBA out(kWidth, kHeight);
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) {
-      const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
-      uint8_t* p = out.at(x, y);
-      p[0] = bgr[2], p[1] = bgr[1], p[2] = bgr[0], p[3] = 255;
-    }
-  io::saveColor(path, out);
+  io::saveColor(path, io::fromMat(image));
 }
 
 }  // namespace facsimile::app

@@ -25,18 +25,6 @@ namespace facsimile::app {
 
 namespace {
 
-// ImageRGBA and cv::Mat (RGBA order kept: OpenCV only draws into it here).
-cv::Mat toMat(const ImageRGBA& image) {
-  cv::Mat mat(image.height, image.width, CV_8UC4);
-  std::copy(image.data.begin(), image.data.end(), mat.data);
-  return mat;
-}
-ImageRGBA fromMat(const cv::Mat& mat) {
-  ImageRGBA image(mat.cols, mat.rows);
-  std::copy(mat.data, mat.data + image.data.size(), image.data.begin());
-  return image;
-}
-
 // Where a face-unit point lands in the picture (Vulkan clip space: y down).
 cv::Point2f project(const render::View& view, const glm::vec3& p) {
   const float aspect = static_cast<float>(view.width) / static_cast<float>(view.height);
@@ -58,8 +46,8 @@ ImageRGBA fittingPoints(render::Renderer& renderer, const face::FaceMesh& mesh) 
   view.mode = render::RenderMode::Textured;
   view.width = view.height = 1400;
   view.camera = render::Camera::framing(mesh.positions, 1.0f);
-  cv::Mat mat = toMat(renderer.render(mesh.positions, view));
-  const cv::Scalar ink(20, 20, 120, 255), dot(255, 230, 0, 255), line(255, 255, 255, 200);
+  cv::Mat mat = io::toBgra(renderer.render(mesh.positions, view));
+  const cv::Scalar ink(120, 20, 20, 255), dot(0, 230, 255, 255), line(255, 255, 255, 200);  // BGRA
   float left = 1e9f, right = -1e9f;
   for (const glm::vec3& p : mesh.positions) {
     const cv::Point2f at = project(view, p);
@@ -105,7 +93,7 @@ ImageRGBA fittingPoints(render::Renderer& renderer, const face::FaceMesh& mesh) 
   label(mat, "the generic face: " + std::to_string(mesh.vertexCount()) + " vertices, " +
                  std::to_string(mesh.triangleCount()) + " triangles, 39 fitting points",
         cv::Point(24, 40), 0.9, ink);
-  return fromMat(mat);
+  return io::fromMat(mat);
 }
 
 // Rows: wire, flat, textured; columns: neutral, then the six expressions.
@@ -125,11 +113,11 @@ ImageRGBA expressionSheet(render::Renderer& renderer, const face::FaceMesh& mesh
     label(sheet, columns[c], cv::Point(static_cast<int>(c) * kCell + 12, 26), 0.8, cv::Scalar(20, 20, 20, 255));
     for (int r = 0; r < 3; ++r) {
       view.mode = modes[r];
-      const cv::Mat cell = toMat(renderer.render(positions, view));
+      const cv::Mat cell = io::toBgra(renderer.render(positions, view));
       cell.copyTo(sheet(cv::Rect(static_cast<int>(c) * kCell, kHeader + r * kCell, kCell, kCell)));
     }
   }
-  return fromMat(sheet);
+  return io::fromMat(sheet);
 }
 
 }  // namespace

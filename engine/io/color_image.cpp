@@ -18,7 +18,22 @@ namespace facsimile::io {
 
 namespace {
 
-// 8-bit RGBA from any decoded Mat: 16-bit scaled by 1/257, float taken as 0..1.
+std::vector<uchar> encode(const std::string& extension, const ImageRGBA& image, const std::string& what) {
+  if (image.empty() || image.data.size() != image.pixels() * 4)
+    throw Error(what + ": the image is empty or its size does not match its pixels");
+  std::vector<uchar> bytes;
+  bool encoded = false;
+  try {
+    encoded = cv::imencode(extension, toBgra(image), bytes);
+  } catch (const cv::Exception& e) {
+    throw InputError(what + ": cannot encode an image with this extension (" + trimmedMessage(e.msg) + ")");
+  }
+  if (!encoded) throw InputError(what + ": OpenCV could not encode the image");
+  return bytes;
+}
+
+}  // namespace
+
 ImageRGBA fromMat(const cv::Mat& decoded) {
   cv::Mat eight;
   if (decoded.depth() == CV_8U) eight = decoded;
@@ -37,7 +52,6 @@ ImageRGBA fromMat(const cv::Mat& decoded) {
   return image;
 }
 
-// The image as a BGRA Mat (OpenCV's channel order), sharing no memory.
 cv::Mat toBgra(const ImageRGBA& image) {
   const cv::Mat rgba(image.height, image.width, CV_8UC4, const_cast<uint8_t*>(image.data.data()));
   cv::Mat bgra;
@@ -45,21 +59,6 @@ cv::Mat toBgra(const ImageRGBA& image) {
   return bgra;
 }
 
-std::vector<uchar> encode(const std::string& extension, const ImageRGBA& image, const std::string& what) {
-  if (image.empty() || image.data.size() != image.pixels() * 4)
-    throw Error(what + ": the image is empty or its size does not match its pixels");
-  std::vector<uchar> bytes;
-  bool encoded = false;
-  try {
-    encoded = cv::imencode(extension, toBgra(image), bytes);
-  } catch (const cv::Exception& e) {
-    throw InputError(what + ": cannot encode an image with this extension (" + trimmedMessage(e.msg) + ")");
-  }
-  if (!encoded) throw InputError(what + ": OpenCV could not encode the image");
-  return bytes;
-}
-
-}  // namespace
 
 ImageRGBA loadColor(const std::string& path) {
   const cv::Mat mat = readImage(path, cv::IMREAD_UNCHANGED);

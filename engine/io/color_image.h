@@ -2,6 +2,7 @@
 // the textures the face carries, rendered frames. Errors name the file and the fault.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 
 #include "core/image_rgba.h"
@@ -16,6 +17,12 @@ ImageRGBA loadColor(const std::string& path);
 // Writes `image` in the format its extension names (.png keeps the alpha), through
 // the atomic writer: a failed write leaves no file and whatever was there untouched.
 void saveColor(const std::string& path, const ImageRGBA& image);
+
+// 8-bit RGBA from any Mat OpenCV decodes or draws (1, 3 or 4 channels in its BGR(A)
+// order; 16-bit scaled by 1/257, float taken as 0..1). InputError for other counts.
+ImageRGBA fromMat(const cv::Mat& mat);
+// The image as a BGRA Mat (OpenCV's channel order), sharing no memory.
+cv::Mat toBgra(const ImageRGBA& image);
 
 // The encoded bytes of `image` as a PNG (what glTF embeds); Error if OpenCV cannot.
 std::string encodePng(const ImageRGBA& image);
