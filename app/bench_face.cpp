@@ -47,13 +47,10 @@ void run(const FaceBench& c) {
   std::printf("deform, %zu vertices (target <= 0.1 ms)        ms\n", mesh.vertexCount());
   for (const auto& [label, aus] : cases) {
     face::deform(mesh, basis, aus, positions);
-    std::vector<double> ms;
-    for (int i = 0; i < c.repeat; ++i)
-      ms.push_back(elapsedMs([&] {
-                     for (int k = 0; k < kBatch; ++k) face::deform(mesh, basis, aus, positions);
-                   }) /
-                   kBatch);
-    std::printf("  %-40s %8.4f\n", label.c_str(), median(std::move(ms)));
+    const double ms = medianMs(c.repeat, [&] {
+      for (int k = 0; k < kBatch; ++k) face::deform(mesh, basis, aus, positions);
+    });
+    std::printf("  %-40s %8.4f\n", label.c_str(), ms / kBatch);
   }
 
   // A frame drawn and read back, the resources reused as a video loop reuses them.
@@ -72,9 +69,8 @@ void run(const FaceBench& c) {
   for (render::RenderMode mode : {render::RenderMode::Wire, render::RenderMode::Flat, render::RenderMode::Textured}) {
     view.mode = mode;
     renderer.render(positions, view, frame);  // first use: pipelines, the target
-    std::vector<double> ms;
-    for (int i = 0; i < c.repeat; ++i) ms.push_back(elapsedMs([&] { renderer.render(positions, view, frame); }));
-    std::printf("  %-40s %8.3f\n", std::string(render::renderModeName(mode)).c_str(), median(std::move(ms)));
+    const double ms = medianMs(c.repeat, [&] { renderer.render(positions, view, frame); });
+    std::printf("  %-40s %8.3f\n", std::string(render::renderModeName(mode)).c_str(), ms);
   }
 }
 

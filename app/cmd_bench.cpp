@@ -32,13 +32,6 @@ struct BenchCommand {
   bool cpu = true;
 };
 
-template <typename F>
-double medianMs(int repeat, F&& f) {
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) ms.push_back(elapsedMs(f));
-  return median(std::move(ms));
-}
-
 // Per-stage medians over `repeat` runs of `run`, which reports its StageTimes.
 template <typename F>
 flow::StageTimes medianStages(int repeat, F&& run) {

@@ -21,4 +21,12 @@ inline double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+// The median of `repeat` timings of `f`, ms.
+template <typename F>
+double medianMs(int repeat, F&& f) {
+  std::vector<double> ms;
+  for (int i = 0; i < repeat; ++i) ms.push_back(elapsedMs(f));
+  return median(std::move(ms));
+}
+
 }  // namespace facsimile::app
