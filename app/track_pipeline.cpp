@@ -115,6 +115,7 @@ TrackSummary trackSequence(const TrackSettings& c) {
           else flow.compute(track->first, current, fromFirst);
           track->anchoredOnPrevious = false;
           track->tracker.step(step.flow, &step.covariance, fromFirst.flow, &fromFirst.covariance);
+          track->tracker.checkAnchor(track->first, current, fromFirst.flow);
           if (track->tracker.anchorStale()) {
             track->tracker.reanchor();
             ++reanchors;

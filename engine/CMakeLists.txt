@@ -45,6 +45,7 @@ add_library(facsimile_motion STATIC
   motion/face_regions.cpp
   motion/regions_json.cpp
   motion/region_tracker.cpp
+  motion/anchor_match.cpp
   motion/anthropometric.cpp
   motion/action_units.cpp
   motion/face_detector.cpp

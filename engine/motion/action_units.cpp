@@ -133,7 +133,13 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   }
   if (lefts > 0 && rights > 0 && right > left)
     m.mouthWidth = (nowRight / rights - nowLeft / lefts) / (right - left) - 1.0;
-  if (bottom > top) m.mouthHeight = (nowBottom - nowTop) / (bottom - top) - 1.0;
+  // The opening: the lower lip's middle against the upper one's, as SY (DESIGN §4)
+  // is L2 against L1. Not the outline's bounding height: a smile's rising corners
+  // bend the outline and lift its top (closed loop of issue 5: AU25 1.4 in a smile).
+  if (uppers > 0 && lowers > 0 && bottom > top)
+    m.mouthHeight = (lowerRise / lowers - upperRise / uppers) / (bottom - top);
+  else if (bottom > top)
+    m.mouthHeight = (nowBottom - nowTop) / (bottom - top) - 1.0;
   return m;
 }
 
@@ -178,8 +184,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
   // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
-  // issue 5: surprise read AU18 1.3 from its jaw drop alone).
-  const double au25 = scale05(height, 0.10);
+  // issue 5: surprise read AU18 1.3 from its jaw drop alone) and as far as the jaw
+  // has not dropped: at an opening mouth's corners the lips' edges slope, and their
+  // downward motion reads partly as outward (the aperture problem) — the demo's
+  // surprise widened its tracked mouth by 10%, AU20 2.1, with the corners still.
+  const double au25 = scale05(height, 0.10), au26 = scale05(height - 0.10, 0.30);
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
@@ -188,10 +197,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au12,                                      // AU12 lip corner puller
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
-      scale05(width, 0.25) * (1.0 - au12 / 5.0), // AU20 lip stretcher: wider, corners level
+      scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - au26 / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
       scale05(-height, 0.20),                    // AU24 lip pressor
       au25,                                      // AU25 lips part
-      scale05(height - 0.10, 0.30),              // AU26 jaw drop
+      au26,                                      // AU26 jaw drop
       scale05(height - 0.40, 0.40),              // AU27 mouth stretch
       blink ? 0.0 : closure,                     // AU43 eyes closed
       blink ? closure : 0.0,                     // AU45 blink

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "motion/affine_map.h"
+#include "motion/anchor_match.h"
 
 namespace facsimile::motion {
 
@@ -85,6 +86,7 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
                          const ImageF* fromFirstCovariance) {
   checkSize(flow);
   checkSize(fromFirst);
+  mismatch_ = std::numeric_limits<double>::quiet_NaN();  // this step's is checkAnchor()'s to give
   velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
   const RegionFits previous = accumulated_;
   accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, accumulated_, options_);
@@ -137,7 +139,16 @@ bool RegionTracker::anchorStale() const {
     if (id != RegionId::Face && drifted(id)) return true;
   const FitResult& face = accumulated_[RegionId::Face];
   if (!face.ok) return true;  // no usable flow from the anchor
-  return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || face.rmse > kReanchorRmse;
+  return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || mismatch_ > kStaleMismatch;
+}
+
+void RegionTracker::checkAnchor(const ImageF& anchorFrame, const ImageF& current, const ImageF& fromFirst) {
+  checkSize(fromFirst);
+  if (anchorFrame.width != width_ || anchorFrame.height != height_ || current.width != width_ ||
+      current.height != height_)
+    throw Error("RegionTracker: anchor check frames are not " + std::to_string(width_) + "x" +
+                std::to_string(height_));
+  mismatch_ = motion::anchorMismatch(anchorFrame, current, fromFirst, anchor_[RegionId::Face]);
 }
 
 void RegionTracker::reanchor() {
@@ -148,6 +159,7 @@ void RegionTracker::reanchor() {
   anchor_ = current_;
   accumulated_ = {};
   freshAnchor_ = true;
+  mismatch_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace facsimile::motion

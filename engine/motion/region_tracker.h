@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 
 #include "core/image.h"
 #include "motion/face_regions.h"
@@ -62,22 +63,35 @@ class RegionTracker {
   [[nodiscard]] const FaceRegions& regions() const { return current_; }  // in frame frames()
   // The regions in the anchor frame: the first one, or the last re-anchoring's.
   [[nodiscard]] const FaceRegions& anchor() const { return anchor_; }
+  // The anchored step's photometric check (motion/anchor_match.h): how well the flow
+  // from the anchor frame carries the anchor's face onto `current`. Call after an
+  // anchored step(); anchorStale() reads it. Without it, only the flow's own
+  // criteria below apply.
+  void checkAnchor(const ImageF& anchorFrame, const ImageF& current, const ImageF& fromFirst);
+  [[nodiscard]] double anchorMismatch() const { return mismatch_; }  // NaN: not checked
   // Whether the anchor has stopped serving: the face has moved more than
-  // kReanchorDistance px since it, or its model no longer explains the flow from it
-  // (RMS residual above kReanchorRmse px) — a head turning away, large motion the
-  // flow's pyramid cannot follow. Then the caller re-anchors on the current frame
-  // (and gives flow from that frame from then on); drift restarts from there. Never
-  // while an eye is less than kOpenEye of its first height open: a closed eye as
-  // the anchor would stay closed (its strip of pixels hardly sees the lids reopen).
-  // Also when a feature has drifted: it lies, somewhere along its outline, more
-  // than kFeatureDrift face heights from where the head's motion alone (the face
-  // corners' affine map) would have taken its first outline. reanchor() then puts
-  // such a feature back there — an expression's deformation is smaller than that.
+  // kReanchorDistance px since it, its model found no usable flow, or the flow from
+  // it no longer carries the anchor's face onto this frame (median grey-level
+  // mismatch above kStaleMismatch: a head turning away, motion the flow's pyramid
+  // cannot follow). Not the face model's residual: the skin around a feature moves
+  // with the expression, which the planar model cannot explain, and the residual of
+  // a surprise's peak (2.9 px on the demo) is larger than that of a failing flow.
+  // Then the caller re-anchors on the current frame (and gives flow from that frame
+  // from then on); drift restarts from there. Never while an eye is less than
+  // kOpenEye of its first height open: a closed eye as the anchor would stay closed
+  // (its strip of pixels hardly sees the lids reopen). Also when a feature has
+  // drifted: it lies, somewhere along its outline, more than kFeatureDrift face
+  // heights from where the head's motion alone (the face corners' affine map) would
+  // have taken its first outline. reanchor() then puts such a feature back there —
+  // an expression's deformation is smaller than that.
   [[nodiscard]] bool anchorStale() const;
   void reanchor();
   static constexpr double kFeatureDrift = 0.12;
   static constexpr double kReanchorDistance = 12.0;
-  static constexpr double kReanchorRmse = 1.5;
+  // Grey levels (0-255). The demo's synthetic faces peak at 0.7 (shading follows
+  // the deformed normals); Megamind.avi's faces sit at 1.5-3 with the flow right
+  // and reach 7-18 where it fails.
+  static constexpr double kStaleMismatch = 4.0;
   static constexpr double kOpenEye = 0.6;
   // The last step's frame-to-frame fits (velocities).
   [[nodiscard]] const RegionFits& velocities() const { return velocities_; }
@@ -98,6 +112,7 @@ class RegionTracker {
   RegionFits velocities_, accumulated_;
   int frames_ = 0;
   bool freshAnchor_ = true;  // no anchored step since the (re-)anchoring
+  double mismatch_ = std::numeric_limits<double>::quiet_NaN();  // of the last anchored step's checkAnchor()
 };
 
 }  // namespace facsimile::motion

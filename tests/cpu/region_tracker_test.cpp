@@ -4,11 +4,13 @@
 // regions file's errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "core/error.h"
+#include "motion/anchor_match.h"
 #include "motion/region_tracker.h"
 #include "motion/regions_json.h"
 #include "support/region_sequence.h"
@@ -88,6 +90,41 @@ TEST(RegionTracker, ReanchoringPutsADriftedFeatureBack) {
   EXPECT_LT(worstCornerError(tracker.regions(), start), 1e-6);  // the head did not move
   EXPECT_LT(worstCornerError(tracker.anchor(), start), 1e-6);
   EXPECT_FALSE(tracker.anchorStale());
+}
+
+// The photometric staleness check: the exact flow of an expression (features moving
+// on their own over 60 frames, skin following) carries the anchor onto every frame,
+// so the anchor never goes stale, however far the features move; the same frames
+// with the flow of nothing (a flow that lost the motion) leave a large mismatch
+// once the expression is under way, and mark the anchor stale.
+TEST(RegionTracker, AnchorGoesStaleWhenItsFlowNoLongerMatchesNotWithExpression) {
+  const ImageF face = facsimile::testing::megamindFace(30);
+  const auto script = facsimile::testing::expressionScript(60);
+  const auto seq = facsimile::testing::makeRegionSequence(face, facsimile::testing::megamindRegions(), script, 6.0);
+  RegionTracker tracker(seq.truth[0], face.width, face.height);
+  double worstFollowing = 0.0;
+  for (size_t t = 0; t < script.size(); ++t) {
+    tracker.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr);
+    EXPECT_TRUE(std::isnan(tracker.anchorMismatch()));  // not checked yet this step
+    tracker.checkAnchor(seq.frames[0], seq.frames[t + 1], seq.fromFirst[t]);
+    worstFollowing = std::max(worstFollowing, tracker.anchorMismatch());
+    EXPECT_FALSE(tracker.anchorStale()) << "frame " << t + 1;
+  }
+  const ImageF still(face.width, face.height, 2);  // zero flow
+  const double lost = anchorMismatch(seq.frames[0], seq.frames.back(), still, seq.truth[0][RegionId::Face]);
+  std::printf("anchor mismatch, grey levels: exact flow worst %.3f, zero flow at the end %.3f (stale above %.1f)\n",
+              worstFollowing, lost, RegionTracker::kStaleMismatch);
+  EXPECT_LT(worstFollowing, 1.0);  // measured 0.50: the frames are resampled, the flow exact
+  EXPECT_GT(lost, 2.0 * RegionTracker::kStaleMismatch);
+
+  RegionTracker blind(seq.truth[0], face.width, face.height);
+  blind.step(still, nullptr, still, nullptr);
+  blind.checkAnchor(seq.frames[0], seq.frames.back(), still);
+  EXPECT_TRUE(blind.anchorStale());
+  blind.reanchor();
+  EXPECT_TRUE(std::isnan(blind.anchorMismatch()));
+  EXPECT_FALSE(blind.anchorStale());
+  EXPECT_THROW(blind.checkAnchor(ImageF(10, 10, 1), seq.frames.back(), still), Error);
 }
 
 TEST(RegionTracker, RefusesBadInitialRegions) {
