@@ -1,12 +1,14 @@
 // facsimile bench flow [--size WxH] [--repeat N] [A B]: ms per stage per backend for
 // both presets, beside OpenCV's DIS (medium) and Farnebäck timed in the same run,
-// with the ratios. Speed targets live here, never in unit tests.
+// with the ratios, and the flows of one tracked frame (pairs, slots, a region).
+// Speed targets live here, never in unit tests.
 #include <algorithm>
 #include <cstdio>
 #include <utility>
 #include <vector>
 
 #include "app/bench_face.h"
+#include "app/bench_track.h"
 #include "app/commands.h"
 #include "app/flow_options.h"
 #include "app/timing.h"
@@ -14,6 +16,7 @@
 #include "flow/cpu.h"
 #include "flow/gpu.h"
 #include "flow/peers.h"
+#include "flow/roi.h"
 #include "flow/synthetic.h"
 #include "io/image_io.h"
 #include "motion/anthropometric.h"
@@ -49,6 +52,61 @@ flow::StageTimes medianStages(int repeat, F&& run) {
   t.propagation = medianOf(&flow::StageTimes::propagation);
   t.transfer = medianOf(&flow::StageTimes::transfer);
   return t;
+}
+
+// A tracked frame's flows with the facsimile preset (app/track_pipeline.cpp):
+// previous → t and anchor → t. As two pair computations (each building both
+// pyramids), with the slot API (TrackFlows: one new pyramid, both flows in one
+// submission) on the whole frame, and on a region of interest the size of the
+// synthetic face (flow/roi.h) with the tracker's margin. Wall ms per frame.
+void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const ImageF& b, int repeat) {
+  const flow::FlowParams params = flow::preset("facsimile");
+  flow::gpu::GpuFlow pairs(context, params);
+  flow::FlowField step, fromAnchor;
+  // Three frames: the anchor a, the previous b, the current a (the flows differ in
+  // their inputs' pyramids, which is all the timing sees).
+  pairs.compute(a, b, step);
+  const double twoPairs = medianMs(repeat, [&] {
+    pairs.compute(b, a, step);
+    pairs.compute(a, a, fromAnchor);
+  });
+  // The synthetic face's box in a 440×330 frame (facsimile synth), scaled.
+  const double sx = a.width / 440.0, sy = a.height / 330.0;
+  const flow::Box face{112 * sx, 74 * sy, 327 * sx, 307 * sy};
+  const int margin = flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance);
+  const flow::Roi roi = flow::roiAround(face, margin, a.width, a.height, params);
+  flow::gpu::GpuFlow slots(context, params);
+  std::vector<flow::StageTimes> stages;
+  auto perFrame = [&](const flow::Roi& region) {
+    slots.load(0, a, region);  // the anchor
+    slots.load(1, b, region);  // the previous frame
+    const flow::FlowRequest requests[] = {{1, 2, &step}, {0, 2, &fromAnchor}};
+    const auto frame = [&] {
+      slots.load(2, a, region);
+      slots.compute(requests);
+    };
+    frame();  // warm-up, and the anchor's and previous frame's pyramids
+    const double ms = medianMs(repeat, frame);
+    stages.push_back(medianStages(repeat, [&] {
+      frame();
+      return slots.lastTimes();
+    }));
+    return ms;
+  };
+  const double whole = perFrame(flow::wholeFrame(a.width, a.height));
+  const double region = perFrame(roi);
+  std::printf("\ntracked frame (facsimile preset: previous -> t and anchor -> t), ms per frame:\n");
+  std::printf("  %-46s %9s %9s %9s %9s\n", "", "bandpass", "correlate", "propagate", "wall ms");
+  std::printf("  %-46s %9s %9s %9s %9.2f\n", "two pair computations", "", "", "", twoPairs);
+  auto row = [&](const std::string& name, const flow::StageTimes& t, double wall) {
+    std::printf("  %-46s %9.2f %9.2f %9.2f %9.2f\n", name.c_str(), t.bandpass, t.correlation, t.propagation, wall);
+  };
+  row("slots: one pyramid + two flows, one submission", stages[0], whole);
+  char name[96];
+  std::snprintf(name, sizeof name, "slots on a %dx%d region (%.2fx fewer pixels)", roi.width, roi.height,
+                static_cast<double>(a.width) * a.height / (static_cast<double>(roi.width) * roi.height));
+  row(name, stages[1], region);
+  std::printf("\n");
 }
 
 void runFlowBench(const BenchCommand& c) {
@@ -109,6 +167,7 @@ void runFlowBench(const BenchCommand& c) {
       row("cpu", cpuTimes, median(walls));
     }
   }
+  runTrackFlowBench(*context, a, b, c.repeat);
   std::printf("%-10s %-8s %54.2f\n", "OpenCV", "DIS-med", disMs);
   std::printf("%-10s %-8s %54.2f\n", "OpenCV", "Farneb.", farnebackMs);
   std::printf("\n/DIS, /Farneb.: wall time as a multiple of the peer's (below 1 is faster).\n");
@@ -175,6 +234,7 @@ void registerBench(CLI::App& app) {
   regionsBench->add_option("--repeat", *regionsRepeat, "runs per measurement (median)")->capture_default_str();
   regionsBench->callback([regionsRepeat] { runRegionsBench(*regionsRepeat); });
   addFaceBench(*bench);
+  addTrackBench(*bench);
 }
 
 }  // namespace facsimile::app

@@ -1,13 +1,18 @@
-// facsimile track INPUT -o DIR [--regions F | --init auto] [--backend] [--preset]
-// [--set]: the regions of paper §4.3-4.5 tracked through a video (or an image
-// pattern, or a folder of images), with their motion, Table 2's actions and the AUs
-// written frame by frame into DIR (app/track_outputs.h).
+// facsimile track INPUT -o DIR [--regions F | --init auto] [--face F | --photo P
+// [--points F]] [--backend] [--preset] [--set]: the regions of paper §4.3-4.5
+// tracked through a video (or an image pattern, or a folder of images), with their
+// motion, Table 2's actions and the AUs written frame by frame into DIR
+// (app/track_outputs.h), and the 3D face driven by them (face.mp4,
+// side_by_side.mp4, animation.glb; app/face_animator.h). A progress bar on stderr
+// while it works (plain lines when stderr is not a terminal), the summary on stdout.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "app/commands.h"
+#include "app/face_source.h"
 #include "app/flow_options.h"
 #include "app/track_pipeline.h"
 #include "core/error.h"
@@ -19,6 +24,7 @@ namespace {
 struct TrackCommand {
   std::string input, output, regions, init;
   FlowOptions flow;
+  FaceSourceOptions face;
   Backend backend = Backend::Gpu;
   int neutralFrames = 10;
   int maxFrames = 0;  // 0: all
@@ -34,11 +40,21 @@ void run(const TrackCommand& c) {
   settings.backend = c.backend;
   settings.neutralFrames = c.neutralFrames;
   settings.maxFrames = c.maxFrames;
+  settings.face = c.face;
+  settings.progress = true;
   const TrackSummary s = trackSequence(settings);
+  auto name = [](const std::string& path) { return std::filesystem::path(path).filename().string(); };
+  std::printf("3D face: %s\n", s.faceDescription.c_str());
   std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote params.csv, actions.csv, aus.csv, aus.png, "
-              "regions.json, %s in '%s'\n",
-              s.frames, s.withFace, s.tracks, s.fps(), std::filesystem::path(s.videoPath).filename().c_str(),
-              c.output.c_str());
+              "regions.json, %s, %s, %s, %s in '%s'\n",
+              s.frames, s.withFace, s.tracks, s.fps(), name(s.videoPath).c_str(), name(s.facePath).c_str(),
+              name(s.sideBySidePath).c_str(), name(s.glbPath).c_str(), c.output.c_str());
+  const StageTimes& t = s.stages;
+  const double n = std::max(1, s.frames);
+  std::printf("per frame (ms): decode %.1f, flow %.1f, fit %.1f, au %.2f, deform %.2f, render %.1f, encode %.1f, "
+              "write %.1f; once: the 3D face's fit %.0f ms\n",
+              t.decode / n, t.flow / n, t.fit / n, t.au / n, t.deform / n, t.render / n, t.encode / n, t.write / n,
+              t.faceFit);
   if (s.withFace == 0)
     throw InputError("input '" + c.input + "': no face found in any of its " + std::to_string(s.frames) +
                      " frames (every row of aus.csv has success 0); give the regions with --regions FILE");
@@ -57,6 +73,7 @@ void registerTrack(CLI::App& app) {
   command->add_option("--neutral-frames", c->neutralFrames, "frames at rest at the start (Table 2's thresholds)")
       ->capture_default_str();
   command->add_option("--frames", c->maxFrames, "track only the first N frames (0: all)")->capture_default_str();
+  addFaceSourceOptions(*command, c->face);
   addFlowOptions(*command, c->flow);
   addBackendOption(*command, c->backend);
   command->callback([c] { run(*c); });

@@ -18,5 +18,6 @@ void registerFace(CLI::App& app);
 void registerRender(CLI::App& app);
 void registerSynth(CLI::App& app);
 void registerDemo(CLI::App& app);
+void registerView(CLI::App& app);
 
 }  // namespace facsimile::app

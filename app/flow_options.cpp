@@ -42,12 +42,84 @@ FlowRunner::FlowRunner(Backend backend, const flow::FlowParams& params) : params
   if (backend == Backend::Gpu) {
     context_ = makeContext();
     gpu_.emplace(*context_, params);
+  } else {
+    cpu_.emplace(params);
   }
 }
 
 void FlowRunner::compute(const ImageF& a, const ImageF& b, flow::FlowField& out) {
   if (gpu_) gpu_->compute(a, b, out);
   else out = flow::cpu::computeFlow(a, b, params_);
+}
+
+void FlowRunner::load(int slot, const ImageF& gray) {
+  if (gpu_) gpu_->load(slot, gray);
+  else cpu_->load(slot, gray);
+}
+
+void FlowRunner::load(int slot, const ImageF& gray, const flow::Roi& roi) {
+  if (gpu_) gpu_->load(slot, gray, roi);
+  else cpu_->load(slot, gray, roi);
+}
+
+void FlowRunner::compute(std::span<const flow::FlowRequest> requests) {
+  if (gpu_) gpu_->compute(requests);
+  else cpu_->compute(requests);
+}
+
+const flow::StageTimes& FlowRunner::lastTimes() const { return gpu_ ? gpu_->lastTimes() : cpu_->lastTimes(); }
+
+int TrackFlows::freeSlot() const {
+  for (int slot = 0; slot < flow::kFlowSlots; ++slot)
+    if (slot != anchor_ && slot != previous_) return slot;
+  return 0;  // unreachable: kFlowSlots > 2
+}
+
+void TrackFlows::load(int slot, const ImageF& frame) {
+  runner_->load(slot, frame, roi_);
+  frames_[slot] = frame;
+}
+
+void TrackFlows::start(const ImageF& frame, const flow::Roi& roi) {
+  const int slot = freeSlot();
+  runner_->load(slot, frame, roi);  // throws before anything changes
+  frames_[slot] = frame;
+  roi_ = roi;
+  anchor_ = previous_ = slot;
+}
+
+void TrackFlows::reanchor(const flow::Roi& roi) {
+  if (previous_ < 0) throw Error("TrackFlows::reanchor before start");
+  anchor_ = previous_;
+  if (!(roi == roi_)) setRoi(roi);
+}
+
+void TrackFlows::setRoi(const flow::Roi& roi) {
+  if (previous_ < 0) throw Error("TrackFlows::setRoi before start");
+  const flow::Roi old = roi_;
+  roi_ = roi;
+  try {
+    load(previous_, frames_[previous_]);
+    if (anchor_ != previous_) load(anchor_, frames_[anchor_]);
+  } catch (...) {
+    roi_ = old;
+    throw;
+  }
+}
+
+void TrackFlows::next(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor) {
+  if (previous_ < 0) throw Error("TrackFlows::next before start");
+  const int slot = freeSlot();
+  load(slot, frame);
+  if (anchor_ == previous_) {
+    const flow::FlowRequest request{previous_, slot, &step};
+    runner_->compute(std::span(&request, 1));
+    fromAnchor = step;
+  } else {
+    const flow::FlowRequest requests[] = {{previous_, slot, &step}, {anchor_, slot, &fromAnchor}};
+    runner_->compute(requests);
+  }
+  previous_ = slot;
 }
 
 void parseSize(const std::string& text, const std::string& what, int& width, int& height) {

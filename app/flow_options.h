@@ -3,10 +3,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
+#include "flow/cpu_flow.h"
 #include "flow/gpu.h"
 #include "flow/params.h"
 #include "gpu/context.h"
@@ -29,16 +32,67 @@ std::string& deviceOption();
 std::unique_ptr<gpu::Context> makeContext();
 
 // Flow by the chosen backend: the GPU's context and buffers are made once and
-// reused for every pair (a video's frames), the CPU reference computes each anew.
+// reused for every pair (a video's frames). Both backends keep frames in slots
+// (flow/types.h): load() once per frame, then compute() every flow between loaded
+// frames in one call, each frame's band-passed pyramid built once.
 class FlowRunner {
  public:
   FlowRunner(Backend backend, const flow::FlowParams& params);
+  // One pair, nothing kept (the slots are left as they are).
   void compute(const ImageF& a, const ImageF& b, flow::FlowField& out);
+
+  // GpuFlow::load / CpuFlow::load: the frame, or its crop `roi`, into a slot.
+  void load(int slot, const ImageF& gray);
+  void load(int slot, const ImageF& gray, const flow::Roi& roi);
+  // GpuFlow::compute(requests) / CpuFlow::compute(requests).
+  void compute(std::span<const flow::FlowRequest> requests);
+  // Stage times of the last compute(requests).
+  [[nodiscard]] const flow::StageTimes& lastTimes() const;
+  [[nodiscard]] const flow::FlowParams& params() const { return params_; }
 
  private:
   flow::FlowParams params_;
   std::unique_ptr<gpu::Context> context_;
   std::optional<flow::gpu::GpuFlow> gpu_;
+  std::optional<flow::cpu::CpuFlow> cpu_;
+};
+
+// The two flows every frame of an anchored track needs (app/track_pipeline.cpp,
+// motion::RegionTracker::step): previous → current, the velocities, and anchor →
+// current, the placement. Each frame is loaded once; the anchor's pyramid stays in
+// its slot until the next anchoring and the current frame's becomes the next one's
+// previous, so a frame costs one band-passed pyramid and two flows, all in one
+// submission. With a region of interest (flow/roi.h) every flow is computed on it
+// and placed into full-frame fields, NaN outside.
+class TrackFlows {
+ public:
+  explicit TrackFlows(FlowRunner& runner) : runner_(&runner) {}
+
+  // Anchors on `frame` (a new track, or re-anchoring on a frame next() has not
+  // seen): it is the anchor and the previous frame of the next next().
+  void start(const ImageF& frame, const flow::Roi& roi);
+  // Re-anchors on the frame last given to next(), with `roi` from now on; that
+  // frame is loaded again only if the region changed.
+  void reanchor(const flow::Roi& roi);
+  // Moves the region without re-anchoring (the face nears the old one's edge): the
+  // anchor and the previous frame are loaded again, cropped to `roi`.
+  void setRoi(const flow::Roi& roi);
+  // The next frame: previous → frame into `step`, anchor → frame into `fromAnchor`
+  // (one flow, copied, when the anchor is the previous frame).
+  void next(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor);
+
+  [[nodiscard]] const flow::Roi& roi() const { return roi_; }
+  [[nodiscard]] bool started() const { return anchor_ >= 0; }
+
+ private:
+  [[nodiscard]] int freeSlot() const;
+  void load(int slot, const ImageF& frame);
+
+  FlowRunner* runner_;
+  flow::Roi roi_;
+  int anchor_ = -1, previous_ = -1;
+  // Each slot's frame, to load it again when the region moves.
+  std::array<ImageF, flow::kFlowSlots> frames_;
 };
 
 // "WxH" → width, height; throws InputError naming `what`.

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   facsimile::app::registerRender(app);
   facsimile::app::registerSynth(app);
   facsimile::app::registerDemo(app);
+  facsimile::app::registerView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
+#include "app/side_by_side.h"
+#include "app/stage_clock.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "motion/regions_json.h"
@@ -89,7 +91,8 @@ AusTable readAusCsv(const std::string& path) {
   return table;
 }
 
-TrackOutputs::TrackOutputs(const std::string& folder, double fps, cv::Size size) : folder_(folder), fps_(fps) {
+TrackOutputs::TrackOutputs(const std::string& folder, double fps, cv::Size size, cv::Size faceSize)
+    : folder_(folder), fps_(fps) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -106,27 +109,42 @@ TrackOutputs::TrackOutputs(const std::string& folder, double fps, cv::Size size)
              "curvature, fit_rmse\n";
   actions_ << "frame, region, horizontal, vertical, divergence, curl, deformation, curvature\n";
   writeAusHeader(aus_);
-  check(params_, "params.csv");
-  check(actions_, "actions.csv");
-  check(aus_, "aus.csv");
+  commitRows();
 
-  videoPath_ = (fs::path(folder) / "overlay.mp4").string();
-  if (!video_.open(videoPath_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size)) {
-    fs::remove(videoPath_, ec);
-    videoPath_ = (fs::path(folder) / "overlay.avi").string();
-    if (!video_.open(videoPath_, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size))
-      throw InputError("'" + videoPath_ + "': OpenCV can write neither an mp4 nor an avi video here");
-  }
+  overlay_.emplace((fs::path(folder) / "overlay").string(), fps, size);
+  face_.emplace((fs::path(folder) / "face").string(), fps, faceSize);
+  sideBySide_.emplace((fs::path(folder) / "side_by_side").string(), fps, sideBySideSize(size, faceSize));
 }
 
-void TrackOutputs::check(std::ofstream& out, const std::string& name) {
-  out.flush();
-  if (!out) throw InputError("'" + (std::filesystem::path(folder_) / name).string() + "': could not be written");
+void TrackOutputs::commitRows() {
+  namespace fs = std::filesystem;
+  const std::array<std::pair<std::ofstream*, const char*>, 3> files{
+      {{&params_, "params.csv"}, {&actions_, "actions.csv"}, {&aus_, "aus.csv"}}};
+  const char* failed = nullptr;
+  std::array<std::streamoff, 3> ends{};
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::ofstream& out = *files[i].first;
+    out.flush();
+    ends[i] = out ? static_cast<std::streamoff>(out.tellp()) : -1;
+    if (ends[i] < 0 && !failed) failed = files[i].second;
+  }
+  if (failed) {
+    // Closed first, so that nothing a stream still buffers lands after the cut;
+    // truncating needs no room on the disk. Later rows go to closed streams, nowhere.
+    std::error_code ec;
+    for (size_t i = 0; i < files.size(); ++i) files[i].first->close();
+    for (size_t i = 0; i < files.size(); ++i)
+      fs::resize_file(fs::path(folder_) / files[i].second, static_cast<std::uintmax_t>(committed_[i]), ec);
+    throw InputError("'" + (fs::path(folder_) / failed).string() + "': could not be written (is the disk full?)");
+  }
+  committed_ = ends;
 }
 
 void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceRegions* regions,
-                         const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions) {
+                         const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions,
+                         const cv::Mat& face) {
   using namespace motion;
+  std::optional<StageClock> clock(std::in_place, writeMs_);
   const bool success = regions && actions;
   if (success && velocities) {
     for (RegionId id : kRegions) {
@@ -161,13 +179,12 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
                 : 0.0;
   static const std::vector<double> none(actionUnitNames().size(), 0.0);
   writeAusRow(aus_, frame, fps_, confidence, success, success ? actions->intensities() : none);
-  check(params_, "params.csv");
-  check(actions_, "actions.csv");
-  check(aus_, "aus.csv");
+  commitRows();
 
   frames_.push_back({{"frame", frame}, {"regions", success ? regionsToJson(*regions) : nlohmann::json()}});
 
-  cv::Mat overlay = colour.clone();
+  cv::Mat& overlay = overlayFrame_;
+  colour.copyTo(overlay);
   for (RegionId id : kRegions) {
     if (!success) break;
     std::vector<cv::Point> points;
@@ -179,15 +196,38 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
     cv::polylines(overlay, points, true, colourOf, 1, cv::LINE_AA);
   }
   cv::putText(overlay, std::to_string(frame), {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
-  video_.write(overlay);
+  composeSideBySide(colour, overlay, face, row_);
+  clock.reset();
+  StageClock encoding(encodeMs_);
+  overlay_->write(overlay);
+  face_->write(face);
+  sideBySide_->write(row_);
 }
 
 void TrackOutputs::finish() {
   if (finished_) return;
   finished_ = true;
-  video_.release();
-  const std::string text = nlohmann::json{{"frames", frames_}}.dump(1) + "\n";
-  io::writeFileAtomically((std::filesystem::path(folder_) / "regions.json").string(), {text.data(), text.size()});
+  std::optional<InputError> first;
+  auto attempt = [&](auto&& step) {
+    try {
+      step();
+    } catch (const InputError& e) {
+      if (!first) first = e;
+    } catch (const std::exception& e) {
+      if (!first) first = InputError(e.what());
+    }
+  };
+  for (std::optional<VideoFile>* video : {&overlay_, &face_, &sideBySide_})
+    attempt([&] {
+      StageClock clock(encodeMs_);
+      (*video)->close();
+    });
+  attempt([&] {
+    StageClock clock(writeMs_);
+    const std::string text = nlohmann::json{{"frames", frames_}}.dump(1) + "\n";
+    io::writeFileAtomically((std::filesystem::path(folder_) / "regions.json").string(), {text.data(), text.size()});
+  });
+  if (first) throw *first;
 }
 
 }  // namespace facsimile::app

@@ -8,19 +8,29 @@
 //   regions.json every region's outline in every frame (written at the end, also
 //                when a run stops on bad input)
 //   overlay.mp4  the input with the regions drawn (overlay.avi where OpenCV has no
-//                mp4 encoder), playable once the run has ended
-// Frames are numbered from 1, as OpenFace numbers them.
+//                mp4 encoder, as for the other videos), playable once the run has ended
+//   face.mp4     the textured 3D face driven by each frame's AUs and head pose
+//                (app/face_animator.h), a square of the frame's height
+//   side_by_side.mp4  input | overlay | 3D face, one row per frame (paper Fig. 12-14)
+// (aus.png and animation.glb are written at the end by the pipeline,
+// app/track_pipeline.h.) Frames are numbered from 1, as OpenFace numbers them.
+//
+// A write that fails stops the run naming the file: a CSV's row is checked as it is
+// flushed (each file then holds complete rows only), a video when it is closed
+// (app/video_file.h: OpenCV's writer reports nothing before).
 #pragma once
 
+#include <array>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <vector>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+#include <optional>
 #include <string>
 
+#include "app/video_file.h"
 #include "motion/action_units.h"
 #include "motion/region_tracker.h"
 
@@ -53,25 +63,39 @@ AusTable readAusCsv(const std::string& path);
 class TrackOutputs {
  public:
   // Creates `folder` if needed and opens every file; InputError naming the file if
-  // one cannot be written.
-  TrackOutputs(const std::string& folder, double fps, cv::Size size);
+  // one cannot be written. `size` is the frames', `faceSize` the 3D face's picture.
+  TrackOutputs(const std::string& folder, double fps, cv::Size size, cv::Size faceSize);
 
   // One frame (1-based). `regions` and `actions` are null where no face is tracked
   // (success 0); `velocities` is null on a track's first frame (no motion yet).
+  // `face` is the 3D face's picture of this frame (8-bit BGR, faceSize).
   void write(int frame, const cv::Mat& colour, const motion::FaceRegions* regions,
-             const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions);
-  // Writes regions.json and closes the video; safe to call more than once.
+             const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions, const cv::Mat& face);
+  // Writes regions.json and closes (and checks) the videos; every step is tried, and
+  // the first failure is thrown after them. Safe to call more than once.
   void finish();
-  [[nodiscard]] const std::string& videoPath() const { return videoPath_; }
+  [[nodiscard]] const std::string& videoPath() const { return overlay_->path(); }
+  [[nodiscard]] const std::string& facePath() const { return face_->path(); }
+  [[nodiscard]] const std::string& sideBySidePath() const { return sideBySide_->path(); }
+  // Wall time so far, milliseconds: in the video encoders, and in everything else
+  // (the CSV rows, drawing, regions.json).
+  [[nodiscard]] double encodeMs() const { return encodeMs_; }
+  [[nodiscard]] double writeMs() const { return writeMs_; }
 
  private:
-  void check(std::ofstream& out, const std::string& name);
+  // Flushes the three CSVs; if one fails, cuts all three back to the end of the
+  // last frame that reached them all (complete rows, the same frames) and throws
+  // InputError naming it. Otherwise their ends become that frame's.
+  void commitRows();
 
-  std::string folder_, videoPath_;
+  std::string folder_;
   double fps_;
   std::ofstream params_, actions_, aus_;
-  cv::VideoWriter video_;
+  std::array<std::streamoff, 3> committed_{};  // params, actions, aus: bytes of whole frames
+  std::optional<VideoFile> overlay_, face_, sideBySide_;
+  cv::Mat overlayFrame_, row_;
   nlohmann::json frames_ = nlohmann::json::array();
+  double encodeMs_ = 0.0, writeMs_ = 0.0;
   bool finished_ = false;
 };
 

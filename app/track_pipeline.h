@@ -4,14 +4,20 @@
 // command line into TrackSettings and calls it; `demo` calls it on each synthetic
 // sequence.
 //
+// Beside them it drives the 3D face (app/face_animator.h): face.mp4,
+// side_by_side.mp4 and, at the end, animation.glb and aus.png.
+//
 // Frames with a tracked face get success 1; a scene cut or a lost face starts a new
 // search (--init auto) or, with given regions, re-anchors where they are. A failure
-// part-way throws InputError and leaves the files complete up to the frame before.
+// part-way throws InputError and leaves the files complete up to the frame before
+// (the videos closed and playable, the CSVs cut back to whole frames, aus.png and
+// animation.glb over those frames).
 #pragma once
 
 #include <algorithm>
 #include <string>
 
+#include "app/face_source.h"
 #include "app/flow_options.h"
 #include "flow/params.h"
 
@@ -26,6 +32,22 @@ struct TrackSettings {
   int neutralFrames = 10;  // Table 2's thresholds and the AU baselines come from these
   int maxFrames = 0;       // 0: all
   double fps = 0.0;        // 0: the input's own (25 for image folders)
+  // The 3D face: the user's (--face / --photo [--points]), or with none of them the
+  // generic face fitted to the first tracked frame.
+  FaceSourceOptions face;
+  bool progress = false;   // a progress bar (or lines) on stderr while it works
+};
+
+// Wall milliseconds spent in each stage of the loop, summed over the run (divide by
+// frames for a per-frame figure). decode: reading frames; flow: both flows a frame;
+// fit: the region tracking (the hierarchy's fits, re-anchoring, cut test, the
+// cascades' search); faceFit: the 3D face's one fit to the first tracked frame; au:
+// Table 2 and the AUs; deform and render: the 3D face (render includes the
+// readback); encode: the three video encoders; write: the CSVs, the overlay's
+// drawing, side_by_side's composition, regions.json, aus.png, animation.glb.
+struct StageTimes {
+  double decode = 0, flow = 0, fit = 0, faceFit = 0, au = 0, deform = 0, render = 0, encode = 0, write = 0;
+  [[nodiscard]] double total() const { return decode + flow + fit + faceFit + au + deform + render + encode + write; }
 };
 
 struct TrackSummary {
@@ -35,6 +57,9 @@ struct TrackSummary {
   int reanchors = 0; // times the tracker's anchor went stale and moved to a later frame
   double seconds = 0.0;
   std::string videoPath;  // the overlay video written
+  std::string facePath, sideBySidePath, glbPath;  // the 3D face's videos and animation
+  std::string faceDescription;  // where the 3D face came from, one line
+  StageTimes stages;            // from the first frame read to the last file closed
   [[nodiscard]] double fps() const { return frames / std::max(seconds, 1e-9); }
 };
 

@@ -31,7 +31,9 @@ add_library(facsimile_flow STATIC
   flow/flow_color.cpp
   flow/metrics.cpp
   flow/synthetic.cpp
-  flow/peers.cpp)
+  flow/peers.cpp
+  flow/roi.cpp
+  flow/cpu_flow.cpp)
 target_include_directories(facsimile_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(facsimile_flow PUBLIC facsimile_gpu)
 target_link_libraries(facsimile_flow PUBLIC facsimile_io)

@@ -12,6 +12,8 @@ packages=(
   libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
   # the 3D face: maths, the viewer's window, glTF export (tinygltf reads PNGs with stb)
   libglm-dev libglfw3-dev libtinygltf-dev libstb-dev
+  # the viewer's controls (Dear ImGui with its GLFW and Vulkan backends)
+  libimgui-dev
   # the window tests run under a virtual X server
   xvfb xauth
   # the Haar cascades of track --init auto

@@ -33,6 +33,10 @@ facsimile_test(flow_stage_parity_test LABEL gpu SOURCES gpu/flow_stage_parity_te
 facsimile_test(flow_parity_test LABEL gpu SOURCES gpu/flow_parity_test.cpp)
 facsimile_test(context_test LABEL gpu SOURCES gpu/context_test.cpp)
 facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
+# The slot API and regions of interest (flow/roi.h, flow/cpu_flow.h, app's TrackFlows).
+facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)
+facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)
+target_link_libraries(flow_slots_test PRIVATE facsimile_app_options)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
 target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
@@ -109,3 +113,26 @@ foreach(t synth_cli_test demo_loop_test)
   target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(${t} facsimile)
 endforeach()
+
+# The viewer (`facsimile view`, app/view/) under xvfb-run: its screenshot's video and
+# face panels, read at the rectangles of the viewer's own layout; the refusals.
+facsimile_test(view_test LABEL gpu SOURCES gpu/view_test.cpp gpu/render_test_support.cpp ../app/view/layout.cpp)
+target_include_directories(view_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(view_test PRIVATE facsimile_render facsimile_synth)
+target_compile_definitions(view_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>"
+  FACSIMILE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
+add_dependencies(view_test facsimile)
+
+# track's 3D face (issue 5): head pose, fitting points, the .glb's rotation channel
+# and the progress lines (cpu, app sources compiled in); face.mp4, side_by_side.mp4,
+# animation.glb and failing writes of `facsimile track` as a child process (gpu).
+facsimile_test(track_face_test LABEL cpu SOURCES cpu/track_face_test.cpp
+  ${PROJECT_SOURCE_DIR}/app/head_pose_from_face.cpp ${PROJECT_SOURCE_DIR}/app/fit_points_from_regions.cpp)
+target_include_directories(track_face_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(track_face_test PRIVATE facsimile_face facsimile_fit facsimile_export)
+facsimile_test(track_progress_test LABEL cpu SOURCES cpu/track_progress_test.cpp ${PROJECT_SOURCE_DIR}/app/progress.cpp)
+target_include_directories(track_progress_test PRIVATE ${PROJECT_SOURCE_DIR})
+facsimile_test(track_face_cli_test LABEL gpu SOURCES cli/track_face_cli_test.cpp cli/cli_support.cpp)
+target_compile_definitions(track_face_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
+target_link_libraries(track_face_cli_test PRIVATE facsimile_face facsimile_export)
+add_dependencies(track_face_cli_test facsimile)

@@ -106,6 +106,18 @@ void validate(const face::FaceMesh& mesh, const ImageRGBA& texture, const std::v
         if (!std::isfinite(w)) fail("animation frame " + std::to_string(f) + " has a weight that is not finite");
     }
   }
+  if (!a.rotationsPerFrame.empty()) {
+    if (a.rotationsPerFrame.size() != a.weightsPerFrame.size())
+      fail(std::to_string(a.rotationsPerFrame.size()) + " head rotations for " + std::to_string(a.weightsPerFrame.size()) +
+           " animation frames");
+    if (!finite(a.pivot)) fail("the head rotation's pivot is not finite");
+    for (size_t f = 0; f < a.rotationsPerFrame.size(); ++f) {
+      const glm::quat& q = a.rotationsPerFrame[f];
+      const float length = glm::length(q);
+      if (!std::isfinite(length) || length < 1e-6f)
+        fail("animation frame " + std::to_string(f) + " has a head rotation that is zero or not finite");
+    }
+  }
 }
 
 tinygltf::Value extras(const face::FaceMesh& mesh, const std::vector<MorphTarget>& targets) {
@@ -148,6 +160,26 @@ void addAnimation(tinygltf::Model& model, const WeightAnimation& a, size_t targe
   channel.target_node = 0;
   channel.target_path = "weights";
   animation.channels.push_back(channel);
+  if (!a.rotationsPerFrame.empty()) {
+    // Unit quaternions in glTF's (x, y, z, w) order, on the same keyframe times.
+    std::vector<float> rotations;
+    rotations.reserve(frames * 4);
+    for (const glm::quat& r : a.rotationsPerFrame) {
+      const glm::quat q = glm::normalize(r);
+      rotations.insert(rotations.end(), {q.x, q.y, q.z, q.w});
+    }
+    tinygltf::AnimationSampler rotationSampler;
+    rotationSampler.input = input;
+    rotationSampler.output = addAccessor(model, addView(model, rotations.data(), rotations.size() * sizeof(float), 0),
+                                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, frames);
+    rotationSampler.interpolation = "LINEAR";
+    animation.samplers.push_back(rotationSampler);
+    tinygltf::AnimationChannel rotation;
+    rotation.sampler = 1;
+    rotation.target_node = 1;  // the head node (encodeGlb)
+    rotation.target_path = "rotation";
+    animation.channels.push_back(rotation);
+  }
   model.animations.push_back(animation);
 }
 
@@ -217,9 +249,26 @@ std::string encodeGlb(const face::FaceMesh& mesh, const ImageRGBA& texture, cons
   tinygltf::Node node;
   node.name = options.name;
   node.mesh = 0;
-  model.nodes.push_back(node);
   tinygltf::Scene scene;
-  scene.nodes.push_back(0);
+  const WeightAnimation& a = options.animation;
+  if (a.rotationsPerFrame.empty()) {
+    model.nodes.push_back(node);
+    scene.nodes.push_back(0);
+  } else {
+    // The mesh's node (0, the weights' target) under a head node (1) at the pivot:
+    // world = T(pivot) R T(-pivot), the rotation about the pivot. At rest the head
+    // node shows the first frame's pose.
+    node.translation = {-a.pivot.x, -a.pivot.y, -a.pivot.z};
+    model.nodes.push_back(node);
+    tinygltf::Node head;
+    head.name = "head";
+    head.translation = {a.pivot.x, a.pivot.y, a.pivot.z};
+    const glm::quat q = glm::normalize(a.rotationsPerFrame.front());
+    head.rotation = {q.x, q.y, q.z, q.w};
+    head.children = {0};
+    model.nodes.push_back(head);
+    scene.nodes.push_back(1);
+  }
   model.scenes.push_back(scene);
   model.defaultScene = 0;
   if (!options.animation.weightsPerFrame.empty()) addAnimation(model, options.animation, targets.size());

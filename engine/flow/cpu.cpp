@@ -9,7 +9,6 @@
 #include <cmath>
 #include <vector>
 
-#include "flow/pyramid.h"
 #include "flow/shader_limits.h"
 
 namespace facsimile::flow::cpu {
@@ -235,42 +234,46 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
   return out;
 }
 
-ImageF upsample(const ImageF& coarse, int width, int height) {
+ImageF upsample(const ImageF& coarse, int width, int height, float offsetX, float offsetY) {
   ImageF out(width, height, 2);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 2; ++c)
-        out.at(x, y, c) = 2.0f * bilinear(coarse, 0.5f * static_cast<float>(x), 0.5f * static_cast<float>(y), c);
+        out.at(x, y, c) = 2.0f * bilinear(coarse, 0.5f * static_cast<float>(x) + offsetX,
+                                          0.5f * static_cast<float>(y) + offsetY, c);
   return out;
 }
 
-FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace,
-                      StageTimes* times) {
-  validate(params);
-  checkFramePair(gray1, gray2, params);
-  using Clock = std::chrono::steady_clock;
-  StageTimes spent;
-  auto since = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-  auto t0 = Clock::now();
-  const auto sizes = pyramidSizes(gray1.width, gray1.height, params.levels);
-  std::vector<ImageF> bp1, bp2;
-  ImageF level1 = gray1, level2 = gray2;
-  for (size_t l = 0; l < sizes.size(); ++l) {
-    if (l > 0) {
-      level1 = downsample(level1);
-      level2 = downsample(level2);
-    }
-    bp1.push_back(bandpass(level1, params));
-    bp2.push_back(bandpass(level2, params));
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+std::vector<ImageF> bandpassPyramid(const ImageF& gray, const FlowParams& params) {
+  std::vector<ImageF> bp;
+  ImageF level = gray;
+  for (int l = 0; l < params.levels; ++l) {
+    if (l > 0) level = downsample(level);
+    bp.push_back(bandpass(level, params));
   }
+  return bp;
+}
 
-  spent.bandpass = since(t0);
-
+FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<ImageF>& bp2, const FlowParams& params,
+                           FlowTrace* trace, StageTimes* times, std::span<const std::pair<int, int>> origins) {
+  StageTimes spent;
   FlowField result;
   Correlation correlation;
   for (int l = params.levels - 1; l >= 0; --l) {
-    t0 = Clock::now();
-    if (!result.flow.empty()) result.flow = upsample(result.flow, sizes[l].width, sizes[l].height);
+    auto t0 = Clock::now();
+    if (!result.flow.empty()) {
+      float dx = 0.0f, dy = 0.0f;  // level l's origin in level l+1, less x/2
+      if (!origins.empty()) {
+        dx = 0.5f * static_cast<float>(origins[l].first) - origins[l + 1].first;
+        dy = 0.5f * static_cast<float>(origins[l].second) - origins[l + 1].second;
+      }
+      result.flow = upsample(result.flow, bp1[l].width, bp1[l].height, dx, dy);
+    }
     spent.propagation += since(t0);
     for (int pass = 0; pass < params.warps; ++pass) {
       t0 = Clock::now();
@@ -287,7 +290,23 @@ FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams
     }
   }
   if (trace) *trace = {bp1[0], bp2[0], correlation};
-  spent.valid = true;
+  if (times) {
+    times->correlation += spent.correlation;
+    times->propagation += spent.propagation;
+    times->valid = true;
+  }
+  return result;
+}
+
+FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace,
+                      StageTimes* times) {
+  validate(params);
+  checkFramePair(gray1, gray2, params);
+  StageTimes spent;
+  const auto t0 = Clock::now();
+  const std::vector<ImageF> bp1 = bandpassPyramid(gray1, params), bp2 = bandpassPyramid(gray2, params);
+  spent.bandpass = since(t0);
+  FlowField result = flowFromPyramids(bp1, bp2, params, trace, &spent);
   if (times) *times = spent;
   return result;
 }

@@ -4,6 +4,10 @@
 // the GPU backend can be checked against it stage by stage.
 #pragma once
 
+#include <span>
+#include <utility>
+#include <vector>
+
 #include "core/image.h"
 #include "flow/params.h"
 #include "flow/types.h"
@@ -24,8 +28,20 @@ ImageF warp(const ImageF& src, const ImageF& flow);
 Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params);
 // Eq. 16-21: `iterations` Jacobi steps from U⁰ = Ucc.
 FlowField propagate(const Correlation& correlation, const FlowParams& params);
-// Coarse flow to a (width × height) level: bilinear at (x/2, y/2), doubled.
-ImageF upsample(const ImageF& coarseFlow, int width, int height);
+// Coarse flow to a (width × height) level: bilinear at (x/2 + offsetX, y/2 + offsetY),
+// doubled; the offset places a region of interest (flow/roi.h), 0 for whole levels.
+ImageF upsample(const ImageF& coarseFlow, int width, int height, float offsetX = 0.0f, float offsetY = 0.0f);
+
+// The band-passed pyramid of one grey frame (0..255), level 0 first: downsample,
+// then band-pass, `params.levels` levels.
+std::vector<ImageF> bandpassPyramid(const ImageF& gray, const FlowParams& params);
+// Coarse to fine from two such pyramids (of equal sizes); fills `trace` if given and
+// adds stage times (correlation, propagation) to `times`. `origins`, if not empty,
+// holds where each level's image starts in the whole level (a region of interest's
+// crops, flow/roi.h), which places each coarse flow in the finer level.
+FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<ImageF>& bp2, const FlowParams& params,
+                           FlowTrace* trace = nullptr, StageTimes* times = nullptr,
+                           std::span<const std::pair<int, int>> origins = {});
 
 // The whole method on two grey frames (0..255), coarse to fine; fills `trace` if given.
 FlowField computeFlow(const ImageF& gray1, const ImageF& gray2, const FlowParams& params, FlowTrace* trace = nullptr,

@@ -1,9 +1,14 @@
 // GPU backend of Singh's two-stage flow (paper §4.2, eq. 12-21): the stages of
-// flow/cpu.cpp in the same order, recorded into one command buffer per frame pair.
+// flow/cpu.cpp in the same order, recorded into one command buffer per compute():
+// the pyramids of the frames loaded since the last one, then each requested flow.
 #include "flow/gpu.h"
 
+#include <algorithm>
 #include <cstring>
+#include <string>
+#include <utility>
 
+#include "core/error.h"
 #include "flow/pyramid.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
@@ -16,6 +21,9 @@ namespace {
 
 constexpr VkBufferUsageFlags kStorage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
+// Timestamp marks per submission: a flow takes ~3 per level and warp.
+constexpr uint32_t kMarks = 512;
 
 Buffer makeStorage(const vkg::Context& context, size_t floats, const char* name) {
   return Buffer(context, floats * sizeof(float), kStorage, vkg::MemoryUse::Device, name);
@@ -30,26 +38,59 @@ void copy(VkCommandBuffer cmd, const Buffer& src, VkDeviceSize srcOffset, const 
 }  // namespace
 
 GpuFlow::GpuFlow(const vkg::Context& context, const FlowParams& params)
-    : context_(&context), params_(params), stages_(context.perDevice<GpuStages>()), submission_(context) {
+    : context_(&context),
+      params_(params),
+      stages_(context.perDevice<GpuStages>()),
+      submission_(context),
+      slots_(kFlowSlots + 2) {
   validate(params_);
   stages_.prepare(params_);
-  if (vkg::Timestamps::supported(context)) timestamps_ = std::make_unique<vkg::Timestamps>(context, 512);
+  if (vkg::Timestamps::supported(context)) timestamps_ = std::make_unique<vkg::Timestamps>(context, kMarks);
 }
 
-void GpuFlow::allocate(int width, int height) {
-  if (width == width_ && height == height_) return;
-  const size_t pixels = static_cast<size_t>(width) * height;
-  levels_.clear();
-  for (const LevelSize size : pyramidSizes(width, height, params_.levels)) {
-    const size_t n = static_cast<size_t>(size.width) * size.height;
-    levels_.push_back({size, makeStorage(*context_, n, "gray1"), makeStorage(*context_, n, "gray2"),
-                       makeStorage(*context_, n, "bandpass1"), makeStorage(*context_, n, "bandpass2")});
+GpuFlow::Slot& GpuFlow::slotAt(int slot) {
+  if (slot < 0 || slot >= kFlowSlots)
+    throw Error("flow slot " + std::to_string(slot) + " out of range 0.." + std::to_string(kFlowSlots - 1));
+  return slots_[slot];
+}
+
+void GpuFlow::load(int slot, const ImageF& gray) { load(slot, gray, wholeFrame(gray.width, gray.height)); }
+
+void GpuFlow::load(int slot, const ImageF& gray, const Roi& roi) { loadInto(slotAt(slot), gray, roi); }
+
+void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
+  checkFramePair(gray, gray, params_);
+  checkRoi(roi, gray.width, gray.height, params_);
+  const auto sizes = pyramidSizes(gray.width, gray.height, params_.levels);
+  s.levels.resize(sizes.size());
+  for (size_t l = 0; l < sizes.size(); ++l) {
+    Level& level = s.levels[l];
+    level.whole = sizes[l];
+    level.crop = levelRoi(roi, gray.width, gray.height, static_cast<int>(l));
+    // Smaller frames and regions reuse the buffers.
+    const size_t n = static_cast<size_t>(sizes[l].width) * sizes[l].height;
+    if (level.capacity < n) {
+      level.gray = makeStorage(*context_, n, "gray");
+      level.bandpass = makeStorage(*context_, n, "bandpass");
+      level.capacity = n;
+    }
+    const size_t c = static_cast<size_t>(level.crop.width) * level.crop.height;
+    if (level.isCropped() && level.croppedCapacity < c) {
+      level.cropped = makeStorage(*context_, c, "bandpass region");
+      level.croppedCapacity = c;
+    }
   }
-  // Readback holds flow (2) + covariance + trace: bp1, bp2 (1 each), ucc (2), scc.
-  upload_ = Buffer(*context_, 2 * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload,
-                   "flow upload");
-  readback_ = Buffer(*context_, (6 + 2 * kCovarianceChannels) * pixels * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                     vkg::MemoryUse::Readback, "flow readback");
+  if (!s.upload || s.upload.size() < gray.bytes())
+    s.upload = Buffer(*context_, gray.bytes(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload, "flow upload");
+  s.upload.write(gray.data.data(), gray.bytes());
+  s.frameWidth = gray.width;
+  s.frameHeight = gray.height;
+  s.roi = roi;
+  s.loaded = s.pending = true;
+}
+
+void GpuFlow::ensureScratch(size_t pixels) {
+  if (pixels <= scratchPixels_) return;
   lowpass_ = makeStorage(*context_, pixels, "lowpass L1");
   warped_ = makeStorage(*context_, pixels, "warped bandpass2");
   ucc_ = makeStorage(*context_, 2 * pixels, "Ucc");
@@ -58,12 +99,19 @@ void GpuFlow::allocate(int width, int height) {
   flowA_ = makeStorage(*context_, 2 * pixels, "flow A");
   flowB_ = makeStorage(*context_, 2 * pixels, "flow B");
   flowC_ = makeStorage(*context_, 2 * pixels, "flow C");
-  width_ = width;
-  height_ = height;
+  scratchPixels_ = pixels;
+}
+
+void GpuFlow::ensureReadback(size_t floats) {
+  if (floats <= readbackFloats_) return;
+  readback_ = Buffer(*context_, floats * sizeof(float), VK_BUFFER_USAGE_TRANSFER_DST_BIT, vkg::MemoryUse::Readback,
+                     "flow readback");
+  readbackFloats_ = floats;
 }
 
 void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
-  if (!timestamps_) return;
+  // Past the pool's capacity (many requests in one call) the times are not kept.
+  if (!timestamps_ || marks_.size() >= kMarks) return;
   timestamps_->mark(cmd, static_cast<uint32_t>(marks_.size()));
   marks_.push_back(category);
 }
@@ -76,103 +124,193 @@ FlowField GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* 
 
 void GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowField& result, FlowTrace* trace) {
   checkFramePair(gray1, gray2, params_);
-  allocate(gray1.width, gray1.height);
-  const size_t pixels = gray1.pixels();
-  const VkDeviceSize plane = pixels * sizeof(float);
-  upload_.write(gray1.data.data(), plane, 0);
-  upload_.write(gray2.data.data(), plane, plane);
+  // The two slots past the caller's: a pair never disturbs the frames kept there.
+  constexpr int kFirst = kFlowSlots, kSecond = kFlowSlots + 1;
+  loadInto(slots_[kFirst], gray1, wholeFrame(gray1.width, gray1.height));
+  loadInto(slots_[kSecond], gray2, wholeFrame(gray2.width, gray2.height));
+  const FlowRequest request{kFirst, kSecond, &result, trace};
+  compute(std::span<const FlowRequest>(&request, 1));
+}
 
-  VkCommandBuffer cmd = submission_.begin();
-  marks_.clear();
-  if (timestamps_) timestamps_->reset(cmd);
-  mark(cmd, Category::Transfer);
-  copy(cmd, upload_, 0, levels_[0].gray1, 0, plane);
-  copy(cmd, upload_, plane, levels_[0].gray2, 0, plane);
-  vkg::transferToComputeBarrier(cmd);
-  mark(cmd, Category::Transfer);
-
-  // Pyramid and band-pass of both frames, every level.
-  for (size_t l = 0; l < levels_.size(); ++l) {
-    Level& level = levels_[l];
-    if (l > 0) {
-      stages_.downsample(cmd, levels_[l - 1].gray1, level.gray1, levels_[l - 1].size, level.size);
-      stages_.downsample(cmd, levels_[l - 1].gray2, level.gray2, levels_[l - 1].size, level.size);
-    }
-    stages_.bandpass(cmd, level.gray1, lowpass_, level.bp1, level.size, params_);
-    stages_.bandpass(cmd, level.gray2, lowpass_, level.bp2, level.size, params_);
+void GpuFlow::recordPyramid(VkCommandBuffer cmd, Slot& s) {
+  for (size_t l = 0; l < s.levels.size(); ++l) {
+    Level& level = s.levels[l];
+    if (l > 0) stages_.downsample(cmd, s.levels[l - 1].gray, level.gray, s.levels[l - 1].whole, level.whole);
+    stages_.bandpass(cmd, level.gray, lowpass_, level.bandpass, level.whole, params_);
   }
-  mark(cmd, Category::Bandpass);
+  s.pending = false;
+}
 
-  // Coarse to fine, as flow::cpu::computeFlow.
+void GpuFlow::recordCrops(VkCommandBuffer cmd, const Slot& s) {
+  // The band-pass of the whole level, then its rows inside the region: the crop edge
+  // never reaches the band-pass (flow/roi.h).
+  for (const Level& level : s.levels) {
+    if (!level.isCropped()) continue;
+    rowRegions_.clear();
+    const VkDeviceSize row = static_cast<VkDeviceSize>(level.crop.width) * sizeof(float);
+    for (int y = 0; y < level.crop.height; ++y)
+      rowRegions_.push_back({(static_cast<VkDeviceSize>(level.crop.y + y) * level.whole.width + level.crop.x) *
+                                 sizeof(float),
+                             y * row, row});
+    vkCmdCopyBuffer(cmd, level.bandpass.handle(), level.cropped.handle(), static_cast<uint32_t>(rowRegions_.size()),
+                    rowRegions_.data());
+  }
+}
+
+const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to) {
+  // Coarse to fine, as flow::cpu::flowFromPyramids.
   const Buffer* flow = nullptr;
   for (int l = params_.levels - 1; l >= 0; --l) {
-    const Level& level = levels_[l];
+    const Level &a = from.levels[l], &b = to.levels[l];
+    const LevelSize size = a.size();
     if (flow) {
-      stages_.upsample(cmd, *flow, flowC_, levels_[l + 1].size, level.size);
+      const Level& coarse = from.levels[l + 1];
+      stages_.upsample(cmd, *flow, flowC_, coarse.size(), size, 0.5f * static_cast<float>(a.crop.x) - coarse.crop.x,
+                       0.5f * static_cast<float>(a.crop.y) - coarse.crop.y);
       flow = &flowC_;
       mark(cmd, Category::Propagation);
     }
     for (int pass = 0; pass < params_.warps; ++pass) {
       if (!flow) {
-        stages_.correlate(cmd, level.bp1, level.bp2, nullptr, ucc_, scc_, level.size, params_);
+        stages_.correlate(cmd, a.input(), b.input(), nullptr, ucc_, scc_, size, params_);
       } else {
-        stages_.warp(cmd, level.bp2, *flow, warped_, level.size);
-        stages_.correlate(cmd, level.bp1, warped_, flow, ucc_, scc_, level.size, params_);
+        stages_.warp(cmd, b.input(), *flow, warped_, size);
+        stages_.correlate(cmd, a.input(), warped_, flow, ucc_, scc_, size, params_);
       }
       mark(cmd, Category::Correlation);
-      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, level.size, params_,
-                                 iterationsAt(params_, l));
+      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_, iterationsAt(params_, l));
       mark(cmd, Category::Propagation);
     }
   }
+  return *flow;
+}
 
-  // Readback: flow, covariance and (for parity checks) the full-resolution trace,
-  // packed one after the other (offsets in planes of one float per pixel).
+void GpuFlow::compute(std::span<const FlowRequest> requests) {
+  // Check everything before recording anything.
+  size_t pixels = 0, floats = 0;
+  for (const FlowRequest& r : requests) {
+    auto loaded = [&](int index) -> const Slot& {
+      if (index < 0 || index >= static_cast<int>(slots_.size()) || !slots_[index].loaded)
+        throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
+                    ": slot " + std::to_string(index) + " holds no frame");
+      return slots_[index];
+    };
+    const Slot &a = loaded(r.from), &b = loaded(r.to);
+    if (a.frameWidth != b.frameWidth || a.frameHeight != b.frameHeight || !(a.roi == b.roi))
+      throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
+                  ": the slots hold frames of different sizes or regions");
+    if (!r.out) throw Error("flow request without an output field");
+    const size_t n = static_cast<size_t>(a.roi.width) * a.roi.height;
+    // The scratch buffers hold the largest level a flow works on: a small region's
+    // crop can be smaller than the whole coarse levels.
+    for (const Level& level : a.levels) pixels = std::max(pixels, static_cast<size_t>(level.crop.width) * level.crop.height);
+    floats += (r.trace ? 6 + 2 * kCovarianceChannels : 2 + kCovarianceChannels) * n;
+  }
+  for (const Slot& s : slots_)
+    if (s.pending) pixels = std::max(pixels, static_cast<size_t>(s.frameWidth) * s.frameHeight);
+  if (pixels == 0) return;
+  ensureScratch(pixels);
+  ensureReadback(floats);
+
+  VkCommandBuffer cmd = submission_.begin();
+  marks_.clear();
+  if (timestamps_) timestamps_->reset(cmd);
+  mark(cmd, Category::Transfer);
+  std::vector<Slot*> pending;
+  for (Slot& s : slots_)
+    if (s.pending) pending.push_back(&s);
+  if (!pending.empty()) {
+    for (const Slot* s : pending)
+      copy(cmd, s->upload, 0, s->levels[0].gray, 0,
+           static_cast<VkDeviceSize>(s->frameWidth) * s->frameHeight * sizeof(float));
+    vkg::transferToComputeBarrier(cmd);
+    mark(cmd, Category::Transfer);
+    // Pyramid and band-pass of every frame loaded since the last compute, every
+    // level, then the regions' crops.
+    for (Slot* s : pending) recordPyramid(cmd, *s);
+    mark(cmd, Category::Bandpass);
+    bool crops = false;
+    for (const Slot* s : pending)
+      for (const Level& level : s->levels) crops = crops || level.isCropped();
+    if (crops) {
+      vkg::computeToTransferBarrier(cmd);
+      for (const Slot* s : pending) recordCrops(cmd, *s);
+      vkg::transferToComputeBarrier(cmd);
+      mark(cmd, Category::Transfer);
+    }
+  }
+
+  // Each request's flow, then its readback: flow, covariance and (for parity
+  // checks) the full-resolution trace, packed one after the other (offsets in
+  // planes of one float per pixel). The next request reuses the scratch buffers,
+  // so the copies finish first (transfer → compute).
   constexpr VkDeviceSize kC = kCovarianceChannels;
   const VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpass2At = bandpass1At + 1,
                      uccAt = bandpass2At + 1, sccAt = uccAt + 2;
-  vkg::computeToTransferBarrier(cmd);
-  copy(cmd, *flow, 0, readback_, 0, 2 * plane);
-  copy(cmd, covariance_, 0, readback_, covarianceAt * plane, kC * plane);
-  if (trace) {
-    copy(cmd, levels_[0].bp1, 0, readback_, bandpass1At * plane, plane);
-    copy(cmd, levels_[0].bp2, 0, readback_, bandpass2At * plane, plane);
-    copy(cmd, ucc_, 0, readback_, uccAt * plane, 2 * plane);
-    copy(cmd, scc_, 0, readback_, sccAt * plane, kC * plane);
+  std::vector<VkDeviceSize> offsets;
+  VkDeviceSize offset = 0;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const FlowRequest& r = requests[i];
+    const Slot &from = slots_[r.from], &to = slots_[r.to];
+    const Buffer& flow = recordFlow(cmd, from, to);
+    const VkDeviceSize plane = static_cast<VkDeviceSize>(from.roi.width) * from.roi.height * sizeof(float);
+    vkg::computeToTransferBarrier(cmd);
+    offsets.push_back(offset);
+    copy(cmd, flow, 0, readback_, offset, 2 * plane);
+    copy(cmd, covariance_, 0, readback_, offset + covarianceAt * plane, kC * plane);
+    if (r.trace) {
+      copy(cmd, from.levels[0].input(), 0, readback_, offset + bandpass1At * plane, plane);
+      copy(cmd, to.levels[0].input(), 0, readback_, offset + bandpass2At * plane, plane);
+      copy(cmd, ucc_, 0, readback_, offset + uccAt * plane, 2 * plane);
+      copy(cmd, scc_, 0, readback_, offset + sccAt * plane, kC * plane);
+    }
+    offset += (r.trace ? sccAt + kC : covarianceAt + kC) * plane;
+    if (i + 1 < requests.size()) vkg::transferToComputeBarrier(cmd);
+    mark(cmd, Category::Transfer);
   }
   vkg::transferToHostBarrier(cmd);
-  mark(cmd, Category::Transfer);
   submission_.submitAndWait();
 
-  const int w = gray1.width, h = gray1.height;
-  auto reuse = [&](ImageF& image, int channels) {
-    if (image.width != w || image.height != h || image.channels != channels) image = ImageF(w, h, channels);
-  };
-  reuse(result.flow, 2);
-  reuse(result.covariance, kCovarianceChannels);
-  readback_.read(result.flow.data.data(), 2 * plane, 0);
-  readback_.read(result.covariance.data.data(), kC * plane, covarianceAt * plane);
-  if (trace) {
-    *trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)}};
-    readback_.read(trace->bandpass1.data.data(), plane, bandpass1At * plane);
-    readback_.read(trace->bandpass2.data.data(), plane, bandpass2At * plane);
-    readback_.read(trace->correlation.ucc.data.data(), 2 * plane, uccAt * plane);
-    readback_.read(trace->correlation.scc.data.data(), kC * plane, sccAt * plane);
-  }
-
-  times_ = {};
-  if (timestamps_ && marks_.size() > 1) {
-    const auto intervals = timestamps_->intervalsMs(static_cast<uint32_t>(marks_.size()));
-    for (size_t i = 0; i < intervals.size(); ++i) {
-      switch (marks_[i + 1]) {
-        case Category::Transfer: times_.transfer += intervals[i]; break;
-        case Category::Bandpass: times_.bandpass += intervals[i]; break;
-        case Category::Correlation: times_.correlation += intervals[i]; break;
-        case Category::Propagation: times_.propagation += intervals[i]; break;
-      }
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const FlowRequest& r = requests[i];
+    const Slot& s = slots_[r.from];
+    const int w = s.roi.width, h = s.roi.height;
+    const VkDeviceSize plane = static_cast<VkDeviceSize>(w) * h * sizeof(float);
+    const bool whole = s.roi == wholeFrame(s.frameWidth, s.frameHeight);
+    // A region's flow lands in cropped_ first, then in the full frame.
+    FlowField& target = whole ? *r.out : cropped_;
+    auto reuse = [&](ImageF& image, int channels) {
+      if (image.width != w || image.height != h || image.channels != channels) image = ImageF(w, h, channels);
+    };
+    reuse(target.flow, 2);
+    reuse(target.covariance, kCovarianceChannels);
+    readback_.read(target.flow.data.data(), 2 * plane, offsets[i]);
+    readback_.read(target.covariance.data.data(), kC * plane, offsets[i] + covarianceAt * plane);
+    if (!whole) placeField(cropped_, s.roi, s.frameWidth, s.frameHeight, *r.out);
+    if (r.trace) {
+      *r.trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)}};
+      readback_.read(r.trace->bandpass1.data.data(), plane, offsets[i] + bandpass1At * plane);
+      readback_.read(r.trace->bandpass2.data.data(), plane, offsets[i] + bandpass2At * plane);
+      readback_.read(r.trace->correlation.ucc.data.data(), 2 * plane, offsets[i] + uccAt * plane);
+      readback_.read(r.trace->correlation.scc.data.data(), kC * plane, offsets[i] + sccAt * plane);
     }
-    times_.valid = true;
   }
+  collectTimes();
+}
+
+void GpuFlow::collectTimes() {
+  times_ = {};
+  if (!timestamps_ || marks_.size() < 2 || marks_.size() >= kMarks) return;
+  const auto intervals = timestamps_->intervalsMs(static_cast<uint32_t>(marks_.size()));
+  for (size_t i = 0; i < intervals.size(); ++i) {
+    switch (marks_[i + 1]) {
+      case Category::Transfer: times_.transfer += intervals[i]; break;
+      case Category::Bandpass: times_.bandpass += intervals[i]; break;
+      case Category::Correlation: times_.correlation += intervals[i]; break;
+      case Category::Propagation: times_.propagation += intervals[i]; break;
+    }
+  }
+  times_.valid = true;
 }
 
 // --- StageRunner -------------------------------------------------------------------

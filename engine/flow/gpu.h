@@ -1,13 +1,17 @@
 // The GPU backend of Singh's flow: the stages of flow/cpu.h as Vulkan compute
-// kernels (flow/gpu_stages.h), chained coarse to fine and submitted once per frame pair.
+// kernels (flow/gpu_stages.h), chained coarse to fine and submitted once per call —
+// one frame pair, or several flows between frames kept in slots (flow/types.h),
+// as flow::cpu::CpuFlow does on the CPU.
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/image.h"
 #include "flow/gpu_stages.h"
 #include "flow/params.h"
+#include "flow/roi.h"
 #include "flow/types.h"
 #include "gpu/buffer.h"
 #include "gpu/submission.h"
@@ -28,20 +32,56 @@ class GpuFlow {
   // frame's size: a video loop then allocates (and page-faults) nothing per frame.
   void compute(const ImageF& gray1, const ImageF& gray2, FlowField& result, FlowTrace* trace = nullptr);
 
+  // Frames kept on the device (flow/types.h, kFlowSlots): load() puts `gray` (the
+  // whole frame, or the crop `roi` of it, flow/roi.h) into a slot; its pyramid and
+  // band-passes are built by the next compute(requests), in the same submission as
+  // its flows, and stay there until the slot is loaded again. Throws InputError for
+  // a frame or region the flow cannot work on, Error for a slot out of range.
+  void load(int slot, const ImageF& gray);
+  void load(int slot, const ImageF& gray, const Roi& roi);
+  // Every request's flow, one after the other in one submission. Both slots of a
+  // request must hold frames of one size loaded with the same region. Throws Error
+  // for an empty slot or slots that do not match.
+  void compute(std::span<const FlowRequest> requests);
+
   // GPU time of the last compute() by stage, from device timestamps (valid = false
-  // where the queue has none).
+  // where the queue has none); for compute(requests), of all its loads and flows.
   [[nodiscard]] const StageTimes& lastTimes() const { return times_; }
   [[nodiscard]] const FlowParams& params() const { return params_; }
 
  private:
+  // One pyramid level of a loaded frame: the whole level's grey and band-pass, and
+  // the band-pass's crop to the level's region (levelRoi) where that is not all of it.
   struct Level {
-    LevelSize size;
-    Buffer gray1, gray2, bp1, bp2;
+    LevelSize whole{0, 0};
+    Roi crop;
+    Buffer gray, bandpass, cropped;
+    size_t capacity = 0, croppedCapacity = 0;  // floats the buffers hold
+    [[nodiscard]] bool isCropped() const { return crop.width != whole.width || crop.height != whole.height; }
+    [[nodiscard]] const Buffer& input() const { return isCropped() ? cropped : bandpass; }
+    [[nodiscard]] LevelSize size() const { return {crop.width, crop.height}; }
+  };
+  // One loaded frame: its band-passed pyramid, every level.
+  struct Slot {
+    bool loaded = false;
+    bool pending = false;  // uploaded, pyramid not built yet
+    int frameWidth = 0, frameHeight = 0;
+    Roi roi;
+    std::vector<Level> levels;
+    Buffer upload;
   };
   enum class Category { Transfer, Bandpass, Correlation, Propagation };
 
-  void allocate(int width, int height);
+  Slot& slotAt(int slot);
+  void loadInto(Slot& slot, const ImageF& gray, const Roi& roi);
+  void ensureScratch(size_t pixels);
+  void ensureReadback(size_t floats);
+  void recordPyramid(VkCommandBuffer cmd, Slot& slot);
+  void recordCrops(VkCommandBuffer cmd, const Slot& slot);
+  // Records one request's coarse-to-fine flow; returns the buffer holding the flow.
+  const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to);
   void mark(VkCommandBuffer cmd, Category category);
+  void collectTimes();
 
   const ::facsimile::gpu::Context* context_;
   FlowParams params_;
@@ -51,12 +91,15 @@ class GpuFlow {
   std::vector<Category> marks_;
   StageTimes times_;
 
-  int width_ = 0, height_ = 0;
-  std::vector<Level> levels_;
-  Buffer upload_, readback_;
+  // kFlowSlots for the caller, then two for compute(gray1, gray2).
+  std::vector<Slot> slots_;
+  size_t scratchPixels_ = 0, readbackFloats_ = 0;
+  Buffer readback_;
   Buffer lowpass_, warped_;
   Buffer ucc_, scc_, covariance_;
   Buffer flowA_, flowB_, flowC_;  // ping-pong for eq. 21 and the upsampled prior
+  FlowField cropped_;  // a region's flow before it is placed into the full frame
+  std::vector<VkBufferCopy> rowRegions_;  // one per row of a level's crop
 };
 
 // Each stage alone: upload the inputs, run one kernel, read back — for parity tests

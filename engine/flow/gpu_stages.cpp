@@ -156,8 +156,9 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
 }
 
 void GpuStages::upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
-                         LevelSize fineSize) const {
-  const shader::UpsamplePush push{coarseSize.width, coarseSize.height, fineSize.width, fineSize.height};
+                         LevelSize fineSize, float offsetX, float offsetY) const {
+  const shader::UpsamplePush push{coarseSize.width, coarseSize.height, fineSize.width, fineSize.height, offsetX,
+                                  offsetY};
   upsample_.dispatch(cmd, {&coarse, &fine}, push, u(fineSize.width), u(fineSize.height));
   vkg::computeBarrier(cmd);
 }

@@ -44,8 +44,10 @@ class GpuStages {
   const Buffer& propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& a,
                           const Buffer& b, const Buffer& covariance, LevelSize size, const FlowParams& params,
                           int iterations) const;
+  // `offsetX`, `offsetY`: where the fine level's (0, 0) falls in the coarse level,
+  // in coarse pixels, less x/2 (flow/roi.h's level regions; 0 for whole levels).
   void upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
-                LevelSize fineSize) const;
+                LevelSize fineSize, float offsetX = 0.0f, float offsetY = 0.0f) const;
 
  private:
   // Stage 1 specialised on (n, N) so that its loops unroll; built on first use.

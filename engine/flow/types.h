@@ -30,6 +30,22 @@ struct FlowTrace {
   Correlation correlation;  // last stage-1 result at full resolution
 };
 
+// Frames kept between computations by the backends' slot API (GpuFlow and CpuFlow
+// load(), compute(requests)): a video loop loads each frame once, its band-passed
+// pyramid stays in its slot, and every flow from or to it reuses that pyramid.
+constexpr int kFlowSlots = 4;
+
+// One flow of a compute(requests) call: from the frame in slot `from` to the frame
+// in slot `to` (loaded with the same size and region of interest), into `out` — a
+// full-frame field, NaN outside the slots' region of interest. `trace`, if given,
+// gets the intermediate results on the region's pixels.
+struct FlowRequest {
+  int from = 0;
+  int to = 1;
+  FlowField* out = nullptr;
+  FlowTrace* trace = nullptr;
+};
+
 // Time spent per stage (ms) for one frame pair: CPU wall time for the CPU backend,
 // device timestamps for the GPU backend.
 struct StageTimes {

@@ -71,13 +71,12 @@ void Presenter::recreate() {
   stale_ = false;
 }
 
-void Presenter::recordCopy(VkCommandBuffer cmd, const Renderer& renderer, VkImage image, bool capture) {
+void Presenter::recordCopy(VkCommandBuffer cmd, VkImage source, VkImage image, bool capture) {
   const VkExtent2D extent = swapchain_->extent();
   gpu::imageBarrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT, 0,
                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
   const VkImageSubresourceLayers layers{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  const VkImage source = renderer.target().colour().handle();
   if (blit_) {
     VkImageBlit region{};
     region.srcSubresource = layers;
@@ -119,6 +118,17 @@ void Presenter::recordCopy(VkCommandBuffer cmd, const Renderer& renderer, VkImag
 }
 
 bool Presenter::present(Renderer& renderer, std::span<const glm::vec3> positions, View view, ImageRGBA* capture) {
+  return present(
+      [&](VkCommandBuffer cmd, VkExtent2D extent) {
+        view.width = static_cast<int>(extent.width);
+        view.height = static_cast<int>(extent.height);
+        renderer.record(cmd, positions, view);
+        return renderer.target().colour().handle();
+      },
+      capture);
+}
+
+bool Presenter::present(const FrameRecorder& record, ImageRGBA* capture) {
   // Not every window system reports a resize as an out-of-date swapchain: compare too.
   const VkExtent2D now = window_->framebufferSize();
   if (now.width == 0 || now.height == 0) return false;  // minimised
@@ -137,8 +147,6 @@ bool Presenter::present(Renderer& renderer, std::span<const glm::vec3> positions
   if (acquired != VK_SUBOPTIMAL_KHR) FACSIMILE_VK_CHECK(acquired);
 
   const VkExtent2D extent = swapchain_->extent();
-  view.width = static_cast<int>(extent.width);
-  view.height = static_cast<int>(extent.height);
   const VkDeviceSize captureBytes = static_cast<VkDeviceSize>(extent.width) * extent.height * 4;
   if (capture && (!capture_ || capture_.size() != captureBytes))
     capture_ = gpu::Buffer(*context_, captureBytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryUse::Readback,
@@ -148,8 +156,8 @@ bool Presenter::present(Renderer& renderer, std::span<const glm::vec3> positions
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   FACSIMILE_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-  renderer.record(cmd_, positions, view);
-  recordCopy(cmd_, renderer, swapchain_->images()[index], capture != nullptr);
+  const VkImage frame = record(cmd_, extent);
+  recordCopy(cmd_, frame, swapchain_->images()[index], capture != nullptr);
   FACSIMILE_VK_CHECK(vkEndCommandBuffer(cmd_));
 
   const VkSemaphore wait = imageAcquired_.get();
@@ -182,7 +190,8 @@ bool Presenter::present(Renderer& renderer, std::span<const glm::vec3> positions
 
   if (capture) {
     waitIdle();
-    if (capture->width != view.width || capture->height != view.height) *capture = ImageRGBA(view.width, view.height);
+    const int width = static_cast<int>(extent.width), height = static_cast<int>(extent.height);
+    if (capture->width != width || capture->height != height) *capture = ImageRGBA(width, height);
     capture_.read(capture->data.data(), capture->data.size());
     if (swapchain_->readable() && isBgra(swapchain_->format()))
       for (size_t i = 0; i < capture->data.size(); i += 4) std::swap(capture->data[i], capture->data[i + 2]);

@@ -12,6 +12,7 @@
 // waits for the previous one before recording.
 #pragma once
 
+#include <functional>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <span>
@@ -39,6 +40,14 @@ class Presenter {
   // meanwhile; the next call uses the new size).
   bool present(Renderer& renderer, std::span<const glm::vec3> positions, View view, ImageRGBA* capture = nullptr);
 
+  // The same for a frame recorded by the caller (the viewer composes panels and Dear
+  // ImGui into one image): `record` is called once the previous frame is done, with
+  // the command buffer and the window's size, records a frame of that size and
+  // returns the RGBA8 image (kColourFormat) that holds it, left in
+  // TRANSFER_SRC_OPTIMAL with its writes made available to transfers.
+  using FrameRecorder = std::function<VkImage(VkCommandBuffer cmd, VkExtent2D extent)>;
+  bool present(const FrameRecorder& record, ImageRGBA* capture = nullptr);
+
   // Waits until the last frame is done (before the renderer's mesh or texture change).
   void waitIdle();
 
@@ -47,7 +56,7 @@ class Presenter {
 
  private:
   void recreate();
-  void recordCopy(VkCommandBuffer cmd, const Renderer& renderer, VkImage image, bool capture);
+  void recordCopy(VkCommandBuffer cmd, VkImage source, VkImage image, bool capture);
 
   const gpu::Context* context_;
   Window* window_;

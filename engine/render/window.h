@@ -52,6 +52,9 @@ class Window {
   Window& operator=(const Window&) = delete;
 
   [[nodiscard]] VkSurfaceKHR surface() const { return surface_; }
+  // The GLFW window, for a UI library's GLFW backend (the viewer's Dear ImGui), which
+  // chains the callbacks above: takeInput() keeps receiving the events.
+  [[nodiscard]] GLFWwindow* handle() const { return window_; }
   // The drawable size in pixels (0 x 0 while minimised).
   [[nodiscard]] VkExtent2D framebufferSize() const;
   // Asks the window system for a new size (the framebuffer follows once it has done so).

@@ -115,12 +115,16 @@ struct PropagatePush {
   float mask[9];  // Table 1, row-major, summing to 1
 };
 
-// Coarse flow → fine flow: bilinear at (x/2, y/2), times 2.
+// Coarse flow → fine flow: bilinear at (x/2 + offsetX, y/2 + offsetY), times 2. The
+// offset (coarse pixels) places a fine level's region of interest in a coarse level
+// that covers more of the frame (flow/roi.h); 0 elsewhere.
 struct UpsamplePush {
   int srcWidth;
   int srcHeight;
   int dstWidth;
   int dstHeight;
+  float offsetX;
+  float offsetY;
 };
 
 // Pixels per invocation of stage 1: the block's (2N+1)² energies are held in

@@ -1,5 +1,6 @@
 #version 450
-// Coarse-to-fine: the coarse level's flow at (x/2, y/2), bilinear, doubled.
+// Coarse-to-fine: the coarse level's flow at (x/2, y/2) plus the offset of a region
+// of interest (0 for whole levels), bilinear, doubled.
 // Mirrors flow::cpu::upsample.
 #extension GL_GOOGLE_include_directive : require
 #include "flow_shared.h"
@@ -14,8 +15,8 @@ void main() {
   const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
   if (xy.x >= p.dstWidth || xy.y >= p.dstHeight) return;
   const int index = xy.y * p.dstWidth + xy.x;
-  precise float sx = 0.5 * float(xy.x);
-  precise float sy = 0.5 * float(xy.y);
+  precise float sx = 0.5 * float(xy.x) + p.offsetX;
+  precise float sy = 0.5 * float(xy.y) + p.offsetY;
   for (int c = 0; c < 2; ++c) {
     precise float value;
     FLOW_BILINEAR(src, p.srcWidth, p.srcHeight, 2, c, sx, sy, value);

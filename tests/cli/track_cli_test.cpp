@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "cli/cli_support.h"
+#include "cli/progress_lines.h"
 
 namespace facsimile::cli {
 namespace {
@@ -303,12 +304,12 @@ nlohmann::json checkRegionsJson(const fs::path& folder, int frames) {
   return list;
 }
 
-// The overlay video: exactly one of overlay.mp4 and overlay.avi, not empty.
-void checkVideo(const fs::path& folder) {
-  const bool mp4 = fs::is_regular_file(folder / "overlay.mp4"), avi = fs::is_regular_file(folder / "overlay.avi");
-  EXPECT_NE(mp4, avi) << "expected overlay.mp4 or overlay.avi in " << folder;
+// A video: exactly one of `stem`.mp4 and `stem`.avi, not empty.
+void checkVideo(const fs::path& folder, const std::string& stem) {
+  const bool mp4 = fs::is_regular_file(folder / (stem + ".mp4")), avi = fs::is_regular_file(folder / (stem + ".avi"));
+  EXPECT_NE(mp4, avi) << "expected " << stem << ".mp4 or " << stem << ".avi in " << folder;
   if (mp4 != avi) {
-    EXPECT_GT(fs::file_size(folder / (mp4 ? "overlay.mp4" : "overlay.avi")), 0u);
+    EXPECT_GT(fs::file_size(folder / (stem + (mp4 ? ".mp4" : ".avi"))), 0u);
   }
 }
 
@@ -321,7 +322,7 @@ std::set<std::string> outputNames(const fs::path& folder) {
 
 void expectOutputFiles(const fs::path& folder) {
   std::set<std::string> names = outputNames(folder);
-  const std::set<std::string> csvs{"actions.csv", "aus.csv", "aus.png", "params.csv", "regions.json"};
+  const std::set<std::string> csvs{"actions.csv", "aus.csv", "aus.png", "params.csv", "regions.json", "animation.glb"};
   for (const auto& name : csvs) EXPECT_TRUE(names.count(name)) << name << " is missing from " << folder;
   // aus.png: the curves drawn, a picture of the plot's size.
   const cv::Mat plot = cv::imread((folder / "aus.png").string());
@@ -330,10 +331,12 @@ void expectOutputFiles(const fs::path& folder) {
   std::set<std::string> videos;
   for (const auto& name : names)
     if (!csvs.count(name)) videos.insert(name);
-  EXPECT_TRUE(videos == std::set<std::string>{"overlay.mp4"} || videos == std::set<std::string>{"overlay.avi"})
-      << "besides the CSVs, aus.png and regions.json, expected exactly one overlay video; found " << videos.size()
-      << " other entries";
-  checkVideo(folder);
+  const std::set<std::string> mp4s{"overlay.mp4", "face.mp4", "side_by_side.mp4"};
+  const std::set<std::string> avis{"overlay.avi", "face.avi", "side_by_side.avi"};
+  EXPECT_TRUE(videos == mp4s || videos == avis)
+      << "besides the CSVs, aus.png, regions.json and animation.glb, expected the three videos; found "
+      << videos.size() << " other entries";
+  for (const char* stem : {"overlay", "face", "side_by_side"}) checkVideo(folder, stem);
 }
 
 // The whole run's outputs for a successful --regions run over `frames` frames of the
@@ -372,7 +375,7 @@ TEST(CliTrack, RegionsOnAFolderOfFrames) {
   writeFrames(scratch, "frames", kFrames);
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
-  ASSERT_TRUE(succeeded(r));
+  ASSERT_TRUE(trackSucceeded(r));
   EXPECT_NE(r.out.find(std::to_string(kFrames) + " frames, " + std::to_string(kFrames) + " with a tracked face"),
             std::string::npos)
       << r;
@@ -385,8 +388,14 @@ TEST(CliTrack, RegionsOnAnImagePattern) {
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames/%04d.png", "-o", "out", "--regions", "regions.json"});
   ASSERT_TRUE(r.exited && r.exitCode == 0) << r;
-  // As every successful command: nothing on stderr, OpenCV's own warnings included.
-  EXPECT_EQ(r.err, "") << "a successful run printed on stderr";
+  // As every successful command: nothing on stderr, OpenCV's own warnings included,
+  // but the progress lines (stderr is not a terminal here), the last on all frames.
+  const SplitStderr err = splitProgress(r.err);
+  EXPECT_EQ(err.rest, "") << "a successful run printed on stderr";
+  ASSERT_FALSE(err.progress.empty()) << r;
+  EXPECT_TRUE(err.progress.back().starts_with("track: " + std::to_string(kFrames) + "/" + std::to_string(kFrames) +
+                                              " frames (100%)"))
+      << err.progress.back();
   expectTrackedTexture(scratch.path("out"), kFrames);
 }
 
@@ -395,7 +404,7 @@ TEST(CliTrack, FramesLimitsTheRows) {
   writeFrames(scratch, "frames", kFrames);
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "3"});
-  ASSERT_TRUE(succeeded(r));
+  ASSERT_TRUE(trackSucceeded(r));
   expectTrackedTexture(scratch.path("out"), 3);
 }
 
@@ -407,7 +416,7 @@ TEST(CliTrack, FramesLimitIgnoresTheFramesAfterIt) {
   writePng(scratch.path("frames") / frameName(3), texture(120, 90, 5));
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json", "--frames", "2"});
-  ASSERT_TRUE(succeeded(r));
+  ASSERT_TRUE(trackSucceeded(r));
   expectTrackedTexture(scratch.path("out"), 2);
 }
 
@@ -522,7 +531,7 @@ TEST(CliTrackPartWay, FrameOfAnotherSizeStopsAfterTheFramesBeforeIt) {
   writePng(scratch.path("frames") / frameName(kBad), texture(120, 90, 5));
   writeRegions(scratch, "regions.json");
   const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
-  EXPECT_TRUE(failedWith(r, kBadInput,
+  EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput,
                          {"'frames'", "frame 4 is 120x90", "the first was 160x120", "track stopped at frame 4",
                           "frames 1-3"},
                          false));
@@ -543,7 +552,7 @@ TEST(CliTrackAuto, FindsTheFaceInMegamind) {
   Scratch scratch(kScratchPrefix);
   const std::string video = opencvData("Megamind.avi");
   const Result r = scratch.run({"track", video, "-o", "out", "--init", "auto", "--frames", "12"});
-  ASSERT_TRUE(succeeded(r));
+  ASSERT_TRUE(trackSucceeded(r));
   EXPECT_NE(r.out.find("12 frames, "), std::string::npos) << r;
   EXPECT_NE(r.out.find(": face "), std::string::npos) << "no 'frame N: face WxH at ...' line\n" << r;
   const fs::path out = scratch.path("out");
@@ -565,7 +574,7 @@ TEST(CliTrackAuto, NoFaceAnywhereFailsAfterWritingTheFrames) {
   Scratch scratch(kScratchPrefix);
   writeFrames(scratch, "frames", 4);
   const Result r = scratch.run({"track", "frames", "-o", "out", "--init", "auto"});
-  EXPECT_TRUE(failedWith(r, kBadInput, {"'frames'", "no face found", "--regions"}, false));
+  EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput, {"'frames'", "no face found", "--regions"}, false));
   const fs::path out = scratch.path("out");
   expectOutputFiles(out);
   const std::vector<int> success = checkAus(out, 4);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/cli_support.h"
+#include "cli/progress_lines.h"
 
 namespace facsimile::cli {
 namespace {
@@ -131,7 +132,7 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   EXPECT_GT(regions["mouth"][0][1].get<double>(), regions["eye_left"][2][1].get<double>());
   const Result tracked = scratch.run({"track", "out/frames", "-o", "tracked", "--regions", "out/regions.json",
                                       "--neutral-frames", "5"});
-  ASSERT_TRUE(succeeded(tracked)) << tracked;
+  ASSERT_TRUE(trackSucceeded(tracked)) << tracked;  // track prints progress lines on stderr
   EXPECT_EQ(lines(readAll(scratch.path("tracked") / "aus.csv"))[0], truth[0])
       << "truth_aus.csv and track's aus.csv must share one layout";
 }

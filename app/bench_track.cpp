@@ -1,0 +1,124 @@
+// facsimile bench track: the whole of `facsimile track` on a 440×330 synthetic
+// sequence (the demo's, rendered first and not timed), with every output written —
+// the CSVs, aus.png, the three videos, animation.glb — and the wall time of each
+// stage of the loop per frame (app/track_pipeline.h's StageTimes). The issue's
+// target: 30 fps for the whole pipeline, the paper's system in real time on a CPU.
+#include "app/bench_track.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <utility>
+
+#include "app/face_source.h"
+#include "app/flow_options.h"
+#include "app/synth_folder.h"
+#include "app/track_pipeline.h"
+#include "core/error.h"
+#include "gpu/context.h"
+#include "synth/au_timeline.h"
+
+namespace facsimile::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kTargetFps = 30.0;
+
+struct TrackBench {
+  std::string sequence = "surprise";
+  int frames = 0;    // 0: the sequence's own length
+  std::string keep;  // keep the sequence and the outputs here instead of a temporary folder
+  FlowOptions flow;
+  Backend backend = Backend::Gpu;
+};
+
+// A temporary folder, removed with everything in it when the bench ends.
+class ScratchFolder {
+ public:
+  ScratchFolder()
+      : path_(fs::temp_directory_path() / ("facsimile-bench-track-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void run(const TrackBench& c) {
+  const synth::Sequence sequence = synth::parseSequence(c.sequence);
+  if (c.frames < 0 || c.frames == 1) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more (0: the sequence's own length)");
+  const int frames = c.frames > 0 ? c.frames : synth::defaultFrames(sequence);
+  const flow::FlowParams params = c.flow.params();
+  if (!c.keep.empty()) checkOutputFolder(c.keep, "--keep");
+
+  std::unique_ptr<ScratchFolder> scratch;
+  if (c.keep.empty()) scratch = std::make_unique<ScratchFolder>();
+  const fs::path folder = c.keep.empty() ? scratch->path() : fs::path(c.keep);
+  const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, frames);
+  std::string device;
+  {
+    const std::unique_ptr<gpu::Context> context = makeContext();
+    device = context->info().name;
+    writeSynthFolder(*context, loadFace(FaceSourceOptions{}), timeline, (folder / "sequence").string());
+  }
+
+  TrackSettings settings;
+  settings.input = (folder / "sequence" / "frames").string();
+  settings.output = (folder / "track").string();
+  settings.regions = (folder / "sequence" / "regions.json").string();
+  settings.flow = params;
+  settings.backend = c.backend;
+  settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
+  settings.fps = synth::kFrameRate;
+  const TrackSummary s = trackSequence(settings);
+
+  std::printf("bench track: %s, %d frames of 440x330, %s backend, device %s\nflow: %s\n\n", c.sequence.c_str(), s.frames,
+              c.backend == Backend::Gpu ? "gpu" : "cpu", device.c_str(), flow::describe(params).c_str());
+  const StageTimes& t = s.stages;
+  const double n = std::max(1, s.frames), total = t.total();
+  std::printf("%-9s %9s %7s\n", "stage", "ms/frame", "share");
+  const std::pair<const char*, double> rows[] = {
+      {"decode", t.decode}, {"flow", t.flow},     {"fit", t.fit},       {"face fit", t.faceFit}, {"au", t.au},
+      {"deform", t.deform}, {"render", t.render}, {"encode", t.encode}, {"write", t.write}};
+  for (const auto& [name, ms] : rows) std::printf("%-9s %9.2f %6.1f%%\n", name, ms / n, 100.0 * ms / std::max(total, 1e-9));
+  std::printf("%-9s %9.2f\n\n", "total", total / n);
+  const double fps = s.fps();
+  std::printf("%d frames in %.2f s: %.1f fps (target %.0f fps: %s)\n", s.frames, s.seconds, fps, kTargetFps,
+              fps >= kTargetFps ? "met" : "MISSED");
+  std::printf("decode: reading frames; flow: the two flows a frame (previous and anchor to this one); fit: region\n"
+              "tracking; face fit: the 3D face fitted once to the first frame; au: Table 2 and the AUs; deform,\n"
+              "render: the 3D face (with readback);\n"
+              "encode: the three videos; write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb\n");
+  if (!c.keep.empty()) std::printf("kept the sequence and the outputs in '%s'\n", c.keep.c_str());
+}
+
+}  // namespace
+
+void addTrackBench(CLI::App& bench) {
+  auto c = std::make_shared<TrackBench>();
+  auto* command = bench.add_subcommand("track", "fps and ms per stage of the whole track pipeline on a 440x330 sequence");
+  command->add_option("--sequence", c->sequence, "surprise, smile or blink")->capture_default_str();
+  command->add_option("--frames", c->frames, "frames to render and track (0: the sequence's own length)")
+      ->capture_default_str();
+  command->add_option("--keep", c->keep, "keep the sequence and the outputs in this folder");
+  addFlowOptions(*command, c->flow);
+  addBackendOption(*command, c->backend);
+  command->callback([c] { run(*c); });
+}
+
+}  // namespace facsimile::app

@@ -1,0 +1,74 @@
+#include "flow/cpu_flow.h"
+
+#include <chrono>
+#include <string>
+
+#include "core/error.h"
+#include "flow/cpu.h"
+
+namespace facsimile::flow::cpu {
+
+CpuFlow::CpuFlow(const FlowParams& params) : params_(params), slots_(kFlowSlots) { validate(params_); }
+
+void CpuFlow::load(int slot, const ImageF& gray) { load(slot, gray, wholeFrame(gray.width, gray.height)); }
+
+void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
+  if (slot < 0 || slot >= kFlowSlots)
+    throw Error("flow slot " + std::to_string(slot) + " out of range 0.." + std::to_string(kFlowSlots - 1));
+  checkFramePair(gray, gray, params_);
+  checkRoi(roi, gray.width, gray.height, params_);
+  Slot& s = slots_[slot];
+  s.pending = gray;
+  s.bandpass.clear();
+  s.frameWidth = gray.width;
+  s.frameHeight = gray.height;
+  s.roi = roi;
+  s.loaded = true;
+}
+
+void CpuFlow::compute(std::span<const FlowRequest> requests) {
+  for (const FlowRequest& r : requests) {
+    auto loaded = [&](int index) -> const Slot& {
+      if (index < 0 || index >= kFlowSlots || !slots_[index].loaded)
+        throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
+                    ": slot " + std::to_string(index) + " holds no frame");
+      return slots_[index];
+    };
+    const Slot &a = loaded(r.from), &b = loaded(r.to);
+    if (a.frameWidth != b.frameWidth || a.frameHeight != b.frameHeight || !(a.roi == b.roi))
+      throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
+                  ": the slots hold frames of different sizes or regions");
+    if (!r.out) throw Error("flow request without an output field");
+  }
+  using Clock = std::chrono::steady_clock;
+  times_ = {};
+  const auto t0 = Clock::now();
+  for (Slot& s : slots_) {
+    if (!s.loaded || !s.bandpass.empty()) continue;
+    // The band-pass of each whole level, then its crop (as GpuFlow).
+    s.bandpass = bandpassPyramid(s.pending, params_);
+    s.origins.clear();
+    for (size_t l = 0; l < s.bandpass.size(); ++l) {
+      const Roi crop = levelRoi(s.roi, s.frameWidth, s.frameHeight, static_cast<int>(l));
+      if (crop.width != s.bandpass[l].width || crop.height != s.bandpass[l].height) {
+        ImageF cropped;
+        cropImage(s.bandpass[l], crop, cropped);
+        s.bandpass[l] = std::move(cropped);
+      }
+      s.origins.emplace_back(crop.x, crop.y);
+    }
+    s.pending = ImageF();
+  }
+  times_.bandpass = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  times_.valid = true;
+  for (const FlowRequest& r : requests) {
+    const Slot &from = slots_[r.from], &to = slots_[r.to];
+    FlowField flow = flowFromPyramids(from.bandpass, to.bandpass, params_, r.trace, &times_, from.origins);
+    if (from.roi == wholeFrame(from.frameWidth, from.frameHeight))
+      *r.out = std::move(flow);
+    else
+      placeField(flow, from.roi, from.frameWidth, from.frameHeight, *r.out);
+  }
+}
+
+}  // namespace facsimile::flow::cpu

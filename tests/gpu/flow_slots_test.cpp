@@ -1,0 +1,272 @@
+// The slot API (GpuFlow / CpuFlow load + compute(requests), app's TrackFlows): frames
+// loaded once give, flow for flow, the pair API's answer bit for bit; the CPU twin
+// agrees with the GPU; a region of interest (flow/roi.h) gives the whole frame's
+// flow inside its box (measured, printed, bounded) and NaN outside; and misuse is
+// refused.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/flow_options.h"
+#include "core/error.h"
+#include "flow/cpu.h"
+#include "flow/cpu_flow.h"
+#include "flow/gpu.h"
+#include "flow/metrics.h"
+#include "flow/roi.h"
+#include "flow/synthetic.h"
+#include "support/gpu_test.h"
+#include "support/test_images.h"
+
+namespace facsimile::flow {
+namespace {
+
+using testing::gpuContext;
+
+bool exactDevice() { return gpuContext().info().isLavapipe(); }
+
+// Motion a region has to follow beyond kRoiMargin (motion::RegionTracker::kReanchorDistance).
+constexpr int kMotionAllowance = 12;
+
+double maxDifference(const ImageF& a, const ImageF& b) { return compareImages(a, b).maxAbs; }
+
+// |a - b| (endpoint distance) over the pixels of `box`, and whether every pixel
+// outside `roi` is NaN in `a`.
+struct BoxDifference {
+  double mean = 0, max = 0;
+  double above = 0;  // share of the box's pixels more than 0.05 px apart
+  bool nanOutside = true;
+};
+BoxDifference inBox(const ImageF& a, const ImageF& b, const Box& box, const Roi& roi) {
+  BoxDifference d;
+  long n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (!roi.contains(x, y)) {
+        d.nanOutside = d.nanOutside && std::isnan(a.at(x, y, 0)) && std::isnan(a.at(x, y, 1));
+        continue;
+      }
+      if (x < box.minX || x > box.maxX || y < box.minY || y > box.maxY) continue;
+      const double e = std::hypot(a.at(x, y, 0) - b.at(x, y, 0), a.at(x, y, 1) - b.at(x, y, 1));
+      d.mean += e;
+      d.max = std::max(d.max, std::isnan(e) ? 1e30 : e);
+      d.above += !(e <= 0.05);
+      ++n;
+    }
+  d.mean /= std::max(n, 1L);
+  d.above /= std::max(n, 1L);
+  return d;
+}
+
+// Megamind's face, 440×330, and three later frames: real motion of a talking head.
+struct Frames {
+  std::vector<ImageF> images;
+};
+const Frames& megamind() {
+  static const Frames frames{{testing::megamindFace(30), testing::megamindFace(31), testing::megamindFace(32),
+                              testing::megamindFace(36)}};
+  return frames;
+}
+
+class FlowSlotsTest : public testing::GpuTest {};
+
+// Two flows to one target in one submission, then (the next frame) two more from a
+// pyramid kept since: each equals compute(a, b) bit for bit.
+TEST_F(FlowSlotsTest, SlotsGiveThePairFlowBitForBit) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  gpu::GpuFlow pairs(gpuContext(), params), slots(gpuContext(), params);
+  slots.load(0, f[0]);
+  slots.load(1, f[1]);
+  slots.load(2, f[2]);
+  FlowField step, anchored;
+  const FlowRequest first[] = {{1, 2, &step}, {0, 2, &anchored}};
+  slots.compute(first);
+  const FlowField stepPair = pairs.compute(f[1], f[2]), anchoredPair = pairs.compute(f[0], f[2]);
+  EXPECT_GT(flowStats(anchoredPair.flow).meanMagnitude, 0.1);
+  EXPECT_EQ(maxDifference(step.flow, stepPair.flow), 0.0);
+  EXPECT_EQ(maxDifference(step.covariance, stepPair.covariance), 0.0);
+  EXPECT_EQ(maxDifference(anchored.flow, anchoredPair.flow), 0.0);
+  EXPECT_EQ(maxDifference(anchored.covariance, anchoredPair.covariance), 0.0);
+
+  // Slots 0 and 2 are not loaded again: their pyramids from the first call serve.
+  slots.load(3, f[3]);
+  const FlowRequest second[] = {{2, 3, &step}, {0, 3, &anchored}};
+  slots.compute(second);
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[2], f[3]).flow), 0.0);
+  EXPECT_EQ(maxDifference(anchored.flow, pairs.compute(f[0], f[3]).flow), 0.0);
+}
+
+// The region's flow against the whole frame's, inside the box, on real motion
+// (frame 30 to 31 and to 36) and on a known affine motion (also against the truth).
+TEST_F(FlowSlotsTest, RegionGivesTheWholeFramesFlowInsideItsBox) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  gpu::GpuFlow flow(gpuContext(), params);
+  const Box box{140, 70, 300, 260};  // Megamind's head in the 440×330 window
+  // The margin for the crop edge plus the motion the box may see (up to ~12 px here,
+  // the tracker's re-anchoring distance): flow/roi.h's rule.
+  const Roi roi = roiAround(box, kRoiMargin + kMotionAllowance, 440, 330, params);
+  std::printf("[roi] region %dx%d at (%d, %d): %.2fx fewer pixels\n", roi.width, roi.height, roi.x, roi.y,
+              440.0 * 330 / (roi.width * roi.height));
+  const WarpedPair affine = warpPair(f[0], Motion::affine(1.02, 0.01, -0.015, 0.99, 2.5, -1.5, 220, 165));
+  struct Case {
+    const char* name;
+    const ImageF &a, &b;
+  } cases[] = {{"megamind 30 -> 31", f[0], f[1]}, {"megamind 30 -> 36", f[0], f[3]},
+               {"affine", affine.frame1, affine.frame2}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    flow.load(0, c.a, roi);
+    flow.load(1, c.b, roi);
+    FlowField cropped;
+    const FlowRequest request{0, 1, &cropped};
+    flow.compute(std::span(&request, 1));
+    const FlowField whole = flow.compute(c.a, c.b);
+    ASSERT_TRUE(cropped.flow.sameShape(whole.flow));
+    const BoxDifference d = inBox(cropped.flow, whole.flow, box, roi);
+    std::printf("[roi] %-18s inside the box: mean %.2g px, max %.2g px, %.3f%% of pixels > 0.05 px (mean |U| %.2f px)\n",
+                c.name, d.mean, d.max, 100.0 * d.above, flowStats(whole.flow).meanMagnitude);
+    EXPECT_TRUE(d.nanOutside);
+    // Measured on lavapipe: mean ≤ 4e-4 px; max 2.5e-4 px, but for 30 -> 36, where
+    // the head moves ~10 px, 0.12% of the box's pixels differ by more than 0.05 px
+    // (at most 0.46 px).
+    EXPECT_LE(d.mean, 1e-3);
+    EXPECT_LE(d.above, 5e-3);
+  }
+}
+
+// A region smaller than the whole coarse levels it is computed with (a 40×40 crop;
+// level 2 of 440×330 is 110×83): finite inside, NaN outside, and the same on a
+// fresh GpuFlow as on one whose buffers were made for whole frames before.
+TEST_F(FlowSlotsTest, SmallRegionSmallerThanTheCoarseLevels) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  const Roi roi = roiAround({200, 150, 230, 180}, 5, 440, 330, params);
+  ASSERT_LT(roi.width * roi.height, 110 * 83);
+  gpu::GpuFlow fresh(gpuContext(), params), used(gpuContext(), params);
+  used.compute(f[0], f[1]);
+  FlowField a, b;
+  for (const auto& [flow, out] : {std::pair{&fresh, &a}, std::pair{&used, &b}}) {
+    flow->load(0, f[0], roi);
+    flow->load(1, f[1], roi);
+    const FlowRequest request{0, 1, out};
+    flow->compute(std::span(&request, 1));
+  }
+  const Box inside{static_cast<double>(roi.x), static_cast<double>(roi.y), roi.x + roi.width - 1.0,
+                   roi.y + roi.height - 1.0};
+  const BoxDifference d = inBox(a.flow, b.flow, inside, roi);
+  EXPECT_TRUE(d.nanOutside);
+  EXPECT_EQ(d.max, 0.0);  // also: no NaN inside
+}
+
+// CpuFlow is GpuFlow's twin: the same loads and requests, the same answers (bit for
+// bit on lavapipe), with and without a region; and a whole-frame request equals
+// cpu::computeFlow exactly.
+TEST_F(FlowSlotsTest, CpuSlotsAreTheGpuSlotsTwin) {
+  // A 200×160 part of the face keeps the CPU reference quick.
+  const ImageF a = testing::crop(megamind().images[0], 120, 80, 200, 160);
+  const ImageF b = testing::crop(megamind().images[3], 120, 80, 200, 160);
+  const FlowParams params = preset("facsimile");
+  cpu::CpuFlow cpuFlow(params);
+  gpu::GpuFlow gpuFlow(gpuContext(), params);
+  const Roi roi = roiAround({60, 40, 130, 120}, 16, 200, 160, params);
+  for (const Roi& r : {wholeFrame(200, 160), roi}) {
+    cpuFlow.load(0, a, r);
+    cpuFlow.load(1, b, r);
+    gpuFlow.load(0, a, r);
+    gpuFlow.load(1, b, r);
+    FlowField fromCpu, fromGpu;
+    FlowTrace cpuTrace, gpuTrace;
+    const FlowRequest cpuRequest{0, 1, &fromCpu, &cpuTrace}, gpuRequest{0, 1, &fromGpu, &gpuTrace};
+    cpuFlow.compute(std::span(&cpuRequest, 1));
+    gpuFlow.compute(std::span(&gpuRequest, 1));
+    const double tolerance = exactDevice() ? 0.0 : 1e-3;
+    // NaN outside on both sides compares as a difference: compare inside only.
+    const BoxDifference d = inBox(fromGpu.flow, fromCpu.flow, {0, 0, 200, 160}, r);
+    EXPECT_LE(d.max, tolerance);
+    EXPECT_TRUE(d.nanOutside);
+    EXPECT_LE(maxDifference(gpuTrace.bandpass1, cpuTrace.bandpass1), 0.0);
+    EXPECT_LE(maxDifference(gpuTrace.correlation.ucc, cpuTrace.correlation.ucc), exactDevice() ? 0.0 : 1e-3);
+    EXPECT_EQ(gpuTrace.bandpass1.width, r.width);
+    if (r == wholeFrame(200, 160)) EXPECT_EQ(maxDifference(fromCpu.flow, cpu::computeFlow(a, b, params).flow), 0.0);
+  }
+}
+
+// TrackFlows, the loop's pattern (anchor, next, re-anchor), gives what the pairs give.
+TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  app::FlowRunner runner(app::Backend::Gpu, params);
+  gpu::GpuFlow pairs(gpuContext(), params);
+  app::TrackFlows flows(runner);
+  const Roi whole = wholeFrame(440, 330);
+  flows.start(f[0], whole);
+  FlowField step, fromAnchor;
+  flows.next(f[1], step, fromAnchor);  // anchor = previous: one flow
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[0], f[1]).flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
+  flows.next(f[2], step, fromAnchor);
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[1], f[2]).flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, pairs.compute(f[0], f[2]).flow), 0.0);
+  flows.reanchor(whole);  // same region: the slot is kept, nothing reloaded
+  flows.next(f[3], step, fromAnchor);
+  const FlowField expected = pairs.compute(f[2], f[3]);
+  EXPECT_EQ(maxDifference(step.flow, expected.flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, expected.flow), 0.0);
+  // A region reloads the kept frames cropped to it: the flows are the region's, as
+  // a GpuFlow loaded with it by hand gives them.
+  const Roi roi = roiAround({140, 70, 300, 260}, kRoiMargin + kMotionAllowance, 440, 330, params);
+  flows.next(f[1], step, fromAnchor);  // anchor f[2], previous f[1]
+  flows.setRoi(roi);
+  flows.next(f[0], step, fromAnchor);
+  EXPECT_EQ(flows.roi(), roi);
+  gpu::GpuFlow byHand(gpuContext(), params);
+  byHand.load(0, f[2], roi);
+  byHand.load(1, f[1], roi);
+  byHand.load(2, f[0], roi);
+  FlowField stepByHand, fromAnchorByHand;
+  const FlowRequest requests[] = {{1, 2, &stepByHand}, {0, 2, &fromAnchorByHand}};
+  byHand.compute(requests);
+  EXPECT_TRUE(std::isnan(step.flow.at(0, 0, 0)));
+  const Box inside{static_cast<double>(roi.x), static_cast<double>(roi.y), roi.x + roi.width - 1.0,
+                   roi.y + roi.height - 1.0};
+  EXPECT_EQ(inBox(step.flow, stepByHand.flow, inside, roi).max, 0.0);
+  EXPECT_EQ(inBox(fromAnchor.flow, fromAnchorByHand.flow, inside, roi).max, 0.0);
+  // Re-anchoring with a new region reloads the previous frame, now the anchor.
+  flows.reanchor(wholeFrame(440, 330));
+  flows.next(f[3], step, fromAnchor);
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[0], f[3]).flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
+}
+
+TEST_F(FlowSlotsTest, RefusesMisuse) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  gpu::GpuFlow flow(gpuContext(), params);
+  cpu::CpuFlow cpuFlow(params);
+  FlowField out;
+  EXPECT_THROW(flow.load(-1, f[0]), Error);
+  EXPECT_THROW(flow.load(kFlowSlots, f[0]), Error);
+  EXPECT_THROW(cpuFlow.load(kFlowSlots, f[0]), Error);
+  const FlowRequest empty{0, 1, &out};
+  EXPECT_THROW(flow.compute(std::span(&empty, 1)), Error);  // nothing loaded
+  EXPECT_THROW(cpuFlow.compute(std::span(&empty, 1)), Error);
+  flow.load(0, f[0]);
+  flow.load(1, f[1], roiAround({140, 70, 300, 260}, 24, 440, 330, params));
+  EXPECT_THROW(flow.compute(std::span(&empty, 1)), Error);  // regions differ
+  const FlowRequest noOutput{0, 0, nullptr};
+  EXPECT_THROW(flow.compute(std::span(&noOutput, 1)), Error);
+  EXPECT_THROW(flow.load(2, f[0], Roi{1, 0, 100, 100}), InputError);  // odd origin
+  EXPECT_THROW(flow.load(2, f[0], Roi{0, 0, 500, 100}), InputError);  // outside
+  EXPECT_THROW(flow.load(2, ImageF(40, 40)), InputError);             // too small for 4 levels
+  EXPECT_THROW(cpuFlow.load(2, f[0], Roi{0, 0, 10, 10}), InputError);  // too small a region
+  // A refused load leaves the slot as it was: slot 0 still computes.
+  const FlowRequest self{0, 0, &out};
+  EXPECT_NO_THROW(flow.compute(std::span(&self, 1)));
+  EXPECT_EQ(maxDifference(out.flow, flow.compute(f[0], f[0]).flow), 0.0);
+}
+
+}  // namespace
+}  // namespace facsimile::flow
