@@ -19,7 +19,7 @@ add_executable(facsimile
   cmd_fit.cpp
   cmd_render.cpp
   cmd_show.cpp
-  track_pipeline.cpp synth_folder.cpp cmd_synth.cpp cmd_demo.cpp
+  track_pipeline.cpp frame_tracker.cpp synth_folder.cpp cmd_synth.cpp cmd_demo.cpp
   face_animator.cpp fit_points_from_regions.cpp head_pose_from_face.cpp progress.cpp side_by_side.cpp video_file.cpp)
 # facsimile_window (GLFW) is for `show` alone; every other command is headless.
 target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_flow facsimile_motion facsimile_io
@@ -31,7 +31,7 @@ set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # static library with its GLFW and Vulkan backends) over facsimile_window.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-target_sources(facsimile PRIVATE cmd_view.cpp view/layout.cpp view/view_input.cpp view/tracking_session.cpp
+target_sources(facsimile PRIVATE cmd_view.cpp view/layout.cpp view/view_input.cpp
   view/video_overlay.cpp view/viewer_state.cpp view/imgui_layer.cpp view/frame_composer.cpp view/panels.cpp
   view/viewer.cpp)
 target_link_libraries(facsimile PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan)

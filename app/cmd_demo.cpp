@@ -1,4 +1,4 @@
-// facsimile demo [-o DIR] [--length-scale S]: the closed loop of issue 5. Each of the
+// facsimile demo [-o DIR] [--length-scale S] [flow options]: the closed loop of issue 5. Each of the
 // paper's three sequences (surprise, smile, blink; engine/synth/au_timeline.h) is
 // rendered on the 3D face (app/synth_folder.h) into DIR/<sequence>/, tracked
 // in-process from its known first-frame regions into DIR/<sequence>/track/ (the
@@ -34,6 +34,8 @@ struct DemoCommand {
   std::string output = "demo";
   FaceSourceOptions source;
   double lengthScale = 1.0;
+  FlowOptions flow;
+  Backend backend = Backend::Gpu;
 };
 
 struct SequenceRun {
@@ -80,6 +82,7 @@ void run(const DemoCommand& c) {
   if (!(c.lengthScale >= 0.1 && c.lengthScale <= 10.0))
     throw InputError("--length-scale " + std::to_string(c.lengthScale) + ": expected 0.1..10");
   checkOutputFolder(c.output);
+  const flow::FlowParams flowParams = c.flow.params();  // a bad --preset or --set before any work
   const FaceAssets face = loadFace(c.source);
   std::vector<SequenceRun> runs;
   nlohmann::json report = nlohmann::json::object();
@@ -101,7 +104,8 @@ void run(const DemoCommand& c) {
     settings.input = (folder / "frames").string();
     settings.output = (folder / "track").string();
     settings.regions = (folder / "regions.json").string();
-    settings.flow = FlowOptions{}.params();
+    settings.flow = flowParams;
+    settings.backend = c.backend;
     // The thresholds and baselines learn from the neutral lead-in: frames 2.. of it
     // (the first frame has no motion yet).
     settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
@@ -174,6 +178,8 @@ void registerDemo(CLI::App& app) {
   addFaceSourceOptions(*command, c->source);
   command->add_option("--length-scale", c->lengthScale, "stretch (>1) or shorten (<1) every sequence")
       ->capture_default_str();
+  addFlowOptions(*command, c->flow);
+  addBackendOption(*command, c->backend);
   command->callback([c] { run(*c); });
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
+#include "app/first_failure.h"
 #include "app/side_by_side.h"
 #include "app/stage_clock.h"
 #include "core/error.h"
@@ -207,27 +208,18 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
 void TrackOutputs::finish() {
   if (finished_) return;
   finished_ = true;
-  std::optional<InputError> first;
-  auto attempt = [&](auto&& step) {
-    try {
-      step();
-    } catch (const InputError& e) {
-      if (!first) first = e;
-    } catch (const std::exception& e) {
-      if (!first) first = InputError(e.what());
-    }
-  };
+  FirstFailure failures;
   for (std::optional<VideoFile>* video : {&overlay_, &face_, &sideBySide_})
-    attempt([&] {
+    failures.attempt([&] {
       StageClock clock(encodeMs_);
       (*video)->close();
     });
-  attempt([&] {
+  failures.attempt([&] {
     StageClock clock(writeMs_);
     const std::string text = nlohmann::json{{"frames", frames_}}.dump(1) + "\n";
     io::writeFileAtomically((std::filesystem::path(folder_) / "regions.json").string(), {text.data(), text.size()});
   });
-  if (first) throw *first;
+  failures.rethrow();
 }
 
 }  // namespace facsimile::app

@@ -10,6 +10,8 @@
 
 #include "app/au_plot.h"
 #include "app/face_animator.h"
+#include "app/first_failure.h"
+#include "app/frame_tracker.h"
 #include "app/progress.h"
 #include "app/stage_clock.h"
 #include "app/synth_folder.h"
@@ -17,33 +19,18 @@
 #include "core/error.h"
 #include "face/generic_face.h"
 #include "face/skin_texture.h"
-#include "flow/metrics.h"
 #include "io/frame_source.h"
 #include "motion/action_units.h"
-#include "motion/face_detector.h"
-#include "motion/region_tracker.h"
 #include "motion/regions_json.h"
 
 namespace facsimile::app {
 
 namespace {
 
-// A cut: consecutive frames whose mean absolute grey difference exceeds this (a
-// head turning fast changes a 440×330 frame by ~10).
-constexpr double kCutDifference = 30.0;
-
 // The 3D face's picture: a square of the frame's height, at most this (a 4K video's
 // 2160-px face would cost more to render and encode than the tracking itself).
 constexpr int kMaxFaceSize = 720;
 constexpr int kStandInSkinSize = 256;
-
-// One stretch of frames with a tracked face, from the frame its regions belong to.
-struct Track {
-  ImageF first;  // the anchor frame
-  motion::RegionTracker tracker;
-  motion::ActionUnitEstimator actions;
-  bool anchoredOnPrevious = false;  // re-anchored on the frame before this one
-};
 
 }  // namespace
 
@@ -86,13 +73,14 @@ TrackSummary trackSequence(const TrackSettings& c) {
     throw InputError("input '" + c.input + "': " + e.what());
   }
   const int width = current.width, height = current.height;
-  std::optional<motion::FaceRegions> given;
-  if (!automatic) given = motion::readRegionsFile(c.regions, width, height);
-  std::optional<motion::FaceDetector> detector;
-  if (automatic) detector.emplace();
-
-  FlowRunner flow(c.backend, params);
   const double fps = c.fps > 0.0 ? c.fps : source.fps();
+  FrameTrackerSettings trackerSettings;
+  if (!automatic) trackerSettings.regions = motion::readRegionsFile(c.regions, width, height);
+  trackerSettings.flow = params;
+  trackerSettings.backend = c.backend;
+  trackerSettings.neutralFrames = c.neutralFrames;
+  trackerSettings.fps = fps;
+  FrameTracker tracker(trackerSettings, width, height, &times);
   // The 3D face's own device: the flow's (if any) is FlowRunner's to keep. Made
   // before the animator, so it outlives the animator's renderer.
   const std::unique_ptr<gpu::Context> renderContext = makeContext();
@@ -109,21 +97,13 @@ TrackSummary trackSequence(const TrackSettings& c) {
   // Every file finished, each step tried whatever the others did (a video that
   // failed leaves the rest to be written); the first failure is thrown after them.
   auto finishFiles = [&] {
-    std::optional<InputError> first;
-    auto attempt = [&](auto&& step) {
-      try {
-        step();
-      } catch (const InputError& e) {
-        if (!first) first = e;
-      } catch (const std::exception& e) {
-        if (!first) first = InputError(e.what());
-      }
-    };
-    attempt([&] { outputs.finish(); });
+    FirstFailure failures;
+    failures.attempt([&] { outputs.finish(); });
     StageClock clock(times.write);
-    attempt(plotAus);
-    attempt([&] { animator.writeGlb(glbPath, fps, "track of " + std::filesystem::path(c.input).filename().string()); });
-    if (first) throw *first;
+    failures.attempt(plotAus);
+    failures.attempt(
+        [&] { animator.writeGlb(glbPath, fps, "track of " + std::filesystem::path(c.input).filename().string()); });
+    failures.rethrow();
   };
   std::optional<Progress> progress;
   if (c.progress) {
@@ -145,104 +125,26 @@ TrackSummary trackSequence(const TrackSettings& c) {
                                          success ? &(*regions)[motion::RegionId::Face] : nullptr);
     outputs.write(frame, image, regions, velocities, actions, face);
   };
-  motion::ActionUnitOptions auOptions;
-  auOptions.neutralFrames = c.neutralFrames;
-  auOptions.fps = fps;
-
-  std::unique_ptr<Track> track;
-  auto startTrack = [&](const motion::FaceRegions& regions, const ImageF& frame) {
-    track = std::make_unique<Track>(Track{frame, motion::RegionTracker(regions, width, height),
-                                          motion::ActionUnitEstimator(regions, auOptions)});
-  };
-  // Looks for a face in this frame (automatic mode); starts a track on it.
-  int tracks = 0;
-  auto search = [&](int frame, const cv::Mat& image, const ImageF& gray) {
-    motion::Detection detection;
-    if (!detector->detect(image, detection)) return false;
-    try {
-      motion::validateRegions(detection.regions, width, height, "--init auto");
-    } catch (const InputError&) {
-      return false;  // a face too small or cut by the border: keep looking
-    }
-    startTrack(detection.regions, gray);
-    ++tracks;
-    if (progress) progress->clear();
-    std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, detection.face.width,
-                detection.face.height, detection.face.x, detection.face.y,
-                detection.eyesFound ? "detected" : "placed by proportion",
-                detection.mouthFound ? "detected" : "placed by proportion");
-    return true;
-  };
-
   const auto start = std::chrono::steady_clock::now();
-  int frame = 1, withFace = 0, reanchors = 0;
-  flow::FlowField step, fromFirst;
-  ImageF previous;
+  int frame = 1, withFace = 0;
   bool haveNext = true;  // `next` holds frame 2, read ahead to refuse a 1-frame input early
   try {
     // `current` is frame `frame`. The frame after it is read only once this one is
     // written, so an error reading frame k leaves the files complete up to k-1.
     for (;;) {
-      bool tracked = false;
-      if (track) {
-        bool cut = false;
-        {
-          StageClock clock(times.fit);
-          cut = flow::compareImages(previous, current).meanAbs > kCutDifference;
-        }
-        if (!cut) {
-          {
-            StageClock clock(times.flow);
-            flow.compute(previous, current, step);
-            if (track->anchoredOnPrevious) fromFirst = step;  // the same pair
-            else flow.compute(track->first, current, fromFirst);
-          }
-          track->anchoredOnPrevious = false;
-          {
-            StageClock clock(times.fit);
-            track->tracker.step(step.flow, &step.covariance, fromFirst.flow, &fromFirst.covariance);
-            track->tracker.checkAnchor(track->first, current, fromFirst.flow);
-            if (track->tracker.anchorStale()) {
-              track->tracker.reanchor();
-              ++reanchors;
-              track->first = current;
-              track->anchoredOnPrevious = true;
-            }
-          }
-          {
-            StageClock clock(times.au);
-            track->actions.addFrame(track->tracker.velocities(), track->tracker.regions());
-          }
-          const motion::FitResult& face = track->tracker.velocities()[motion::RegionId::Face];
-          tracked = face.ok && face.rmse <= lostResidual(face);
-        }
-        if (tracked) {
-          emit(frame, colour, &track->tracker.regions(), &track->tracker.velocities(), &track->actions);
-        } else if (automatic) {
-          track.reset();  // a cut or a lost face: look for one again, in this frame already
-        } else {
-          // Given regions have nothing to find them again with: this frame is not
-          // tracked, and tracking goes on from where they are, anchored here.
-          emit(frame, colour, nullptr, nullptr, nullptr);
-          track->tracker.reanchor();
-          track->first = current;
-          track->anchoredOnPrevious = true;
-        }
+      tracker.add(colour, current);
+      if (const auto& found = tracker.detection()) {
+        if (progress) progress->clear();
+        std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, found->face.width,
+                    found->face.height, found->face.x, found->face.y,
+                    found->eyesFound ? "detected" : "placed by proportion",
+                    found->mouthFound ? "detected" : "placed by proportion");
       }
-      if (!track) {
-        {
-          StageClock clock(times.fit);
-          if (automatic) search(frame, colour, current);
-          else startTrack(*given, current), ++tracks;
-        }
-        tracked = track != nullptr;
-        emit(frame, colour, track ? &track->tracker.regions() : nullptr, nullptr, track ? &track->actions : nullptr);
-      }
-      if (tracked) ++withFace;
+      emit(frame, colour, tracker.regions(), tracker.velocities(), tracker.actions());
+      if (tracker.tracked()) ++withFace;
       if (progress)
         progress->update(frame, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       if (frame == c.maxFrames) break;
-      std::swap(previous, current);
       ++frame;
       if (haveNext) {
         std::swap(current, next);
@@ -273,8 +175,8 @@ TrackSummary trackSequence(const TrackSettings& c) {
   TrackSummary summary;
   summary.frames = frame;
   summary.withFace = withFace;
-  summary.tracks = tracks;
-  summary.reanchors = reanchors;
+  summary.tracks = tracker.tracks();
+  summary.reanchors = tracker.reanchors();
   summary.seconds = seconds;
   summary.videoPath = outputs.videoPath();
   summary.facePath = outputs.facePath();

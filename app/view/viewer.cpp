@@ -7,11 +7,11 @@
 #include <optional>
 #include <string>
 
+#include "app/frame_tracker.h"
 #include "app/view/frame_composer.h"
 #include "app/view/imgui_layer.h"
 #include "app/view/layout.h"
 #include "app/view/panels.h"
-#include "app/view/tracking_session.h"
 #include "app/view/video_overlay.h"
 #include "app/view/view_input.h"
 #include "app/view/viewer_state.h"
@@ -43,7 +43,7 @@ FlowOverlay parseOverlay(const std::string& name) {
 // The input and the tracking on it, from its first frame; made anew by Restart.
 struct Playback {
   std::unique_ptr<ViewInput> input;
-  std::unique_ptr<TrackingSession> session;
+  std::unique_ptr<FrameTracker> session;
   cv::Mat colour;  // the frame shown
   int frame = 0;
   bool ended = false;
@@ -94,8 +94,9 @@ void runViewer(const ViewerSettings& s) {
   play.input = synthetic ? openInput() : std::move(given);
   if (!regions) regions = play.input->knownRegions();
 
-  SessionSettings tracking;
+  FrameTrackerSettings tracking;
   tracking.regions = regions;
+  tracking.flowWithoutFace = true;  // the overlay shows the flow while a face is searched for
   tracking.flow = s.flow;
   tracking.backend = s.backend;
   tracking.neutralFrames = s.neutralFrames;
@@ -112,7 +113,7 @@ void runViewer(const ViewerSettings& s) {
       state.playing = false;
       return;
     }
-    if (!play.session) play.session = std::make_unique<TrackingSession>(tracking, gray.width, gray.height);
+    if (!play.session) play.session = std::make_unique<FrameTracker>(tracking, gray.width, gray.height);
     const auto start = Clock::now();  // the flow's set-up (pipelines compiled) is not a frame's
     play.session->add(colour, gray);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -3,7 +3,7 @@
 // six regions), the 3D face beside it moves with the tracked AUs or by hand (AU
 // sliders, the six expression presets), and the AU curves grow underneath
 // (app/view/layout.h has the arrangement). Frames are tracked as they are shown, by
-// the same engine pieces as `facsimile track` (app/view/tracking_session.h).
+// the loop `facsimile track` runs (app/frame_tracker.h).
 #pragma once
 
 #include <string>

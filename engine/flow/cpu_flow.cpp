@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "flow/cpu.h"
+#include "flow/request_check.h"
 
 namespace facsimile::flow::cpu {
 
@@ -27,19 +28,7 @@ void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
 }
 
 void CpuFlow::compute(std::span<const FlowRequest> requests) {
-  for (const FlowRequest& r : requests) {
-    auto loaded = [&](int index) -> const Slot& {
-      if (index < 0 || index >= kFlowSlots || !slots_[index].loaded)
-        throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
-                    ": slot " + std::to_string(index) + " holds no frame");
-      return slots_[index];
-    };
-    const Slot &a = loaded(r.from), &b = loaded(r.to);
-    if (a.frameWidth != b.frameWidth || a.frameHeight != b.frameHeight || !(a.roi == b.roi))
-      throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
-                  ": the slots hold frames of different sizes or regions");
-    if (!r.out) throw Error("flow request without an output field");
-  }
+  for (const FlowRequest& r : requests) checkRequest(r, slots_);
   using Clock = std::chrono::steady_clock;
   times_ = {};
   const auto t0 = Clock::now();

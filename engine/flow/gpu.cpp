@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "flow/pyramid.h"
+#include "flow/request_check.h"
 #include "gpu/check.h"
 #include "gpu/context.h"
 
@@ -189,17 +190,7 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
   // Check everything before recording anything.
   size_t pixels = 0, floats = 0;
   for (const FlowRequest& r : requests) {
-    auto loaded = [&](int index) -> const Slot& {
-      if (index < 0 || index >= static_cast<int>(slots_.size()) || !slots_[index].loaded)
-        throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
-                    ": slot " + std::to_string(index) + " holds no frame");
-      return slots_[index];
-    };
-    const Slot &a = loaded(r.from), &b = loaded(r.to);
-    if (a.frameWidth != b.frameWidth || a.frameHeight != b.frameHeight || !(a.roi == b.roi))
-      throw Error("flow request from slot " + std::to_string(r.from) + " to slot " + std::to_string(r.to) +
-                  ": the slots hold frames of different sizes or regions");
-    if (!r.out) throw Error("flow request without an output field");
+    const Slot& a = *checkRequest(r, slots_).first;
     const size_t n = static_cast<size_t>(a.roi.width) * a.roi.height;
     // The scratch buffers hold the largest level a flow works on: a small region's
     // crop can be smaller than the whole coarse levels.

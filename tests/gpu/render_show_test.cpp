@@ -33,37 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct ChildResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs `command` through the shell in `dir`, capturing stdout and stderr.
-ChildResult shell(const fs::path& dir, const std::string& command) {
-  const std::string line = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt </dev/null";
-  const int status = std::system(line.c_str());
-  ChildResult run;
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = slurp(dir / "stdout.txt");
-  run.err = slurp(dir / "stderr.txt");
-  return run;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / (name + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-const char* kXvfbRun = "/usr/bin/xvfb-run";
 
 class RenderShow : public GpuTest {};
 

@@ -7,7 +7,12 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <fstream>
 #include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace facsimile::testing {
 
@@ -153,6 +158,35 @@ void writePng(const std::string& path, const ImageRGBA& image) {
   return ::testing::AssertionFailure() << name << " differs from " << golden
                                        << " (limits: mean 1/255, p99 8/255): " << report.str()
                                        << "rendered: " << actualPath << ", difference x8: " << diffPath;
+}
+
+namespace {
+
+std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+ChildResult shell(const std::filesystem::path& dir, const std::string& command) {
+  const std::string line = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt </dev/null";
+  const int status = std::system(line.c_str());
+  ChildResult run;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(dir / "stdout.txt");
+  run.err = slurp(dir / "stderr.txt");
+  return run;
+}
+
+std::filesystem::path freshDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / (name + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace facsimile::testing

@@ -1,6 +1,7 @@
 // What the render tests share: a small procedural face-like mesh (so the renderer is
-// tested without the generic face), a procedural texture, PNG in and out, and the
-// golden-image comparison.
+// tested without the generic face), a procedural texture, PNG in and out, the
+// golden-image comparison, and for the window tests a child process run through the
+// shell (under xvfb-run) with its output captured.
 //
 // Goldens live in tests/data/golden/<name>.png and were rendered on lavapipe. To
 // regenerate them after an intended change to the pictures, run the render tests with
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/image_rgba.h"
@@ -36,5 +38,18 @@ void writePng(const std::string& path, const ImageRGBA& image);
 // folder and their paths are in the message. With FACSIMILE_UPDATE_GOLDEN=1 the
 // golden is (re)written from `image` instead.
 ::testing::AssertionResult matchesGolden(const ImageRGBA& image, const std::string& name);
+
+struct ChildResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+// Runs `command` through the shell in `dir`, capturing stdout and stderr (in
+// dir/stdout.txt and dir/stderr.txt).
+ChildResult shell(const std::filesystem::path& dir, const std::string& command);
+// An empty folder of this name (and the test process's id) in the test temp folder.
+std::filesystem::path freshDir(const std::string& name);
+
+inline constexpr const char* kXvfbRun = "/usr/bin/xvfb-run";
 
 }  // namespace facsimile::testing

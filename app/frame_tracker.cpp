@@ -1,0 +1,176 @@
+#include "app/frame_tracker.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "app/track_outputs.h"
+#include "core/error.h"
+#include "flow/metrics.h"
+#include "flow/roi.h"
+#include "motion/regions_json.h"
+
+namespace facsimile::app {
+
+// One stretch of frames with a tracked face, from the frame its regions belong to.
+struct FrameTracker::Track {
+  ImageF anchor;  // the anchor frame, for the tracker's photometric staleness check
+  motion::RegionTracker tracker;
+  motion::ActionUnitEstimator actions;
+};
+
+FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times)
+    : settings_(settings),
+      width_(width),
+      height_(height),
+      times_(times ? times : &scratchTimes_),
+      flow_(settings.backend, settings.flow),
+      flows_(flow_),
+      intensities_(motion::actionUnitNames().size(), 0.0),
+      curves_(motion::actionUnitNames().size()) {
+  if (settings.neutralFrames < 1 || settings.neutralFrames > 1000)
+    throw InputError("--neutral-frames: expected 1..1000");
+  try {
+    flow::checkFramePair(ImageF(width, height), ImageF(width, height), settings.flow);
+  } catch (const InputError& e) {
+    throw InputError("frames of " + std::to_string(width) + "x" + std::to_string(height) + ": " + e.what());
+  }
+  if (settings.regions)
+    motion::validateRegions(*settings.regions, width, height, "the first frame's regions");
+  else
+    detector_.emplace();
+}
+
+FrameTracker::~FrameTracker() = default;
+
+const motion::FaceRegions* FrameTracker::regions() const {
+  return tracked_ && track_ ? &track_->tracker.regions() : nullptr;
+}
+
+const motion::RegionFits* FrameTracker::velocities() const {
+  return tracked_ && track_ && !started_ ? &track_->tracker.velocities() : nullptr;
+}
+
+const motion::ActionUnitEstimator* FrameTracker::actions() const {
+  return tracked_ && track_ ? &track_->actions : nullptr;
+}
+
+flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  flow::Box box{inf, inf, -inf, -inf};
+  for (const auto& outline : regions.outlines)
+    for (const motion::Point& p : outline) {
+      box.minX = std::min(box.minX, p.x), box.minY = std::min(box.minY, p.y);
+      box.maxX = std::max(box.maxX, p.x), box.maxY = std::max(box.maxY, p.y);
+    }
+  // The face moves at most kReanchorDistance from the anchor before re-anchoring
+  // moves the region with it; a feature's own motion (a jaw drop) stays within the
+  // face's box plus kRoiMargin.
+  return flow::roiAround(box, flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance), width_,
+                         height_, settings_.flow);
+}
+
+void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& gray) {
+  motion::ActionUnitOptions options;
+  options.neutralFrames = settings_.neutralFrames;
+  options.fps = settings_.fps;
+  track_ = std::make_unique<Track>(
+      Track{gray, motion::RegionTracker(regions, width_, height_), motion::ActionUnitEstimator(regions, options)});
+  flows_.start(gray, roiOf(regions));
+  ++tracks_;
+}
+
+bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
+  motion::Detection detection;
+  if (!detector_->detect(colour, detection)) return false;
+  try {
+    motion::validateRegions(detection.regions, width_, height_, "--init auto");
+  } catch (const InputError&) {
+    return false;  // a face too small or cut by the border: keep looking
+  }
+  startTrack(detection.regions, gray);
+  detection_ = detection;
+  return true;
+}
+
+void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
+  if (gray.width != width_ || gray.height != height_)
+    throw InputError("frame " + std::to_string(frames_ + 1) + " is " + std::to_string(gray.width) + "x" +
+                     std::to_string(gray.height) + ", the first was " + std::to_string(width_) + "x" +
+                     std::to_string(height_));
+  ++frames_;
+  tracked_ = started_ = haveFlow_ = false;
+  detection_.reset();
+  bool cut = false;
+  if (!previous_.empty()) {
+    StageClock clock(times_->fit);
+    cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
+  }
+  if (track_) {
+    if (!cut) {
+      {
+        StageClock clock(times_->flow);
+        flows_.next(gray, step_, fromAnchor_);
+      }
+      haveFlow_ = true;
+      {
+        StageClock clock(times_->fit);
+        motion::RegionTracker& tracker = track_->tracker;
+        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance);
+        tracker.checkAnchor(track_->anchor, gray, fromAnchor_.flow);
+        if (tracker.anchorStale()) {
+          tracker.reanchor();
+          flows_.reanchor(roiOf(tracker.regions()));
+          track_->anchor = gray;
+          ++reanchors_;
+        }
+      }
+      {
+        StageClock clock(times_->au);
+        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions());
+      }
+      const motion::FitResult& face = track_->tracker.velocities()[motion::RegionId::Face];
+      tracked_ = face.ok && face.rmse <= lostResidual(face);
+    }
+    state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";
+    if (!tracked_) {
+      if (detector_) {
+        track_.reset();  // look for the face again, in this frame already
+      } else {
+        // Given regions have nothing to find them again with: this frame is not
+        // tracked, and tracking goes on from where they are, anchored here.
+        StageClock clock(times_->fit);
+        track_->tracker.reanchor();
+        track_->anchor = gray;
+        flows_.start(gray, roiOf(track_->tracker.regions()));
+        state_ += "; tracking on from here";
+      }
+    }
+  } else if (settings_.flowWithoutFace && !previous_.empty() && !cut) {
+    StageClock clock(times_->flow);
+    flow_.compute(previous_, gray, step_);
+    haveFlow_ = true;
+  }
+  if (!track_) {
+    {
+      StageClock clock(times_->fit);
+      if (detector_)
+        search(colour, gray);
+      else
+        startTrack(*settings_.regions, gray);
+    }
+    tracked_ = started_ = track_ != nullptr;
+    state_ = tracked_ ? "face found" : "searching for a face";
+  }
+  if (tracked_ && !track_->actions.calibrated())
+    state_ = "learning the neutral face (" +
+             std::to_string(std::min(track_->tracker.frames(), settings_.neutralFrames)) + "/" +
+             std::to_string(settings_.neutralFrames) + ")";
+  for (size_t i = 0; i < intensities_.size(); ++i) {
+    intensities_[i] = tracked_ ? track_->actions.intensities()[i] : 0.0;
+    curves_[i].push_back(static_cast<float>(intensities_[i]));
+  }
+  previous_ = gray;
+}
+
+}  // namespace facsimile::app

@@ -1,0 +1,119 @@
+// The per-frame loop of tracking, one frame at a time: the six regions tracked
+// (paper §4.3-4.4), their motion, Table 2's actions and the AUs (§4.5). `facsimile
+// track` (app/track_pipeline.cpp) feeds it a whole input and writes what it says
+// into files; the viewer (app/view/) feeds it the frames it shows, under play,
+// pause and step. One loop for both, so both read the same AUs.
+//
+// Each frame: a scene cut (mean absolute grey difference above kCutDifference) or a
+// lost face (the face model's residual above lostResidual) ends the track; with
+// automatic regions the cascades look for a face again at once, in that frame,
+// with given regions tracking goes on from where they are, anchored there. Within
+// a track, the two flows a frame needs (previous → current, anchor → current) come
+// from TrackFlows (app/flow_options.h): each frame's pyramid built once, on a region
+// of interest round the face; the tracker re-anchors when its anchor goes stale
+// (motion::RegionTracker::anchorStale).
+#pragma once
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/flow_options.h"
+#include "app/stage_clock.h"
+#include "core/image.h"
+#include "flow/params.h"
+#include "flow/types.h"
+#include "motion/action_units.h"
+#include "motion/face_detector.h"
+#include "motion/face_regions.h"
+#include "motion/region_tracker.h"
+
+namespace facsimile::app {
+
+// A cut: consecutive frames whose mean absolute grey difference exceeds this (a
+// head turning fast changes a 440×330 frame by ~10).
+constexpr double kCutDifference = 30.0;
+
+struct FrameTrackerSettings {
+  // Regions on the first frame; none: the cascades find the face (track --init
+  // auto), again after every cut or loss.
+  std::optional<motion::FaceRegions> regions;
+  flow::FlowParams flow;
+  Backend backend = Backend::Gpu;
+  int neutralFrames = 10;  // ActionUnitOptions::neutralFrames
+  double fps = 25.0;
+  // Also compute the flow between frames while no face is tracked (the viewer's
+  // overlay shows it); `track` has no use for it.
+  bool flowWithoutFace = false;
+};
+
+class FrameTracker {
+ public:
+  // For width×height frames; InputError for given regions that do not fit them, a
+  // flow that cannot run on them or settings out of range. `times`, if given, gets
+  // the wall time of the flow, fit and AU stages added to it.
+  FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times = nullptr);
+  ~FrameTracker();
+  FrameTracker(const FrameTracker&) = delete;
+  FrameTracker& operator=(const FrameTracker&) = delete;
+
+  // The next frame (the size of the first; InputError otherwise).
+  void add(const cv::Mat& colour, const ImageF& gray);
+
+  [[nodiscard]] int frames() const { return frames_; }
+  // The last frame has a tracked face.
+  [[nodiscard]] bool tracked() const { return tracked_; }
+  // A track began on the last frame: its regions are where the track starts (given,
+  // or found by the cascades), with no motion yet.
+  [[nodiscard]] bool startedTrack() const { return started_; }
+  // The last frame's regions, its frame-to-frame fits and its AU estimator: null
+  // where it has no tracked face (velocities also on a track's first frame).
+  [[nodiscard]] const motion::FaceRegions* regions() const;
+  [[nodiscard]] const motion::RegionFits* velocities() const;
+  [[nodiscard]] const motion::ActionUnitEstimator* actions() const;
+  // The face the cascades found on the last frame, when startedTrack() in automatic mode.
+  [[nodiscard]] const std::optional<motion::Detection>& detection() const { return detection_; }
+  // The flow from the frame before to the last one (null where none was computed:
+  // the first frame, a cut, a frame without a track unless flowWithoutFace). Within
+  // a track it is computed on the region of interest only, NaN outside.
+  [[nodiscard]] const flow::FlowField* flow() const { return haveFlow_ ? &step_ : nullptr; }
+  // The last frame's AU intensities, 0-5 in motion::actionUnitNames() order (0
+  // where no face is tracked or while the neutral frames are being learnt).
+  [[nodiscard]] const std::vector<double>& intensities() const { return intensities_; }
+  // Per AU (same order), its intensity in every frame so far.
+  [[nodiscard]] const std::vector<std::vector<float>>& curves() const { return curves_; }
+  // One line on the state: "tracking", "learning the neutral face (4/10)",
+  // "searching for a face", "face lost; tracking on from here".
+  [[nodiscard]] const std::string& state() const { return state_; }
+  [[nodiscard]] int tracks() const { return tracks_; }        // stretches of tracking so far
+  [[nodiscard]] int reanchors() const { return reanchors_; }  // stale anchors moved to a later frame
+
+ private:
+  struct Track;
+  bool search(const cv::Mat& colour, const ImageF& gray);
+  void startTrack(const motion::FaceRegions& regions, const ImageF& gray);
+  // The flows' region of interest round `regions`, with room for the motion until
+  // the tracker re-anchors.
+  [[nodiscard]] flow::Roi roiOf(const motion::FaceRegions& regions) const;
+
+  FrameTrackerSettings settings_;
+  int width_, height_;
+  StageTimes scratchTimes_;
+  StageTimes* times_;
+  FlowRunner flow_;
+  TrackFlows flows_;
+  std::optional<motion::FaceDetector> detector_;
+  std::unique_ptr<Track> track_;
+  std::optional<motion::Detection> detection_;
+  ImageF previous_;
+  flow::FlowField step_, fromAnchor_;
+  bool haveFlow_ = false, tracked_ = false, started_ = false;
+  int frames_ = 0, tracks_ = 0, reanchors_ = 0;
+  std::vector<double> intensities_;
+  std::vector<std::vector<float>> curves_;
+  std::string state_;
+};
+
+}  // namespace facsimile::app
