@@ -73,7 +73,7 @@ void registerTrack(CLI::App& app) {
   command->add_option("--neutral-frames", c->neutralFrames, "frames at rest at the start (Table 2's thresholds)")
       ->capture_default_str();
   command->add_option("--frames", c->maxFrames, "track only the first N frames (0: all)")->capture_default_str();
-  addFaceSourceOptions(*command, c->face);
+  addFaceSourceOptions(*command, c->face, "the generic face fitted to the first tracked frame");
   addFlowOptions(*command, c->flow);
   addBackendOption(*command, c->backend);
   command->callback([c] { run(*c); });

@@ -20,7 +20,9 @@ struct FaceSourceOptions {
 };
 
 // --face, --photo and --points on `command` (--face excludes the other two).
-void addFaceSourceOptions(CLI::App& command, FaceSourceOptions& options);
+// `defaultFace` says what a command uses when neither --face nor --photo is given.
+void addFaceSourceOptions(CLI::App& command, FaceSourceOptions& options,
+                          const std::string& defaultFace = "the generic face");
 
 struct FaceAssets {
   face::FaceMesh mesh;
