@@ -93,17 +93,18 @@ void run(const TrackBench& c) {
   const double n = std::max(1, s.frames), total = t.total();
   std::printf("%-9s %9s %7s\n", "stage", "ms/frame", "share");
   const std::pair<const char*, double> rows[] = {
-      {"decode", t.decode}, {"flow", t.flow},     {"fit", t.fit},       {"face fit", t.faceFit}, {"au", t.au},
-      {"deform", t.deform}, {"render", t.render}, {"encode", t.encode}, {"write", t.write}};
+      {"decode", t.decode}, {"flow", t.flow},     {"fit", t.fit},       {"detect", t.detect}, {"face fit", t.faceFit},
+      {"au", t.au},         {"deform", t.deform}, {"render", t.render}, {"encode", t.encode}, {"write", t.write}};
   for (const auto& [name, ms] : rows) std::printf("%-9s %9.2f %6.1f%%\n", name, ms / n, 100.0 * ms / std::max(total, 1e-9));
   std::printf("%-9s %9.2f\n\n", "total", total / n);
   const double fps = s.fps();
   std::printf("%d frames in %.2f s: %.1f fps (target %.0f fps: %s)\n", s.frames, s.seconds, fps, kTargetFps,
               fps >= kTargetFps ? "met" : "MISSED");
-  std::printf("decode: reading frames; flow: the two flows a frame (previous and anchor to this one); fit: region\n"
-              "tracking; face fit: the 3D face fitted once to the first frame; au: Table 2 and the AUs; deform,\n"
-              "render: the 3D face (with readback);\n"
-              "encode: the three videos; write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb\n");
+  std::printf(
+      "decode: reading frames; flow: the two flows a frame (previous and anchor to this one); fit: region tracking;\n"
+      "detect: the cascades' search (none here: the regions are given); face fit: the 3D face fitted once to the\n"
+      "first frame; au: Table 2 and the AUs; deform, render: the 3D face (with readback); encode: the three videos;\n"
+      "write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb\n");
   if (!c.keep.empty()) std::printf("kept the sequence and the outputs in '%s'\n", c.keep.c_str());
 }
 

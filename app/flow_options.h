@@ -57,7 +57,7 @@ class FlowRunner {
   std::optional<flow::cpu::CpuFlow> cpu_;
 };
 
-// The two flows every frame of an anchored track needs (app/track_pipeline.cpp,
+// The two flows every frame of an anchored track needs (app/frame_tracker.cpp,
 // motion::RegionTracker::step): previous → current, the velocities, and anchor →
 // current, the placement. Each frame is loaded once; the anchor's pyramid stays in
 // its slot until the next anchoring and the current frame's becomes the next one's

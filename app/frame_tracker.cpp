@@ -55,7 +55,9 @@ const motion::ActionUnitEstimator* FrameTracker::actions() const {
   return tracked_ && track_ ? &track_->actions : nullptr;
 }
 
-flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
+namespace {
+
+flow::Box boxOf(const motion::FaceRegions& regions) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   flow::Box box{inf, inf, -inf, -inf};
   for (const auto& outline : regions.outlines)
@@ -63,11 +65,34 @@ flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
       box.minX = std::min(box.minX, p.x), box.minY = std::min(box.minY, p.y);
       box.maxX = std::max(box.maxX, p.x), box.maxY = std::max(box.maxY, p.y);
     }
-  // The face moves at most kReanchorDistance from the anchor before re-anchoring
-  // moves the region with it; a feature's own motion (a jaw drop) stays within the
-  // face's box plus kRoiMargin.
+  return box;
+}
+
+}  // namespace
+
+flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
+  const flow::Box box = boxOf(regions);
+  // Regions that have drifted off the frame with a face walking out of it (the face
+  // is then lost): the whole frame, until they are given or found again.
+  if (!(box.maxX >= 0.0 && box.maxY >= 0.0 && box.minX <= width_ && box.minY <= height_))
+    return flow::wholeFrame(width_, height_);
+  // Room for the face's translation until the tracker re-anchors (kReanchorDistance)
+  // and for a feature's own motion (a jaw drop) beyond the box (kRoiMargin); the
+  // region is moved with the face when it comes nearer its edge than that
+  // (followFace).
   return flow::roiAround(box, flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance), width_,
                          height_, settings_.flow);
+}
+
+void FrameTracker::followFace() {
+  const flow::Box box = boxOf(track_->tracker.regions());
+  const flow::Roi& roi = flows_.roi();
+  const double margin = flow::kRoiMargin;
+  const bool insideLeft = box.minX - margin >= roi.x || roi.x == 0;
+  const bool insideRight = box.maxX + margin <= roi.x + roi.width || roi.x + roi.width == width_;
+  const bool insideTop = box.minY - margin >= roi.y || roi.y == 0;
+  const bool insideBottom = box.maxY + margin <= roi.y + roi.height || roi.y + roi.height == height_;
+  if (!(insideLeft && insideRight && insideTop && insideBottom)) flows_.setRoi(roiOf(track_->tracker.regions()));
 }
 
 void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& gray) {
@@ -123,6 +148,10 @@ void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
           flows_.reanchor(roiOf(tracker.regions()));
           track_->anchor = gray;
           ++reanchors_;
+        } else {
+          // The anchor holds while the face moves on without a re-anchoring (an eye
+          // closed, a zoom): the region must still hold it.
+          followFace();
         }
       }
       {
@@ -153,7 +182,7 @@ void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
   }
   if (!track_) {
     {
-      StageClock clock(times_->fit);
+      StageClock clock(detector_ ? times_->detect : times_->fit);
       if (detector_)
         search(colour, gray);
       else

@@ -53,7 +53,7 @@ class FrameTracker {
  public:
   // For width×height frames; InputError for given regions that do not fit them, a
   // flow that cannot run on them or settings out of range. `times`, if given, gets
-  // the wall time of the flow, fit and AU stages added to it.
+  // the wall time of the flow, fit, detect and AU stages added to it.
   FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times = nullptr);
   ~FrameTracker();
   FrameTracker(const FrameTracker&) = delete;
@@ -97,6 +97,9 @@ class FrameTracker {
   // The flows' region of interest round `regions`, with room for the motion until
   // the tracker re-anchors.
   [[nodiscard]] flow::Roi roiOf(const motion::FaceRegions& regions) const;
+  // Moves the region of interest with the face when the tracked regions come within
+  // kRoiMargin of its edge (the frame's edge aside).
+  void followFace();
 
   FrameTrackerSettings settings_;
   int width_, height_;

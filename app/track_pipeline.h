@@ -1,6 +1,7 @@
-// The loop of `facsimile track`, callable in-process: frames in, the six regions
-// tracked (paper §4.3-4.4), their motion, Table 2's actions and the AUs (§4.5) out,
-// frame by frame into the output folder (app/track_outputs.h). `track` parses its
+// The run of `facsimile track`, callable in-process: frames read from the input,
+// each tracked by app/frame_tracker.h's loop (the six regions of paper §4.3-4.4,
+// their motion, Table 2's actions and the AUs of §4.5), and written frame by frame
+// into the output folder (app/track_outputs.h). `track` parses its
 // command line into TrackSettings and calls it; `demo` calls it on each synthetic
 // sequence.
 //

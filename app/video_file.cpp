@@ -75,7 +75,7 @@ void VideoFile::close() {
   // or one whose index never reached the disk is reported here.
   int read = -1;
   if (wholeContainer(path_)) {
-    cv::VideoCapture check(path_, cv::CAP_FFMPEG);
+    cv::VideoCapture check(path_, cv::CAP_ANY);  // whichever backend wrote it (FFmpeg, or OpenCV's own MJPEG)
     if (check.isOpened()) read = static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT));
   }
   if (read != frames_)

@@ -11,7 +11,7 @@
 // than 0.5 px on the synthetic surprise). On the cropped levels the band-pass,
 // the correlation window and search and stage 2 still see a replicated crop edge
 // instead of the image beyond it; kRoiMargin keeps that small inside the box
-// (tests/gpu/flow_roi_test.cpp pins the numbers). The crop's origin is even at
+// (tests/gpu/flow_slots_test.cpp pins the numbers). The crop's origin is even at
 // every cropped level, so each samples the same pixels as the whole frame's.
 #pragma once
 

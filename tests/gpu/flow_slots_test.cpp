@@ -190,7 +190,9 @@ TEST_F(FlowSlotsTest, CpuSlotsAreTheGpuSlotsTwin) {
     EXPECT_LE(maxDifference(gpuTrace.bandpass1, cpuTrace.bandpass1), 0.0);
     EXPECT_LE(maxDifference(gpuTrace.correlation.ucc, cpuTrace.correlation.ucc), exactDevice() ? 0.0 : 1e-3);
     EXPECT_EQ(gpuTrace.bandpass1.width, r.width);
-    if (r == wholeFrame(200, 160)) EXPECT_EQ(maxDifference(fromCpu.flow, cpu::computeFlow(a, b, params).flow), 0.0);
+    if (r == wholeFrame(200, 160)) {
+      EXPECT_EQ(maxDifference(fromCpu.flow, cpu::computeFlow(a, b, params).flow), 0.0);
+    }
   }
 }
 
