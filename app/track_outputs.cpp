@@ -16,6 +16,14 @@
 
 namespace facsimile::app {
 
+cv::Scalar regionColour(motion::RegionId id) {
+  using motion::RegionId;
+  if (id == RegionId::Face) return {60, 220, 60};
+  if (id == RegionId::EyeLeft || id == RegionId::EyeRight) return {240, 160, 40};
+  if (id == RegionId::BrowLeft || id == RegionId::BrowRight) return {40, 220, 240};
+  return {60, 60, 240};
+}
+
 double lostResidual(const motion::FitResult& face) {
   return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
 }
@@ -190,11 +198,7 @@ void TrackOutputs::write(int frame, const cv::Mat& colour, const motion::FaceReg
     if (!success) break;
     std::vector<cv::Point> points;
     for (const Point& p : (*regions)[id]) points.emplace_back(cvRound(p.x), cvRound(p.y));
-    const cv::Scalar colourOf = id == RegionId::Face                                   ? cv::Scalar(60, 220, 60)
-                                : id == RegionId::EyeLeft || id == RegionId::EyeRight  ? cv::Scalar(240, 160, 40)
-                                : id == RegionId::BrowLeft || id == RegionId::BrowRight ? cv::Scalar(40, 220, 240)
-                                                                                       : cv::Scalar(60, 60, 240);
-    cv::polylines(overlay, points, true, colourOf, 1, cv::LINE_AA);
+    cv::polylines(overlay, points, true, regionColour(id), 1, cv::LINE_AA);
   }
   cv::putText(overlay, std::to_string(frame), {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
   composeSideBySide(colour, overlay, face, row_);

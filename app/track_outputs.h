@@ -42,6 +42,9 @@ namespace facsimile::app {
 // dropped a well-tracked face a dozen times.
 double lostResidual(const motion::FitResult& face);
 
+// The colour (BGR) a region is drawn in: overlay.mp4's and the viewer's overlay.
+cv::Scalar regionColour(motion::RegionId id);
+
 // aus.csv's layout, the one writer of it: `track` writes what it read, `synth` the
 // truth it rendered (truth_aus.csv), so the two compare column for column.
 void writeAusHeader(std::ostream& out);

@@ -3,21 +3,13 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "app/track_outputs.h"
 #include "flow/flow_color.h"
 #include "io/mat_convert.h"
 
 namespace facsimile::app::view {
 
 namespace {
-
-// track's overlay.mp4 colours (app/track_outputs.cpp), so both read alike.
-cv::Scalar regionColour(motion::RegionId id) {
-  using motion::RegionId;
-  if (id == RegionId::Face) return {60, 220, 60};
-  if (id == RegionId::EyeLeft || id == RegionId::EyeRight) return {240, 160, 40};
-  if (id == RegionId::BrowLeft || id == RegionId::BrowRight) return {40, 220, 240};
-  return {60, 60, 240};
-}
 
 // Arrows on a grid of the frame, drawn on the scaled picture (sx, sy: its scale).
 void drawArrows(cv::Mat& picture, const ImageF& flow, const OverlayOptions& options, double sx, double sy) {
