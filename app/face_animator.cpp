@@ -118,6 +118,12 @@ const cv::Mat& FaceAnimator::frame(const std::vector<double>* intensities, const
   return picture_;
 }
 
+void FaceAnimator::dropLastKeyframe() {
+  if (weights_.empty()) return;
+  weights_.pop_back();
+  rotations_.pop_back();
+}
+
 void FaceAnimator::writeGlb(const std::string& path, double fps, const std::string& name) const {
   std::vector<gltf::MorphTarget> targets;
   targets.reserve(face_.basis.targets.size());

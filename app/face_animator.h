@@ -63,6 +63,9 @@ class FaceAnimator {
   // and its face quad, both null without a tracked face. Returns the picture
   // (8-bit BGR, size×size), valid until the next call; records the keyframe.
   const cv::Mat& frame(const std::vector<double>* intensities, const std::vector<motion::Point>* faceQuad);
+  // Forgets the last keyframe: its frame could not be written to the other files,
+  // and animation.glb holds the frames they hold.
+  void dropLastKeyframe();
 
   // animation.glb: the face, one morph target per AU target, the keyframes at `fps`
   // (weights r/5 by name, the head rotation about the neck pivot).

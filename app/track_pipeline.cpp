@@ -123,7 +123,12 @@ TrackSummary trackSequence(const TrackSettings& c) {
     if (success && !velocities) animator.startTrack((*regions)[motion::RegionId::Face]);
     const cv::Mat& face = animator.frame(success ? &actions->intensities() : nullptr,
                                          success ? &(*regions)[motion::RegionId::Face] : nullptr);
-    outputs.write(frame, image, regions, velocities, actions, face);
+    try {
+      outputs.write(frame, image, regions, velocities, actions, face);
+    } catch (...) {
+      animator.dropLastKeyframe();  // the other files end at the frame before
+      throw;
+    }
   };
   const auto start = std::chrono::steady_clock::now();
   int frame = 1, withFace = 0;
