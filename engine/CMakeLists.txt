@@ -25,6 +25,7 @@ target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS})
 add_library(facsimile_flow STATIC
   flow/params.cpp
   flow/cpu.cpp
+  flow/strip_layout.cpp
   flow/gpu_stages.cpp
   flow/gpu.cpp
   flow/flow_io.cpp

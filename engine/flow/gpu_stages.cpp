@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "flow/shader_limits.h"
+#include "flow/strip_layout.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
 
@@ -13,7 +14,16 @@ namespace vkg = ::facsimile::gpu;
 
 namespace {
 constexpr vkg::WorkgroupSize kGroup{shader::kGroupX, shader::kGroupY, 1};
+constexpr vkg::WorkgroupSize kStrip{shader::kStripGroup, 1, 1};
 uint32_t u(int v) { return static_cast<uint32_t>(v); }
+
+// The fewest rows a strip is cut to on a small level, against what a strip pays
+// before its first row: the band-pass blurs 2r rows ahead, stage 1 loads its window
+// and search (2(n+N) rows), stage 2 runs its fused steps kMaxFused rows ahead.
+constexpr int kBandMinRows = 16;
+constexpr int kDownsampleMinRows = 8;
+constexpr int kCorrelateMinRows = 8;
+constexpr int kPropagateMinRows = 8;
 
 // flow_propagate.comp keeps each step's rows, and Ucc/Scc, in rings of three.
 static_assert(shader::kMaxFused >= 1 && shader::kMaxFused <= 3, "flow_propagate.comp's rings hold 3 rows");
@@ -39,7 +49,7 @@ void GpuStages::prepare(const FlowParams& params) const {
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
       downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush),
-                  {shader::kDownsampleGroupX, shader::kDownsampleGroupY, 1}),
+                  kStrip),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
 
@@ -47,7 +57,7 @@ const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
   auto& kernel = bandpass_[radius];
   if (!kernel)
     kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush),
-                                           vkg::WorkgroupSize{shader::kBandGroupX, shader::kBandGroupY, 1},
+                                           kStrip,
                                            std::vector<int32_t>{radius});
   return *kernel;
 }
@@ -56,7 +66,7 @@ const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   auto& kernel = correlate_[{n, search}];
   if (!kernel)
     kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush),
-                                           vkg::WorkgroupSize{shader::kCorrelateGroupX, shader::kCorrelateGroupY, 1},
+                                           kStrip,
                                            std::vector<int32_t>{n, search, shader::correlateBlock(search)});
   return *kernel;
 }
@@ -65,9 +75,13 @@ const vkg::Kernel& GpuStages::propagateKernel(int steps) const {
   auto& kernel = propagate_[steps];
   if (!kernel)
     kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp", 5, sizeof(shader::PropagatePush),
-                                           vkg::WorkgroupSize{shader::kPropagateGroupX, shader::kPropagateGroupY, 1},
+                                           kStrip,
                                            std::vector<int32_t>{steps});
   return *kernel;
+}
+
+StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, int minRows) const {
+  return planStrips(width, height, block, maxRows, minRows, context_->limits().maxComputeWorkGroupCount[0]);
 }
 
 void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out,
@@ -77,25 +91,23 @@ void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& 
   push.height = size.height;
   const auto weights = gaussianWeights(params);
   std::copy(weights.begin(), weights.end(), push.weights);
-  // One invocation per block of kBandBlock columns by kBandRows rows.
-  const uint32_t columns = (u(size.width) + shader::kBandBlock - 1) / shader::kBandBlock;
-  const uint32_t strips = (u(size.height) + shader::kBandRows - 1) / shader::kBandRows;
+  const StripDispatch d = strips(size.width, size.height, shader::kBandBlock, shader::kBandRows, kBandMinRows);
+  push.strips = d.layout;
   const auto& kernel = bandpassKernel(params.radius);
   push.subtract = 0;
-  kernel.dispatch(cmd, {&gray, &lowpass, &gray}, push, columns, strips);  // L1 = G*I
+  kernel.dispatch(cmd, {&gray, &lowpass, &gray}, push, d.threadsX, d.threadsY);  // L1 = G*I
   vkg::computeBarrier(cmd);
   push.subtract = 1;
-  kernel.dispatch(cmd, {&lowpass, &out, &lowpass}, push, columns, strips);  // BP = L1 - G*L1
+  kernel.dispatch(cmd, {&lowpass, &out, &lowpass}, push, d.threadsX, d.threadsY);  // BP = L1 - G*L1
   vkg::computeBarrier(cmd);
 }
 
 void GpuStages::downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                            LevelSize dstSize) const {
-  const shader::DownsamplePush push{srcSize.width, srcSize.height, dstSize.width, dstSize.height};
-  // One invocation per block of kDownsampleBlock by kDownsampleRows output pixels.
-  const uint32_t columns = (u(dstSize.width) + shader::kDownsampleBlock - 1) / shader::kDownsampleBlock;
-  const uint32_t strips = (u(dstSize.height) + shader::kDownsampleRows - 1) / shader::kDownsampleRows;
-  downsample_.dispatch(cmd, {&src, &dst}, push, columns, strips);
+  const StripDispatch d = strips(dstSize.width, dstSize.height, shader::kDownsampleBlock, shader::kDownsampleRows,
+                                 kDownsampleMinRows);
+  const shader::DownsamplePush push{d.layout, srcSize.width, srcSize.height, dstSize.width, dstSize.height};
+  downsample_.dispatch(cmd, {&src, &dst}, push, d.threadsX, d.threadsY);
   vkg::computeBarrier(cmd);
 }
 
@@ -119,11 +131,11 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.noiseEnergy = noiseEnergy(params);
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
-  // One invocation per block of correlateBlock() pixels by kCorrelateRows rows.
-  const uint32_t block = u(shader::correlateBlock(params.N));
-  const uint32_t columns = (u(size.width) + block - 1) / block;
-  const uint32_t strips = (u(size.height) + shader::kCorrelateRows - 1) / shader::kCorrelateRows;
-  correlateKernel(params.n, params.N).dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, columns, strips);
+  const StripDispatch d = strips(size.width, size.height, shader::correlateBlock(params.N), shader::kCorrelateRows,
+                                 kCorrelateMinRows);
+  push.strips = d.layout;
+  correlateKernel(params.n, params.N)
+      .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, d.threadsX, d.threadsY);
   vkg::computeBarrier(cmd);
 }
 
@@ -136,12 +148,12 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
   push.eps = params.eps;
   const auto mask = propagationMask(params);
   std::copy(mask.begin(), mask.end(), push.mask);
-  // One invocation per block of kPropagateBlock columns by kPropagateRows rows.
-  const uint32_t columns = (u(size.width) + shader::kPropagateBlock - 1) / shader::kPropagateBlock;
-  const uint32_t strips = (u(size.height) + shader::kPropagateRows - 1) / shader::kPropagateRows;
+  const StripDispatch d =
+      strips(size.width, size.height, shader::kPropagateBlock, shader::kPropagateRows, kPropagateMinRows);
+  push.strips = d.layout;
   auto dispatch = [&](int steps, const Buffer& current, const Buffer& next, bool last) {
     push.writeCovariance = last ? 1 : 0;
-    propagateKernel(steps).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, columns, strips);
+    propagateKernel(steps).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, d.threadsX, d.threadsY);
     vkg::computeBarrier(cmd);
   };
   // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.

@@ -11,6 +11,7 @@
 
 #include "flow/params.h"
 #include "flow/pyramid.h"
+#include "flow/strip_layout.h"
 #include "gpu/kernel.h"
 
 namespace facsimile::gpu {
@@ -56,6 +57,8 @@ class GpuStages {
   const ::facsimile::gpu::Kernel& bandpassKernel(int radius) const;
   // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused).
   const ::facsimile::gpu::Kernel& propagateKernel(int steps) const;
+  // A block stage's dispatch over a level (flow/strip_layout.h), within this device's limits.
+  [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows) const;
 
   const ::facsimile::gpu::Context* context_;
   ::facsimile::gpu::Kernel downsample_;

@@ -7,14 +7,15 @@
 //
 // Speed: lavapipe turns each buffer access into a loop over the SIMD lanes, so both
 // passes run in one dispatch and the row pass's results never leave registers. An
-// invocation owns kBandBlock columns by kBandRows rows and sweeps down them: each
+// invocation owns kBandBlock columns of a strip of rows and sweeps down them: each
 // step reads one new source row (kBandBlock + 2r values), blurs it along the row,
 // and sums the last 2r+1 blurred rows down the column.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
+#include "flow_strip.glsl"
 
-layout(local_size_x = kBandGroupX, local_size_y = kBandGroupY) in;
+layout(local_size_x = kStripGroup) in;
 layout(std430, binding = 0) readonly buffer Src { float src[]; };
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
 layout(std430, binding = 2) readonly buffer Minuend { float minuend[]; };
@@ -42,10 +43,8 @@ void blurRow(int x0, int y) {
 
 void main() {
   const int w = p.width, h = p.height;
-  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
-  const int y0 = int(gl_GlobalInvocationID.y) * int(kBandRows);
-  if (x0 >= w || y0 >= h) return;
-  const int yEnd = min(y0 + int(kBandRows), h);
+  int x0, y0, yEnd;
+  if (!stripBlock(p.strips, kBlock, h, x0, y0, yEnd)) return;
 
   // Rows y0-r .. y0+r-1 into slots 0..kTaps-2; each step adds row y+r as the newest.
   [[unroll]] for (int t = 1; t < kTaps; ++t) {

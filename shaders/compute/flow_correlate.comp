@@ -10,7 +10,7 @@
 // load and store of a buffer (or of shared memory) into a loop over the eight lanes,
 // several instructions per lane, while arithmetic on registers costs one instruction
 // for all eight. So each invocation owns a block of kBlock pixels of a row and walks
-// down kCorrelateRows rows, holding both frames' neighbourhoods in registers: a step
+// down a strip of rows, holding both frames' neighbourhoods in registers: a step
 // reads one new row of each frame (about four values per pixel) and everything else
 // is arithmetic on what it already holds.
 //  - Eq. 12 sums the window by columns first: the column sums of a displacement
@@ -24,8 +24,9 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
+#include "flow_strip.glsl"
 
-layout(local_size_x = kCorrelateGroupX, local_size_y = kCorrelateGroupY) in;
+layout(local_size_x = kStripGroup) in;
 layout(std430, binding = 0) readonly buffer Bp1 { float bp1[]; };
 layout(std430, binding = 1) readonly buffer Bp2 { float bp2[]; };
 layout(std430, binding = 2) readonly buffer Prior { vec2 prior[]; };
@@ -70,9 +71,8 @@ void shiftRows() {
 
 void main() {
   const int w = p.width, h = p.height, n = kWindow, N = kSearch;
-  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
-  const int y0 = int(gl_GlobalInvocationID.y) * int(kCorrelateRows);
-  if (x0 >= w || y0 >= h) return;
+  int x0, y0, yEnd;
+  if (!stripBlock(p.strips, kBlock, h, x0, y0, yEnd)) return;
 
   // Fill all but the last row of each window for row y0 (each step loads the last).
   [[unroll]] for (int r = 0; r < kRows1 - 1; ++r) {
@@ -84,9 +84,7 @@ void main() {
     [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = bp2[row + clamp(x0 - kReach + c, 0, w - 1)];
   }
 
-  for (int s = 0; s < int(kCorrelateRows); ++s) {
-    const int y = y0 + s;
-    if (y >= h) break;
+  for (int y = y0; y < yEnd; ++y) {
     loadRows(x0, y);
 
     // Eq. 13's k per pixel: fixed, or relative to the window's own SSD at a

@@ -3,14 +3,15 @@
 // first, then down the columns. Mirrors flow::cpu::downsample.
 //
 // Speed (lavapipe: a buffer access is a loop over the SIMD lanes): an invocation owns
-// kDownsampleBlock output columns by kDownsampleRows output rows and sweeps down
+// kDownsampleBlock output columns of a strip of output rows and sweeps down
 // them, keeping the row sums of the five source rows an output row needs; each
 // output row reads two new source rows, about four values per output pixel, not 25.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
+#include "flow_strip.glsl"
 
-layout(local_size_x = kDownsampleGroupX, local_size_y = kDownsampleGroupY) in;
+layout(local_size_x = kStripGroup) in;
 layout(std430, binding = 0) readonly buffer Src { float src[]; };
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
 layout(push_constant) uniform Push { DownsamplePush p; };
@@ -36,10 +37,8 @@ void sumRow(int x0, int sy, int slot) {
 }
 
 void main() {
-  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
-  const int y0 = int(gl_GlobalInvocationID.y) * int(kDownsampleRows);
-  if (x0 >= p.dstWidth || y0 >= p.dstHeight) return;
-  const int yEnd = min(y0 + int(kDownsampleRows), p.dstHeight);
+  int x0, y0, yEnd;
+  if (!stripBlock(p.strips, kBlock, p.dstHeight, x0, y0, yEnd)) return;
 
   [[unroll]] for (int j = 0; j < 3; ++j) sumRow(x0, 2 * y0 - 2 + j, j);
   for (int y = y0; y < yEnd; ++y) {

@@ -9,7 +9,7 @@
 //
 // Speed. lavapipe turns each buffer access into a loop over the SIMD lanes while
 // register arithmetic is one instruction for eight lanes, so the steps are fused:
-// an invocation owns kPropagateBlock columns by kPropagateRows rows and sweeps down
+// an invocation owns kPropagateBlock columns of a strip of rows and sweeps down
 // them once. Step t is computed one row behind step t-1 (a wavefront), from the
 // three rows of step t-1 it holds in registers, over a band of columns that
 // narrows by one on each side per step. So kFused steps read the flow once and
@@ -26,8 +26,9 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 #include "flow_shared.h"
+#include "flow_strip.glsl"
 
-layout(local_size_x = kPropagateGroupX, local_size_y = kPropagateGroupY) in;
+layout(local_size_x = kStripGroup) in;
 layout(std430, binding = 0) readonly buffer Ucc { vec2 ucc[]; };
 layout(std430, binding = 1) readonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(std430, binding = 2) readonly buffer Current { vec2 current[]; };
@@ -180,10 +181,8 @@ void sweepRow(const int phase, const int r0, const int x0, const int y0) {
 
 void main() {
   const int w = p.width, h = p.height;
-  const int x0 = int(gl_GlobalInvocationID.x) * kBlock;
-  const int y0 = int(gl_GlobalInvocationID.y) * int(kPropagateRows);
-  if (x0 >= w || y0 >= h) return;
-  const int yEnd = min(y0 + int(kPropagateRows), h);
+  int x0, y0, yEnd;
+  if (!stripBlock(p.strips, kBlock, h, x0, y0, yEnd)) return;
 
   if (kFused == 0) {
     for (int y = y0; y < yEnd; ++y) {

@@ -25,34 +25,37 @@ using std::floor;
 #define FS_BITS_TO_FLOAT(bits) intBitsToFloat(bits)
 #endif
 
-// The per-pixel stages: workgroups of 16×4 invocations, one pixel each (on lavapipe
-// at 440×330, 16×4 measured ~15% faster than 16×16 and no slower than 8×8 or 32×2).
+// The per-pixel stages (warp, upsample): workgroups of 16×4 invocations, one pixel
+// each (on lavapipe at 440×330, 16×4 measured ~15% faster than 16×16 and no slower
+// than 8×8 or 32×2).
 FS_CONST uint kGroupX = 16;
 FS_CONST uint kGroupY = 4;
-// Stage 2: each invocation owns kPropagateBlock columns by kPropagateRows rows and
-// runs up to kMaxFused Jacobi steps on them per dispatch (flow_propagate.comp).
-FS_CONST uint kPropagateGroupX = 8;
-FS_CONST uint kPropagateGroupY = 1;
+
+// The block stages (band-pass, pyramid, stage 1, stage 2): each invocation owns a
+// block of columns of one strip of rows and sweeps down it (the shaders say why).
+// Invocations are numbered along the dispatch (flow_strip.glsl) and take the blocks
+// strip by strip, so a SIMD batch (8 lanes, one workgroup on a 256-bit lavapipe) is
+// full whatever a level's width; the strips are as even as the height allows and as
+// many as a level needs to give every thread work (flow/strip_layout.h). lavapipe
+// hands each thread one contiguous run of workgroups: equal blocks make equal runs.
+FS_CONST uint kStripGroup = 8;
+struct StripLayout {
+  int columns;  // blocks across the level
+  int strips;
+  int rows;  // rows a strip has (the last may have fewer)
+};
+// Stage 2: kPropagateBlock columns a block, up to kMaxFused Jacobi steps a dispatch
+// (flow_propagate.comp), strips of at most kPropagateRows rows.
 FS_CONST uint kPropagateBlock = 16;
 FS_CONST uint kPropagateRows = 64;
 FS_CONST int kMaxFused = 3;
-// Band-pass: each invocation owns kBandBlock columns by kBandRows rows
-// (flow_bandpass.comp).
-FS_CONST uint kBandGroupX = 8;
-FS_CONST uint kBandGroupY = 1;
+// Band-pass (flow_bandpass.comp).
 FS_CONST uint kBandBlock = 16;
 FS_CONST uint kBandRows = 64;
-
-// Pyramid: each invocation owns kDownsampleBlock output columns by kDownsampleRows
-// output rows (flow_downsample.comp).
-FS_CONST uint kDownsampleGroupX = 8;
-FS_CONST uint kDownsampleGroupY = 1;
+// Pyramid (flow_downsample.comp), in output pixels.
 FS_CONST uint kDownsampleBlock = 8;
 FS_CONST uint kDownsampleRows = 32;
-// Stage 1: each invocation owns a block of correlateBlock() pixels of a row and walks
-// down kCorrelateRows rows (flow_correlate.comp); workgroups of 8×4 invocations.
-FS_CONST uint kCorrelateGroupX = 8;
-FS_CONST uint kCorrelateGroupY = 4;
+// Stage 1: correlateBlock() pixels a block (flow_correlate.comp).
 FS_CONST uint kCorrelateRows = 32;
 // Above any real SSD (49 px × (2·255)² ≈ 1.3e7): the minimum's start.
 FS_CONST float kHugeEnergy = 1e30;
@@ -75,6 +78,7 @@ FS_CONST int kResponseRelative = 2;
 // One Gaussian low-pass, along rows then columns: out = G*src, or, with
 // `subtract`, out = minuend - G*src (the band-pass difference of §4.2.1).
 struct BandpassPush {
+  StripLayout strips;
   int width;
   int height;
   int subtract;
@@ -83,6 +87,7 @@ struct BandpassPush {
 
 // 2× decimation with a 5×5 binomial low-pass (pyramid levels).
 struct DownsamplePush {
+  StripLayout strips;
   int srcWidth;
   int srcHeight;
   int dstWidth;
@@ -97,6 +102,7 @@ struct WarpPush {
 
 // Stage 1, eq. 12-15.
 struct CorrelatePush {
+  StripLayout strips;
   int width;
   int height;
   int response;
@@ -108,6 +114,7 @@ struct CorrelatePush {
 
 // Stage 2, eq. 16-21: the Jacobi steps of one dispatch.
 struct PropagatePush {
+  StripLayout strips;
   int width;
   int height;
   float eps;

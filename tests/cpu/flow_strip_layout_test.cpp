@@ -1,0 +1,68 @@
+// How the block stages' dispatches cover a level (flow/strip_layout.h): every pixel
+// in exactly one block, strips as even as the height allows, small levels cut into
+// enough blocks for every thread, and dispatches wider than the device's group
+// count folded into rows of groups.
+#include "flow/strip_layout.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace facsimile::flow::gpu {
+namespace {
+
+void expectCovers(const StripDispatch& d, int width, int height, int block) {
+  const shader::StripLayout& s = d.layout;
+  // Every column and row inside one block and one strip, no block wholly outside.
+  EXPECT_GE(s.columns * block, width);
+  EXPECT_LT((s.columns - 1) * block, width);
+  EXPECT_GE(s.strips * s.rows, height);
+  EXPECT_LT((s.strips - 1) * s.rows, height);
+  // Enough invocations for every block, in as few rows of the dispatch as needed.
+  const uint64_t blocks = static_cast<uint64_t>(s.columns) * s.strips;
+  EXPECT_GE(static_cast<uint64_t>(d.threadsX) * d.threadsY, blocks);
+  EXPECT_LT(static_cast<uint64_t>(d.threadsX) * (d.threadsY - 1), blocks);
+}
+
+TEST(StripLayout, CoversEveryLevelOfTheTrackedPyramid) {
+  for (auto [w, h] : {std::pair{440, 330}, {287, 292}, {144, 146}, {110, 83}, {55, 42}, {3, 2}, {1, 1}})
+    for (int block : {4, 8, 16}) {
+      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " block " + std::to_string(block));
+      expectCovers(planStrips(w, h, block, 64, 8, 65535), w, h, block);
+    }
+}
+
+TEST(StripLayout, StripsAreEven) {
+  // 292 rows in strips of at most 64: five of 59 (the last 56), not four of 64 and one of 36.
+  const StripDispatch d = planStrips(287, 292, 16, 64, 8, 65535);
+  EXPECT_EQ(d.layout.strips, 5);
+  EXPECT_EQ(d.layout.rows, 59);
+  EXPECT_EQ(d.layout.columns, 18);
+}
+
+TEST(StripLayout, SmallLevelsAreCutIntoEnoughBlocks) {
+  // 55×42 in 16-column blocks: 4 columns; 16 strips would reach the target, 5 of 9
+  // rows is as fine as 8-row strips allow.
+  const StripDispatch small = planStrips(55, 42, 16, 64, 8, 65535);
+  EXPECT_EQ(small.layout.columns, 4);
+  EXPECT_EQ(small.layout.strips, 5);
+  EXPECT_EQ(small.layout.rows, 9);
+  // A level wide enough for the target keeps its tallest strips.
+  const StripDispatch wide = planStrips(2048, 64, 16, 64, 8, 65535);
+  EXPECT_EQ(wide.layout.strips, 1);
+  EXPECT_GE(wide.layout.columns * wide.layout.strips, kStripTarget);
+  // minRows larger than the level: one strip.
+  EXPECT_EQ(planStrips(16, 10, 16, 64, 16, 65535).layout.strips, 1);
+}
+
+TEST(StripLayout, FoldsDispatchesWiderThanTheDevice) {
+  // 32768 columns of 1-px blocks by 64 strips with a limit of 1024 groups of 8.
+  const StripDispatch d = planStrips(32768, 64 * 64, 1, 64, 64, 1024);
+  EXPECT_EQ(d.threadsX, 1024u * shader::kStripGroup);
+  EXPECT_EQ(d.threadsY, 256u);
+  expectCovers(d, 32768, 64 * 64, 1);
+}
+
+}  // namespace
+}  // namespace facsimile::flow::gpu
