@@ -135,8 +135,10 @@ struct UpsamplePush {
 };
 
 // Pixels per invocation of stage 1: the block's (2N+1)² energies are held in
-// registers, so wide searches take narrower blocks.
-FS_INLINE int correlateBlock(int search) { return (2 * search + 1) * (2 * search + 1) <= 25 ? 8 : 4; }
+// registers, so wide searches take narrower blocks. A wider block shares each
+// column sum of eq. 12 among more pixels: at N = 2 (the facsimile preset) 16 pixels
+// measured 10-15% faster than 8 on lavapipe, 4 twice as slow.
+FS_INLINE int correlateBlock(int search) { return (2 * search + 1) * (2 * search + 1) <= 25 ? 16 : 4; }
 
 // exp(x) for the responses of eq. 13, written once for both backends out of
 // operations IEEE rounds exactly (add, multiply, floor; the C++ build and `precise`
