@@ -19,11 +19,68 @@ VideoFile::VideoFile(const std::string& stem, double fps, cv::Size size) : size_
     throw InputError("'" + path_ + "': OpenCV can write neither an mp4 nor an avi video here");
 }
 
+VideoFile::~VideoFile() {
+  stopEncoder();
+  if (!closed_) writer_.release();
+}
+
 void VideoFile::write(const cv::Mat& frame) {
+  if (closed_) throw Error("'" + path_ + "': written after close()");
   if (frame.size() != size_ || frame.type() != CV_8UC3)
     throw Error("'" + path_ + "': a frame of another size or type than the video's");
-  writer_.write(frame);
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queued_.size() < kQueued || failure_; });
+  rethrowFailure();
+  cv::Mat copy;
+  if (!spare_.empty()) {
+    copy = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  frame.copyTo(copy);
+  queued_.push_back(std::move(copy));
   ++frames_;
+  if (!encoder_.joinable()) encoder_ = std::thread([this] { encodeQueued(); });
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void VideoFile::encodeQueued() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queued_.empty() || ending_; });
+    if (queued_.empty()) return;  // ending, nothing left
+    cv::Mat frame = std::move(queued_.front());
+    queued_.pop_front();
+    lock.unlock();
+    std::exception_ptr failure;
+    try {
+      if (!failure_) writer_.write(frame);  // failure_ is only set here, on this thread
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    lock.lock();
+    if (failure) failure_ = failure;
+    spare_.push_back(std::move(frame));
+    changed_.notify_all();
+  }
+}
+
+void VideoFile::stopEncoder() {
+  {
+    std::lock_guard lock(mutex_);
+    ending_ = true;
+  }
+  changed_.notify_all();
+  if (encoder_.joinable()) encoder_.join();
+}
+
+void VideoFile::rethrowFailure() {
+  if (!failure_) return;
+  try {
+    std::rethrow_exception(failure_);
+  } catch (const std::exception& e) {
+    throw InputError("'" + path_ + "': could not be written (" + e.what() + ")");
+  }
 }
 
 namespace {
@@ -70,7 +127,12 @@ bool wholeContainer(const std::string& path) {
 void VideoFile::close() {
   if (closed_) return;
   closed_ = true;
+  stopEncoder();
   writer_.release();
+  {
+    std::lock_guard lock(mutex_);
+    rethrowFailure();
+  }
   // Whole, then the container's own frame count (no decoding): a cut-short file
   // or one whose index never reached the disk is reported here.
   int read = -1;
