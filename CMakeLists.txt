@@ -32,6 +32,7 @@ facsimile_embed_shaders(facsimile_shaders
   shaders/compute/flow_correlate.comp
   shaders/compute/flow_propagate.comp
   shaders/compute/flow_upsample.comp
+  shaders/compute/flow_between.comp
   shaders/graphics/face_flat.vert
   shaders/graphics/face_textured.vert
   shaders/graphics/face_solid.vert

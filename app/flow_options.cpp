@@ -86,6 +86,7 @@ void TrackFlows::start(const ImageF& frame, const flow::Roi& roi) {
   frames_[slot] = frame;
   roi_ = roi;
   anchor_ = previous_ = slot;
+  kept_ = false;
 }
 
 void TrackFlows::reanchor(const flow::Roi& roi) {
@@ -98,6 +99,7 @@ void TrackFlows::setRoi(const flow::Roi& roi) {
   if (previous_ < 0) throw Error("TrackFlows::setRoi before start");
   const flow::Roi old = roi_;
   roi_ = roi;
+  kept_ = false;  // the slots are loaded again: the backend drops the kept flow
   try {
     load(previous_, frames_[previous_]);
     if (anchor_ != previous_) load(anchor_, frames_[anchor_]);
@@ -111,15 +113,18 @@ void TrackFlows::next(const ImageF& frame, flow::FlowField& step, flow::FlowFiel
   if (previous_ < 0) throw Error("TrackFlows::next before start");
   const int slot = freeSlot();
   load(slot, frame);
+  kept_ = kept_ && chained_;
   if (anchor_ == previous_) {
-    const flow::FlowRequest request{previous_, slot, &step};
+    const flow::FlowRequest request{previous_, slot, &step, nullptr, -1, chained_};
     runner_->compute(std::span(&request, 1));
     fromAnchor = step;
   } else {
-    const flow::FlowRequest requests[] = {{previous_, slot, &step}, {anchor_, slot, &fromAnchor}};
+    const flow::FlowRequest requests[] = {{anchor_, slot, &fromAnchor, nullptr, -1, chained_},
+                                          {previous_, slot, &step, nullptr, kept_ ? anchor_ : -1, false}};
     runner_->compute(requests);
   }
   previous_ = slot;
+  kept_ = chained_;
 }
 
 void parseSize(const std::string& text, const std::string& what, int& width, int& height) {

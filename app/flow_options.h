@@ -64,9 +64,22 @@ class FlowRunner {
 // previous, so a frame costs one band-passed pyramid and two flows, all in one
 // submission. With a region of interest (flow/roi.h) every flow is computed on it
 // and placed into full-frame fields, NaN outside.
+//
+// Chained (the default): anchor → current goes through the whole pyramid, and
+// previous → current starts from the flow between anchor → previous (kept from the
+// frame before) and anchor → current (flow::cpu::flowBetween), refined at full
+// resolution only on its own two frames (FlowRequest::via). A frame then costs one
+// flow through the pyramid and one level more. On the synthetic sequences the AUs
+// read are the same to three digits; on Megamind's face the chained step flow's
+// grey-level residual is 4-9% above the pyramid's (tests/gpu/flow_slots_test.cpp).
+// (The other way round, anchor → current from
+// anchor → previous plus previous → current, drifts: where the texture is too weak
+// for the refinement to correct it, the sum of the steps' errors grows without end.)
+// Not chained, both flows go through the whole pyramid. The first frame after
+// (re-)anchoring, or after the region moved, has no kept flow and takes the pyramid.
 class TrackFlows {
  public:
-  explicit TrackFlows(FlowRunner& runner) : runner_(&runner) {}
+  explicit TrackFlows(FlowRunner& runner, bool chained = true) : runner_(&runner), chained_(chained) {}
 
   // Anchors on `frame` (a new track, or re-anchoring on a frame next() has not
   // seen): it is the anchor and the previous frame of the next next().
@@ -89,8 +102,10 @@ class TrackFlows {
   void load(int slot, const ImageF& frame);
 
   FlowRunner* runner_;
+  bool chained_;
   flow::Roi roi_;
   int anchor_ = -1, previous_ = -1;
+  bool kept_ = false;  // the backend holds anchor → previous (FlowRequest::keep)
   // Each slot's frame, to load it again when the region moves.
   std::array<ImageF, flow::kFlowSlots> frames_;
 };

@@ -234,6 +234,16 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
   return out;
 }
 
+ImageF flowBetween(const ImageF& toFrom, const ImageF& toTo) {
+  ImageF out(toFrom.width, toFrom.height, 2);
+  for (int y = 0; y < toFrom.height; ++y)
+    for (int x = 0; x < toFrom.width; ++x) {
+      const float sx = static_cast<float>(x) - toFrom.at(x, y, 0), sy = static_cast<float>(y) - toFrom.at(x, y, 1);
+      for (int c = 0; c < 2; ++c) out.at(x, y, c) = bilinear(toTo, sx, sy, c) - bilinear(toFrom, sx, sy, c);
+    }
+  return out;
+}
+
 ImageF upsample(const ImageF& coarse, int width, int height, float offsetX, float offsetY) {
   ImageF out(width, height, 2);
   for (int y = 0; y < height; ++y)
@@ -260,13 +270,15 @@ std::vector<ImageF> bandpassPyramid(const ImageF& gray, const FlowParams& params
 }
 
 FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<ImageF>& bp2, const FlowParams& params,
-                           FlowTrace* trace, StageTimes* times, std::span<const std::pair<int, int>> origins) {
+                           FlowTrace* trace, StageTimes* times, std::span<const std::pair<int, int>> origins,
+                           const ImageF* refine) {
   StageTimes spent;
   FlowField result;
+  if (refine) result.flow = *refine;
   Correlation correlation;
-  for (int l = params.levels - 1; l >= 0; --l) {
+  for (int l = refine ? 0 : params.levels - 1; l >= 0; --l) {
     auto t0 = Clock::now();
-    if (!result.flow.empty()) {
+    if (!result.flow.empty() && !refine) {
       float dx = 0.0f, dy = 0.0f;  // level l's origin in level l+1, less x/2
       if (!origins.empty()) {
         dx = 0.5f * static_cast<float>(origins[l].first) - origins[l + 1].first;

@@ -19,6 +19,7 @@ void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
   checkFramePair(gray, gray, params_);
   checkRoi(roi, gray.width, gray.height, params_);
   Slot& s = slots_[slot];
+  kept_.dropSlot(slot);
   s.pending = gray;
   s.bandpass.clear();
   s.frameWidth = gray.width;
@@ -29,6 +30,7 @@ void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
 
 void CpuFlow::compute(std::span<const FlowRequest> requests) {
   for (const FlowRequest& r : requests) checkRequest(r, slots_);
+  const std::vector<int> chainedOn = checkChains(requests, kept_);
   using Clock = std::chrono::steady_clock;
   times_ = {};
   const auto t0 = Clock::now();
@@ -50,14 +52,33 @@ void CpuFlow::compute(std::span<const FlowRequest> requests) {
   }
   times_.bandpass = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   times_.valid = true;
-  for (const FlowRequest& r : requests) {
+  // Each flow on the region's pixels, for the requests chained on it.
+  std::vector<ImageF> onRegion(requests.size());
+  KeptFlow kept;
+  ImageF keptFlow;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const FlowRequest& r = requests[i];
     const Slot &from = slots_[r.from], &to = slots_[r.to];
-    FlowField flow = flowFromPyramids(from.bandpass, to.bandpass, params_, r.trace, &times_, from.origins);
+    ImageF start;
+    if (chainedOn[i] >= 0) {
+      const auto t1 = Clock::now();
+      start = flowBetween(keptFlow_, onRegion[chainedOn[i]]);
+      times_.correlation += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+    }
+    FlowField flow = flowFromPyramids(from.bandpass, to.bandpass, params_, r.trace, &times_, from.origins,
+                                      chainedOn[i] >= 0 ? &start : nullptr);
+    onRegion[i] = flow.flow;
+    if (r.keep) {
+      kept = {r.from, r.to};
+      keptFlow = flow.flow;
+    }
     if (from.roi == wholeFrame(from.frameWidth, from.frameHeight))
       *r.out = std::move(flow);
     else
       placeField(flow, from.roi, from.frameWidth, from.frameHeight, *r.out);
   }
+  kept_ = kept;
+  keptFlow_ = std::move(keptFlow);
 }
 
 }  // namespace facsimile::flow::cpu

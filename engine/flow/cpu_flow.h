@@ -10,6 +10,7 @@
 
 #include "core/image.h"
 #include "flow/params.h"
+#include "flow/request_check.h"
 #include "flow/roi.h"
 #include "flow/types.h"
 
@@ -25,7 +26,8 @@ class CpuFlow {
   void load(int slot, const ImageF& gray);
   void load(int slot, const ImageF& gray, const Roi& roi);
   // As GpuFlow::compute(requests): every request's flow, full-frame fields with NaN
-  // outside the region. Throws Error for an empty slot or slots that do not match.
+  // outside the region, chained and kept as FlowRequest says. Throws Error for an
+  // empty slot, slots that do not match, or a chain without its kept flow.
   void compute(std::span<const FlowRequest> requests);
 
   // CPU wall time of the last compute() by stage.
@@ -44,6 +46,8 @@ class CpuFlow {
 
   FlowParams params_;
   std::vector<Slot> slots_;
+  KeptFlow kept_;
+  ImageF keptFlow_;  // on the region's pixels
   StageTimes times_;
 };
 

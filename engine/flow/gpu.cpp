@@ -57,7 +57,10 @@ GpuFlow::Slot& GpuFlow::slotAt(int slot) {
 
 void GpuFlow::load(int slot, const ImageF& gray) { load(slot, gray, wholeFrame(gray.width, gray.height)); }
 
-void GpuFlow::load(int slot, const ImageF& gray, const Roi& roi) { loadInto(slotAt(slot), gray, roi); }
+void GpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
+  loadInto(slotAt(slot), gray, roi);
+  kept_.dropSlot(slot);
+}
 
 void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
   checkFramePair(gray, gray, params_);
@@ -101,6 +104,16 @@ void GpuFlow::ensureScratch(size_t pixels) {
   flowB_ = makeStorage(*context_, 2 * pixels, "flow B");
   flowC_ = makeStorage(*context_, 2 * pixels, "flow C");
   scratchPixels_ = pixels;
+}
+
+void GpuFlow::ensureChain(size_t pixels) {
+  const VkDeviceSize bytes = 2 * pixels * sizeof(float);
+  auto ensure = [&](Buffer& buffer, const char* name) {
+    if (!buffer || buffer.size() < bytes) buffer = makeStorage(*context_, 2 * pixels, name);
+  };
+  ensure(nextKept_, "kept flow");
+  ensure(chainStep_, "chain step flow");
+  ensure(chainStart_, "chain start flow");
 }
 
 void GpuFlow::ensureReadback(size_t floats) {
@@ -158,13 +171,13 @@ void GpuFlow::recordCrops(VkCommandBuffer cmd, const Slot& s) {
   }
 }
 
-const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to) {
+const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine) {
   // Coarse to fine, as flow::cpu::flowFromPyramids.
-  const Buffer* flow = nullptr;
-  for (int l = params_.levels - 1; l >= 0; --l) {
+  const Buffer* flow = refine;
+  for (int l = refine ? 0 : params_.levels - 1; l >= 0; --l) {
     const Level &a = from.levels[l], &b = to.levels[l];
     const LevelSize size = a.size();
-    if (flow) {
+    if (flow && !refine) {
       const Level& coarse = from.levels[l + 1];
       stages_.upsample(cmd, *flow, flowC_, coarse.size(), size, 0.5f * static_cast<float>(a.crop.x) - coarse.crop.x,
                        0.5f * static_cast<float>(a.crop.y) - coarse.crop.y);
@@ -188,7 +201,8 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
 
 void GpuFlow::compute(std::span<const FlowRequest> requests) {
   // Check everything before recording anything.
-  size_t pixels = 0, floats = 0;
+  const std::vector<int> chainedOn = checkChains(requests, kept_);
+  size_t pixels = 0, floats = 0, chainPixels = 0;
   for (const FlowRequest& r : requests) {
     const Slot& a = *checkRequest(r, slots_).first;
     const size_t n = static_cast<size_t>(a.roi.width) * a.roi.height;
@@ -196,12 +210,15 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
     // crop can be smaller than the whole coarse levels.
     for (const Level& level : a.levels) pixels = std::max(pixels, static_cast<size_t>(level.crop.width) * level.crop.height);
     floats += (r.trace ? 6 + 2 * kCovarianceChannels : 2 + kCovarianceChannels) * n;
+    if (r.keep || r.via >= 0) chainPixels = std::max(chainPixels, n);
   }
   for (const Slot& s : slots_)
     if (s.pending) pixels = std::max(pixels, static_cast<size_t>(s.frameWidth) * s.frameHeight);
   if (pixels == 0) return;
   ensureScratch(pixels);
   ensureReadback(floats);
+  if (chainPixels > 0) ensureChain(chainPixels);
+  auto chainedOnBy = [&](size_t i) { return std::find(chainedOn.begin(), chainedOn.end(), static_cast<int>(i)) != chainedOn.end(); };
 
   VkCommandBuffer cmd = submission_.begin();
   marks_.clear();
@@ -243,11 +260,19 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
   for (size_t i = 0; i < requests.size(); ++i) {
     const FlowRequest& r = requests[i];
     const Slot &from = slots_[r.from], &to = slots_[r.to];
-    const Buffer& flow = recordFlow(cmd, from, to);
+    if (chainedOn[i] >= 0) {
+      // From the kept flow via → from and this call's via → to (copied below when
+      // that request was recorded): where this flow starts.
+      stages_.between(cmd, keptFlow_, chainStep_, chainStart_, from.levels[0].size());
+      mark(cmd, Category::Correlation);
+    }
+    const Buffer& flow = recordFlow(cmd, from, to, chainedOn[i] >= 0 ? &chainStart_ : nullptr);
     const VkDeviceSize plane = static_cast<VkDeviceSize>(from.roi.width) * from.roi.height * sizeof(float);
     vkg::computeToTransferBarrier(cmd);
     offsets.push_back(offset);
     copy(cmd, flow, 0, readback_, offset, 2 * plane);
+    if (chainedOnBy(i)) copy(cmd, flow, 0, chainStep_, 0, 2 * plane);
+    if (r.keep) copy(cmd, flow, 0, nextKept_, 0, 2 * plane);
     copy(cmd, covariance_, 0, readback_, offset + covarianceAt * plane, kC * plane);
     if (r.trace) {
       copy(cmd, from.levels[0].input(), 0, readback_, offset + bandpass1At * plane, plane);
@@ -261,6 +286,13 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
   }
   vkg::transferToHostBarrier(cmd);
   submission_.submitAndWait();
+  // Kept by this call, or none: a kept flow lasts one compute.
+  kept_ = {};
+  for (const FlowRequest& r : requests)
+    if (r.keep) {
+      std::swap(keptFlow_, nextKept_);
+      kept_ = {r.from, r.to};
+    }
 
   for (size_t i = 0; i < requests.size(); ++i) {
     const FlowRequest& r = requests[i];
@@ -397,6 +429,16 @@ ImageF StageRunner::upsample(const ImageF& coarseFlow, int width, int height) {
   stages_.upsample(cmd, in, out, {coarseFlow.width, coarseFlow.height}, {width, height});
   submission_.submitAndWait();
   return download(out, width, height, 2);
+}
+
+ImageF StageRunner::between(const ImageF& toFrom, const ImageF& toTo) {
+  const Buffer a = upload(toFrom, "flow A to F"), b = upload(toTo, "flow A to T");
+  const Buffer out = storage(2 * toFrom.pixels(), "flow F to T");
+  VkCommandBuffer cmd = submission_.begin();
+  vkg::transferToComputeBarrier(cmd);
+  stages_.between(cmd, a, b, out, {toFrom.width, toFrom.height});
+  submission_.submitAndWait();
+  return download(out, toFrom.width, toFrom.height, 2);
 }
 
 }  // namespace facsimile::flow::gpu

@@ -11,6 +11,7 @@
 #include "core/image.h"
 #include "flow/gpu_stages.h"
 #include "flow/params.h"
+#include "flow/request_check.h"
 #include "flow/roi.h"
 #include "flow/types.h"
 #include "gpu/buffer.h"
@@ -40,8 +41,9 @@ class GpuFlow {
   void load(int slot, const ImageF& gray);
   void load(int slot, const ImageF& gray, const Roi& roi);
   // Every request's flow, one after the other in one submission. Both slots of a
-  // request must hold frames of one size loaded with the same region. Throws Error
-  // for an empty slot or slots that do not match.
+  // request must hold frames of one size loaded with the same region; requests are
+  // chained and kept as FlowRequest says. Throws Error for an empty slot, slots that
+  // do not match, or a chain without its kept flow.
   void compute(std::span<const FlowRequest> requests);
 
   // GPU time of the last compute() by stage, from device timestamps (valid = false
@@ -78,8 +80,11 @@ class GpuFlow {
   void ensureReadback(size_t floats);
   void recordPyramid(VkCommandBuffer cmd, Slot& slot);
   void recordCrops(VkCommandBuffer cmd, const Slot& slot);
-  // Records one request's coarse-to-fine flow; returns the buffer holding the flow.
-  const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to);
+  // Records one request's coarse-to-fine flow, or with `refine` its full-resolution
+  // level only, from that flow (FlowRequest::via); returns the buffer holding the flow.
+  const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine);
+  // The chains' buffers for flows of `pixels` pixels (the kept one never moves).
+  void ensureChain(size_t pixels);
   void mark(VkCommandBuffer cmd, Category category);
   void collectTimes();
 
@@ -98,6 +103,10 @@ class GpuFlow {
   Buffer lowpass_, warped_;
   Buffer ucc_, scc_, covariance_;
   Buffer flowA_, flowB_, flowC_;  // ping-pong for eq. 21 and the upsampled prior
+  // Chaining (FlowRequest::via, keep), on the region's pixels: the kept flow and the
+  // next one, the flow a chain goes via, and the composition a chained flow starts from.
+  KeptFlow kept_;
+  Buffer keptFlow_, nextKept_, chainStep_, chainStart_;
   FlowField cropped_;  // a region's flow before it is placed into the full frame
   std::vector<VkBufferCopy> rowRegions_;  // one per row of a level's crop
 };
@@ -113,6 +122,7 @@ class StageRunner {
   Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params);
   FlowField propagate(const Correlation& correlation, const FlowParams& params);
   ImageF upsample(const ImageF& coarseFlow, int width, int height);
+  ImageF between(const ImageF& toFrom, const ImageF& toTo);
 
  private:
   Buffer upload(const ImageF& image, const char* name);

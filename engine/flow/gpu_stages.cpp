@@ -51,6 +51,7 @@ GpuStages::GpuStages(const vkg::Context& context)
       downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush),
                   kStrip),
       warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
+      between_(context, "flow_between.comp", 3, sizeof(shader::WarpPush), kGroup),
       upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
 
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
@@ -115,6 +116,13 @@ void GpuStages::warp(VkCommandBuffer cmd, const Buffer& src, const Buffer& flow,
                      LevelSize size) const {
   const shader::WarpPush push{size.width, size.height};
   warp_.dispatch(cmd, {&src, &flow, &dst}, push, u(size.width), u(size.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::between(VkCommandBuffer cmd, const Buffer& toFrom, const Buffer& toTo, const Buffer& out,
+                        LevelSize size) const {
+  const shader::WarpPush push{size.width, size.height};
+  between_.dispatch(cmd, {&toFrom, &toTo, &out}, push, u(size.width), u(size.height));
   vkg::computeBarrier(cmd);
 }
 

@@ -36,6 +36,9 @@ class GpuStages {
   void downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                   LevelSize dstSize) const;
   void warp(VkCommandBuffer cmd, const Buffer& src, const Buffer& flow, const Buffer& dst, LevelSize size) const;
+  // The flow F → T from flows A → F and A → T of one size (cpu::flowBetween).
+  void between(VkCommandBuffer cmd, const Buffer& toFrom, const Buffer& toTo, const Buffer& out,
+               LevelSize size) const;
   // `prior` may be null (first pass at the coarsest level: no warp, no prior).
   void correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& bp2, const Buffer* prior, const Buffer& ucc,
                  const Buffer& scc, LevelSize size, const FlowParams& params) const;
@@ -63,6 +66,7 @@ class GpuStages {
   const ::facsimile::gpu::Context* context_;
   ::facsimile::gpu::Kernel downsample_;
   ::facsimile::gpu::Kernel warp_;
+  ::facsimile::gpu::Kernel between_;
   ::facsimile::gpu::Kernel upsample_;
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;

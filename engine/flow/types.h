@@ -39,11 +39,21 @@ constexpr int kFlowSlots = 4;
 // in slot `to` (loaded with the same size and region of interest), into `out` — a
 // full-frame field, NaN outside the slots' region of interest. `trace`, if given,
 // gets the intermediate results on the region's pixels.
+//
+// Chaining, for a track's two flows a frame (app/flow_options.h's TrackFlows): a
+// request with `keep` leaves its flow with the backend for the next compute(). A
+// request with `via` = slot v starts from the flow between the two flows out of v's
+// frame — v → from, kept by the last compute(), and v → to, an earlier request of this
+// call (flow::cpu::flowBetween) — and refines it at full resolution only: the coarse
+// levels, which only find where to look, are skipped. Loading slot `from` or v again
+// drops the kept flow.
 struct FlowRequest {
   int from = 0;
   int to = 1;
   FlowField* out = nullptr;
   FlowTrace* trace = nullptr;
+  int via = -1;
+  bool keep = false;
 };
 
 // Time spent per stage (ms) for one frame pair: CPU wall time for the CPU backend,

@@ -94,7 +94,8 @@ struct DownsamplePush {
   int dstHeight;
 };
 
-// dst(x) = src(x + U(x)), bilinear, replicate borders.
+// dst(x) = src(x + U(x)), bilinear, replicate borders; also the flow between two
+// flows out of one frame (flow_between.comp).
 struct WarpPush {
   int width;
   int height;

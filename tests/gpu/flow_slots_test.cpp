@@ -202,7 +202,7 @@ TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
   const FlowParams params = preset("facsimile");
   app::FlowRunner runner(app::Backend::Gpu, params);
   gpu::GpuFlow pairs(gpuContext(), params);
-  app::TrackFlows flows(runner);
+  app::TrackFlows flows(runner, /*chained=*/false);
   const Roi whole = wholeFrame(440, 330);
   flows.start(f[0], whole);
   FlowField step, fromAnchor;
@@ -241,6 +241,96 @@ TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
   flows.next(f[3], step, fromAnchor);
   EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[0], f[3]).flow), 0.0);
   EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
+}
+
+// Chained (TrackFlows' default): the anchor flow is the pairs' to the bit; the step
+// flow, refined at full resolution from the flow between the anchor flows, explains
+// the two frames about as well as the pairs' (grey-level residual on the face); after
+// re-anchoring the one flow is the pairs' again.
+TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  app::FlowRunner runner(app::Backend::Gpu, params);
+  gpu::GpuFlow pairs(gpuContext(), params);
+  app::TrackFlows flows(runner);
+  const Roi whole = wholeFrame(440, 330);
+  const Box face{160, 90, 290, 250};
+  flows.start(f[0], whole);
+  FlowField step, fromAnchor;
+  flows.next(f[1], step, fromAnchor);  // anchor = previous: one flow, kept
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[0], f[1]).flow), 0.0);
+  for (int i : {2, 3}) {
+    flows.next(f[i], step, fromAnchor);
+    EXPECT_EQ(maxDifference(fromAnchor.flow, pairs.compute(f[0], f[i]).flow), 0.0);
+    const FlowField direct = pairs.compute(f[i - 1], f[i]);
+    const BoxDifference d = inBox(step.flow, direct.flow, face, whole);
+    // Which explains the frames better: mean |I(t-1)(x) - I(t)(x + U(x))| on the face.
+    auto residual = [&](const ImageF& flow) {
+      const ImageF warped = cpu::warp(f[i], flow);
+      double sum = 0;
+      long n = 0;
+      for (int y = static_cast<int>(face.minY); y <= face.maxY; ++y)
+        for (int x = static_cast<int>(face.minX); x <= face.maxX; ++x, ++n)
+          sum += std::fabs(warped.at(x, y) - f[i - 1].at(x, y));
+      return sum / static_cast<double>(n);
+    };
+    const double chainedResidual = residual(step.flow), directResidual = residual(direct.flow);
+    std::printf("[chain] step flow to frame %d, chained against through the pyramid, on the face: mean %.4f px, "
+                "max %.3f px, %.2f%% over 0.05 px; grey residual %.3f against %.3f\n",
+                i, d.mean, d.max, 100 * d.above, chainedResidual, directResidual);
+    // Measured 1.585 against 1.530 grey levels (adjacent frames) and 3.147 against
+    // 2.893 (four frames apart): the flows differ where the face's texture is weak.
+    EXPECT_LE(chainedResidual, 1.15 * directResidual);
+  }
+  flows.reanchor(whole);
+  flows.next(f[0], step, fromAnchor);
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[3], f[0]).flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
+}
+
+// A chained request on the CPU twin is the GPU's, bit for bit on lavapipe; chains
+// without their kept flow are refused on both.
+TEST_F(FlowSlotsTest, ChainedRequestsMatchTheirCpuTwinAndNeedTheirKeptFlow) {
+  const FlowParams params = preset("facsimile");
+  cpu::CpuFlow cpuFlow(params);
+  gpu::GpuFlow gpuFlow(gpuContext(), params);
+  std::vector<ImageF> f;
+  for (int i : {0, 1, 3}) f.push_back(testing::crop(megamind().images[i], 120, 80, 200, 160));
+  FlowField cpuStep, cpuAnchor, gpuStep, gpuAnchor;
+  auto both = [&](auto&& action) {
+    action(cpuFlow, cpuStep, cpuAnchor);
+    action(gpuFlow, gpuStep, gpuAnchor);
+  };
+  both([&](auto& flow, FlowField& step, FlowField&) {
+    flow.load(0, f[0]);
+    flow.load(1, f[1]);
+    const FlowRequest keep{0, 1, &step, nullptr, -1, true};
+    flow.compute(std::span(&keep, 1));
+    flow.load(2, f[2]);
+    const FlowRequest chained[] = {{0, 2, nullptr, nullptr, -1, true}, {1, 2, &step, nullptr, 0, false}};
+    FlowRequest withOut[] = {chained[0], chained[1]};
+    FlowField anchorField;
+    withOut[0].out = &anchorField;
+    flow.compute(withOut);
+  });
+  EXPECT_LE(maxDifference(gpuStep.flow, cpuStep.flow), exactDevice() ? 0.0 : 1e-3);
+  EXPECT_LE(maxDifference(gpuStep.covariance, cpuStep.covariance), exactDevice() ? 0.0 : 1e-3);
+  both([&](auto& flow, FlowField& step, FlowField& anchor) {
+    // The last compute kept 0 → 2: a chain via 1 has nothing kept.
+    const FlowRequest wrong[] = {{1, 0, &anchor}, {2, 0, &step, nullptr, 1, false}};
+    EXPECT_THROW(flow.compute(wrong), Error);
+    // Loading slot 2 again drops the kept flow 0 → 2.
+    flow.load(2, f[2]);
+    const FlowRequest dropped[] = {{0, 1, &anchor, nullptr, -1, true}, {2, 1, &step, nullptr, 0, false}};
+    EXPECT_THROW(flow.compute(dropped), Error);
+    // No earlier request from the via slot, and two keeps, are refused too.
+    const FlowRequest keep{0, 2, &anchor, nullptr, -1, true};
+    flow.compute(std::span(&keep, 1));
+    const FlowRequest noEarlier{2, 1, &step, nullptr, 0, false};
+    EXPECT_THROW(flow.compute(std::span(&noEarlier, 1)), Error);
+    const FlowRequest twoKeeps[] = {{0, 1, &anchor, nullptr, -1, true}, {1, 2, &step, nullptr, -1, true}};
+    EXPECT_THROW(flow.compute(twoKeeps), Error);
+  });
 }
 
 TEST_F(FlowSlotsTest, RefusesMisuse) {

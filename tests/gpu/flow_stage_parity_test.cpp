@@ -205,6 +205,33 @@ TEST_F(FlowStageParityTest, UpsampleMatches) {
   }
 }
 
+// The flow between two flows out of one frame (a track's chained step flow): two
+// translations give their difference exactly; smooth fields that sample past every
+// border match the CPU bit for bit on lavapipe.
+TEST_F(FlowStageParityTest, FlowBetweenMatches) {
+  ImageF toFrom(40, 30, 2), toTo(40, 30, 2);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      toFrom.at(x, y, 0) = 1.5f, toFrom.at(x, y, 1) = -2.0f;
+      toTo.at(x, y, 0) = 4.0f, toTo.at(x, y, 1) = 1.0f;
+    }
+  const ImageF translated = runner().between(toFrom, toTo);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      ASSERT_EQ(translated.at(x, y, 0), 2.5f) << x << "," << y;
+      ASSERT_EQ(translated.at(x, y, 1), 3.0f) << x << "," << y;
+    }
+  for (auto [w, h] : {std::pair{287, 292}, {37, 23}, {1, 1}}) {
+    const std::string name = "flow between " + std::to_string(w) + "x" + std::to_string(h);
+    SCOPED_TRACE(name);
+    const ImageF a = smoothFlow(w, h, 4.5f, 6.0f), b = smoothFlow(w, h, 2.0f, -3.0f);
+    const ImageF cpu = cpu::flowBetween(a, b);
+    const ImageF gpu = runner().between(a, b);
+    ASSERT_TRUE(gpu.sameShape(cpu));
+    EXPECT_LE(measure(name, gpu, cpu).maxAbs, resampleTolerance());
+  }
+}
+
 // --- Stage 1, correlation (eq. 12-15) ------------------------------------------------
 // The energies Ec are sums of products in the CPU's order and the responses go through
 // the shared flowExp: bit-exact on lavapipe (0). Before flowExp, GLSL's exp differed
