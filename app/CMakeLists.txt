@@ -34,4 +34,4 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 target_sources(facsimile PRIVATE cmd_view.cpp view/layout.cpp view/view_input.cpp
   view/video_overlay.cpp view/viewer_state.cpp view/imgui_layer.cpp view/frame_composer.cpp view/panels.cpp
   view/viewer.cpp)
-target_link_libraries(facsimile PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan)
+target_link_libraries(facsimile PRIVATE PkgConfig::IMGUI glfw Vulkan::Vulkan Threads::Threads)

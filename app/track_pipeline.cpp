@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "face/generic_face.h"
 #include "face/skin_texture.h"
+#include "io/frame_read_ahead.h"
 #include "io/frame_source.h"
 #include "motion/action_units.h"
 #include "motion/regions_json.h"
@@ -60,12 +61,13 @@ TrackSummary trackSequence(const TrackSettings& c) {
   StageTimes times;
 
   io::FrameSource source(c.input);
+  io::FrameReadAhead reader(source);  // decodes the next frame while this one is worked on
   cv::Mat colour, nextColour;
   ImageF current, next;
   {
     StageClock clock(times.decode);
-    if (!source.read(colour, current)) throw InputError("input '" + c.input + "': no frames");
-    if (!source.read(nextColour, next)) throw InputError("input '" + c.input + "': one frame only; tracking needs two or more");
+    if (!reader.read(colour, current)) throw InputError("input '" + c.input + "': no frames");
+    if (!reader.read(nextColour, next)) throw InputError("input '" + c.input + "': one frame only; tracking needs two or more");
   }
   try {
     flow::checkFramePair(current, next, params);
@@ -157,7 +159,7 @@ TrackSummary trackSequence(const TrackSettings& c) {
         haveNext = false;
       } else {
         StageClock clock(times.decode);
-        if (!source.read(colour, current)) {
+        if (!reader.read(colour, current)) {
           --frame;
           break;
         }

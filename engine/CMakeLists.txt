@@ -54,7 +54,7 @@ add_library(facsimile_motion STATIC
   motion/face_detector.cpp
   motion/affine_map.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 
 # The 3D face (paper §3, DESIGN §4): the generic mesh, its Action Units, measurements.
 add_library(facsimile_face STATIC

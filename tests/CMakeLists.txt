@@ -36,6 +36,7 @@ facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
 # The slot API and regions of interest (flow/roi.h, flow/cpu_flow.h, app's TrackFlows).
 facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)
 facsimile_test(flow_strip_layout_test LABEL cpu SOURCES cpu/flow_strip_layout_test.cpp)
+facsimile_test(frame_read_ahead_test LABEL cpu SOURCES cpu/frame_read_ahead_test.cpp)
 facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)
 target_link_libraries(flow_slots_test PRIVATE facsimile_app_options)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)

@@ -218,7 +218,10 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
   ensureScratch(pixels);
   ensureReadback(floats);
   if (chainPixels > 0) ensureChain(chainPixels);
-  auto chainedOnBy = [&](size_t i) { return std::find(chainedOn.begin(), chainedOn.end(), static_cast<int>(i)) != chainedOn.end(); };
+  // Whether a later request of this call starts from request i's flow.
+  auto chainedOnBy = [&](size_t i) {
+    return std::find(chainedOn.begin(), chainedOn.end(), static_cast<int>(i)) != chainedOn.end();
+  };
 
   VkCommandBuffer cmd = submission_.begin();
   marks_.clear();

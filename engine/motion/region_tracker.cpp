@@ -1,6 +1,7 @@
 #include "motion/region_tracker.h"
 
 #include <algorithm>
+#include <future>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -87,9 +88,21 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
   checkSize(flow);
   checkSize(fromFirst);
   mismatch_ = std::numeric_limits<double>::quiet_NaN();  // this step's is checkAnchor()'s to give
-  velocities_ = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
   const RegionFits previous = accumulated_;
-  accumulated_ = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, accumulated_, options_);
+  RegionFits fromAnchor;
+  std::future<void> anchorFit = worker_->run([&] {
+    fromAnchor = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, previous, options_);
+  });
+  RegionFits velocities;
+  try {
+    velocities = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
+  } catch (...) {
+    anchorFit.wait();  // it reads this frame's flow and regions
+    throw;
+  }
+  anchorFit.get();  // what it threw, if anything
+  velocities_ = std::move(velocities);
+  accumulated_ = std::move(fromAnchor);
   // A feature whose motion since the anchor is no face's — stretched or sheared by
   // more than half, moved by more than half its own size, bent by more than its
   // height — is a bad fit (a lip corner lost in shadow, the jaw's flow taken in),

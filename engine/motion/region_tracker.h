@@ -16,8 +16,10 @@
 
 #include <array>
 #include <limits>
+#include <memory>
 
 #include "core/image.h"
+#include "core/worker.h"
 #include "motion/face_regions.h"
 #include "motion/fit.h"
 
@@ -113,6 +115,10 @@ class RegionTracker {
   int frames_ = 0;
   bool freshAnchor_ = true;  // no anchored step since the (re-)anchoring
   double mismatch_ = std::numeric_limits<double>::quiet_NaN();  // of the last anchored step's checkAnchor()
+  // The anchored step's two fits are independent: the one from the anchor runs here
+  // beside the velocities' (the flow's device is idle by then, its cores free).
+  // Shared, so that the tracker stays copyable; a copy's steps queue behind.
+  std::shared_ptr<Worker> worker_ = std::make_shared<Worker>();
 };
 
 }  // namespace facsimile::motion

@@ -1,0 +1,58 @@
+// FrameReadAhead — a FrameSource read one frame ahead on a thread of its own:
+// read() hands over the frame decoded while the caller worked on the one before and
+// starts decoding the next, so decoding runs beside the caller's work instead of
+// before it. What the source throws for a frame (InputError: unreadable, a frame
+// that changes size) comes out of the read() that asks for that frame, as it would
+// from FrameSource, so a caller that stops there has handled every frame before it.
+#pragma once
+
+#include <future>
+#include <opencv2/core.hpp>
+
+#include "core/image.h"
+#include "core/worker.h"
+#include "io/frame_source.h"
+
+namespace facsimile::io {
+
+class FrameReadAhead {
+ public:
+  explicit FrameReadAhead(FrameSource& source) : source_(&source) {}
+  ~FrameReadAhead() {
+    if (pending_.valid()) pending_.wait();  // the worker writes into this object
+  }
+  FrameReadAhead(const FrameReadAhead&) = delete;
+  FrameReadAhead& operator=(const FrameReadAhead&) = delete;
+
+  // The next frame; false at the end of the sequence. The images are the reader's
+  // own, never written again once handed over.
+  bool read(cv::Mat& colour, ImageF& gray) {
+    if (ended_) return false;
+    if (!pending_.valid()) start();
+    pending_.get();  // rethrows what reading this frame threw
+    if (!got_) {
+      ended_ = true;
+      return false;
+    }
+    colour = std::move(colour_);
+    gray = std::move(gray_);
+    colour_ = cv::Mat();  // the next frame gets buffers of its own
+    gray_ = ImageF();
+    start();
+    return true;
+  }
+
+ private:
+  void start() {
+    pending_ = worker_.run([this] { got_ = source_->read(colour_, gray_); });
+  }
+
+  FrameSource* source_;
+  cv::Mat colour_;
+  ImageF gray_;
+  bool got_ = false, ended_ = false;
+  std::future<void> pending_;
+  Worker worker_;  // last: its thread stops before the members it writes go
+};
+
+}  // namespace facsimile::io
