@@ -63,8 +63,18 @@ void FlowRunner::load(int slot, const ImageF& gray, const flow::Roi& roi) {
 }
 
 void FlowRunner::compute(std::span<const flow::FlowRequest> requests) {
-  if (gpu_) gpu_->compute(requests);
-  else cpu_->compute(requests);
+  submit(requests);
+  finish();
+}
+
+void FlowRunner::submit(std::span<const flow::FlowRequest> requests) {
+  if (gpu_) gpu_->submit(requests);
+  else cpu_->submit(requests);
+}
+
+void FlowRunner::finish() {
+  if (gpu_) gpu_->finish();
+  else cpu_->finish();
 }
 
 const flow::StageTimes& FlowRunner::lastTimes() const { return gpu_ ? gpu_->lastTimes() : cpu_->lastTimes(); }
@@ -110,19 +120,35 @@ void TrackFlows::setRoi(const flow::Roi& roi) {
 }
 
 void TrackFlows::next(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor) {
+  submitNext(frame, step, fromAnchor);
+  finishNext();
+}
+
+void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor) {
   if (previous_ < 0) throw Error("TrackFlows::next before start");
+  if (submittedSlot_ >= 0) throw Error("TrackFlows::submitNext before the last one's finishNext");
   const int slot = freeSlot();
   load(slot, frame);
   kept_ = kept_ && chained_;
   if (anchor_ == previous_) {
     const flow::FlowRequest request{previous_, slot, &step, nullptr, -1, chained_};
-    runner_->compute(std::span(&request, 1));
-    fromAnchor = step;
+    runner_->submit(std::span(&request, 1));
   } else {
     const flow::FlowRequest requests[] = {{anchor_, slot, &fromAnchor, nullptr, -1, chained_},
                                           {previous_, slot, &step, nullptr, kept_ ? anchor_ : -1, false}};
-    runner_->compute(requests);
+    runner_->submit(requests);
   }
+  submittedSlot_ = slot;
+  submittedStep_ = &step;
+  submittedFromAnchor_ = &fromAnchor;
+}
+
+void TrackFlows::finishNext() {
+  if (submittedSlot_ < 0) throw Error("TrackFlows::finishNext without a submitNext");
+  const int slot = submittedSlot_;
+  submittedSlot_ = -1;
+  runner_->finish();
+  if (anchor_ == previous_) *submittedFromAnchor_ = *submittedStep_;
   previous_ = slot;
   kept_ = chained_;
 }

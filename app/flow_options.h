@@ -44,8 +44,10 @@ class FlowRunner {
   // GpuFlow::load / CpuFlow::load: the frame, or its crop `roi`, into a slot.
   void load(int slot, const ImageF& gray);
   void load(int slot, const ImageF& gray, const flow::Roi& roi);
-  // GpuFlow::compute(requests) / CpuFlow::compute(requests).
+  // GpuFlow::compute(requests) / CpuFlow::compute(requests), and its two halves.
   void compute(std::span<const flow::FlowRequest> requests);
+  void submit(std::span<const flow::FlowRequest> requests);
+  void finish();
   // Stage times of the last compute(requests).
   [[nodiscard]] const flow::StageTimes& lastTimes() const;
   [[nodiscard]] const flow::FlowParams& params() const { return params_; }
@@ -93,6 +95,12 @@ class TrackFlows {
   // The next frame: previous → frame into `step`, anchor → frame into `fromAnchor`
   // (one flow, copied, when the anchor is the previous frame).
   void next(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor);
+  // next() in two halves (FlowRunner::submit, finish): the flows run on the device
+  // from submitNext() until finishNext() fills `step` and `fromAnchor`, which must
+  // live until then and still hold the frame before's flows in between. Nothing
+  // else may be called in between.
+  void submitNext(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor);
+  void finishNext();
 
   [[nodiscard]] const flow::Roi& roi() const { return roi_; }
   [[nodiscard]] bool started() const { return anchor_ >= 0; }
@@ -106,6 +114,10 @@ class TrackFlows {
   flow::Roi roi_;
   int anchor_ = -1, previous_ = -1;
   bool kept_ = false;  // the backend holds anchor → previous (FlowRequest::keep)
+  // Between submitNext() and finishNext(): the new frame's slot, and where the one
+  // flow goes when the anchor is the previous frame.
+  int submittedSlot_ = -1;
+  flow::FlowField *submittedStep_ = nullptr, *submittedFromAnchor_ = nullptr;
   // Each slot's frame, to load it again when the region moves.
   std::array<ImageF, flow::kFlowSlots> frames_;
 };

@@ -119,23 +119,43 @@ bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
 }
 
 void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
+  begin(colour, gray);
+  finish();
+}
+
+void FrameTracker::begin(const cv::Mat& colour, const ImageF& gray) {
+  if (begun_) throw Error("FrameTracker::begin before the last frame's finish");
   if (gray.width != width_ || gray.height != height_)
     throw InputError("frame " + std::to_string(frames_ + 1) + " is " + std::to_string(gray.width) + "x" +
                      std::to_string(gray.height) + ", the first was " + std::to_string(width_) + "x" +
                      std::to_string(height_));
-  ++frames_;
-  tracked_ = started_ = haveFlow_ = false;
-  detection_.reset();
   bool cut = false;
   if (!previous_.empty()) {
     StageClock clock(times_->fit);
     cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
   }
+  if (track_ && !cut) {
+    StageClock clock(times_->flow);
+    flows_.submitNext(gray, step_, fromAnchor_);
+  }
+  begun_ = {&colour, &gray, cut};
+}
+
+void FrameTracker::finish() {
+  if (!begun_) throw Error("FrameTracker::finish without a begin");
+  const Begun frame = *begun_;
+  begun_.reset();
+  const cv::Mat& colour = *frame.colour;
+  const ImageF& gray = *frame.gray;
+  const bool cut = frame.cut;
+  ++frames_;
+  tracked_ = started_ = haveFlow_ = false;
+  detection_.reset();
   if (track_) {
     if (!cut) {
       {
         StageClock clock(times_->flow);
-        flows_.next(gray, step_, fromAnchor_);
+        flows_.finishNext();
       }
       haveFlow_ = true;
       {

@@ -61,6 +61,12 @@ class FrameTracker {
 
   // The next frame (the size of the first; InputError otherwise).
   void add(const cv::Mat& colour, const ImageF& gray);
+  // add() in two halves, so that a caller can work on the last frame's results while
+  // this frame's flows run on the device: begin() checks the frame and starts them,
+  // finish() takes them and does the rest. In between every accessor still tells of
+  // the frame before, and `colour` and `gray` must stay as they are.
+  void begin(const cv::Mat& colour, const ImageF& gray);
+  void finish();
 
   [[nodiscard]] int frames() const { return frames_; }
   // The last frame has a tracked face.
@@ -117,6 +123,13 @@ class FrameTracker {
   std::vector<double> intensities_;
   std::vector<std::vector<float>> curves_;
   std::string state_;
+  // Between begin() and finish(): the frame, and whether it follows a cut.
+  struct Begun {
+    const cv::Mat* colour;
+    const ImageF* gray;
+    bool cut;
+  };
+  std::optional<Begun> begun_;
 };
 
 }  // namespace facsimile::app

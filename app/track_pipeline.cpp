@@ -1,6 +1,7 @@
 #include "app/track_pipeline.h"
 
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -136,10 +137,16 @@ TrackSummary trackSequence(const TrackSettings& c) {
   int frame = 1, withFace = 0;
   bool haveNext = true;  // `next` holds frame 2, read ahead to refuse a 1-frame input early
   try {
-    // `current` is frame `frame`. The frame after it is read only once this one is
-    // written, so an error reading frame k leaves the files complete up to k-1.
+    // `current` is frame `frame`. Its files are written while the next frame's flows
+    // run on the device; an error reading frame k, or one in its size, is thrown only
+    // once frame k-1 is written, so the files are complete up to k-1.
+    // The tracker holds on to the frame begun until finish(): the two frames' images
+    // stay where they are and trade roles.
+    cv::Mat *thisColour = &colour, *nextColourSlot = &nextColour;
+    ImageF *thisGray = &current, *nextGray = &next;
+    tracker.begin(*thisColour, *thisGray);
     for (;;) {
-      tracker.add(colour, current);
+      tracker.finish();
       if (const auto& found = tracker.detection()) {
         if (progress) progress->clear();
         std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, found->face.width,
@@ -147,23 +154,30 @@ TrackSummary trackSequence(const TrackSettings& c) {
                     found->eyesFound ? "detected" : "placed by proportion",
                     found->mouthFound ? "detected" : "placed by proportion");
       }
-      emit(frame, colour, tracker.regions(), tracker.velocities(), tracker.actions());
+      bool more = frame != c.maxFrames;
+      std::exception_ptr nextFailure;
+      try {
+        if (more && !haveNext) {
+          StageClock clock(times.decode);
+          more = reader.read(*nextColourSlot, *nextGray);
+        }
+        haveNext = false;
+        if (more) tracker.begin(*nextColourSlot, *nextGray);
+      } catch (...) {
+        nextFailure = std::current_exception();
+      }
+      emit(frame, *thisColour, tracker.regions(), tracker.velocities(), tracker.actions());
       if (tracker.tracked()) ++withFace;
       if (progress)
         progress->update(frame, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      if (frame == c.maxFrames) break;
-      ++frame;
-      if (haveNext) {
-        std::swap(current, next);
-        std::swap(colour, nextColour);
-        haveNext = false;
-      } else {
-        StageClock clock(times.decode);
-        if (!reader.read(colour, current)) {
-          --frame;
-          break;
-        }
+      if (nextFailure) {
+        ++frame;
+        std::rethrow_exception(nextFailure);
       }
+      if (!more) break;
+      ++frame;
+      std::swap(thisColour, nextColourSlot);
+      std::swap(thisGray, nextGray);
     }
   } catch (const std::exception& e) {
     if (progress)

@@ -18,6 +18,7 @@ void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
     throw Error("flow slot " + std::to_string(slot) + " out of range 0.." + std::to_string(kFlowSlots - 1));
   checkFramePair(gray, gray, params_);
   checkRoi(roi, gray.width, gray.height, params_);
+  if (inFlight_) throw Error("CpuFlow::load with requests submitted: finish() them first");
   Slot& s = slots_[slot];
   kept_.dropSlot(slot);
   s.pending = gray;
@@ -29,7 +30,23 @@ void CpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
 }
 
 void CpuFlow::compute(std::span<const FlowRequest> requests) {
+  submit(requests);
+  finish();
+}
+
+void CpuFlow::submit(std::span<const FlowRequest> requests) {
+  if (inFlight_) throw Error("CpuFlow::submit with requests submitted: finish() them first");
   for (const FlowRequest& r : requests) checkRequest(r, slots_);
+  checkChains(requests, kept_);
+  submitted_.assign(requests.begin(), requests.end());
+  inFlight_ = true;
+}
+
+void CpuFlow::finish() {
+  if (!inFlight_) return;
+  inFlight_ = false;
+  const std::vector<FlowRequest> requests = std::move(submitted_);
+  submitted_.clear();
   const std::vector<int> chainedOn = checkChains(requests, kept_);
   using Clock = std::chrono::steady_clock;
   times_ = {};

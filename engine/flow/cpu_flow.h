@@ -29,6 +29,11 @@ class CpuFlow {
   // outside the region, chained and kept as FlowRequest says. Throws Error for an
   // empty slot, slots that do not match, or a chain without its kept flow.
   void compute(std::span<const FlowRequest> requests);
+  // As GpuFlow::submit / finish: submit() checks the requests and keeps them,
+  // finish() computes them (on the caller's thread: the CPU has no device to work
+  // beside it). In between, load() and submit() throw Error.
+  void submit(std::span<const FlowRequest> requests);
+  void finish();
 
   // CPU wall time of the last compute() by stage.
   [[nodiscard]] const StageTimes& lastTimes() const { return times_; }
@@ -46,6 +51,8 @@ class CpuFlow {
 
   FlowParams params_;
   std::vector<Slot> slots_;
+  std::vector<FlowRequest> submitted_;
+  bool inFlight_ = false;
   KeptFlow kept_;
   ImageF keptFlow_;  // on the region's pixels
   StageTimes times_;

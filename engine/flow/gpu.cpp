@@ -26,6 +26,12 @@ constexpr VkBufferUsageFlags kStorage =
 // Timestamp marks per submission: a flow takes ~3 per level and warp.
 constexpr uint32_t kMarks = 512;
 
+// A request's readback: flow, covariance and (for parity checks) the full-resolution
+// trace, packed one after the other, offsets in planes of one float per pixel.
+constexpr VkDeviceSize kC = kCovarianceChannels;
+constexpr VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpass2At = bandpass1At + 1,
+                       uccAt = bandpass2At + 1, sccAt = uccAt + 2;
+
 Buffer makeStorage(const vkg::Context& context, size_t floats, const char* name) {
   return Buffer(context, floats * sizeof(float), kStorage, vkg::MemoryUse::Device, name);
 }
@@ -49,6 +55,14 @@ GpuFlow::GpuFlow(const vkg::Context& context, const FlowParams& params)
   if (vkg::Timestamps::supported(context)) timestamps_ = std::make_unique<vkg::Timestamps>(context, kMarks);
 }
 
+GpuFlow::~GpuFlow() {
+  try {
+    submission_.wait();
+  } catch (const std::exception&) {
+    // A device lost while waiting: nothing runs on it any more.
+  }
+}
+
 GpuFlow::Slot& GpuFlow::slotAt(int slot) {
   if (slot < 0 || slot >= kFlowSlots)
     throw Error("flow slot " + std::to_string(slot) + " out of range 0.." + std::to_string(kFlowSlots - 1));
@@ -63,6 +77,8 @@ void GpuFlow::load(int slot, const ImageF& gray, const Roi& roi) {
 }
 
 void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
+  // The device may still read the slot's upload buffer.
+  if (submission_.inFlight()) throw Error("GpuFlow::load with a submission in flight: finish() it first");
   checkFramePair(gray, gray, params_);
   checkRoi(roi, gray.width, gray.height, params_);
   const auto sizes = pyramidSizes(gray.width, gray.height, params_.levels);
@@ -200,6 +216,12 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
 }
 
 void GpuFlow::compute(std::span<const FlowRequest> requests) {
+  submit(requests);
+  finish();
+}
+
+void GpuFlow::submit(std::span<const FlowRequest> requests) {
+  if (submission_.inFlight()) throw Error("GpuFlow::submit with a submission in flight: finish() it first");
   // Check everything before recording anything.
   const std::vector<int> chainedOn = checkChains(requests, kept_);
   size_t pixels = 0, floats = 0, chainPixels = 0;
@@ -251,13 +273,8 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
     }
   }
 
-  // Each request's flow, then its readback: flow, covariance and (for parity
-  // checks) the full-resolution trace, packed one after the other (offsets in
-  // planes of one float per pixel). The next request reuses the scratch buffers,
-  // so the copies finish first (transfer → compute).
-  constexpr VkDeviceSize kC = kCovarianceChannels;
-  const VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpass2At = bandpass1At + 1,
-                     uccAt = bandpass2At + 1, sccAt = uccAt + 2;
+  // Each request's flow, then its readback (the layout above). The next request
+  // reuses the scratch buffers, so the copies finish first (transfer → compute).
   std::vector<VkDeviceSize> offsets;
   VkDeviceSize offset = 0;
   for (size_t i = 0; i < requests.size(); ++i) {
@@ -288,8 +305,17 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
     mark(cmd, Category::Transfer);
   }
   vkg::transferToHostBarrier(cmd);
-  submission_.submitAndWait();
-  // Kept by this call, or none: a kept flow lasts one compute.
+  submission_.submit();
+  submitted_.assign(requests.begin(), requests.end());
+  offsets_ = std::move(offsets);
+}
+
+void GpuFlow::finish() {
+  if (!submission_.inFlight()) return;
+  const std::vector<FlowRequest> requests = std::move(submitted_);
+  submitted_.clear();
+  submission_.wait();
+  // Kept by this submission, or none: a kept flow lasts one compute.
   kept_ = {};
   for (const FlowRequest& r : requests)
     if (r.keep) {
@@ -297,6 +323,7 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
       kept_ = {r.from, r.to};
     }
 
+  const std::vector<VkDeviceSize>& offsets = offsets_;
   for (size_t i = 0; i < requests.size(); ++i) {
     const FlowRequest& r = requests[i];
     const Slot& s = slots_[r.from];

@@ -26,6 +26,9 @@ namespace facsimile::flow::gpu {
 class GpuFlow {
  public:
   GpuFlow(const ::facsimile::gpu::Context& context, const FlowParams& params);
+  ~GpuFlow();  // waits for a submission still in flight: it uses the buffers
+  GpuFlow(const GpuFlow&) = delete;
+  GpuFlow& operator=(const GpuFlow&) = delete;
 
   // Flow from gray1 to gray2 (0..255 grey, same size); fills `trace` if given.
   FlowField compute(const ImageF& gray1, const ImageF& gray2, FlowTrace* trace = nullptr);
@@ -45,6 +48,12 @@ class GpuFlow {
   // chained and kept as FlowRequest says. Throws Error for an empty slot, slots that
   // do not match, or a chain without its kept flow.
   void compute(std::span<const FlowRequest> requests);
+  // compute(requests) in two halves: submit() checks and records the requests and
+  // hands them to the device; finish() waits for it and fills the requests'
+  // outputs (which must live until then), and does nothing with nothing submitted.
+  // In between the caller works beside the device; load() and submit() throw Error.
+  void submit(std::span<const FlowRequest> requests);
+  void finish();
 
   // GPU time of the last compute() by stage, from device timestamps (valid = false
   // where the queue has none); for compute(requests), of all its loads and flows.
@@ -107,6 +116,8 @@ class GpuFlow {
   // next one, the flow a chain goes via, and the composition a chained flow starts from.
   KeptFlow kept_;
   Buffer keptFlow_, nextKept_, chainStep_, chainStart_;
+  std::vector<FlowRequest> submitted_;  // until finish()
+  std::vector<VkDeviceSize> offsets_;   // of each submitted request's readback
   FlowField cropped_;  // a region's flow before it is placed into the full frame
   std::vector<VkBufferCopy> rowRegions_;  // one per row of a level's crop
 };

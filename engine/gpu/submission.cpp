@@ -23,10 +23,16 @@ Submission::Submission(const Context& context) : context_(&context) {
 }
 
 Submission::~Submission() {
+  if (inFlight_) {
+    // The command buffer may not be freed while the device runs it.
+    const VkFence fence = fence_.get();
+    vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, std::numeric_limits<uint64_t>::max());
+  }
   if (cmd_) vkFreeCommandBuffers(context_->device(), context_->commandPool(), 1, &cmd_);
 }
 
 VkCommandBuffer Submission::begin() {
+  wait();
   FACSIMILE_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
   VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   info.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -35,13 +41,25 @@ VkCommandBuffer Submission::begin() {
 }
 
 void Submission::submitAndWait() {
+  submit();
+  wait();
+}
+
+void Submission::submit() {
   FACSIMILE_VK_CHECK(vkEndCommandBuffer(cmd_));
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd_;
+  VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  info.commandBufferCount = 1;
+  info.pCommandBuffers = &cmd_;
   const VkFence fence = fence_.get();
   FACSIMILE_VK_CHECK(vkResetFences(context_->device(), 1, &fence));
-  FACSIMILE_VK_CHECK(vkQueueSubmit(context_->queue(), 1, &submit, fence));
+  FACSIMILE_VK_CHECK(vkQueueSubmit(context_->queue(), 1, &info, fence));
+  inFlight_ = true;
+}
+
+void Submission::wait() {
+  if (!inFlight_) return;
+  inFlight_ = false;  // a failed wait leaves nothing to wait for again
+  const VkFence fence = fence_.get();
   FACSIMILE_VK_CHECK(vkWaitForFences(context_->device(), 1, &fence, VK_TRUE, std::numeric_limits<uint64_t>::max()));
 }
 

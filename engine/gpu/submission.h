@@ -21,13 +21,20 @@ class Submission {
   Submission(const Submission&) = delete;
   Submission& operator=(const Submission&) = delete;
 
+  // Waits for the last submission, then starts recording again.
   VkCommandBuffer begin();
   void submitAndWait();
+  // The same in two halves: the device works on the commands from submit() on, and
+  // the caller with it until wait() (which returns at once when nothing is in flight).
+  void submit();
+  void wait();
+  [[nodiscard]] bool inFlight() const { return inFlight_; }
 
  private:
   const Context* context_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   Fence fence_;
+  bool inFlight_ = false;
 };
 
 class Timestamps {
