@@ -97,6 +97,8 @@ void TrackFlows::start(const ImageF& frame, const flow::Roi& roi) {
   roi_ = roi;
   anchor_ = previous_ = slot;
   kept_ = false;
+  stepFrom_ = -1;
+  stepChained_ = false;
 }
 
 void TrackFlows::reanchor(const flow::Roi& roi) {
@@ -139,6 +141,8 @@ void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::Fl
     runner_->submit(requests);
   }
   submittedSlot_ = slot;
+  stepFrom_ = previous_;
+  stepChained_ = anchor_ != previous_ && kept_;
   submittedStep_ = &step;
   submittedFromAnchor_ = &fromAnchor;
 }
@@ -151,6 +155,14 @@ void TrackFlows::finishNext() {
   if (anchor_ == previous_) *submittedFromAnchor_ = *submittedStep_;
   previous_ = slot;
   kept_ = chained_;
+}
+
+void TrackFlows::redoStep(flow::FlowField& step) {
+  if (stepFrom_ < 0 || submittedSlot_ >= 0) throw Error("TrackFlows::redoStep without a finished next()");
+  const flow::FlowRequest request{stepFrom_, previous_, &step};
+  runner_->compute(std::span(&request, 1));
+  kept_ = false;  // a compute without keep drops the kept flow
+  stepChained_ = false;
 }
 
 void parseSize(const std::string& text, const std::string& what, int& width, int& height) {

@@ -101,6 +101,11 @@ class TrackFlows {
   // else may be called in between.
   void submitNext(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor);
   void finishNext();
+  // Whether the last next()'s step flow was chained (refined from the anchor flows).
+  [[nodiscard]] bool lastStepChained() const { return stepChained_; }
+  // The last next()'s step flow again, through the whole pyramid, into `step`: for a
+  // frame whose chained step lost the face. The next frame's step is not chained.
+  void redoStep(flow::FlowField& step);
 
   [[nodiscard]] const flow::Roi& roi() const { return roi_; }
   [[nodiscard]] bool started() const { return anchor_ >= 0; }
@@ -117,6 +122,8 @@ class TrackFlows {
   // Between submitNext() and finishNext(): the new frame's slot, and where the one
   // flow goes when the anchor is the previous frame.
   int submittedSlot_ = -1;
+  int stepFrom_ = -1;  // the last step flow's first frame
+  bool stepChained_ = false;
   flow::FlowField *submittedStep_ = nullptr, *submittedFromAnchor_ = nullptr;
   // Each slot's frame, to load it again when the region moves.
   std::array<ImageF, flow::kFlowSlots> frames_;

@@ -57,6 +57,9 @@ const motion::ActionUnitEstimator* FrameTracker::actions() const {
 
 namespace {
 
+// The face's model still explains the flow (track_outputs.h's lostResidual).
+bool faceHolds(const motion::FitResult& face) { return face.ok && face.rmse <= lostResidual(face); }
+
 flow::Box boxOf(const motion::FaceRegions& regions) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   flow::Box box{inf, inf, -inf, -inf};
@@ -161,7 +164,20 @@ void FrameTracker::finish() {
       {
         StageClock clock(times_->fit);
         motion::RegionTracker& tracker = track_->tracker;
+        // A chained step flow (TrackFlows) that loses the face gets one more try
+        // through the whole pyramid, from the tracker as it was, before the face is
+        // called lost: a fast turn the anchor flows' difference misses.
+        std::optional<motion::RegionTracker> before;
+        if (flows_.lastStepChained()) before = tracker;
         tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance);
+        if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
+          {
+            StageClock again(times_->flow);
+            flows_.redoStep(step_);
+          }
+          tracker = *before;
+          tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance);
+        }
         tracker.checkAnchor(track_->anchor, gray, fromAnchor_.flow);
         if (tracker.anchorStale()) {
           tracker.reanchor();
@@ -178,8 +194,7 @@ void FrameTracker::finish() {
         StageClock clock(times_->au);
         track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions());
       }
-      const motion::FitResult& face = track_->tracker.velocities()[motion::RegionId::Face];
-      tracked_ = face.ok && face.rmse <= lostResidual(face);
+      tracked_ = faceHolds(track_->tracker.velocities()[motion::RegionId::Face]);
     }
     state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";
     if (!tracked_) {

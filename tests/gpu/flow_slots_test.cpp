@@ -245,8 +245,8 @@ TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
 
 // Chained (TrackFlows' default): the anchor flow is the pairs' to the bit; the step
 // flow, refined at full resolution from the flow between the anchor flows, explains
-// the two frames about as well as the pairs' (grey-level residual on the face); after
-// re-anchoring the one flow is the pairs' again.
+// the two frames about as well as the pairs' (grey-level residual on the face); redone
+// through the pyramid, and after re-anchoring, the flows are the pairs' again.
 TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
   const auto& f = megamind().images;
   const FlowParams params = preset("facsimile");
@@ -281,10 +281,21 @@ TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
     // Measured 1.585 against 1.530 grey levels (adjacent frames) and 3.147 against
     // 2.893 (four frames apart): the flows differ where the face's texture is weak.
     EXPECT_LE(chainedResidual, 1.15 * directResidual);
+    EXPECT_TRUE(flows.lastStepChained());
   }
+  // The step again through the pyramid (a chained step that lost the face): the
+  // pairs' flow; the kept flow goes with it, so the next step takes the pyramid too.
+  FlowField redone;
+  flows.redoStep(redone);
+  EXPECT_EQ(maxDifference(redone.flow, pairs.compute(f[2], f[3]).flow), 0.0);
+  flows.next(f[1], step, fromAnchor);
+  EXPECT_FALSE(flows.lastStepChained());
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[3], f[1]).flow), 0.0);
+  EXPECT_EQ(maxDifference(fromAnchor.flow, pairs.compute(f[0], f[1]).flow), 0.0);
   flows.reanchor(whole);
   flows.next(f[0], step, fromAnchor);
-  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[3], f[0]).flow), 0.0);
+  EXPECT_FALSE(flows.lastStepChained());
+  EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[1], f[0]).flow), 0.0);
   EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
 }
 
