@@ -57,8 +57,9 @@ flow::StageTimes medianStages(int repeat, F&& run) {
 // A tracked frame's flows with the facsimile preset (app/frame_tracker.cpp):
 // previous → t and anchor → t. As two pair computations (each building both
 // pyramids), with the slot API (TrackFlows: one new pyramid, both flows in one
-// submission) on the whole frame, and on a region of interest the size of the
-// synthetic face (flow/roi.h) with the tracker's margin. Wall ms per frame.
+// submission) on the whole frame, on a region of interest the size of the synthetic
+// face (flow/roi.h) with the tracker's margin, and there with the step flow chained
+// as TrackFlows runs it. Wall ms per frame.
 void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const ImageF& b, int repeat) {
   const flow::FlowParams params = flow::preset("facsimile");
   flow::gpu::GpuFlow pairs(context, params);
@@ -95,6 +96,27 @@ void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const Image
   };
   const double whole = perFrame(flow::wholeFrame(a.width, a.height));
   const double region = perFrame(roi);
+  // As TrackFlows does it: anchor → t through the pyramid, kept, and previous → t
+  // refined at full resolution from the flow between the anchor flows (FlowRequest::via).
+  slots.load(0, a, roi);
+  slots.load(1, b, roi);
+  const flow::FlowRequest first{0, 1, &fromAnchor, nullptr, -1, true};
+  slots.compute(std::span(&first, 1));
+  int previous = 1;
+  const auto chainedFrame = [&] {
+    const int current = 3 - previous;  // slots 1 and 2 take turns
+    slots.load(current, previous == 1 ? a : b, roi);
+    const flow::FlowRequest requests[] = {{0, current, &fromAnchor, nullptr, -1, true},
+                                          {previous, current, &step, nullptr, 0, false}};
+    slots.compute(requests);
+    previous = current;
+  };
+  chainedFrame();
+  const double chained = medianMs(repeat, chainedFrame);
+  stages.push_back(medianStages(repeat, [&] {
+    chainedFrame();
+    return slots.lastTimes();
+  }));
   std::printf("\ntracked frame (facsimile preset: previous -> t and anchor -> t), ms per frame:\n");
   std::printf("  %-46s %9s %9s %9s %9s\n", "", "bandpass", "correlate", "propagate", "wall ms");
   std::printf("  %-46s %9s %9s %9s %9.2f\n", "two pair computations", "", "", "", twoPairs);
@@ -106,6 +128,7 @@ void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const Image
   std::snprintf(name, sizeof name, "slots on a %dx%d region (%.2fx fewer pixels)", roi.width, roi.height,
                 static_cast<double>(a.width) * a.height / (static_cast<double>(roi.width) * roi.height));
   row(name, stages[1], region);
+  row("the same, step flow chained (track's way)", stages[2], chained);
   std::printf("\n");
 }
 

@@ -508,7 +508,8 @@ TEST(CliBench, SmallRunPrintsBothPresets) {
   Scratch scratch;
   const Result r = scratch.run({"bench", "flow", "--size", "96x96", "--repeat", "1", "--no-cpu"});
   ASSERT_TRUE(succeeded(r));
-  for (const char* text : {"bench flow: 96x96", "paper      gpu", "facsimile  gpu", "DIS-med", "Farneb."})
+  for (const char* text : {"bench flow: 96x96", "paper      gpu", "facsimile  gpu", "DIS-med", "Farneb.",
+                           "step flow chained"})
     EXPECT_NE(r.out.find(text), std::string::npos) << "no '" << text << "'\n" << r;
   for (const char* row : {"paper      cpu", "facsimile  cpu"})
     EXPECT_EQ(r.out.find(row), std::string::npos) << "--no-cpu still ran the CPU\n" << r;
