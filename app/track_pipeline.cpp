@@ -1,9 +1,9 @@
 #include "app/track_pipeline.h"
 
 #include <chrono>
-#include <exception>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -137,11 +137,11 @@ TrackSummary trackSequence(const TrackSettings& c) {
   int frame = 1, withFace = 0;
   bool haveNext = true;  // `next` holds frame 2, read ahead to refuse a 1-frame input early
   try {
-    // `current` is frame `frame`. Its files are written while the next frame's flows
+    // *thisGray is frame `frame`. Its files are written while the next frame's flows
     // run on the device; an error reading frame k, or one in its size, is thrown only
-    // once frame k-1 is written, so the files are complete up to k-1.
-    // The tracker holds on to the frame begun until finish(): the two frames' images
-    // stay where they are and trade roles.
+    // once frame k-1 is written, so the files are complete up to k-1. The tracker
+    // holds on to the frame begun until finish(), so the two frames' images stay
+    // where they are and trade roles.
     cv::Mat *thisColour = &colour, *nextColourSlot = &nextColour;
     ImageF *thisGray = &current, *nextGray = &next;
     tracker.begin(*thisColour, *thisGray);
