@@ -159,7 +159,8 @@ void GpuFlow::compute(const ImageF& gray1, const ImageF& gray2, FlowField& resul
   loadInto(slots_[kFirst], gray1, wholeFrame(gray1.width, gray1.height));
   loadInto(slots_[kSecond], gray2, wholeFrame(gray2.width, gray2.height));
   const FlowRequest request{kFirst, kSecond, &result, trace};
-  compute(std::span<const FlowRequest>(&request, 1));
+  record(std::span<const FlowRequest>(&request, 1));
+  finish();
 }
 
 void GpuFlow::recordPyramid(VkCommandBuffer cmd, Slot& s) {
@@ -221,6 +222,16 @@ void GpuFlow::compute(std::span<const FlowRequest> requests) {
 }
 
 void GpuFlow::submit(std::span<const FlowRequest> requests) {
+  // The two slots past kFlowSlots are compute(gray1, gray2)'s own.
+  for (const FlowRequest& r : requests)
+    for (int slot : {r.from, r.to, r.via})
+      if (slot >= kFlowSlots)
+        throw Error("flow request names slot " + std::to_string(slot) + ", out of range 0.." +
+                    std::to_string(kFlowSlots - 1));
+  record(requests);
+}
+
+void GpuFlow::record(std::span<const FlowRequest> requests) {
   if (submission_.inFlight()) throw Error("GpuFlow::submit with a submission in flight: finish() it first");
   // Check everything before recording anything.
   const std::vector<int> chainedOn = checkChains(requests, kept_);

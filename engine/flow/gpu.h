@@ -85,6 +85,8 @@ class GpuFlow {
 
   Slot& slotAt(int slot);
   void loadInto(Slot& slot, const ImageF& gray, const Roi& roi);
+  // submit() on any slots, the pair's own two included.
+  void record(std::span<const FlowRequest> requests);
   void ensureScratch(size_t pixels);
   void ensureReadback(size_t floats);
   void recordPyramid(VkCommandBuffer cmd, Slot& slot);

@@ -361,14 +361,17 @@ TEST_F(FlowSlotsTest, RefusesMisuse) {
   EXPECT_THROW(flow.compute(std::span(&empty, 1)), Error);  // regions differ
   const FlowRequest noOutput{0, 0, nullptr};
   EXPECT_THROW(flow.compute(std::span(&noOutput, 1)), Error);
-  EXPECT_THROW(flow.load(2, f[0], Roi{1, 0, 100, 100}), InputError);  // odd origin
-  EXPECT_THROW(flow.load(2, f[0], Roi{0, 0, 500, 100}), InputError);  // outside
-  EXPECT_THROW(flow.load(2, ImageF(40, 40)), InputError);             // too small for 4 levels
+  EXPECT_THROW(flow.load(0, f[0], Roi{1, 0, 100, 100}), InputError);  // odd origin
+  EXPECT_THROW(flow.load(0, f[0], Roi{0, 0, 500, 100}), InputError);  // outside
+  EXPECT_THROW(flow.load(0, ImageF(40, 40)), InputError);             // too small for 4 levels
   EXPECT_THROW(cpuFlow.load(2, f[0], Roi{0, 0, 10, 10}), InputError);  // too small a region
-  // A refused load leaves the slot as it was: slot 0 still computes.
+  // A refused load leaves the slot as it was: slot 0 still holds f[0], whole.
   const FlowRequest self{0, 0, &out};
   EXPECT_NO_THROW(flow.compute(std::span(&self, 1)));
   EXPECT_EQ(maxDifference(out.flow, flow.compute(f[0], f[0]).flow), 0.0);
+  // The pair computation's own two slots are not the caller's, loaded or not.
+  const FlowRequest pairSlots{kFlowSlots, kFlowSlots + 1, &out};
+  EXPECT_THROW(flow.compute(std::span(&pairSlots, 1)), Error);
 }
 
 }  // namespace
