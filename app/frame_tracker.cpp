@@ -169,16 +169,16 @@ void FrameTracker::finish() {
         // called lost: a fast turn the anchor flows' difference misses.
         std::optional<motion::RegionTracker> before;
         if (flows_.lastStepChained()) before = tracker;
-        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance);
+        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor, gray);
         if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
           {
             StageClock again(times_->flow);
             flows_.redoStep(step_);
           }
           tracker = *before;
-          tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance);
+          tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor,
+                       gray);
         }
-        tracker.checkAnchor(track_->anchor, gray, fromAnchor_.flow);
         if (tracker.anchorStale()) {
           tracker.reanchor();
           flows_.reanchor(roiOf(tracker.regions()));

@@ -85,13 +85,27 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance) {
 
 void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst,
                          const ImageF* fromFirstCovariance) {
+  anchoredStep(flow, covariance, fromFirst, fromFirstCovariance, nullptr, nullptr);
+}
+
+void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst,
+                         const ImageF* fromFirstCovariance, const ImageF& anchorFrame, const ImageF& current) {
+  checkFrames(anchorFrame, current);
+  anchoredStep(flow, covariance, fromFirst, fromFirstCovariance, &anchorFrame, &current);
+}
+
+void RegionTracker::anchoredStep(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst,
+                                 const ImageF* fromFirstCovariance, const ImageF* anchorFrame,
+                                 const ImageF* current) {
   checkSize(flow);
   checkSize(fromFirst);
   mismatch_ = std::numeric_limits<double>::quiet_NaN();  // this step's is checkAnchor()'s to give
   const RegionFits previous = accumulated_;
   RegionFits fromAnchor;
+  double mismatch = std::numeric_limits<double>::quiet_NaN();
   std::future<void> anchorFit = worker_->run([&] {
     fromAnchor = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, previous, options_);
+    if (anchorFrame) mismatch = motion::anchorMismatch(*anchorFrame, *current, fromFirst, anchor_[RegionId::Face]);
   });
   RegionFits velocities;
   try {
@@ -103,6 +117,7 @@ void RegionTracker::step(const ImageF& flow, const ImageF* covariance, const Ima
   anchorFit.get();  // what it threw, if anything
   velocities_ = std::move(velocities);
   accumulated_ = std::move(fromAnchor);
+  mismatch_ = mismatch;
   // A feature whose motion since the anchor is no face's — stretched or sheared by
   // more than half, moved by more than half its own size, bent by more than its
   // height — is a bad fit (a lip corner lost in shadow, the jaw's flow taken in),
@@ -155,12 +170,16 @@ bool RegionTracker::anchorStale() const {
   return std::hypot(face.params.a[0], face.params.a[3]) > kReanchorDistance || mismatch_ > kStaleMismatch;
 }
 
-void RegionTracker::checkAnchor(const ImageF& anchorFrame, const ImageF& current, const ImageF& fromFirst) {
-  checkSize(fromFirst);
+void RegionTracker::checkFrames(const ImageF& anchorFrame, const ImageF& current) const {
   if (anchorFrame.width != width_ || anchorFrame.height != height_ || current.width != width_ ||
       current.height != height_)
     throw Error("RegionTracker: anchor check frames are not " + std::to_string(width_) + "x" +
                 std::to_string(height_));
+}
+
+void RegionTracker::checkAnchor(const ImageF& anchorFrame, const ImageF& current, const ImageF& fromFirst) {
+  checkSize(fromFirst);
+  checkFrames(anchorFrame, current);
   mismatch_ = motion::anchorMismatch(anchorFrame, current, fromFirst, anchor_[RegionId::Face]);
 }
 

@@ -61,6 +61,10 @@ class RegionTracker {
   // until reanchor()) to frame t+1, which places the regions (see above); `flow`
   // still gives the velocities.
   void step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst, const ImageF* fromFirstCovariance);
+  // The anchored step and checkAnchor(anchorFrame, current, fromFirst) in one, the
+  // check beside the fits.
+  void step(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst, const ImageF* fromFirstCovariance,
+            const ImageF& anchorFrame, const ImageF& current);
 
   [[nodiscard]] const FaceRegions& regions() const { return current_; }  // in frame frames()
   // The regions in the anchor frame: the first one, or the last re-anchoring's.
@@ -105,6 +109,10 @@ class RegionTracker {
 
  private:
   void checkSize(const ImageF& flow) const;
+  void checkFrames(const ImageF& anchorFrame, const ImageF& current) const;  // the anchor check's frames
+  // The anchored step, with the anchor check when the frames are given.
+  void anchoredStep(const ImageF& flow, const ImageF* covariance, const ImageF& fromFirst,
+                    const ImageF* fromFirstCovariance, const ImageF* anchorFrame, const ImageF* current);
   // Whether a feature has drifted (see anchorStale), and where the head alone puts it.
   [[nodiscard]] bool drifted(RegionId id, std::vector<Point>* expected = nullptr) const;
 

@@ -125,6 +125,21 @@ TEST(RegionTracker, AnchorGoesStaleWhenItsFlowNoLongerMatchesNotWithExpression) 
   EXPECT_TRUE(std::isnan(blind.anchorMismatch()));
   EXPECT_FALSE(blind.anchorStale());
   EXPECT_THROW(blind.checkAnchor(ImageF(10, 10, 1), seq.frames.back(), still), Error);
+
+  // The step with the check in one (the check beside the fits) is the two calls.
+  RegionTracker apart(seq.truth[0], face.width, face.height), together(seq.truth[0], face.width, face.height);
+  for (size_t t = 0; t < script.size(); t += 10) {
+    apart.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr);
+    apart.checkAnchor(seq.frames[0], seq.frames[t + 1], seq.fromFirst[t]);
+    together.step(seq.flows[t], nullptr, seq.fromFirst[t], nullptr, seq.frames[0], seq.frames[t + 1]);
+    EXPECT_EQ(together.anchorMismatch(), apart.anchorMismatch()) << "frame " << t + 1;
+    for (RegionId id : kRegions)
+      for (size_t i = 0; i < apart.regions()[id].size(); ++i) {
+        EXPECT_EQ(together.regions()[id][i].x, apart.regions()[id][i].x);
+        EXPECT_EQ(together.regions()[id][i].y, apart.regions()[id][i].y);
+      }
+  }
+  EXPECT_THROW(together.step(still, nullptr, still, nullptr, ImageF(10, 10, 1), seq.frames.back()), Error);
 }
 
 TEST(RegionTracker, RefusesBadInitialRegions) {
