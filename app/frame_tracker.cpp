@@ -161,24 +161,27 @@ void FrameTracker::finish() {
         flows_.finishNext();
       }
       haveFlow_ = true;
+      motion::RegionTracker& tracker = track_->tracker;
+      // A chained step flow (TrackFlows) that loses the face gets one more try
+      // through the whole pyramid, from the tracker as it was, before the face is
+      // called lost: a fast turn the anchor flows' difference misses.
+      std::optional<motion::RegionTracker> before;
       {
         StageClock clock(times_->fit);
-        motion::RegionTracker& tracker = track_->tracker;
-        // A chained step flow (TrackFlows) that loses the face gets one more try
-        // through the whole pyramid, from the tracker as it was, before the face is
-        // called lost: a fast turn the anchor flows' difference misses.
-        std::optional<motion::RegionTracker> before;
         if (flows_.lastStepChained()) before = tracker;
         tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor, gray);
-        if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
-          {
-            StageClock again(times_->flow);
-            flows_.redoStep(step_);
-          }
-          tracker = *before;
-          tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor,
-                       gray);
+      }
+      if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
+        {
+          StageClock clock(times_->flow);
+          flows_.redoStep(step_);
         }
+        StageClock clock(times_->fit);
+        tracker = *before;
+        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor, gray);
+      }
+      {
+        StageClock clock(times_->fit);
         if (tracker.anchorStale()) {
           tracker.reanchor();
           flows_.reanchor(roiOf(tracker.regions()));
