@@ -37,7 +37,7 @@ void CpuFlow::compute(std::span<const FlowRequest> requests) {
 void CpuFlow::submit(std::span<const FlowRequest> requests) {
   if (inFlight_) throw Error("CpuFlow::submit with requests submitted: finish() them first");
   for (const FlowRequest& r : requests) checkRequest(r, slots_);
-  checkChains(requests, kept_);
+  chainedOn_ = checkChains(requests, kept_);
   submitted_.assign(requests.begin(), requests.end());
   inFlight_ = true;
 }
@@ -46,8 +46,8 @@ void CpuFlow::finish() {
   if (!inFlight_) return;
   inFlight_ = false;
   const std::vector<FlowRequest> requests = std::move(submitted_);
+  const std::vector<int> chainedOn = std::move(chainedOn_);
   submitted_.clear();
-  const std::vector<int> chainedOn = checkChains(requests, kept_);
   using Clock = std::chrono::steady_clock;
   times_ = {};
   const auto t0 = Clock::now();

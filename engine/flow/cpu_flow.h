@@ -52,6 +52,7 @@ class CpuFlow {
   FlowParams params_;
   std::vector<Slot> slots_;
   std::vector<FlowRequest> submitted_;
+  std::vector<int> chainedOn_;  // of each submitted request (checkChains)
   bool inFlight_ = false;
   KeptFlow kept_;
   ImageF keptFlow_;  // on the region's pixels
