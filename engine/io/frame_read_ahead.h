@@ -18,9 +18,6 @@ namespace facsimile::io {
 class FrameReadAhead {
  public:
   explicit FrameReadAhead(FrameSource& source) : source_(&source) {}
-  ~FrameReadAhead() {
-    if (pending_.valid()) pending_.wait();  // the worker writes into this object
-  }
   FrameReadAhead(const FrameReadAhead&) = delete;
   FrameReadAhead& operator=(const FrameReadAhead&) = delete;
 
@@ -52,7 +49,9 @@ class FrameReadAhead {
   ImageF gray_;
   bool got_ = false, ended_ = false;
   std::future<void> pending_;
-  Worker worker_;  // last: its thread stops before the members it writes go
+  // Last: destroyed first, it finishes a read in flight before the members that read
+  // writes go.
+  Worker worker_;
 };
 
 }  // namespace facsimile::io
