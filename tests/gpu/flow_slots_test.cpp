@@ -312,17 +312,14 @@ TEST_F(FlowSlotsTest, ChainedRequestsMatchTheirCpuTwinAndNeedTheirKeptFlow) {
     action(cpuFlow, cpuStep, cpuAnchor);
     action(gpuFlow, gpuStep, gpuAnchor);
   };
-  both([&](auto& flow, FlowField& step, FlowField&) {
+  both([&](auto& flow, FlowField& step, FlowField& anchor) {
     flow.load(0, f[0]);
     flow.load(1, f[1]);
     const FlowRequest keep{0, 1, &step, nullptr, -1, true};
     flow.compute(std::span(&keep, 1));
     flow.load(2, f[2]);
-    const FlowRequest chained[] = {{0, 2, nullptr, nullptr, -1, true}, {1, 2, &step, nullptr, 0, false}};
-    FlowRequest withOut[] = {chained[0], chained[1]};
-    FlowField anchorField;
-    withOut[0].out = &anchorField;
-    flow.compute(withOut);
+    const FlowRequest chained[] = {{0, 2, &anchor, nullptr, -1, true}, {1, 2, &step, nullptr, 0, false}};
+    flow.compute(chained);
   });
   EXPECT_LE(maxDifference(gpuStep.flow, cpuStep.flow), exactDevice() ? 0.0 : 1e-3);
   EXPECT_LE(maxDifference(gpuStep.covariance, cpuStep.covariance), exactDevice() ? 0.0 : 1e-3);
