@@ -131,7 +131,6 @@ void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::Fl
   if (submittedSlot_ >= 0) throw Error("TrackFlows::submitNext before the last one's finishNext");
   const int slot = freeSlot();
   load(slot, frame);
-  kept_ = kept_ && chained_;
   if (anchor_ == previous_) {
     const flow::FlowRequest request{previous_, slot, &step, nullptr, -1, chained_};
     runner_->submit(std::span(&request, 1));

@@ -118,7 +118,9 @@ class TrackFlows {
   bool chained_;
   flow::Roi roi_;
   int anchor_ = -1, previous_ = -1;
-  bool kept_ = false;  // the backend holds anchor → previous (FlowRequest::keep)
+  // The backend holds anchor → previous (FlowRequest::keep): only when chained, from
+  // the second next() of a track or region on, until a redoStep().
+  bool kept_ = false;
   // Between submitNext() and finishNext(): the new frame's slot, and where the one
   // flow goes when the anchor is the previous frame.
   int submittedSlot_ = -1;
