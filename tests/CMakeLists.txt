@@ -32,6 +32,7 @@ facsimile_test(metrics_test LABEL cpu SOURCES cpu/metrics_test.cpp)
 facsimile_test(flow_stage_parity_test LABEL gpu SOURCES gpu/flow_stage_parity_test.cpp)
 facsimile_test(flow_parity_test LABEL gpu SOURCES gpu/flow_parity_test.cpp)
 facsimile_test(context_test LABEL gpu SOURCES gpu/context_test.cpp)
+facsimile_test(buffer_view_test LABEL gpu SOURCES gpu/buffer_view_test.cpp)
 facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
 # The slot API and regions of interest (flow/roi.h, flow/cpu_flow.h, app's TrackFlows).
 facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)

@@ -15,6 +15,13 @@ namespace vkg = ::facsimile::gpu;
 namespace {
 constexpr vkg::WorkgroupSize kGroup{shader::kGroupX, shader::kGroupY, 1};
 constexpr vkg::WorkgroupSize kStrip{shader::kStripGroup, 1, 1};
+// The stages read their inputs as texel buffers (gpu/kernel.h's Binding) and write
+// storage buffers: a flow is R32G32, a covariance (xx, xy, yy, 0) R32G32B32A32.
+constexpr vkg::Binding kGreyTexels = vkg::Binding::texels(VK_FORMAT_R32_SFLOAT);
+constexpr vkg::Binding kFlowTexels = vkg::Binding::texels(VK_FORMAT_R32G32_SFLOAT);
+constexpr vkg::Binding kCovarianceTexels = vkg::Binding::texels(VK_FORMAT_R32G32B32A32_SFLOAT);
+constexpr vkg::Binding kWritten = vkg::Binding::storage();
+using Bindings = std::vector<vkg::Binding>;
 uint32_t u(int v) { return static_cast<uint32_t>(v); }
 
 // The fewest rows a strip is cut to on a small level, against what a strip pays
@@ -48,16 +55,19 @@ void GpuStages::prepare(const FlowParams& params) const {
 
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
-      downsample_(context, "flow_downsample.comp", 2, sizeof(shader::DownsamplePush),
+      downsample_(context, "flow_downsample.comp", Bindings{kGreyTexels, kWritten}, sizeof(shader::DownsamplePush),
                   kStrip),
-      warp_(context, "flow_warp.comp", 3, sizeof(shader::WarpPush), kGroup),
-      between_(context, "flow_between.comp", 3, sizeof(shader::WarpPush), kGroup),
-      upsample_(context, "flow_upsample.comp", 2, sizeof(shader::UpsamplePush), kGroup) {}
+      warp_(context, "flow_warp.comp", Bindings{kGreyTexels, kFlowTexels, kWritten}, sizeof(shader::WarpPush), kGroup),
+      between_(context, "flow_between.comp", Bindings{kFlowTexels, kFlowTexels, kWritten}, sizeof(shader::WarpPush),
+               kGroup),
+      upsample_(context, "flow_upsample.comp", Bindings{kFlowTexels, kWritten}, sizeof(shader::UpsamplePush),
+                kGroup) {}
 
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
   auto& kernel = bandpass_[radius];
   if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", 3, sizeof(shader::BandpassPush),
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", Bindings{kGreyTexels, kWritten, kGreyTexels},
+                                           sizeof(shader::BandpassPush),
                                            kStrip,
                                            std::vector<int32_t>{radius});
   return *kernel;
@@ -66,7 +76,9 @@ const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
 const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   auto& kernel = correlate_[{n, search}];
   if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp", 5, sizeof(shader::CorrelatePush),
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp",
+                                           Bindings{kGreyTexels, kGreyTexels, kFlowTexels, kWritten, kWritten},
+                                           sizeof(shader::CorrelatePush),
                                            kStrip,
                                            std::vector<int32_t>{n, search, shader::correlateBlock(search)});
   return *kernel;
@@ -75,7 +87,9 @@ const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
 const vkg::Kernel& GpuStages::propagateKernel(int steps) const {
   auto& kernel = propagate_[steps];
   if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp", 5, sizeof(shader::PropagatePush),
+    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp",
+                                           Bindings{kFlowTexels, kCovarianceTexels, kFlowTexels, kWritten, kWritten},
+                                           sizeof(shader::PropagatePush),
                                            kStrip,
                                            std::vector<int32_t>{steps});
   return *kernel;

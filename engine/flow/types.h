@@ -6,8 +6,9 @@
 namespace facsimile::flow {
 
 // Covariances are stored as (sxx, sxy, syy, 0): four channels so that a shader reads
-// or writes one with a single 16-byte access (on lavapipe every access is a per-lane
-// gather or scatter: three of them cost stage 2 a fifth of its time).
+// one as a single R32G32B32A32 texel and writes it with a single 16-byte access (on
+// lavapipe every access is a gather or a per-lane loop: three of them cost stage 2 a
+// fifth of its time).
 constexpr int kCovarianceChannels = 4;
 
 // Stage 1 output (eq. 14-15): Ucc as (u,v) and Scc as (sxx, sxy, syy, 0) per pixel.

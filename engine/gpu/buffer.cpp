@@ -10,7 +10,7 @@
 namespace facsimile::gpu {
 
 Buffer::Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* name)
-    : device_(context.device()), size_(size) {
+    : device_(context.device()), size_(size), usage_(usage) {
   if (size == 0) throw Error(std::string("buffer '") + name + "' of size 0");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = size;
@@ -66,9 +66,11 @@ Buffer::~Buffer() { release(); }
 Buffer::Buffer(Buffer&& other) noexcept
     : device_(other.device_),
       size_(std::exchange(other.size_, 0)),
+      usage_(other.usage_),
       coherent_(other.coherent_),
       memory_(std::move(other.memory_)),
       buffer_(std::move(other.buffer_)),
+      views_(std::move(other.views_)),
       mapped_(std::exchange(other.mapped_, nullptr)) {}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
@@ -76,9 +78,11 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     release();
     device_ = other.device_;
     size_ = std::exchange(other.size_, 0);
+    usage_ = other.usage_;
     coherent_ = other.coherent_;
     memory_ = std::move(other.memory_);
     buffer_ = std::move(other.buffer_);
+    views_ = std::move(other.views_);
     mapped_ = std::exchange(other.mapped_, nullptr);
   }
   return *this;
@@ -87,9 +91,31 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 void Buffer::release() {
   if (mapped_ && memory_) vkUnmapMemory(device_, memory_.get());
   mapped_ = nullptr;
+  for (View& v : views_) v = View{};
   buffer_.reset();
   memory_.reset();
   size_ = 0;
+}
+
+VkBufferView Buffer::texelView(VkFormat format) const {
+  if (!buffer_) throw Error("texel view of an empty buffer");
+  if (!(usage_ & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT))
+    throw Error("texel view of a buffer made without VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT");
+  for (const View& v : views_)
+    if (v.view && v.format == format) return v.view.get();
+  for (View& v : views_) {
+    if (v.view) continue;
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer_.get();
+    info.format = format;
+    info.offset = 0;
+    info.range = VK_WHOLE_SIZE;
+    VkBufferView view = VK_NULL_HANDLE;
+    FACSIMILE_VK_CHECK(vkCreateBufferView(device_, &info, nullptr, &view));
+    v = View{format, BufferView(device_, view)};
+    return view;
+  }
+  throw Error("texel views of " + std::to_string(views_.size()) + " formats of one buffer, the most it keeps");
 }
 
 void Buffer::write(const void* data, size_t bytes, size_t offset) {

@@ -5,6 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <cstddef>
 
 #include "gpu/handles.h"
@@ -29,6 +30,11 @@ class Buffer {
 
   [[nodiscard]] VkBuffer handle() const { return buffer_.get(); }
   [[nodiscard]] VkDeviceSize size() const { return size_; }
+  // A view of the whole buffer as texels of `format` (R32, R32G32 or R32G32B32A32
+  // float), for a shader that reads it as a uniform texel buffer (gpu/kernel.h's
+  // Binding::texels); made on first use and kept as long as the buffer. Throws Error
+  // for a buffer made without VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT.
+  [[nodiscard]] VkBufferView texelView(VkFormat format) const;
   [[nodiscard]] explicit operator bool() const { return static_cast<bool>(buffer_); }
 
   // Host-visible buffers only: persistently mapped memory.
@@ -41,10 +47,16 @@ class Buffer {
 
   VkDevice device_ = VK_NULL_HANDLE;
   VkDeviceSize size_ = 0;
+  VkBufferUsageFlags usage_ = 0;
   bool coherent_ = true;
-  // Destruction order (members are destroyed last first): buffer, then memory.
+  // Destruction order (members are destroyed last first): views, buffer, memory.
   DeviceMemory memory_;
   BufferHandle buffer_;
+  struct View {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    BufferView view;
+  };
+  mutable std::array<View, 3> views_;  // one per texel format asked for
   void* mapped_ = nullptr;
 };
 

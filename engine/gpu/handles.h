@@ -47,6 +47,7 @@ using PipelineLayout = DeviceHandle<VkPipelineLayout, vkDestroyPipelineLayout>;
 using Pipeline = DeviceHandle<VkPipeline, vkDestroyPipeline>;
 using DescriptorSetLayout = DeviceHandle<VkDescriptorSetLayout, vkDestroyDescriptorSetLayout>;
 using BufferHandle = DeviceHandle<VkBuffer, vkDestroyBuffer>;
+using BufferView = DeviceHandle<VkBufferView, vkDestroyBufferView>;
 using DeviceMemory = DeviceHandle<VkDeviceMemory, vkFreeMemory>;
 using CommandPool = DeviceHandle<VkCommandPool, vkDestroyCommandPool>;
 using Fence = DeviceHandle<VkFence, vkDestroyFence>;

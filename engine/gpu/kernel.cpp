@@ -10,9 +10,31 @@
 
 namespace facsimile::gpu {
 
+namespace {
+// Bytes a texel of `format` takes; 0 for the formats a kernel does not read.
+VkDeviceSize texelBytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32_SFLOAT:
+      return 4;
+    case VK_FORMAT_R32G32_SFLOAT:
+      return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return 16;
+    default:
+      return 0;
+  }
+}
+}  // namespace
+
 Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferCount, uint32_t pushSize,
                WorkgroupSize groupSize, std::vector<int32_t> specialization)
-    : context_(&context), name_(shader), bufferCount_(bufferCount), pushSize_(pushSize), groupSize_(groupSize) {
+    : Kernel(context, shader, std::vector<Binding>(bufferCount, Binding::storage()), pushSize, groupSize,
+             std::move(specialization)) {}
+
+Kernel::Kernel(const Context& context, std::string_view shader, std::vector<Binding> bindingKinds, uint32_t pushSize,
+               WorkgroupSize groupSize, std::vector<int32_t> specialization)
+    : context_(&context), name_(shader), bindings_(std::move(bindingKinds)), pushSize_(pushSize), groupSize_(groupSize) {
+  const auto bufferCount = static_cast<uint32_t>(bindings_.size());
   if (bufferCount > kMaxBuffers)
     throw Error("kernel '" + name_ + "': " + std::to_string(bufferCount) + " buffers, at most " +
                 std::to_string(kMaxBuffers));
@@ -20,8 +42,18 @@ Kernel::Kernel(const Context& context, std::string_view shader, uint32_t bufferC
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(bufferCount);
   for (uint32_t i = 0; i < bufferCount; ++i) {
+    const Binding& kind = bindings_[i];
+    if (kind.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+      VkFormatProperties properties{};
+      vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kind.format, &properties);
+      if (texelBytes(kind.format) == 0 || !(properties.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
+        throw Error("kernel '" + name_ + "': binding " + std::to_string(i) + " reads texels of format " +
+                    std::to_string(kind.format) + ", which this device cannot read from a texel buffer");
+    } else if (kind.type != VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) {
+      throw Error("kernel '" + name_ + "': binding " + std::to_string(i) + " is neither a storage nor a texel buffer");
+    }
     bindings[i].binding = i;
-    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorType = kind.type;
     bindings[i].descriptorCount = 1;
     bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }
@@ -70,20 +102,31 @@ void Kernel::checkPushSize(size_t bytes) const {
 
 void Kernel::dispatch(VkCommandBuffer cmd, std::initializer_list<const Buffer*> buffers, const void* push,
                       uint32_t threadsX, uint32_t threadsY, uint32_t threadsZ) const {
-  if (buffers.size() != bufferCount_)
+  if (buffers.size() != bindings_.size())
     throw Error("kernel '" + name_ + "': " + std::to_string(buffers.size()) + " buffers bound, shader has " +
-                std::to_string(bufferCount_));
+                std::to_string(bindings_.size()));
   // Recording only: fixed arrays, no allocation per dispatch.
   std::array<VkDescriptorBufferInfo, kMaxBuffers> infos{};
+  std::array<VkBufferView, kMaxBuffers> views{};
   std::array<VkWriteDescriptorSet, kMaxBuffers> writes{};
   uint32_t binding = 0;
   for (const Buffer* buffer : buffers) {
-    infos[binding] = {buffer->handle(), 0, VK_WHOLE_SIZE};
+    const Binding& kind = bindings_[binding];
     writes[binding] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[binding].dstBinding = binding;
     writes[binding].descriptorCount = 1;
-    writes[binding].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[binding].pBufferInfo = &infos[binding];
+    writes[binding].descriptorType = kind.type;
+    if (kind.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+      const VkDeviceSize texels = buffer->size() / texelBytes(kind.format);
+      if (texels > context_->limits().maxTexelBufferElements)
+        throw Error("kernel '" + name_ + "': binding " + std::to_string(binding) + " views " + std::to_string(texels) +
+                    " texels, the device allows " + std::to_string(context_->limits().maxTexelBufferElements));
+      views[binding] = buffer->texelView(kind.format);
+      writes[binding].pTexelBufferView = &views[binding];
+    } else {
+      infos[binding] = {buffer->handle(), 0, VK_WHOLE_SIZE};
+      writes[binding].pBufferInfo = &infos[binding];
+    }
     ++binding;
   }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());

@@ -5,7 +5,8 @@
 // result, each summed over the taps -r..r in order, exactly as flow::cpu::bandpassPass
 // does it twice (`precise` keeps the CPU's rounding order).
 //
-// Speed: lavapipe turns each buffer access into a loop over the SIMD lanes, so both
+// Speed: on lavapipe every read is a gather and every write a loop over the SIMD
+// lanes (gpu/kernel.h's Binding), far dearer than arithmetic, so both
 // passes run in one dispatch and the row pass's results never leave registers. An
 // invocation owns kBandBlock columns of a strip of rows and sweeps down them: each
 // step reads one new source row (kBandBlock + 2r values), blurs it along the row,
@@ -16,9 +17,9 @@
 #include "flow_strip.glsl"
 
 layout(local_size_x = kStripGroup) in;
-layout(std430, binding = 0) readonly buffer Src { float src[]; };
+layout(binding = 0) uniform samplerBuffer src;  // R32
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
-layout(std430, binding = 2) readonly buffer Minuend { float minuend[]; };
+layout(binding = 2) uniform samplerBuffer minuend;  // R32
 layout(push_constant) uniform Push { BandpassPush p; };
 // The radius (FlowParams::radius) as a specialisation constant: the taps unroll.
 layout(constant_id = 0) const int kRadius = 3;
@@ -33,7 +34,7 @@ void blurRow(int x0, int y) {
   const int w = p.width;
   const int row = clamp(y, 0, p.height - 1) * w;
   float taps[kBlock + 2 * kRadius];
-  [[unroll]] for (int c = 0; c < kBlock + 2 * kRadius; ++c) taps[c] = src[row + clamp(x0 - kRadius + c, 0, w - 1)];
+  [[unroll]] for (int c = 0; c < kBlock + 2 * kRadius; ++c) taps[c] = texelFetch(src, row + clamp(x0 - kRadius + c, 0, w - 1)).x;
   [[unroll]] for (int b = 0; b < kBlock; ++b) {
     precise float sum = 0.0;
     [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * taps[b + t];
@@ -58,7 +59,7 @@ void main() {
       [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * blurred[t * kBlock + b];
       if (x0 + b < w) {
         const int index = y * w + x0 + b;
-        precise float result = p.subtract != 0 ? minuend[index] - sum : sum;
+        precise float result = p.subtract != 0 ? texelFetch(minuend, index).x - sum : sum;
         dst[index] = result;
       }
     }

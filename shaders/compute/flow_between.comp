@@ -9,24 +9,18 @@
 #include "flow_sample.glsl"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
-layout(std430, binding = 0) readonly buffer ToFrom { float toFrom[]; };
-layout(std430, binding = 1) readonly buffer ToTo { float toTo[]; };
-layout(std430, binding = 2) writeonly buffer Dst { float dst[]; };
+layout(binding = 0) uniform samplerBuffer toFrom;  // R32G32
+layout(binding = 1) uniform samplerBuffer toTo;    // R32G32
+layout(std430, binding = 2) writeonly buffer Dst { vec2 dst[]; };
 layout(push_constant) uniform Push { WarpPush p; };
 
 void main() {
   const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
   if (xy.x >= p.width || xy.y >= p.height) return;
   const int index = xy.y * p.width + xy.x;
-  precise float sx = float(xy.x) - toFrom[2 * index];
-  precise float sy = float(xy.y) - toFrom[2 * index + 1];
-  precise float fromU, fromV, toU, toV;
-  FLOW_BILINEAR(toFrom, p.width, p.height, 2, 0, sx, sy, fromU);
-  FLOW_BILINEAR(toFrom, p.width, p.height, 2, 1, sx, sy, fromV);
-  FLOW_BILINEAR(toTo, p.width, p.height, 2, 0, sx, sy, toU);
-  FLOW_BILINEAR(toTo, p.width, p.height, 2, 1, sx, sy, toV);
-  precise float u = toU - fromU;
-  precise float v = toV - fromV;
-  dst[2 * index] = u;
-  dst[2 * index + 1] = v;
+  const vec2 here = texelFetch(toFrom, index).xy;
+  precise float sx = float(xy.x) - here.x;
+  precise float sy = float(xy.y) - here.y;
+  precise vec2 between = bilinear(toTo, p.width, p.height, sx, sy).xy - bilinear(toFrom, p.width, p.height, sx, sy).xy;
+  dst[index] = between;
 }

@@ -7,9 +7,9 @@
 // Mirrors flow::cpu::correlate operation by operation (same sums in the same order).
 //
 // Speed. lavapipe runs eight invocations per SIMD instruction, but it turns every
-// load and store of a buffer (or of shared memory) into a loop over the eight lanes,
-// several instructions per lane, while arithmetic on registers costs one instruction
-// for all eight. So each invocation owns a block of kBlock pixels of a row and walks
+// read into a gather of eight lanes and every write of a buffer into a loop over
+// them (gpu/kernel.h's Binding), while arithmetic on registers costs one
+// instruction for all eight. So each invocation owns a block of kBlock pixels of a row and walks
 // down a strip of rows, holding both frames' neighbourhoods in registers: a step
 // reads one new row of each frame (about four values per pixel) and everything else
 // is arithmetic on what it already holds.
@@ -27,9 +27,11 @@
 #include "flow_strip.glsl"
 
 layout(local_size_x = kStripGroup) in;
-layout(std430, binding = 0) readonly buffer Bp1 { float bp1[]; };
-layout(std430, binding = 1) readonly buffer Bp2 { float bp2[]; };
-layout(std430, binding = 2) readonly buffer Prior { vec2 prior[]; };
+// Inputs as texel buffers (gpu/kernel.h's Binding says why): the band-passes R32,
+// the prior flow R32G32.
+layout(binding = 0) uniform samplerBuffer bp1;
+layout(binding = 1) uniform samplerBuffer bp2;
+layout(binding = 2) uniform samplerBuffer prior;
 layout(std430, binding = 3) writeonly buffer Ucc { vec2 ucc[]; };
 layout(std430, binding = 4) writeonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
 layout(push_constant) uniform Push { CorrelatePush p; };
@@ -58,10 +60,10 @@ void loadRows(int x0, int y) {
   const int w = p.width, h = p.height;
   const int row1 = clamp(y + kWindow + 1, 0, h - 1) * w;
   [[unroll]] for (int c = 0; c < kCols1; ++c)
-    frame1[(kRows1 - 1) * kCols1 + c] = bp1[row1 + clamp(x0 - kWindow + c, 0, w - 1)];
+    frame1[(kRows1 - 1) * kCols1 + c] = texelFetch(bp1, row1 + clamp(x0 - kWindow + c, 0, w - 1)).x;
   const int row2 = clamp(y + kReach, 0, h - 1) * w;
   [[unroll]] for (int c = 0; c < kCols2; ++c)
-    frame2[(kRows2 - 1) * kCols2 + c] = bp2[row2 + clamp(x0 - kReach + c, 0, w - 1)];
+    frame2[(kRows2 - 1) * kCols2 + c] = texelFetch(bp2, row2 + clamp(x0 - kReach + c, 0, w - 1)).x;
 }
 
 void shiftRows() {
@@ -77,11 +79,11 @@ void main() {
   // Fill all but the last row of each window for row y0 (each step loads the last).
   [[unroll]] for (int r = 0; r < kRows1 - 1; ++r) {
     const int row = clamp(y0 - n + r, 0, h - 1) * w;
-    [[unroll]] for (int c = 0; c < kCols1; ++c) frame1[r * kCols1 + c] = bp1[row + clamp(x0 - n + c, 0, w - 1)];
+    [[unroll]] for (int c = 0; c < kCols1; ++c) frame1[r * kCols1 + c] = texelFetch(bp1, row + clamp(x0 - n + c, 0, w - 1)).x;
   }
   [[unroll]] for (int r = 0; r < kRows2 - 1; ++r) {
     const int row = clamp(y0 - kReach + r, 0, h - 1) * w;
-    [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = bp2[row + clamp(x0 - kReach + c, 0, w - 1)];
+    [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = texelFetch(bp2, row + clamp(x0 - kReach + c, 0, w - 1)).x;
   }
 
   for (int y = y0; y < yEnd; ++y) {
@@ -174,7 +176,7 @@ void main() {
       precise float mu = su / sr, mv = sv / sr;
       const int index = y * w + x;
       precise vec2 flow = vec2(mu, mv);
-      if (p.hasPrior != 0) flow = prior[index] + vec2(mu, mv);
+      if (p.hasPrior != 0) flow = texelFetch(prior, index).xy + vec2(mu, mv);
       ucc[index] = flow;
       precise float sxx = max(suu / sr - mu * mu, 0.0);
       precise float sxy = suv[b] / sr - mu * mv;

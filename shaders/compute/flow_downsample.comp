@@ -2,7 +2,8 @@
 // Pyramid step: 5×5 binomial low-pass sampled at even pixels, summed along rows
 // first, then down the columns. Mirrors flow::cpu::downsample.
 //
-// Speed (lavapipe: a buffer access is a loop over the SIMD lanes): an invocation owns
+// Speed (lavapipe: a read is a gather of the SIMD lanes, far dearer than
+// arithmetic; gpu/kernel.h's Binding): an invocation owns
 // kDownsampleBlock output columns of a strip of output rows and sweeps down
 // them, keeping the row sums of the five source rows an output row needs; each
 // output row reads two new source rows, about four values per output pixel, not 25.
@@ -12,7 +13,7 @@
 #include "flow_strip.glsl"
 
 layout(local_size_x = kStripGroup) in;
-layout(std430, binding = 0) readonly buffer Src { float src[]; };
+layout(binding = 0) uniform samplerBuffer src;  // R32
 layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
 layout(push_constant) uniform Push { DownsamplePush p; };
 
@@ -28,7 +29,7 @@ void sumRow(int x0, int sy, int slot) {
   const int w = p.srcWidth;
   const int row = clamp(sy, 0, p.srcHeight - 1) * w;
   float taps[kSpan];
-  [[unroll]] for (int c = 0; c < kSpan; ++c) taps[c] = src[row + clamp(2 * x0 - 2 + c, 0, w - 1)];
+  [[unroll]] for (int c = 0; c < kSpan; ++c) taps[c] = texelFetch(src, row + clamp(2 * x0 - 2 + c, 0, w - 1)).x;
   [[unroll]] for (int b = 0; b < kBlock; ++b) {
     precise float sum = 0.0;
     [[unroll]] for (int i = 0; i < 5; ++i) sum += kBinomial[i] * taps[2 * b + i];

@@ -7,8 +7,9 @@
 // The last step can also write the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors
 // flow::cpu::propagate: every step is exactly one of its iterations.
 //
-// Speed. lavapipe turns each buffer access into a loop over the SIMD lanes while
-// register arithmetic is one instruction for eight lanes, so the steps are fused:
+// Speed. lavapipe turns each read into a gather of the SIMD lanes and each write
+// into a loop over them (gpu/kernel.h's Binding), while register arithmetic is one
+// instruction for eight lanes, so the steps are fused:
 // an invocation owns kPropagateBlock columns of a strip of rows and sweeps down
 // them once. Step t is computed one row behind step t-1 (a wavefront), from the
 // three rows of step t-1 it holds in registers, over a band of columns that
@@ -29,9 +30,11 @@
 #include "flow_strip.glsl"
 
 layout(local_size_x = kStripGroup) in;
-layout(std430, binding = 0) readonly buffer Ucc { vec2 ucc[]; };
-layout(std430, binding = 1) readonly buffer Scc { vec4 scc[]; };  // (sxx, sxy, syy, 0)
-layout(std430, binding = 2) readonly buffer Current { vec2 current[]; };
+// The inputs as texel buffers (gpu/kernel.h's Binding says why): Ucc and the
+// current flow R32G32, Scc R32G32B32A32 (sxx, sxy, syy, 0).
+layout(binding = 0) uniform samplerBuffer ucc;
+layout(binding = 1) uniform samplerBuffer scc;
+layout(binding = 2) uniform samplerBuffer current;
 layout(std430, binding = 3) writeonly buffer Next { vec2 next[]; };
 layout(std430, binding = 4) writeonly buffer Covariance { vec4 covariance[]; };
 layout(push_constant) uniform Push { PropagatePush p; };
@@ -95,7 +98,7 @@ vec2 combine(vec2 q[9], vec2 u, vec3 c, out vec3 combined) {
 }
 
 vec3 loadMeasured(int index) {
-  const vec4 s = scc[index];
+  const vec4 s = texelFetch(scc, index);
   precise float cxx = s.x + p.eps;
   precise float cyy = s.z + p.eps;
   return vec3(cxx, s.y, cyy);
@@ -109,14 +112,14 @@ void sweepRow(const int phase, const int r0, const int x0, const int y0) {
   {
     const int row = min(r0, h - 1) * w;
     [[unroll]] for (int c = 0; c < kWidth; ++c)
-      hood[hoodAt(0, phase, c)] = current[row + clamp(x0 - kFused + c, 0, w - 1)];
+      hood[hoodAt(0, phase, c)] = texelFetch(current, row + clamp(x0 - kFused + c, 0, w - 1)).xy;
   }
   // Step 1's row r0 - 1: its Ucc and Scc + ε·I.
   if (r0 >= 1) {
     const int row = min(r0 - 1, h - 1) * w;
     [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
       const int index = row + clamp(x0 - kFused + 1 + c, 0, w - 1);
-      prior[phase * kWidth + c] = ucc[index];
+      prior[phase * kWidth + c] = texelFetch(ucc, index).xy;
       measured[phase * kWidth + c] = loadMeasured(index);
     }
   }
@@ -189,7 +192,7 @@ void main() {
       [[unroll]] for (int b = 0; b < kBlock; ++b) {
         if (x0 + b >= w) break;
         const int index = y * w + x0 + b;
-        next[index] = ucc[index];
+        next[index] = texelFetch(ucc, index).xy;
         covariance[index] = vec4(loadMeasured(index), 0.0);
       }
     }

@@ -7,8 +7,8 @@
 #include "flow_sample.glsl"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
-layout(std430, binding = 0) readonly buffer Src { float src[]; };
-layout(std430, binding = 1) writeonly buffer Dst { float dst[]; };
+layout(binding = 0) uniform samplerBuffer src;  // R32G32
+layout(std430, binding = 1) writeonly buffer Dst { vec2 dst[]; };
 layout(push_constant) uniform Push { UpsamplePush p; };
 
 void main() {
@@ -17,10 +17,6 @@ void main() {
   const int index = xy.y * p.dstWidth + xy.x;
   precise float sx = 0.5 * float(xy.x) + p.offsetX;
   precise float sy = 0.5 * float(xy.y) + p.offsetY;
-  for (int c = 0; c < 2; ++c) {
-    precise float value;
-    FLOW_BILINEAR(src, p.srcWidth, p.srcHeight, 2, c, sx, sy, value);
-    precise float doubled = 2.0 * value;
-    dst[2 * index + c] = doubled;
-  }
+  precise vec2 doubled = 2.0 * bilinear(src, p.srcWidth, p.srcHeight, sx, sy).xy;
+  dst[index] = doubled;
 }

@@ -6,8 +6,8 @@
 #include "flow_sample.glsl"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
-layout(std430, binding = 0) readonly buffer Src { float src[]; };
-layout(std430, binding = 1) readonly buffer Flow { float flow[]; };
+layout(binding = 0) uniform samplerBuffer src;   // R32
+layout(binding = 1) uniform samplerBuffer flow;  // R32G32
 layout(std430, binding = 2) writeonly buffer Dst { float dst[]; };
 layout(push_constant) uniform Push { WarpPush p; };
 
@@ -15,9 +15,8 @@ void main() {
   const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
   if (xy.x >= p.width || xy.y >= p.height) return;
   const int index = xy.y * p.width + xy.x;
-  precise float sx = float(xy.x) + flow[2 * index];
-  precise float sy = float(xy.y) + flow[2 * index + 1];
-  precise float value;
-  FLOW_BILINEAR(src, p.width, p.height, 1, 0, sx, sy, value);
-  dst[index] = value;
+  const vec2 u = texelFetch(flow, index).xy;
+  precise float sx = float(xy.x) + u.x;
+  precise float sy = float(xy.y) + u.y;
+  dst[index] = bilinear(src, p.width, p.height, sx, sy).x;
 }
