@@ -5,6 +5,7 @@
 #include "flow/cpu.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -82,12 +83,39 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
   return out;
 }
 
+namespace {
+
+// A column of eq. 12's window (rows y-n..y+n at column xc) summed the way the
+// shader sums it (flow_correlate.comp): it computes rows y and y+1 together, y even,
+// and their windows share the 2n rows between the first and the last, so a column's
+// sum is those shared rows, summed in order, with the row of its own before them
+// (y even) or after (y odd). `term(xc, r)` is the column's value at row r.
+template <typename Term>
+float pairedColumn(const Term& term, int xc, int y, int n) {
+  const int pair = y - (y & 1);
+  float shared = 0.0f;
+  for (int r = pair - n + 1; r <= pair + n; ++r) shared += term(xc, r);
+  return (y & 1) == 0 ? term(xc, y - n) + shared : shared + term(xc, y + n);
+}
+
+}  // namespace
+
 Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params) {
   const int w = bp1.width, h = bp1.height, n = params.n, N = params.N;
   const int side = 2 * N + 1;
   Correlation out{ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)};
   std::vector<float> energy(static_cast<size_t>(side) * side);
   std::vector<float> byColumn(side), byRow(side);
+  // Band-passes with replicate borders, at unclamped positions.
+  auto b1 = [&](int x, int y) { return bp1.at(clampi(x, 0, w - 1), clampi(y, 0, h - 1)); };
+  auto b2 = [&](int x, int y) { return bp2.at(clampi(x, 0, w - 1), clampi(y, 0, h - 1)); };
+  // The self-energy's term at (xc, r): the squared differences to the next pixel
+  // along the row and down the column.
+  auto rise = [&](int xc, int r) {
+    const float c = b1(xc, r);
+    const float dx = c - b1(xc + 1, r), dy = c - b1(xc, r + 1);
+    return dx * dx + dy * dy;
+  };
 
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -95,36 +123,24 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
       float k = params.k;
       if (params.response == Response::Relative) {
         // The window's own SSD at a one-pixel shift (mean of x and y): the energy
-        // rise a match one pixel off the peak shows on this texture.
+        // rise a match one pixel off the peak shows on this texture; by columns.
         float selfEnergy = 0.0f;
-        for (int j = -n; j <= n; ++j) {
-          const int yj = clampi(y + j, 0, h - 1), yn = clampi(y + j + 1, 0, h - 1);
-          for (int i = -n; i <= n; ++i) {
-            const int xi = clampi(x + i, 0, w - 1), xn = clampi(x + i + 1, 0, w - 1);
-            const float c = bp1.at(xi, yj);
-            const float dx = c - bp1.at(xn, yj), dy = c - bp1.at(xi, yn);
-            selfEnergy += dx * dx + dy * dy;
-          }
-        }
+        for (int i = -n; i <= n; ++i) selfEnergy += pairedColumn(rise, x + i, y, n);
         k = params.kappa / std::max(0.5f * selfEnergy + noiseEnergy(params), shader::kEnergyFloor);
       }
 
       // Eq. 12: SSD between the window at x in frame t and the window displaced by
-      // (u,v), summed column by column (the order of the shader's column sums); v
-      // outer, u inner; and the least energy.
+      // (u,v), summed column by column (pairedColumn); v outer, u inner; and the
+      // least energy.
       float eMin = shader::kHugeEnergy;
       for (int v = -N; v <= N; ++v) {
         for (int u = -N; u <= N; ++u) {
+          auto squared = [&](int xc, int r) {
+            const float d = b1(xc, r) - b2(xc + u, r + v);
+            return d * d;
+          };
           float e = 0.0f;
-          for (int i = -n; i <= n; ++i) {
-            const int x1 = clampi(x + i, 0, w - 1), x2 = clampi(x + u + i, 0, w - 1);
-            float column = 0.0f;
-            for (int j = -n; j <= n; ++j) {
-              const float d = bp1.at(x1, clampi(y + j, 0, h - 1)) - bp2.at(x2, clampi(y + v + j, 0, h - 1));
-              column += d * d;
-            }
-            e += column;
-          }
+          for (int i = -n; i <= n; ++i) e += pairedColumn(squared, x + i, y, n);
           energy[(v + N) * side + u + N] = e;
           eMin = std::min(eMin, e);
         }
@@ -169,8 +185,7 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
 
 FlowField propagate(const Correlation& c, const FlowParams& params) {
   const int w = c.ucc.width, h = c.ucc.height;
-  const auto mask = propagationMask(params);  // sums to 1
-  const float eps = params.eps;
+  const float scale = propagationScale(params), eps = params.eps;
 
   ImageF current = c.ucc;
   FlowField out{c.ucc, ImageF(w, h, kCovarianceChannels)};
@@ -184,27 +199,38 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
   for (int it = 0; it < params.iterations; ++it) {
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
-        // Eq. 16-17: neighbourhood mean and covariance, Table 1 weights.
-        float nu = 0.0f, nv = 0.0f;
-        for (int j = -1; j <= 1; ++j)
-          for (int i = -1; i <= 1; ++i) {
-            const float m = mask[(j + 1) * 3 + (i + 1)];
-            const int qx = clampi(x + i, 0, w - 1), qy = clampi(y + j, 0, h - 1);
-            nu += m * current.at(qx, qy, 0);
-            nv += m * current.at(qx, qy, 1);
+        // Eq. 16-17: the neighbourhood's mean and covariance under Table 1's weights,
+        // as the shader sums them (flow_propagate.comp): the weights are
+        // (1 2 1)ᵀ(1 2 1), so each neighbour column is summed down first, a + 2m + b
+        // as (a + b) + (m + m), then the three columns across the same way; the
+        // covariance from the raw second moments, Σ w·q qᵀ / Σ w - Un Unᵀ.
+        // Channels: u, v, u², uv, v².
+        auto channels = [&](int qx, int qy) {
+          const float u = current.at(clampi(qx, 0, w - 1), clampi(qy, 0, h - 1), 0);
+          const float v = current.at(clampi(qx, 0, w - 1), clampi(qy, 0, h - 1), 1);
+          return std::array<float, 5>{u, v, u * u, u * v, v * v};
+        };
+        auto binomial = [](const std::array<float, 5>& a, const std::array<float, 5>& m,
+                           const std::array<float, 5>& b) {
+          std::array<float, 5> s{};
+          for (int k = 0; k < 5; ++k) s[k] = (a[k] + b[k]) + (m[k] + m[k]);
+          return s;
+        };
+        std::array<std::array<float, 5>, 3> column{};
+        for (int i = -1; i <= 1; ++i)
+          column[i + 1] = binomial(channels(x + i, y - 1), channels(x + i, y), channels(x + i, y + 1));
+        std::array<float, 5> sum = binomial(column[0], column[1], column[2]);
+        if (!params.maskCentre) {
+          const std::array<float, 5> centre = channels(x, y);
+          for (int k = 0; k < 5; ++k) {
+            const float twice = centre[k] + centre[k];
+            sum[k] = sum[k] - (twice + twice);
           }
-        float nxx = 0.0f, nxy = 0.0f, nyy = 0.0f;
-        for (int j = -1; j <= 1; ++j)
-          for (int i = -1; i <= 1; ++i) {
-            const float m = mask[(j + 1) * 3 + (i + 1)];
-            const int qx = clampi(x + i, 0, w - 1), qy = clampi(y + j, 0, h - 1);
-            const float du = current.at(qx, qy, 0) - nu, dv = current.at(qx, qy, 1) - nv;
-            nxx += (m * du) * du;
-            nxy += (m * du) * dv;
-            nyy += (m * dv) * dv;
-          }
-        nxx += eps;
-        nyy += eps;
+        }
+        const float nu = sum[0] * scale, nv = sum[1] * scale;
+        const float nxx = std::max(sum[2] * scale - nu * nu, 0.0f) + eps;
+        const float nxy = sum[3] * scale - nu * nv;
+        const float nyy = std::max(sum[4] * scale - nv * nv, 0.0f) + eps;
 
         // Eq. 21 in the form U = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), which equals
         // [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹ Ucc + Sn⁻¹ Un] with one 2×2 inverse instead of three.

@@ -50,7 +50,7 @@ void GpuStages::prepare(const FlowParams& params) const {
   correlateKernel(params.n, params.N);
   bandpassKernel(params.radius);
   for (int level = 0; level < std::min(params.levels, 2); ++level)
-    for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps);
+    for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps, params.maskCentre);
 }
 
 GpuStages::GpuStages(const vkg::Context& context)
@@ -84,19 +84,20 @@ const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   return *kernel;
 }
 
-const vkg::Kernel& GpuStages::propagateKernel(int steps) const {
-  auto& kernel = propagate_[steps];
+const vkg::Kernel& GpuStages::propagateKernel(int steps, bool centre) const {
+  auto& kernel = propagate_[{steps, centre}];
   if (!kernel)
     kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp",
                                            Bindings{kFlowTexels, kCovarianceTexels, kFlowTexels, kWritten, kWritten},
                                            sizeof(shader::PropagatePush),
                                            kStrip,
-                                           std::vector<int32_t>{steps});
+                                           std::vector<int32_t>{steps, centre ? 1 : 0});
   return *kernel;
 }
 
-StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, int minRows) const {
-  return planStrips(width, height, block, maxRows, minRows, context_->limits().maxComputeWorkGroupCount[0]);
+StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, int minRows, int rowMultiple) const {
+  return planStrips(width, height, block, maxRows, minRows, context_->limits().maxComputeWorkGroupCount[0],
+                    rowMultiple);
 }
 
 void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out,
@@ -153,8 +154,9 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   push.noiseEnergy = noiseEnergy(params);
   push.hasPrior = prior ? 1 : 0;
   // With no prior the binding still needs a buffer; the shader does not read it.
+  // Stage 1 computes rows in pairs 2i, 2i+1: strips start on even rows.
   const StripDispatch d = strips(size.width, size.height, shader::correlateBlock(params.N), shader::kCorrelateRows,
-                                 kCorrelateMinRows);
+                                 kCorrelateMinRows, 2);
   push.strips = d.layout;
   correlateKernel(params.n, params.N)
       .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, d.threadsX, d.threadsY);
@@ -168,14 +170,13 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
   push.width = size.width;
   push.height = size.height;
   push.eps = params.eps;
-  const auto mask = propagationMask(params);
-  std::copy(mask.begin(), mask.end(), push.mask);
+  push.maskScale = propagationScale(params);
   const StripDispatch d =
       strips(size.width, size.height, shader::kPropagateBlock, shader::kPropagateRows, kPropagateMinRows);
   push.strips = d.layout;
   auto dispatch = [&](int steps, const Buffer& current, const Buffer& next, bool last) {
     push.writeCovariance = last ? 1 : 0;
-    propagateKernel(steps).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, d.threadsX, d.threadsY);
+    propagateKernel(steps, params.maskCentre).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, d.threadsX, d.threadsY);
     vkg::computeBarrier(cmd);
   };
   // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.

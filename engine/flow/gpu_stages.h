@@ -58,10 +58,12 @@ class GpuStages {
   const ::facsimile::gpu::Kernel& correlateKernel(int n, int search) const;
   // Band-pass specialised on its radius, likewise.
   const ::facsimile::gpu::Kernel& bandpassKernel(int radius) const;
-  // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused).
-  const ::facsimile::gpu::Kernel& propagateKernel(int steps) const;
+  // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused) and on
+  // Table 1's centre weight (FlowParams::maskCentre).
+  const ::facsimile::gpu::Kernel& propagateKernel(int steps, bool centre) const;
   // A block stage's dispatch over a level (flow/strip_layout.h), within this device's limits.
-  [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows) const;
+  [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows,
+                                     int rowMultiple = 1) const;
 
   const ::facsimile::gpu::Context* context_;
   ::facsimile::gpu::Kernel downsample_;
@@ -70,7 +72,7 @@ class GpuStages {
   ::facsimile::gpu::Kernel upsample_;
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
-  mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
+  mutable std::map<std::pair<int, bool>, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
 };
 
 }  // namespace facsimile::flow::gpu

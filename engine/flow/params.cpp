@@ -178,13 +178,9 @@ std::string describe(const FlowParams& p) {
   return s.str();
 }
 
-std::array<float, 9> propagationMask(const FlowParams& p) {
+float propagationScale(const FlowParams& p) {
   // Table 1: 1/16 2/16 1/16 / 2/16 4/16 2/16 / 1/16 2/16 1/16.
-  std::array<float, 9> mask = {1, 2, 1, 2, 4, 2, 1, 2, 1};
-  if (!p.maskCentre) mask[4] = 0.0f;
-  const float sum = p.maskCentre ? 16.0f : 12.0f;
-  for (float& w : mask) w /= sum;
-  return mask;
+  return p.maskCentre ? 1.0f / 16.0f : 1.0f / 12.0f;
 }
 
 int iterationsAt(const FlowParams& p, int level) {

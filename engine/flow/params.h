@@ -79,9 +79,11 @@ std::string responseName(Response response);
 
 // K at pyramid level `level` (0 = full resolution).
 int iterationsAt(const FlowParams& params, int level);
-// The Table 1 mask (row-major 3×3), centre zeroed when !maskCentre, normalised to
-// sum 1 (the weights of eq. 16-17's weighted mean and covariance).
-std::array<float, 9> propagationMask(const FlowParams& params);
+// Table 1's mask for eq. 16-17's weighted mean and covariance is (1 2 1)ᵀ(1 2 1),
+// its centre zeroed when !maskCentre, normalised to sum 1: the weights sum to 16
+// (12 without the centre), and this is their sum's inverse, which the stages
+// multiply the weighted sums by (flow::cpu::propagate).
+float propagationScale(const FlowParams& params);
 // Expected SSD of a window of pure noise, (2n+1)²·2·noise²: added to the
 // self-energy of Response::Relative so that a flat, textureless window gets a flat
 // response (large Scc), not a sharp one on its noise.

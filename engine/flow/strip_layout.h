@@ -23,8 +23,10 @@ struct StripDispatch {
 
 // Blocks `block` columns wide across `width`; strips of at most `maxRows` rows, cut
 // finer (down to `minRows`) until there are kStripTarget blocks, and as even as the
-// height allows. `maxGroupsX`: the device's workgroup count limit along x.
-StripDispatch planStrips(int width, int height, int block, int maxRows, int minRows, uint32_t maxGroupsX);
+// height allows, each a multiple of `rowMultiple` rows (the last may have fewer).
+// `maxGroupsX`: the device's workgroup count limit along x.
+StripDispatch planStrips(int width, int height, int block, int maxRows, int minRows, uint32_t maxGroupsX,
+                         int rowMultiple = 1);
 
 // Blocks a level is cut into at least, where its height allows: eight full batches,
 // four for each of two threads.

@@ -9,13 +9,15 @@
 // Speed. lavapipe runs eight invocations per SIMD instruction, but it turns every
 // read into a gather of eight lanes and every write of a buffer into a loop over
 // them (gpu/kernel.h's Binding), while arithmetic on registers costs one
-// instruction for all eight. So each invocation owns a block of kBlock pixels of a row and walks
-// down a strip of rows, holding both frames' neighbourhoods in registers: a step
-// reads one new row of each frame (about four values per pixel) and everything else
-// is arithmetic on what it already holds.
+// instruction for all eight. So each invocation owns a block of kBlock pixels of a
+// row and walks down a strip of rows two at a time, holding both frames'
+// neighbourhoods in registers: a step reads two new rows of each frame (about four
+// values per pixel) and everything else is arithmetic on what it already holds.
 //  - Eq. 12 sums the window by columns first: the column sums of a displacement
-//    serve the 2n+1 pixels of the block they overlap.
-//  - All (2N+1)² energies of the block stay in registers, so min Ec is known before
+//    serve the 2n+1 pixels of the block they overlap. Rows y (even) and y+1 share
+//    2n of their windows' 2n+1 rows: that part of a column is summed once for both
+//    (flow::cpu's pairedColumn), and so is the relative response's self-energy.
+//  - All (2N+1)² energies of both rows stay in registers, so min Ec is known before
 //    the first response: responses are exp(-k (Ec - min Ec)), the common factor that
 //    eq. 14-15 divide out and that keeps exp from underflowing for a large k.
 //  - Eq. 14-15 accumulate Σ Rc per search column and per search row; the moments
@@ -46,143 +48,179 @@ const int kSide = 2 * kWindow + 1;
 const int kReach = kWindow + kSearch;
 const int kSearchSide = 2 * kSearch + 1;
 const int kShifts = kSearchSide * kSearchSide;
-// Frame t: the window's rows and columns plus one (the relative response's
-// one-pixel self-energy). Frame t+1: the window plus the search range.
-const int kRows1 = kSide + 1, kCols1 = kBlock + 2 * kWindow + 1;
-const int kRows2 = 2 * kReach + 1, kCols2 = kBlock + 2 * kReach;
+// A step computes rows y and y+1. Frame t: both windows' rows plus one (the
+// self-energy's difference down the column) and their columns plus one (along the
+// row); row r is image row y - n + r. Frame t+1: both windows plus the search range.
+const int kRows1 = kSide + 2, kCols1 = kBlock + 2 * kWindow + 1;
+const int kRows2 = 2 * kReach + 2, kCols2 = kBlock + 2 * kReach;
 const int kColumnSums = kBlock + 2 * kWindow;
 
 float frame1[kRows1 * kCols1];
 float frame2[kRows2 * kCols2];
+// Per row of the pair (0: y, 1: y+1): eq. 12 for every displacement (v outer, u
+// inner) and block pixel, its least value, and eq. 13's k.
+float energy[2 * kShifts * kBlock];
+float eMin[2 * kBlock];
+float k[2 * kBlock];
 
-// Row y of each frame into the last row of its window, replicate borders.
-void loadRows(int x0, int y) {
-  const int w = p.width, h = p.height;
-  const int row1 = clamp(y + kWindow + 1, 0, h - 1) * w;
-  [[unroll]] for (int c = 0; c < kCols1; ++c)
-    frame1[(kRows1 - 1) * kCols1 + c] = texelFetch(bp1, row1 + clamp(x0 - kWindow + c, 0, w - 1)).x;
-  const int row2 = clamp(y + kReach, 0, h - 1) * w;
-  [[unroll]] for (int c = 0; c < kCols2; ++c)
-    frame2[(kRows2 - 1) * kCols2 + c] = texelFetch(bp2, row2 + clamp(x0 - kReach + c, 0, w - 1)).x;
+int energyAt(int row, int shift, int b) { return (row * kShifts + shift) * kBlock + b; }
+
+// Window row r of each frame for the pair at image row y (replicate borders):
+// frame1's window starts at row y - n, frame2's at y - n - N.
+void loadRow1(int x0, int y, int r) {
+  const int w = p.width;
+  const int row = clamp(y - kWindow + r, 0, p.height - 1) * w;
+  [[unroll]] for (int c = 0; c < kCols1; ++c) frame1[r * kCols1 + c] = texelFetch(bp1, row + clamp(x0 - kWindow + c, 0, w - 1)).x;
+}
+void loadRow2(int x0, int y, int r) {
+  const int w = p.width;
+  const int row = clamp(y - kReach + r, 0, p.height - 1) * w;
+  [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = texelFetch(bp2, row + clamp(x0 - kReach + c, 0, w - 1)).x;
 }
 
 void shiftRows() {
-  [[unroll]] for (int t = 0; t < (kRows1 - 1) * kCols1; ++t) frame1[t] = frame1[t + kCols1];
-  [[unroll]] for (int t = 0; t < (kRows2 - 1) * kCols2; ++t) frame2[t] = frame2[t + kCols2];
+  [[unroll]] for (int t = 0; t < (kRows1 - 2) * kCols1; ++t) frame1[t] = frame1[t + 2 * kCols1];
+  [[unroll]] for (int t = 0; t < (kRows2 - 2) * kCols2; ++t) frame2[t] = frame2[t + 2 * kCols2];
+}
+
+// The self-energy's term at window row r, column c: squared differences to the next
+// pixel along the row and down the column.
+float rise(int r, int c) {
+  const float centre = frame1[r * kCols1 + c];
+  precise float dx = centre - frame1[r * kCols1 + c + 1];
+  precise float dy = centre - frame1[(r + 1) * kCols1 + c];
+  precise float sum = dx * dx + dy * dy;
+  return sum;
+}
+
+// Eq. 13-15 for row `row` of the pair (image row y), from its energies; writes
+// Ucc and Scc.
+void respond(int row, int y, int x0) {
+  const int w = p.width, N = kSearch;
+  if (p.response == kResponseSingh) {
+    [[unroll]] for (int b = 0; b < kBlock; ++b) {
+      precise float singh = kSinghLogResponse / max(eMin[row * kBlock + b], kEnergyFloor);
+      k[row * kBlock + b] = singh;
+    }
+  }
+  // Σ Rc per search column (over v) and per search row (over u), and Σ Rc·u·v,
+  // which has no such shortcut.
+  float byColumn[kSearchSide * kBlock], byRow[kSearchSide * kBlock];
+  precise float suv[kBlock];
+  [[unroll]] for (int t = 0; t < kSearchSide * kBlock; ++t) {
+    byColumn[t] = 0.0;
+    byRow[t] = 0.0;
+  }
+  [[unroll]] for (int b = 0; b < kBlock; ++b) suv[b] = 0.0;
+  [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
+    [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
+      const float uv = float((u - N) * (v - N));
+      [[unroll]] for (int b = 0; b < kBlock; ++b) {
+        precise float exponent =
+            k[row * kBlock + b] * (energy[energyAt(row, v * kSearchSide + u, b)] - eMin[row * kBlock + b]);
+        precise float r = flowExp(-exponent);
+        byColumn[u * kBlock + b] += r;
+        byRow[v * kBlock + b] += r;
+        if (u != N && v != N) suv[b] += r * uv;
+      }
+    }
+  }
+
+  [[unroll]] for (int b = 0; b < kBlock; ++b) {
+    const int x = x0 + b;
+    if (x >= w) break;
+    precise float sr = 0.0, su = 0.0, suu = 0.0, sv = 0.0, svv = 0.0;
+    [[unroll]] for (int t = 0; t < kSearchSide; ++t) {
+      const float f = float(t - N);
+      sr += byColumn[t * kBlock + b];
+      su += f * byColumn[t * kBlock + b];
+      suu += (f * f) * byColumn[t * kBlock + b];
+      sv += f * byRow[t * kBlock + b];
+      svv += (f * f) * byRow[t * kBlock + b];
+    }
+    precise float mu = su / sr, mv = sv / sr;
+    const int index = y * w + x;
+    precise vec2 flow = vec2(mu, mv);
+    if (p.hasPrior != 0) flow = texelFetch(prior, index).xy + vec2(mu, mv);
+    ucc[index] = flow;
+    precise float sxx = max(suu / sr - mu * mu, 0.0);
+    precise float sxy = suv[b] / sr - mu * mv;
+    precise float syy = max(svv / sr - mv * mv, 0.0);
+    scc[index] = vec4(sxx, sxy, syy, 0.0);
+  }
 }
 
 void main() {
-  const int w = p.width, h = p.height, n = kWindow, N = kSearch;
+  const int h = p.height, n = kWindow;
   int x0, y0, yEnd;
+  // Strips start on even rows (gpu_stages.cpp asks planStrips for that): the pairs
+  // are the image's rows 2i, 2i+1 whatever the strip.
   if (!stripBlock(p.strips, kBlock, h, x0, y0, yEnd)) return;
 
-  // Fill all but the last row of each window for row y0 (each step loads the last).
-  [[unroll]] for (int r = 0; r < kRows1 - 1; ++r) {
-    const int row = clamp(y0 - n + r, 0, h - 1) * w;
-    [[unroll]] for (int c = 0; c < kCols1; ++c) frame1[r * kCols1 + c] = texelFetch(bp1, row + clamp(x0 - n + c, 0, w - 1)).x;
-  }
-  [[unroll]] for (int r = 0; r < kRows2 - 1; ++r) {
-    const int row = clamp(y0 - kReach + r, 0, h - 1) * w;
-    [[unroll]] for (int c = 0; c < kCols2; ++c) frame2[r * kCols2 + c] = texelFetch(bp2, row + clamp(x0 - kReach + c, 0, w - 1)).x;
-  }
+  // All but the last two rows of each window for row y0 (each step loads those).
+  [[unroll]] for (int r = 0; r < kRows1 - 2; ++r) loadRow1(x0, y0, r);
+  [[unroll]] for (int r = 0; r < kRows2 - 2; ++r) loadRow2(x0, y0, r);
 
-  for (int y = y0; y < yEnd; ++y) {
-    loadRows(x0, y);
+  for (int y = y0; y < yEnd; y += 2) {
+    [[unroll]] for (int r = kRows1 - 2; r < kRows1; ++r) loadRow1(x0, y, r);
+    [[unroll]] for (int r = kRows2 - 2; r < kRows2; ++r) loadRow2(x0, y, r);
 
     // Eq. 13's k per pixel: fixed, or relative to the window's own SSD at a
-    // one-pixel shift (mean of x and y), the rise a match one pixel off the peak shows.
-    float k[kBlock];
-    [[unroll]] for (int b = 0; b < kBlock; ++b) {
-      k[b] = p.k;
-      if (p.response == kResponseRelative) {
-        precise float selfEnergy = 0.0;
-        [[unroll]] for (int j = 0; j < kSide; ++j) {
-          [[unroll]] for (int i = 0; i < kSide; ++i) {
-            const float c = frame1[j * kCols1 + b + i];
-            precise float dx = c - frame1[j * kCols1 + b + i + 1];
-            precise float dy = c - frame1[(j + 1) * kCols1 + b + i];
-            selfEnergy += dx * dx + dy * dy;
-          }
+    // one-pixel shift (mean of x and y), the rise a match one pixel off the peak
+    // shows, summed by columns as eq. 12 below.
+    [[unroll]] for (int b = 0; b < 2 * kBlock; ++b) k[b] = p.k;
+    if (p.response == kResponseRelative) {
+      float column[2 * kColumnSums];
+      [[unroll]] for (int c = 0; c < kColumnSums; ++c) {
+        precise float overlap = 0.0;
+        [[unroll]] for (int r = 1; r <= 2 * n; ++r) overlap += rise(r, c);
+        precise float first = rise(0, c) + overlap;
+        precise float second = overlap + rise(2 * n + 1, c);
+        column[c] = first;
+        column[kColumnSums + c] = second;
+      }
+      [[unroll]] for (int row = 0; row < 2; ++row) {
+        [[unroll]] for (int b = 0; b < kBlock; ++b) {
+          precise float selfEnergy = 0.0;
+          [[unroll]] for (int i = 0; i < kSide; ++i) selfEnergy += column[row * kColumnSums + b + i];
+          precise float relative = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
+          k[row * kBlock + b] = relative;
         }
-        precise float relative = p.kappa / max(0.5 * selfEnergy + p.noiseEnergy, kEnergyFloor);
-        k[b] = relative;
       }
     }
 
-    // Eq. 12 for every displacement, v outer and u inner, and the least energy.
-    float energy[kShifts * kBlock];
-    float eMin[kBlock];
-    [[unroll]] for (int b = 0; b < kBlock; ++b) eMin[b] = kHugeEnergy;
+    // Eq. 12 for every displacement, v outer and u inner, for both rows, and the
+    // least energies.
+    [[unroll]] for (int b = 0; b < 2 * kBlock; ++b) eMin[b] = kHugeEnergy;
     [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
       [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
-        float column[kColumnSums];
+        float column[2 * kColumnSums];
         [[unroll]] for (int c = 0; c < kColumnSums; ++c) {
-          precise float acc = 0.0;
-          [[unroll]] for (int j = 0; j < kSide; ++j) {
-            precise float d = frame1[j * kCols1 + c] - frame2[(v + j) * kCols2 + c + u];
-            acc += d * d;
+          precise float d0 = frame1[c] - frame2[v * kCols2 + c + u];
+          precise float overlap = 0.0;
+          [[unroll]] for (int r = 1; r <= 2 * n; ++r) {
+            precise float d = frame1[r * kCols1 + c] - frame2[(v + r) * kCols2 + c + u];
+            overlap += d * d;
           }
-          column[c] = acc;
+          precise float d1 = frame1[(2 * n + 1) * kCols1 + c] - frame2[(v + 2 * n + 1) * kCols2 + c + u];
+          precise float first = d0 * d0 + overlap;
+          precise float second = overlap + d1 * d1;
+          column[c] = first;
+          column[kColumnSums + c] = second;
         }
-        [[unroll]] for (int b = 0; b < kBlock; ++b) {
-          precise float e = 0.0;
-          [[unroll]] for (int i = 0; i < kSide; ++i) e += column[b + i];
-          energy[(v * kSearchSide + u) * kBlock + b] = e;
-          eMin[b] = min(eMin[b], e);
-        }
-      }
-    }
-    if (p.response == kResponseSingh) {
-      [[unroll]] for (int b = 0; b < kBlock; ++b) {
-        precise float singh = kSinghLogResponse / max(eMin[b], kEnergyFloor);
-        k[b] = singh;
-      }
-    }
-
-    // Eq. 13-15: Σ Rc per search column (over v) and per search row (over u), and
-    // Σ Rc·u·v, which has no such shortcut.
-    float byColumn[kSearchSide * kBlock], byRow[kSearchSide * kBlock];
-    precise float suv[kBlock];
-    [[unroll]] for (int t = 0; t < kSearchSide * kBlock; ++t) {
-      byColumn[t] = 0.0;
-      byRow[t] = 0.0;
-    }
-    [[unroll]] for (int b = 0; b < kBlock; ++b) suv[b] = 0.0;
-    [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
-      [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
-        const float uv = float((u - N) * (v - N));
-        [[unroll]] for (int b = 0; b < kBlock; ++b) {
-          precise float exponent = k[b] * (energy[(v * kSearchSide + u) * kBlock + b] - eMin[b]);
-          precise float r = flowExp(-exponent);
-          byColumn[u * kBlock + b] += r;
-          byRow[v * kBlock + b] += r;
-          if (u != N && v != N) suv[b] += r * uv;
+        [[unroll]] for (int row = 0; row < 2; ++row) {
+          [[unroll]] for (int b = 0; b < kBlock; ++b) {
+            precise float e = 0.0;
+            [[unroll]] for (int i = 0; i < kSide; ++i) e += column[row * kColumnSums + b + i];
+            energy[energyAt(row, v * kSearchSide + u, b)] = e;
+            eMin[row * kBlock + b] = min(eMin[row * kBlock + b], e);
+          }
         }
       }
     }
 
-    [[unroll]] for (int b = 0; b < kBlock; ++b) {
-      const int x = x0 + b;
-      if (x >= w) break;
-      precise float sr = 0.0, su = 0.0, suu = 0.0, sv = 0.0, svv = 0.0;
-      [[unroll]] for (int t = 0; t < kSearchSide; ++t) {
-        const float f = float(t - N);
-        sr += byColumn[t * kBlock + b];
-        su += f * byColumn[t * kBlock + b];
-        suu += (f * f) * byColumn[t * kBlock + b];
-        sv += f * byRow[t * kBlock + b];
-        svv += (f * f) * byRow[t * kBlock + b];
-      }
-      precise float mu = su / sr, mv = sv / sr;
-      const int index = y * w + x;
-      precise vec2 flow = vec2(mu, mv);
-      if (p.hasPrior != 0) flow = texelFetch(prior, index).xy + vec2(mu, mv);
-      ucc[index] = flow;
-      precise float sxx = max(suu / sr - mu * mu, 0.0);
-      precise float sxy = suv[b] / sr - mu * mv;
-      precise float syy = max(svv / sr - mv * mv, 0.0);
-      scc[index] = vec4(sxx, sxy, syy, 0.0);
-    }
+    respond(0, y, x0);
+    if (y + 1 < yEnd) respond(1, y + 1, x0);
     shiftRows();
   }
 }

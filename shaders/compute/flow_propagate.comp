@@ -2,6 +2,7 @@
 // Stage 2 of Singh's method, propagation (paper eq. 16-21; DESIGN §1): kFused Jacobi
 // steps in one dispatch, each
 //   Un = Σ w·U(q) / Σ w,  Sn = Σ w·(U(q)-Un)(U(q)-Un)ᵀ / Σ w         (16, 17)
+//                             = Σ w·U(q)U(q)ᵀ / Σ w - Un Unᵀ
 //   U' = [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹·Ucc + Sn⁻¹·Un]                      (21)
 // evaluated as U' = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), with ε·I on both covariances.
 // The last step can also write the combined covariance (Scc⁻¹ + Sn⁻¹)⁻¹. Mirrors
@@ -40,6 +41,8 @@ layout(std430, binding = 4) writeonly buffer Covariance { vec4 covariance[]; };
 layout(push_constant) uniform Push { PropagatePush p; };
 // Jacobi steps in this dispatch; 0 passes Ucc through with covariance Scc + ε·I.
 layout(constant_id = 0) const int kFused = 1;
+// Table 1's centre weight in the mask (FlowParams::maskCentre).
+layout(constant_id = 1) const bool kCentre = true;
 
 const int kBlock = int(kPropagateBlock);
 const int kSteps = kFused > 0 ? kFused : 1;  // array sizes must be positive
@@ -58,25 +61,32 @@ int hoodAt(int step, int slot, int column) { return (step * kRing + slot) * kWid
 // The slot of the row `back` rows above the one in slot `phase`.
 int slotAbove(int phase, int back) { return (phase - back + 2 * kRing) % kRing; }
 
-// Eq. 16-21 at one pixel from its 3×3 neighbourhood q[0..8] (row-major); the
-// mask sums to 1 (flow::propagationMask).
-vec2 combine(vec2 q[9], vec2 u, vec3 c, out vec3 combined) {
+// Eq. 16-17 by Table 1's weights (1 2 1)ᵀ(1 2 1) (centre zeroed unless kCentre),
+// as flow::cpu::propagate sums them: a neighbour column a, m, b down as
+// (a + b) + (m + m), for the flow (u, v) and its products (u², uv, v²), then three
+// such columns across the same way. A column's sums serve the three pixels beside
+// it, and the covariance follows from the raw second moments.
+vec3 products(vec2 q) {
+  precise vec3 s = vec3(q.x * q.x, q.x * q.y, q.y * q.y);
+  return s;
+}
+vec2 binomial(vec2 a, vec2 m, vec2 b) {
+  precise vec2 s = (a + b) + (m + m);
+  return s;
+}
+vec3 binomial(vec3 a, vec3 m, vec3 b) {
+  precise vec3 s = (a + b) + (m + m);
+  return s;
+}
+
+// Eq. 16-21 at one pixel from its neighbourhood's weighted sums of the flow and
+// its products, its Ucc `u` and Scc + ε·I `c`.
+vec2 combine(vec2 flowSum, vec3 productSum, vec2 u, vec3 c, out vec3 combined) {
   const float eps = p.eps;
-  precise float nu = 0.0, nv = 0.0;
-  [[unroll]] for (int k = 0; k < 9; ++k) {
-    nu += p.mask[k] * q[k].x;
-    nv += p.mask[k] * q[k].y;
-  }
-  precise float nxx = 0.0, nxy = 0.0, nyy = 0.0;
-  [[unroll]] for (int k = 0; k < 9; ++k) {
-    const float m = p.mask[k];
-    precise float du = q[k].x - nu, dv = q[k].y - nv;
-    nxx += (m * du) * du;
-    nxy += (m * du) * dv;
-    nyy += (m * dv) * dv;
-  }
-  nxx += eps;
-  nyy += eps;
+  precise float nu = flowSum.x * p.maskScale, nv = flowSum.y * p.maskScale;
+  precise float nxx = max(productSum.x * p.maskScale - nu * nu, 0.0) + eps;
+  precise float nxy = productSum.y * p.maskScale - nu * nv;
+  precise float nyy = max(productSum.z * p.maskScale - nv * nv, 0.0) + eps;
 
   const float cxx = c.x, cxy = c.y, cyy = c.z;
   precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
@@ -144,18 +154,34 @@ void sweepRow(const int phase, const int r0, const int x0, const int y0) {
         // computed array index would also move the array out of registers).
         const bool atTop = r == 0;
         const int constants = slotAbove(phase, t - 1) * kWidth + t - 1;  // step 1's column 0
+        // Step t-1's columns (its band is two wider), each summed down.
+        vec2 columnFlow[kWidth];
+        vec3 columnProducts[kWidth];
+        [[unroll]] for (int c = 0; c < kWidth; ++c) {
+          if (c < width + 2) {
+            const vec2 a = atTop ? hood[hoodAt(t - 1, centre, c)] : hood[hoodAt(t - 1, above, c)];
+            const vec2 m = hood[hoodAt(t - 1, centre, c)];
+            const vec2 b = hood[hoodAt(t - 1, below, c)];
+            columnFlow[c] = binomial(a, m, b);
+            columnProducts[c] = binomial(products(a), products(m), products(b));
+          }
+        }
         vec3 combined[kWidth];
         vec2 flow[kWidth];
         [[unroll]] for (int c = 0; c < kWidth - 2; ++c) {
           if (c < width) {
-            vec2 q[9];
-            [[unroll]] for (int i = 0; i < 3; ++i) {
-              q[i] = atTop ? hood[hoodAt(t - 1, centre, c + i)] : hood[hoodAt(t - 1, above, c + i)];
-              q[3 + i] = hood[hoodAt(t - 1, centre, c + i)];
-              q[6 + i] = hood[hoodAt(t - 1, below, c + i)];
+            precise vec2 flowSum = binomial(columnFlow[c], columnFlow[c + 1], columnFlow[c + 2]);
+            precise vec3 productSum = binomial(columnProducts[c], columnProducts[c + 1], columnProducts[c + 2]);
+            if (!kCentre) {
+              // Less the centre's weight 4.
+              const vec2 q = hood[hoodAt(t - 1, centre, c + 1)];
+              precise vec2 twiceFlow = q + q;
+              precise vec3 twiceProducts = products(q) + products(q);
+              flowSum = flowSum - (twiceFlow + twiceFlow);
+              productSum = productSum - (twiceProducts + twiceProducts);
             }
             vec3 cov;
-            flow[c] = combine(q, prior[constants + c], measured[constants + c], cov);
+            flow[c] = combine(flowSum, productSum, prior[constants + c], measured[constants + c], cov);
             if (lastStep) combined[c] = cov;
           }
         }

@@ -120,7 +120,7 @@ struct PropagatePush {
   int height;
   float eps;
   int writeCovariance;  // the level's last step: also write the combined covariance
-  float mask[9];  // Table 1, row-major, summing to 1
+  float maskScale;  // Table 1's weights (1 2 1)ᵀ(1 2 1) less the centre or not: 1 / their sum
 };
 
 // Coarse flow → fine flow: bilinear at (x/2 + offsetX, y/2 + offsetY), times 2. The

@@ -22,9 +22,8 @@ TEST(FlowParams, PaperPresetIsExactlyThePaper) {
   EXPECT_TRUE(p.maskCentre);
   EXPECT_EQ(p.levels, 1);
   EXPECT_EQ(p.warps, 1);
-  const auto mask = propagationMask(p);
-  const float table1[9] = {1, 2, 1, 2, 4, 2, 1, 2, 1};
-  for (int i = 0; i < 9; ++i) EXPECT_FLOAT_EQ(mask[i], table1[i] / 16.0f);
+  // Table 1's weights 1 2 1 / 2 4 2 / 1 2 1 sum to 16.
+  EXPECT_EQ(propagationScale(p), 1.0f / 16.0f);
 }
 
 TEST(FlowParams, OverridesReachEveryField) {
@@ -47,8 +46,7 @@ TEST(FlowParams, OverridesReachEveryField) {
   EXPECT_FALSE(p.maskCentre);
   EXPECT_EQ(p.levels, 2);
   EXPECT_EQ(p.warps, 3);
-  EXPECT_FLOAT_EQ(propagationMask(p)[4], 0.0f);
-  EXPECT_FLOAT_EQ(propagationMask(p)[1], 2.0f / 12.0f);  // still sums to 1
+  EXPECT_EQ(propagationScale(p), 1.0f / 12.0f);  // without the centre's 4, the weights sum to 12
 }
 
 TEST(FlowParams, BadOverridesAreRefusedByName) {

@@ -1,7 +1,7 @@
 // How the block stages' dispatches cover a level (flow/strip_layout.h): every pixel
 // in exactly one block, strips as even as the height allows, small levels cut into
-// enough blocks for every thread, and dispatches wider than the device's group
-// count folded into rows of groups.
+// enough blocks for every thread, strips of an even height where a stage asks, and
+// dispatches wider than the device's group count folded into rows of groups.
 #include "flow/strip_layout.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +39,20 @@ TEST(StripLayout, StripsAreEven) {
   EXPECT_EQ(d.layout.strips, 5);
   EXPECT_EQ(d.layout.rows, 59);
   EXPECT_EQ(d.layout.columns, 18);
+}
+
+TEST(StripLayout, StripsCanStartOnEvenRowsOnly) {
+  // Stage 1 computes rows in pairs: the 59 rows a strip would have become 60, and
+  // every level still covered, by strips of an even height.
+  const StripDispatch d = planStrips(287, 292, 16, 64, 8, 65535, 2);
+  EXPECT_EQ(d.layout.rows, 60);
+  EXPECT_EQ(d.layout.strips, 5);
+  for (auto [w, h] : {std::pair{440, 330}, {144, 146}, {110, 83}, {55, 42}, {37, 19}, {3, 1}}) {
+    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
+    const StripDispatch pairs = planStrips(w, h, 16, 32, 8, 65535, 2);
+    EXPECT_EQ(pairs.layout.rows % 2, 0);
+    expectCovers(pairs, w, h, 16);
+  }
 }
 
 TEST(StripLayout, SmallLevelsAreCutIntoEnoughBlocks) {
