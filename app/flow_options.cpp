@@ -132,11 +132,11 @@ void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::Fl
   const int slot = freeSlot();
   load(slot, frame);
   if (anchor_ == previous_) {
-    const flow::FlowRequest request{previous_, slot, &step, nullptr, -1, chained_};
+    const flow::FlowRequest request{previous_, slot, &step, nullptr, -1, chained_, false};
     runner_->submit(std::span(&request, 1));
   } else {
-    const flow::FlowRequest requests[] = {{anchor_, slot, &fromAnchor, nullptr, -1, chained_},
-                                          {previous_, slot, &step, nullptr, kept_ ? anchor_ : -1, false}};
+    const flow::FlowRequest requests[] = {{anchor_, slot, &fromAnchor, nullptr, -1, chained_, false},
+                                          {previous_, slot, &step, nullptr, kept_ ? anchor_ : -1, false, false}};
     runner_->submit(requests);
   }
   submittedSlot_ = slot;
@@ -158,7 +158,7 @@ void TrackFlows::finishNext() {
 
 void TrackFlows::redoStep(flow::FlowField& step) {
   if (stepFrom_ < 0 || submittedSlot_ >= 0) throw Error("TrackFlows::redoStep without a finished next()");
-  const flow::FlowRequest request{stepFrom_, previous_, &step};
+  const flow::FlowRequest request{stepFrom_, previous_, &step, nullptr, -1, false, false};
   runner_->compute(std::span(&request, 1));
   kept_ = false;  // a compute without keep drops the kept flow
   stepChained_ = false;

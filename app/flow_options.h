@@ -65,7 +65,8 @@ class FlowRunner {
 // its slot until the next anchoring and the current frame's becomes the next one's
 // previous, so a frame costs one band-passed pyramid and two flows, all in one
 // submission. With a region of interest (flow/roi.h) every flow is computed on it
-// and placed into full-frame fields, NaN outside.
+// and placed into full-frame fields, NaN outside. The flows come without their
+// covariance (FlowRequest::covariance): the tracker's fits do not weight by it.
 //
 // Chained (the default): anchor → current goes through the whole pyramid, and
 // previous → current starts from the flow between anchor → previous (kept from the

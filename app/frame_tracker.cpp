@@ -162,6 +162,8 @@ void FrameTracker::finish() {
       }
       haveFlow_ = true;
       motion::RegionTracker& tracker = track_->tracker;
+      // The fits are the tracker's defaults, which do not weight by the flows'
+      // covariance: TrackFlows leaves it out.
       // A chained step flow (TrackFlows) that loses the face gets one more try
       // through the whole pyramid, from the tracker as it was, before the face is
       // called lost: a fast turn the anchor flows' difference misses.
@@ -169,7 +171,7 @@ void FrameTracker::finish() {
       {
         StageClock clock(times_->fit);
         if (flows_.lastStepChained()) before = tracker;
-        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor, gray);
+        tracker.step(step_.flow, nullptr, fromAnchor_.flow, nullptr, track_->anchor, gray);
       }
       if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
         {
@@ -178,7 +180,7 @@ void FrameTracker::finish() {
         }
         StageClock clock(times_->fit);
         tracker = *before;
-        tracker.step(step_.flow, &step_.covariance, fromAnchor_.flow, &fromAnchor_.covariance, track_->anchor, gray);
+        tracker.step(step_.flow, nullptr, fromAnchor_.flow, nullptr, track_->anchor, gray);
       }
       {
         StageClock clock(times_->fit);

@@ -89,6 +89,7 @@ void CpuFlow::finish() {
       kept = {r.from, r.to};
       keptFlow = flow.flow;
     }
+    if (!r.covariance) flow.covariance = ImageF();
     if (from.roi == wholeFrame(from.frameWidth, from.frameHeight))
       *r.out = std::move(flow);
     else

@@ -305,7 +305,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
     copy(cmd, flow, 0, readback_, offset, 2 * plane);
     if (chainedOnBy(i)) copy(cmd, flow, 0, chainStep_, 0, 2 * plane);
     if (r.keep) copy(cmd, flow, 0, nextKept_, 0, 2 * plane);
-    copy(cmd, covariance_, 0, readback_, offset + covarianceAt * plane, kC * plane);
+    if (r.covariance) copy(cmd, covariance_, 0, readback_, offset + covarianceAt * plane, kC * plane);
     if (r.trace) {
       copy(cmd, from.levels[0].input(), 0, readback_, offset + bandpass1At * plane, plane);
       copy(cmd, to.levels[0].input(), 0, readback_, offset + bandpass2At * plane, plane);
@@ -348,9 +348,13 @@ void GpuFlow::finish() {
       if (image.width != w || image.height != h || image.channels != channels) image = ImageF(w, h, channels);
     };
     reuse(target.flow, 2);
-    reuse(target.covariance, kCovarianceChannels);
     readback_.read(target.flow.data.data(), 2 * plane, offsets[i]);
-    readback_.read(target.covariance.data.data(), kC * plane, offsets[i] + covarianceAt * plane);
+    if (r.covariance) {
+      reuse(target.covariance, kCovarianceChannels);
+      readback_.read(target.covariance.data.data(), kC * plane, offsets[i] + covarianceAt * plane);
+    } else {
+      target.covariance = ImageF();
+    }
     if (!whole) placeField(cropped_, s.roi, s.frameWidth, s.frameHeight, *r.out);
     if (r.trace) {
       *r.trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)}};

@@ -120,7 +120,10 @@ void placeImage(const ImageF& cropped, const Roi& roi, int width, int height, Im
 
 void placeField(const FlowField& cropped, const Roi& roi, int width, int height, FlowField& full) {
   placeImage(cropped.flow, roi, width, height, full.flow);
-  placeImage(cropped.covariance, roi, width, height, full.covariance);
+  if (cropped.covariance.empty())
+    full.covariance = ImageF();
+  else
+    placeImage(cropped.covariance, roi, width, height, full.covariance);
 }
 
 }  // namespace facsimile::flow

@@ -69,8 +69,8 @@ void checkRoi(const Roi& roi, int width, int height, const FlowParams& params);
 void cropImage(const ImageF& image, const Roi& roi, ImageF& out);
 
 // A flow computed on the crop `roi` of a width×height frame, into a full-size field:
-// the crop's values inside, NaN outside (flow and covariance). `full` is reused
-// when it has the shape.
+// the crop's values inside, NaN outside (flow and covariance; an empty covariance
+// stays empty). `full` is reused when it has the shape.
 void placeField(const FlowField& cropped, const Roi& roi, int width, int height, FlowField& full);
 
 }  // namespace facsimile::flow

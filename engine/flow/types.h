@@ -48,6 +48,10 @@ constexpr int kFlowSlots = 4;
 // call (flow::cpu::flowBetween) — and refines it at full resolution only: the coarse
 // levels, which only find where to look, are skipped. Loading slot `from` or v again
 // drops the kept flow.
+//
+// Without `covariance`, `out->covariance` is left empty and never read back: two
+// thirds of what a flow brings back to the host, which a caller that does not
+// weight by it (a track's region fits, motion::FitMethod) has no use for.
 struct FlowRequest {
   int from = 0;
   int to = 1;
@@ -55,6 +59,7 @@ struct FlowRequest {
   FlowTrace* trace = nullptr;
   int via = -1;
   bool keep = false;
+  bool covariance = true;
 };
 
 // Time spent per stage (ms) for one frame pair: CPU wall time for the CPU backend,

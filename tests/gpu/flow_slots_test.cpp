@@ -162,8 +162,8 @@ TEST_F(FlowSlotsTest, SmallRegionSmallerThanTheCoarseLevels) {
 }
 
 // CpuFlow is GpuFlow's twin: the same loads and requests, the same answers (bit for
-// bit on lavapipe), with and without a region; and a whole-frame request equals
-// cpu::computeFlow exactly.
+// bit on lavapipe), with and without a region, with and without the covariance; and
+// a whole-frame request equals cpu::computeFlow exactly.
 TEST_F(FlowSlotsTest, CpuSlotsAreTheGpuSlotsTwin) {
   // A 200×160 part of the face keeps the CPU reference quick.
   const ImageF a = testing::crop(megamind().images[0], 120, 80, 200, 160);
@@ -193,6 +193,17 @@ TEST_F(FlowSlotsTest, CpuSlotsAreTheGpuSlotsTwin) {
     if (r == wholeFrame(200, 160)) {
       EXPECT_EQ(maxDifference(fromCpu.flow, cpu::computeFlow(a, b, params).flow), 0.0);
     }
+    // Without its covariance, the same flow and an empty covariance, on both.
+    FlowField bareCpu, bareGpu;
+    const FlowRequest bareCpuRequest{0, 1, &bareCpu, nullptr, -1, false, false},
+        bareGpuRequest{0, 1, &bareGpu, nullptr, -1, false, false};
+    cpuFlow.compute(std::span(&bareCpuRequest, 1));
+    gpuFlow.compute(std::span(&bareGpuRequest, 1));
+    EXPECT_TRUE(bareCpu.covariance.empty());
+    EXPECT_TRUE(bareGpu.covariance.empty());
+    EXPECT_FALSE(fromGpu.covariance.empty());
+    EXPECT_EQ(inBox(bareCpu.flow, fromCpu.flow, {0, 0, 200, 160}, r).max, 0.0);
+    EXPECT_EQ(inBox(bareGpu.flow, fromGpu.flow, {0, 0, 200, 160}, r).max, 0.0);
   }
 }
 
