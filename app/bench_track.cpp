@@ -3,6 +3,8 @@
 // the CSVs, aus.png, the three videos, animation.glb — and the wall time of each
 // stage of the loop per frame (app/track_pipeline.h's StageTimes). The issue's
 // target: 30 fps for the whole pipeline, the paper's system in real time on a CPU.
+// A 60-frame run lasts two seconds, and a shared machine's neighbours move it by
+// 10-20%: the track runs --repeat times and the median run is the one reported.
 #include "app/bench_track.h"
 
 #include <unistd.h>
@@ -14,6 +16,7 @@
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "app/face_source.h"
 #include "app/flow_options.h"
@@ -34,6 +37,7 @@ constexpr double kTargetFps = 30.0;
 struct TrackBench {
   std::string sequence = "surprise";
   int frames = 0;    // 0: the sequence's own length
+  int repeat = 3;    // tracks of the sequence; the median is reported
   std::string keep;  // keep the sequence and the outputs here instead of a temporary folder
   FlowOptions flow;
   Backend backend = Backend::Gpu;
@@ -62,6 +66,7 @@ class ScratchFolder {
 void run(const TrackBench& c) {
   const synth::Sequence sequence = synth::parseSequence(c.sequence);
   if (c.frames < 0 || c.frames == 1) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more (0: the sequence's own length)");
+  if (c.repeat < 1 || c.repeat > 100) throw InputError("--repeat " + std::to_string(c.repeat) + ": expected 1..100");
   const int frames = c.frames > 0 ? c.frames : synth::defaultFrames(sequence);
   const flow::FlowParams params = c.flow.params();
   if (!c.keep.empty()) checkOutputFolder(c.keep, "--keep");
@@ -85,7 +90,13 @@ void run(const TrackBench& c) {
   settings.backend = c.backend;
   settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
   settings.fps = synth::kFrameRate;
-  const TrackSummary s = trackSequence(settings);
+  // Every run writes the same outputs over the last one's.
+  std::vector<TrackSummary> runs;
+  for (int i = 0; i < c.repeat; ++i) runs.push_back(trackSequence(settings));
+  std::vector<const TrackSummary*> bySpeed;
+  for (const TrackSummary& run : runs) bySpeed.push_back(&run);
+  std::sort(bySpeed.begin(), bySpeed.end(), [](const TrackSummary* a, const TrackSummary* b) { return a->fps() < b->fps(); });
+  const TrackSummary& s = *bySpeed[bySpeed.size() / 2];
 
   std::printf("bench track: %s, %d frames of 440x330, %s backend, device %s\nflow: %s\n\n", c.sequence.c_str(), s.frames,
               c.backend == Backend::Gpu ? "gpu" : "cpu", device.c_str(), flow::describe(params).c_str());
@@ -98,8 +109,13 @@ void run(const TrackBench& c) {
   for (const auto& [name, ms] : rows) std::printf("%-9s %9.2f %6.1f%%\n", name, ms / n, 100.0 * ms / std::max(total, 1e-9));
   std::printf("%-9s %9.2f\n\n", "total", total / n);
   const double fps = s.fps();
-  std::printf("%d frames in %.2f s: %.1f fps (target %.0f fps: %s)\n", s.frames, s.seconds, fps, kTargetFps,
+  std::printf("%d frames in %.2f s: %.1f fps (target %.0f fps: %s)", s.frames, s.seconds, fps, kTargetFps,
               fps >= kTargetFps ? "met" : "MISSED");
+  if (runs.size() > 1) {
+    std::printf(", the median of %zu runs:", runs.size());
+    for (const TrackSummary& run : runs) std::printf(" %.1f", run.fps());
+  }
+  std::printf("\n");
   std::printf(
       "decode: reading frames; flow: the two flows a frame (previous and anchor to this one); fit: region tracking;\n"
       "detect: the cascades' search (none here: the regions are given); face fit: the 3D face fitted once to the\n"
@@ -115,6 +131,8 @@ void addTrackBench(CLI::App& bench) {
   auto* command = bench.add_subcommand("track", "fps and ms per stage of the whole track pipeline on a 440x330 sequence");
   command->add_option("--sequence", c->sequence, "surprise, smile or blink")->capture_default_str();
   command->add_option("--frames", c->frames, "frames to render and track (0: the sequence's own length)")
+      ->capture_default_str();
+  command->add_option("--repeat", c->repeat, "tracks of the sequence, the median reported (1..100)")
       ->capture_default_str();
   command->add_option("--keep", c->keep, "keep the sequence and the outputs in this folder");
   addFlowOptions(*command, c->flow);

@@ -491,6 +491,19 @@ TEST(CliBench, BadSizeOrRepeat) {
   expectRefusal(scratch, {"bench", "flow", "--size", "0x5", "--no-cpu"}, kBadInput, {"--size", "0x5"});
   expectRefusal(scratch, {"bench", "flow", "--size", "abc", "--no-cpu"}, kBadInput, {"--size", "abc"});
   expectRefusal(scratch, {"bench", "flow", "--size", "64x64", "--repeat", "0", "--no-cpu"}, kBadInput, {"--repeat"});
+  expectRefusal(scratch, {"bench", "track", "--repeat", "0"}, kBadInput, {"--repeat 0"});
+  expectRefusal(scratch, {"bench", "track", "--frames", "1"}, kBadInput, {"--frames 1"});
+}
+
+// A short bench track: the stage table, and the median of its runs with each run's fps.
+TEST(CliBench, TrackReportsTheMedianRunAndItsStages) {
+  Scratch scratch;
+  const Result r = scratch.run({"bench", "track", "--frames", "4", "--repeat", "3"});
+  ASSERT_TRUE(succeeded(r)) << r;
+  for (const char* text : {"bench track: surprise, 4 frames of 440x330", "decode", "flow", "render", "encode",
+                           "4 frames in", "the median of 3 runs:"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << "no '" << text << "'\n" << r;
+  EXPECT_TRUE(scratch.files().empty()) << "bench track works in a temporary folder";
 }
 
 // Regression: bench checked the frame size per preset, after timing OpenCV and
