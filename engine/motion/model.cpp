@@ -32,19 +32,6 @@ Flow2 modelFlow(ModelKind kind, const MotionParams& p, double x, double y) {
   return f;
 }
 
-void basis(ModelKind kind, double x, double y, double* uRow, double* vRow) {
-  const int n = parameterCount(kind);
-  for (int k = 0; k < n; ++k) uRow[k] = vRow[k] = 0.0;
-  uRow[0] = 1.0, uRow[1] = x, uRow[2] = y;
-  vRow[3] = 1.0, vRow[4] = x, vRow[5] = y;
-  if (kind == ModelKind::Planar) {
-    uRow[6] = x * x, uRow[7] = x * y;
-    vRow[6] = x * y, vRow[7] = y * y;
-  } else if (kind == ModelKind::AffineCurvature) {
-    vRow[6] = x * x;
-  }
-}
-
 void toVector(ModelKind kind, const MotionParams& p, double* theta) {
   for (int k = 0; k < 6; ++k) theta[k] = p.a[k];
   if (kind == ModelKind::Planar) {

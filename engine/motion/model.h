@@ -41,7 +41,19 @@ std::string_view modelName(ModelKind kind);
 Flow2 modelFlow(ModelKind kind, const MotionParams& params, double x, double y);
 
 // d(u, v)/dθ at (x, y): the model is linear in θ, so (u, v) = (uRow·θ, vRow·θ).
-void basis(ModelKind kind, double x, double y, double* uRow, double* vRow);
+// Both rows have kMaxParameters entries (zero past the model's). Inline: a region
+// fit calls it for every pixel of every solve.
+inline void basis(ModelKind kind, double x, double y, double* uRow, double* vRow) {
+  for (int k = 0; k < kMaxParameters; ++k) uRow[k] = vRow[k] = 0.0;
+  uRow[0] = 1.0, uRow[1] = x, uRow[2] = y;
+  vRow[3] = 1.0, vRow[4] = x, vRow[5] = y;
+  if (kind == ModelKind::Planar) {
+    uRow[6] = x * x, uRow[7] = x * y;
+    vRow[6] = x * y, vRow[7] = y * y;
+  } else if (kind == ModelKind::AffineCurvature) {
+    vRow[6] = x * x;
+  }
+}
 
 void toVector(ModelKind kind, const MotionParams& params, double* theta);
 MotionParams fromVector(ModelKind kind, const double* theta);

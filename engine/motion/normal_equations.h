@@ -28,7 +28,14 @@ class NormalEquations {
   [[nodiscard]] double g(int row) const { return g_[row]; }
 
  private:
+  // add() for one region model, its index lists constants (the same sums).
+  template <ModelKind Kind>
+  void addRows(const double* uRow, const double* vRow, double bu, double bv, double wuu, double wuv, double wvv);
+
   int n_;
+  // The region model, whose add() runs with constant index lists; none: any model.
+  bool haveKind_ = false;
+  ModelKind kind_ = ModelKind::Affine;
   // Indices where the u and v rows may be non-zero (all of them when unknown).
   std::array<int, kMaxParameters> uIndex_{}, vIndex_{};
   int uCount_ = 0, vCount_ = 0;
