@@ -7,6 +7,7 @@
 #include "flow/strip_layout.h"
 #include "gpu/buffer.h"
 #include "gpu/context.h"
+#include "gpu/submission.h"
 
 namespace facsimile::flow::gpu {
 
@@ -51,6 +52,46 @@ void GpuStages::prepare(const FlowParams& params) const {
   bandpassKernel(params.radius);
   for (int level = 0; level < std::min(params.levels, 2); ++level)
     for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps, params.maskCentre);
+  warmUp(params);
+}
+
+void GpuStages::warmUp(const FlowParams& params) const {
+  const std::array<int, 6> key{params.n, params.N, params.radius, params.maskCentre ? 1 : 0, iterationsAt(params, 0),
+                               iterationsAt(params, 1)};
+  if (warmed_.count(key)) return;
+  // Not a power of two: llvmpipe compiles separate code for texel buffers whose
+  // size is one, which a frame's never are.
+  constexpr LevelSize fine{15, 13}, coarse{8, 7};
+  constexpr size_t pixels = 15 * 13;
+  constexpr VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  auto buffer = [&](size_t channels, const char* name) {
+    return Buffer(*context_, pixels * channels * sizeof(float), usage, vkg::MemoryUse::Device, name);
+  };
+  const Buffer gray = buffer(1, "warm-up grey"), lowpass = buffer(1, "warm-up low-pass"),
+               bandpassed = buffer(1, "warm-up band-pass"), small = buffer(1, "warm-up coarse level"),
+               warped = buffer(1, "warm-up warped"), flowA = buffer(2, "warm-up flow a"),
+               flowB = buffer(2, "warm-up flow b"), flowC = buffer(2, "warm-up flow c"), ucc = buffer(2, "warm-up ucc"),
+               scc = buffer(4, "warm-up scc"), covariance = buffer(4, "warm-up covariance");
+  vkg::Submission submission(*context_);
+  VkCommandBuffer cmd = submission.begin();
+  for (const Buffer* b : {&gray, &lowpass, &bandpassed, &small, &warped, &flowA, &flowB, &flowC, &ucc, &scc,
+                          &covariance})
+    vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
+  vkg::transferToComputeBarrier(cmd);
+  // What a flow records: the pyramid, both stages at a coarse and a fine level, and
+  // the chained start.
+  bandpass(cmd, gray, lowpass, bandpassed, fine, params);
+  downsample(cmd, gray, small, fine, coarse);
+  correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, iterationsAt(params, 1));
+  upsample(cmd, flowC, flowA, coarse, fine);
+  warp(cmd, bandpassed, flowA, warped, fine);
+  correlate(cmd, bandpassed, warped, &flowA, ucc, scc, fine, params);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, iterationsAt(params, 0));
+  between(cmd, flowA, flowB, flowC, fine);
+  submission.submitAndWait();
+  warmed_.insert(key);
 }
 
 GpuStages::GpuStages(const vkg::Context& context)

@@ -5,7 +5,9 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <map>
+#include <set>
 #include <memory>
 #include <utility>
 
@@ -27,7 +29,10 @@ class GpuStages {
  public:
   explicit GpuStages(const ::facsimile::gpu::Context& context);
 
-  // Builds the kernels `params` needs now rather than on first record.
+  // Builds the kernels `params` needs now rather than on first record, and runs each
+  // once on a small level: lavapipe compiles a pipeline's machine code on its first
+  // dispatch (stage 1's took ~75 ms), which would otherwise land in a video's first
+  // frames. Once per set of kernels; waits for the device.
   void prepare(const FlowParams& params) const;
 
   // BP = G*I - G*(G*I) in two dispatches, G*I kept in `lowpass` (L1).
@@ -61,6 +66,8 @@ class GpuStages {
   // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused) and on
   // Table 1's centre weight (FlowParams::maskCentre).
   const ::facsimile::gpu::Kernel& propagateKernel(int steps, bool centre) const;
+  // prepare()'s run of every kernel `params` needs, on a 15×13 level.
+  void warmUp(const FlowParams& params) const;
   // A block stage's dispatch over a level (flow/strip_layout.h), within this device's limits.
   [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows,
                                      int rowMultiple = 1) const;
@@ -73,6 +80,9 @@ class GpuStages {
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
   mutable std::map<std::pair<int, bool>, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
+  // The parameters (n, N, radius, centre, iterations at the two kinds of level) whose
+  // kernels have run once.
+  mutable std::set<std::array<int, 6>> warmed_;
 };
 
 }  // namespace facsimile::flow::gpu
