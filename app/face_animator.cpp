@@ -24,6 +24,9 @@ FaceAnimator::FaceAnimator(const gpu::Context& context, FaceAssets face, bool pe
   view_.mode = render::RenderMode::Textured;
   view_.width = view_.height = size;
   show(std::move(face));
+  // One frame now: lavapipe compiles a pipeline's machine code on its first draw,
+  // which belongs with the set-up, not in a video's first frame.
+  renderer_.render(face_.mesh.positions, view_, rendered_);
 }
 
 void FaceAnimator::show(FaceAssets face) {
