@@ -203,8 +203,9 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
         // as the shader sums them (flow_propagate.comp): the weights are
         // (1 2 1)ᵀ(1 2 1), so each neighbour column is summed down first, a + 2m + b
         // as (a + b) + (m + m), then the three columns across the same way; the
-        // covariance from the raw second moments, Σ w·q qᵀ / Σ w - Un Unᵀ.
-        // Channels: u, v, u², uv, v².
+        // covariance from the raw second moments, Σ w·q qᵀ / Σ w - Un Unᵀ (in floats
+        // that loses about |U|²·2⁻²², 2e-4 px² for a 30-px flow, below ε; clamped at
+        // 0 on the diagonal). Channels: u, v, u², uv, v².
         auto channels = [&](int qx, int qy) {
           const float u = current.at(clampi(qx, 0, w - 1), clampi(qy, 0, h - 1), 0);
           const float v = current.at(clampi(qx, 0, w - 1), clampi(qy, 0, h - 1), 1);
