@@ -20,10 +20,6 @@ namespace vkg = ::facsimile::gpu;
 
 namespace {
 
-// Written by the stages as storage buffers, read by them as texel buffers.
-constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-
 // Timestamp marks per submission: a flow takes ~3 per level and warp.
 constexpr uint32_t kMarks = 512;
 
@@ -34,7 +30,7 @@ constexpr VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpa
                        uccAt = bandpass2At + 1, sccAt = uccAt + 2;
 
 Buffer makeStorage(const vkg::Context& context, size_t floats, const char* name) {
-  return Buffer(context, floats * sizeof(float), kStorage, vkg::MemoryUse::Device, name);
+  return Buffer(context, floats * sizeof(float), kStageBufferUsage, vkg::MemoryUse::Device, name);
 }
 
 void copy(VkCommandBuffer cmd, const Buffer& src, VkDeviceSize srcOffset, const Buffer& dst, VkDeviceSize dstOffset,

@@ -56,17 +56,18 @@ void GpuStages::prepare(const FlowParams& params) const {
 }
 
 void GpuStages::warmUp(const FlowParams& params) const {
-  const std::array<int, 6> key{params.n, params.N, params.radius, params.maskCentre ? 1 : 0, iterationsAt(params, 0),
-                               iterationsAt(params, 1)};
+  // A one-level flow has no coarse level: its kernels are the full resolution's.
+  const int fineIterations = iterationsAt(params, 0);
+  const int coarseIterations = params.levels > 1 ? iterationsAt(params, 1) : fineIterations;
+  const std::array<int, 6> key{params.n, params.N, params.radius, params.maskCentre ? 1 : 0, fineIterations,
+                               coarseIterations};
   if (warmed_.count(key)) return;
   // Not a power of two: llvmpipe compiles separate code for texel buffers whose
   // size is one, which a frame's never are.
   constexpr LevelSize fine{15, 13}, coarse{8, 7};
   constexpr size_t pixels = 15 * 13;
-  constexpr VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
-                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   auto buffer = [&](size_t channels, const char* name) {
-    return Buffer(*context_, pixels * channels * sizeof(float), usage, vkg::MemoryUse::Device, name);
+    return Buffer(*context_, pixels * channels * sizeof(float), kStageBufferUsage, vkg::MemoryUse::Device, name);
   };
   const Buffer gray = buffer(1, "warm-up grey"), lowpass = buffer(1, "warm-up low-pass"),
                bandpassed = buffer(1, "warm-up band-pass"), small = buffer(1, "warm-up coarse level"),
@@ -84,11 +85,11 @@ void GpuStages::warmUp(const FlowParams& params) const {
   bandpass(cmd, gray, lowpass, bandpassed, fine, params);
   downsample(cmd, gray, small, fine, coarse);
   correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, iterationsAt(params, 1));
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, coarseIterations);
   upsample(cmd, flowC, flowA, coarse, fine);
   warp(cmd, bandpassed, flowA, warped, fine);
   correlate(cmd, bandpassed, warped, &flowA, ucc, scc, fine, params);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, iterationsAt(params, 0));
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, fineIterations);
   between(cmd, flowA, flowB, flowC, fine);
   submission.submitAndWait();
   warmed_.insert(key);
@@ -217,7 +218,8 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
   push.strips = d.layout;
   auto dispatch = [&](int steps, const Buffer& current, const Buffer& next, bool last) {
     push.writeCovariance = last ? 1 : 0;
-    propagateKernel(steps, params.maskCentre).dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, d.threadsX, d.threadsY);
+    propagateKernel(steps, params.maskCentre)
+        .dispatch(cmd, {&ucc, &scc, &current, &next, &covariance}, push, d.threadsX, d.threadsY);
     vkg::computeBarrier(cmd);
   };
   // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.

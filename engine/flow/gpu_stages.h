@@ -25,6 +25,12 @@ namespace facsimile::flow::gpu {
 
 using Buffer = ::facsimile::gpu::Buffer;
 
+// What a buffer the stages bind must allow: they write it as a storage buffer and
+// read it as a texel buffer (gpu/kernel.h's Binding); it is filled and copied.
+constexpr VkBufferUsageFlags kStageBufferUsage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                 VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
 class GpuStages {
  public:
   explicit GpuStages(const ::facsimile::gpu::Context& context);
