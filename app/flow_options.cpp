@@ -77,12 +77,22 @@ void FlowRunner::finish() {
   else cpu_->finish();
 }
 
+void FlowRunner::cancel() {
+  if (gpu_) gpu_->cancel();
+  else cpu_->cancel();
+}
+
 const flow::StageTimes& FlowRunner::lastTimes() const { return gpu_ ? gpu_->lastTimes() : cpu_->lastTimes(); }
 
+// The anchor, the previous frame, the last step flow's first frame and the new one.
+static_assert(flow::kFlowSlots >= 4, "TrackFlows needs four slots");
+
 int TrackFlows::freeSlot() const {
+  // Not the last step flow's first frame either: redoStep() may need it again, also
+  // after a withdrawNext().
   for (int slot = 0; slot < flow::kFlowSlots; ++slot)
-    if (slot != anchor_ && slot != previous_) return slot;
-  return 0;  // unreachable: kFlowSlots > 2
+    if (slot != anchor_ && slot != previous_ && slot != stepFrom_) return slot;
+  return 0;  // unreachable: kFlowSlots > 3
 }
 
 void TrackFlows::load(int slot, const ImageF& frame) {
@@ -91,6 +101,7 @@ void TrackFlows::load(int slot, const ImageF& frame) {
 }
 
 void TrackFlows::start(const ImageF& frame, const flow::Roi& roi) {
+  if (submitted()) throw Error("TrackFlows::start with a next() submitted");
   const int slot = freeSlot();
   runner_->load(slot, frame, roi);  // throws before anything changes
   frames_[slot] = frame;
@@ -103,12 +114,14 @@ void TrackFlows::start(const ImageF& frame, const flow::Roi& roi) {
 
 void TrackFlows::reanchor(const flow::Roi& roi) {
   if (previous_ < 0) throw Error("TrackFlows::reanchor before start");
+  if (submitted()) throw Error("TrackFlows::reanchor with a next() submitted");
   anchor_ = previous_;
   if (!(roi == roi_)) setRoi(roi);
 }
 
 void TrackFlows::setRoi(const flow::Roi& roi) {
   if (previous_ < 0) throw Error("TrackFlows::setRoi before start");
+  if (submitted()) throw Error("TrackFlows::setRoi with a next() submitted");
   const flow::Roi old = roi_;
   roi_ = roi;
   kept_ = false;  // the slots are loaded again: the backend drops the kept flow
@@ -140,6 +153,8 @@ void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::Fl
     runner_->submit(requests);
   }
   submittedSlot_ = slot;
+  withdrawnStepFrom_ = stepFrom_;
+  withdrawnStepChained_ = stepChained_;
   stepFrom_ = previous_;
   stepChained_ = anchor_ != previous_ && kept_;
   submittedStep_ = &step;
@@ -154,6 +169,15 @@ void TrackFlows::finishNext() {
   if (anchor_ == previous_) *submittedFromAnchor_ = *submittedStep_;
   previous_ = slot;
   kept_ = chained_;
+}
+
+void TrackFlows::withdrawNext() {
+  if (submittedSlot_ < 0) throw Error("TrackFlows::withdrawNext without a submitNext");
+  runner_->cancel();
+  submittedSlot_ = -1;
+  stepFrom_ = withdrawnStepFrom_;
+  stepChained_ = withdrawnStepChained_;
+  submittedStep_ = submittedFromAnchor_ = nullptr;
 }
 
 void TrackFlows::redoStep(flow::FlowField& step) {

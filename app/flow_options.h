@@ -48,6 +48,7 @@ class FlowRunner {
   void compute(std::span<const flow::FlowRequest> requests);
   void submit(std::span<const flow::FlowRequest> requests);
   void finish();
+  void cancel();
   // Stage times of the last compute(requests).
   [[nodiscard]] const flow::StageTimes& lastTimes() const;
   [[nodiscard]] const flow::FlowParams& params() const { return params_; }
@@ -102,6 +103,12 @@ class TrackFlows {
   // else may be called in between.
   void submitNext(const ImageF& frame, flow::FlowField& step, flow::FlowField& fromAnchor);
   void finishNext();
+  // Takes back what submitNext() began (FlowRunner::cancel): the flows computed
+  // ahead for a frame whose predecessor then re-anchored, moved the region or redid
+  // its step. Everything is as it was before submitNext(), the kept anchor flow
+  // included.
+  void withdrawNext();
+  [[nodiscard]] bool submitted() const { return submittedSlot_ >= 0; }
   // Whether the last next()'s step flow was chained (refined from the anchor flows).
   [[nodiscard]] bool lastStepChained() const { return stepChained_; }
   // The last next()'s step flow again, through the whole pyramid, into `step`: for a
@@ -128,6 +135,10 @@ class TrackFlows {
   int stepFrom_ = -1;  // the last step flow's first frame
   bool stepChained_ = false;
   flow::FlowField *submittedStep_ = nullptr, *submittedFromAnchor_ = nullptr;
+  // Before the submitted next(): the step flow's first frame and whether it was
+  // chained, for withdrawNext().
+  int withdrawnStepFrom_ = -1;
+  bool withdrawnStepChained_ = false;
   // Each slot's frame, to load it again when the region moves.
   std::array<ImageF, flow::kFlowSlots> frames_;
 };

@@ -1,10 +1,10 @@
 #include "app/frame_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
-#include "app/track_outputs.h"
 #include "core/error.h"
 #include "flow/metrics.h"
 #include "flow/roi.h"
@@ -55,9 +55,13 @@ const motion::ActionUnitEstimator* FrameTracker::actions() const {
   return tracked_ && track_ ? &track_->actions : nullptr;
 }
 
+double lostResidual(const motion::FitResult& face) {
+  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
+}
+
 namespace {
 
-// The face's model still explains the flow (track_outputs.h's lostResidual).
+// The face's model still explains the flow.
 bool faceHolds(const motion::FitResult& face) { return face.ok && face.rmse <= lostResidual(face); }
 
 flow::Box boxOf(const motion::FaceRegions& regions) {
@@ -95,7 +99,17 @@ void FrameTracker::followFace() {
   const bool insideRight = box.maxX + margin <= roi.x + roi.width || roi.x + roi.width == width_;
   const bool insideTop = box.minY - margin >= roi.y || roi.y == 0;
   const bool insideBottom = box.maxY + margin <= roi.y + roi.height || roi.y + roi.height == height_;
-  if (!(insideLeft && insideRight && insideTop && insideBottom)) flows_.setRoi(roiOf(track_->tracker.regions()));
+  if (!(insideLeft && insideRight && insideTop && insideBottom)) {
+    withdrawAhead();  // computed on the old region
+    flows_.setRoi(roiOf(track_->tracker.regions()));
+  }
+}
+
+void FrameTracker::withdrawAhead() {
+  if (!ahead_ || !ahead_->submitted) return;
+  ahead_->submitted = false;
+  ++withdrawn_;
+  flows_.withdrawNext();
 }
 
 void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& gray) {
@@ -128,24 +142,50 @@ void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
 
 void FrameTracker::begin(const cv::Mat& colour, const ImageF& gray) {
   if (begun_) throw Error("FrameTracker::begin before the last frame's finish");
+  // The frame finish() looked ahead to, or another one: then its flows are not these.
+  if (ahead_ && (ahead_->gray != &gray || gray.width != width_ || gray.height != height_)) withdrawAhead();
+  const bool lookedAhead = ahead_.has_value() && ahead_->gray == &gray;
+  const bool submitted = lookedAhead && ahead_->submitted;
+  const bool aheadCut = lookedAhead && ahead_->cut;
+  ahead_.reset();
   if (gray.width != width_ || gray.height != height_)
     throw InputError("frame " + std::to_string(frames_ + 1) + " is " + std::to_string(gray.width) + "x" +
                      std::to_string(gray.height) + ", the first was " + std::to_string(width_) + "x" +
                      std::to_string(height_));
-  bool cut = false;
-  if (!previous_.empty()) {
+  bool cut = aheadCut;
+  if (!lookedAhead && !previous_.empty()) {
     StageClock clock(times_->fit);
     cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
   }
-  if (track_ && !cut) {
+  if (track_ && !cut && !submitted) {
     StageClock clock(times_->flow);
-    flows_.submitNext(gray, step_, fromAnchor_);
+    flows_.submitNext(gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
   }
   begun_ = {&colour, &gray, cut};
 }
 
-void FrameTracker::finish() {
+void FrameTracker::finish(const ImageF* upcoming) {
   if (!begun_) throw Error("FrameTracker::finish without a begin");
+  // A frame of another size is begin()'s to refuse: nothing is started for it.
+  if (upcoming && upcoming->width == width_ && upcoming->height == height_) {
+    StageClock clock(times_->fit);
+    ahead_ = Ahead{upcoming, flow::compareImages(*begun_->gray, *upcoming).meanAbs > kCutDifference, false};
+  }
+  try {
+    finishFrame();
+  } catch (...) {
+    // What threw left the track as it was: the next frame's flows start afresh.
+    try {
+      withdrawAhead();
+    } catch (const std::exception&) {
+      // The failure that stopped the frame is the one to report.
+    }
+    ahead_.reset();
+    throw;
+  }
+}
+
+void FrameTracker::finishFrame() {
   const Begun frame = *begun_;
   begun_.reset();
   const cv::Mat& colour = *frame.colour;
@@ -159,6 +199,12 @@ void FrameTracker::finish() {
       {
         StageClock clock(times_->flow);
         flows_.finishNext();
+        shown_ = 1 - shown_;
+        // The next frame's flows, while this one's are fitted (finish(upcoming)).
+        if (ahead_ && !ahead_->cut) {
+          flows_.submitNext(*ahead_->gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
+          ahead_->submitted = true;
+        }
       }
       haveFlow_ = true;
       motion::RegionTracker& tracker = track_->tracker;
@@ -171,20 +217,22 @@ void FrameTracker::finish() {
       {
         StageClock clock(times_->fit);
         if (flows_.lastStepChained()) before = tracker;
-        tracker.step(step_.flow, nullptr, fromAnchor_.flow, nullptr, track_->anchor, gray);
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
       }
       if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
         {
           StageClock clock(times_->flow);
-          flows_.redoStep(step_);
+          withdrawAhead();  // chained on the step flow redone here
+          flows_.redoStep(step_[shown_]);
         }
         StageClock clock(times_->fit);
         tracker = *before;
-        tracker.step(step_.flow, nullptr, fromAnchor_.flow, nullptr, track_->anchor, gray);
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
       }
       {
         StageClock clock(times_->fit);
         if (tracker.anchorStale()) {
+          withdrawAhead();  // from the old anchor
           tracker.reanchor();
           flows_.reanchor(roiOf(tracker.regions()));
           track_->anchor = gray;
@@ -203,6 +251,7 @@ void FrameTracker::finish() {
     }
     state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";
     if (!tracked_) {
+      withdrawAhead();  // the track ends or starts again here
       if (detector_) {
         track_.reset();  // look for the face again, in this frame already
       } else {
@@ -217,7 +266,7 @@ void FrameTracker::finish() {
     }
   } else if (settings_.flowWithoutFace && !previous_.empty() && !cut) {
     StageClock clock(times_->flow);
-    flow_.compute(previous_, gray, step_);
+    flow_.compute(previous_, gray, step_[shown_]);
     haveFlow_ = true;
   }
   if (!track_) {

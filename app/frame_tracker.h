@@ -32,6 +32,12 @@
 
 namespace facsimile::app {
 
+// The face is lost (confidence 0 in the track's files) when its planar model leaves
+// more RMS residual than 3 px plus half its motion in that frame: flow errors grow
+// with the motion, and on Megamind's fast head turns (5-6 px a frame, 300-px faces)
+// a fixed 3 px dropped a well-tracked face a dozen times.
+double lostResidual(const motion::FitResult& face);
+
 // A cut: consecutive frames whose mean absolute grey difference exceeds this (a
 // head turning fast changes a 440×330 frame by ~10).
 constexpr double kCutDifference = 30.0;
@@ -65,8 +71,16 @@ class FrameTracker {
   // this frame's flows run on the device: begin() checks the frame and starts them,
   // finish() takes them and does the rest. In between every accessor still tells of
   // the frame before, and `colour` and `gray` must stay as they are.
+  //
+  // finish(upcoming) also looks ahead: `upcoming` is the grey frame the next begin()
+  // will be given (the same image, unchanged until then). Its flows start as soon as
+  // this frame's are in, so this frame's region fits run while the device works on
+  // the next ones. Where the fits then change what those flows must be — a
+  // re-anchoring, a moved region of interest, a redone step, a lost face — they are
+  // withdrawn (TrackFlows::withdrawNext) and begin() starts the right ones. The
+  // results are the same either way, to the bit.
   void begin(const cv::Mat& colour, const ImageF& gray);
-  void finish();
+  void finish(const ImageF* upcoming = nullptr);
 
   [[nodiscard]] int frames() const { return frames_; }
   // The last frame has a tracked face.
@@ -84,7 +98,7 @@ class FrameTracker {
   // The flow from the frame before to the last one (null where none was computed:
   // the first frame, a cut, a frame without a track unless flowWithoutFace). Within
   // a track it is computed on the region of interest only, NaN outside.
-  [[nodiscard]] const flow::FlowField* flow() const { return haveFlow_ ? &step_ : nullptr; }
+  [[nodiscard]] const flow::FlowField* flow() const { return haveFlow_ ? &step_[shown_] : nullptr; }
   // The last frame's AU intensities, 0-5 in motion::actionUnitNames() order (0
   // where no face is tracked or while the neutral frames are being learnt).
   [[nodiscard]] const std::vector<double>& intensities() const { return intensities_; }
@@ -95,6 +109,9 @@ class FrameTracker {
   [[nodiscard]] const std::string& state() const { return state_; }
   [[nodiscard]] int tracks() const { return tracks_; }        // stretches of tracking so far
   [[nodiscard]] int reanchors() const { return reanchors_; }  // stale anchors moved to a later frame
+  // Flows that finish(upcoming) started ahead and then withdrew: each cost a frame's
+  // flows for nothing.
+  [[nodiscard]] int withdrawn() const { return withdrawn_; }
 
  private:
   struct Track;
@@ -106,6 +123,9 @@ class FrameTracker {
   // Moves the region of interest with the face when the tracked regions come within
   // kRoiMargin of its edge (the frame's edge aside).
   void followFace();
+  void finishFrame();
+  // Takes back the next frame's flows submitted ahead by finish(upcoming), if any.
+  void withdrawAhead();
 
   FrameTrackerSettings settings_;
   int width_, height_;
@@ -117,9 +137,12 @@ class FrameTracker {
   std::unique_ptr<Track> track_;
   std::optional<motion::Detection> detection_;
   ImageF previous_;
-  flow::FlowField step_, fromAnchor_;
+  // Two pairs of flows: the last frame's (shown_), and the next frame's, which the
+  // device fills while the last one's are still in use.
+  flow::FlowField step_[2], fromAnchor_[2];
+  int shown_ = 0;
   bool haveFlow_ = false, tracked_ = false, started_ = false;
-  int frames_ = 0, tracks_ = 0, reanchors_ = 0;
+  int frames_ = 0, tracks_ = 0, reanchors_ = 0, withdrawn_ = 0;
   std::vector<double> intensities_;
   std::vector<std::vector<float>> curves_;
   std::string state_;
@@ -130,6 +153,14 @@ class FrameTracker {
     bool cut;
   };
   std::optional<Begun> begun_;
+  // From finish(upcoming) to the next begin(): the frame looked ahead to, whether it
+  // follows a cut, and whether its flows are on the device.
+  struct Ahead {
+    const ImageF* gray;
+    bool cut;
+    bool submitted;
+  };
+  std::optional<Ahead> ahead_;
 };
 
 }  // namespace facsimile::app

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/first_failure.h"
+#include "app/frame_tracker.h"
 #include "app/side_by_side.h"
 #include "app/stage_clock.h"
 #include "core/error.h"
@@ -22,10 +23,6 @@ cv::Scalar regionColour(motion::RegionId id) {
   if (id == RegionId::EyeLeft || id == RegionId::EyeRight) return {240, 160, 40};
   if (id == RegionId::BrowLeft || id == RegionId::BrowRight) return {40, 220, 240};
   return {60, 60, 240};
-}
-
-double lostResidual(const motion::FitResult& face) {
-  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
 }
 
 namespace {

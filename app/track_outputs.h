@@ -36,12 +36,6 @@
 
 namespace facsimile::app {
 
-// The face is lost (confidence 0) when its planar model leaves more RMS residual
-// than 3 px plus half its motion in that frame: flow errors grow with the motion,
-// and on Megamind's fast head turns (5-6 px a frame, 300-px faces) a fixed 3 px
-// dropped a well-tracked face a dozen times.
-double lostResidual(const motion::FitResult& face);
-
 // The colour (BGR) a region is drawn in: overlay.mp4's and the viewer's overlay.
 cv::Scalar regionColour(motion::RegionId id);
 

@@ -137,23 +137,17 @@ TrackSummary trackSequence(const TrackSettings& c) {
   int frame = 1, withFace = 0;
   bool haveNext = true;  // `next` holds frame 2, read ahead to refuse a 1-frame input early
   try {
-    // *thisGray is frame `frame`. Its files are written while the next frame's flows
-    // run on the device; an error reading frame k, or one in its size, is thrown only
-    // once frame k-1 is written, so the files are complete up to k-1. The tracker
-    // holds on to the frame begun until finish(), so the two frames' images stay
-    // where they are and trade roles.
+    // *thisGray is frame `frame`. The next frame is read before this one is
+    // finished, so that its flows start on the device while this one's regions are
+    // fitted (FrameTracker::finish(upcoming)), and run on while this one's files are
+    // written. An error reading frame k, or one in its size, is thrown only once
+    // frame k-1 is written, so the files are complete up to k-1. The tracker holds on
+    // to the frame begun until finish(), so the two frames' images stay where they
+    // are and trade roles.
     cv::Mat *thisColour = &colour, *nextColourSlot = &nextColour;
     ImageF *thisGray = &current, *nextGray = &next;
     tracker.begin(*thisColour, *thisGray);
     for (;;) {
-      tracker.finish();
-      if (const auto& found = tracker.detection()) {
-        if (progress) progress->clear();
-        std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, found->face.width,
-                    found->face.height, found->face.x, found->face.y,
-                    found->eyesFound ? "detected" : "placed by proportion",
-                    found->mouthFound ? "detected" : "placed by proportion");
-      }
       bool more = frame != c.maxFrames;
       std::exception_ptr nextFailure;
       try {
@@ -161,10 +155,24 @@ TrackSummary trackSequence(const TrackSettings& c) {
           StageClock clock(times.decode);
           more = reader.read(*nextColourSlot, *nextGray);
         }
-        haveNext = false;
+      } catch (...) {
+        nextFailure = std::current_exception();
+        more = false;
+      }
+      haveNext = false;
+      tracker.finish(more ? nextGray : nullptr);
+      if (const auto& found = tracker.detection()) {
+        if (progress) progress->clear();
+        std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, found->face.width,
+                    found->face.height, found->face.x, found->face.y,
+                    found->eyesFound ? "detected" : "placed by proportion",
+                    found->mouthFound ? "detected" : "placed by proportion");
+      }
+      try {
         if (more) tracker.begin(*nextColourSlot, *nextGray);
       } catch (...) {
         nextFailure = std::current_exception();
+        more = false;
       }
       emit(frame, *thisColour, tracker.regions(), tracker.velocities(), tracker.actions());
       if (tracker.tracked()) ++withFace;
@@ -198,6 +206,7 @@ TrackSummary trackSequence(const TrackSettings& c) {
   summary.withFace = withFace;
   summary.tracks = tracker.tracks();
   summary.reanchors = tracker.reanchors();
+  summary.withdrawn = tracker.withdrawn();
   summary.seconds = seconds;
   summary.videoPath = outputs.videoPath();
   summary.facePath = outputs.facePath();

@@ -45,6 +45,7 @@ struct TrackSummary {
   int withFace = 0;  // of them, with a tracked face
   int tracks = 0;    // stretches of tracking (a cut or a lost face ends one)
   int reanchors = 0; // times the tracker's anchor went stale and moved to a later frame
+  int withdrawn = 0; // next frames' flows started ahead and then withdrawn (FrameTracker::withdrawn)
   double seconds = 0.0;
   std::string videoPath;  // the overlay video written
   std::string facePath, sideBySidePath, glbPath;  // the 3D face's videos and animation

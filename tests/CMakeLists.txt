@@ -44,6 +44,9 @@ facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
 target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
 facsimile_test(region_tracking_test LABEL gpu SOURCES gpu/region_tracking_test.cpp)
+# The tracking loop's look-ahead (app/frame_tracker.h's finish(upcoming)).
+facsimile_test(frame_tracker_lookahead_test LABEL gpu SOURCES gpu/frame_tracker_lookahead_test.cpp)
+target_link_libraries(frame_tracker_lookahead_test PRIVATE facsimile_app_tracking)
 facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
 facsimile_test(action_units_flow_test LABEL gpu SOURCES gpu/action_units_flow_test.cpp)
 

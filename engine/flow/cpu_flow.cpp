@@ -42,6 +42,12 @@ void CpuFlow::submit(std::span<const FlowRequest> requests) {
   inFlight_ = true;
 }
 
+void CpuFlow::cancel() {
+  inFlight_ = false;
+  submitted_.clear();
+  chainedOn_.clear();
+}
+
 void CpuFlow::finish() {
   if (!inFlight_) return;
   inFlight_ = false;

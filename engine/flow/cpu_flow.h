@@ -34,6 +34,9 @@ class CpuFlow {
   // beside it). In between, load() and submit() throw Error.
   void submit(std::span<const FlowRequest> requests);
   void finish();
+  // As GpuFlow::cancel: drops the submitted requests uncomputed; the flow kept
+  // before stays kept.
+  void cancel();
 
   // CPU wall time of the last compute() by stage.
   [[nodiscard]] const StageTimes& lastTimes() const { return times_; }

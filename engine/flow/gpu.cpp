@@ -363,6 +363,15 @@ void GpuFlow::finish() {
   collectTimes();
 }
 
+void GpuFlow::cancel() {
+  if (!submission_.inFlight()) return;
+  submitted_.clear();
+  offsets_.clear();
+  submission_.wait();
+  // A request that kept its flow wrote it to nextKept_: keptFlow_ and kept_ are
+  // still those of the submission before (finish() swaps them in).
+}
+
 void GpuFlow::collectTimes() {
   times_ = {};
   if (!timestamps_ || marks_.size() < 2 || marks_.size() >= kMarks) return;

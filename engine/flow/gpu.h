@@ -54,6 +54,11 @@ class GpuFlow {
   // In between the caller works beside the device; load() and submit() throw Error.
   void submit(std::span<const FlowRequest> requests);
   void finish();
+  // Withdraws what submit() handed over (a flow computed ahead that turned out not
+  // to be wanted): waits for the device, as a submission cannot be stopped, and
+  // fills nothing. The flow kept before it (FlowRequest::keep) is still the one
+  // kept, whatever the requests said; the slots loaded for it keep their pyramids.
+  void cancel();
 
   // GPU time of the last compute() by stage, from device timestamps (valid = false
   // where the queue has none); for compute(requests), of all its loads and flows.

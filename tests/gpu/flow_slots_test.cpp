@@ -5,6 +5,7 @@
 // refused.
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,12 @@ bool exactDevice() { return gpuContext().info().isLavapipe(); }
 constexpr int kMotionAllowance = 12;
 
 double maxDifference(const ImageF& a, const ImageF& b) { return compareImages(a, b).maxAbs; }
+
+// The same floats, bit for bit, NaN outside a region included.
+bool sameBits(const ImageF& a, const ImageF& b) {
+  return a.width == b.width && a.height == b.height && a.channels == b.channels &&
+         std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(float)) == 0;
+}
 
 // |a - b| (endpoint distance) over the pixels of `box`, and whether every pixel
 // outside `roi` is NaN in `a`.
@@ -350,6 +357,98 @@ TEST_F(FlowSlotsTest, ChainedRequestsMatchTheirCpuTwinAndNeedTheirKeptFlow) {
     const FlowRequest twoKeeps[] = {{0, 1, &anchor, nullptr, -1, true}, {1, 2, &step, nullptr, -1, true}};
     EXPECT_THROW(flow.compute(twoKeeps), Error);
   });
+}
+
+// A cancelled submission (a flow computed ahead, then not wanted) fills nothing and
+// leaves the flow kept before it kept, on both backends: the same requests computed
+// next give what they give where nothing was cancelled, to the bit.
+TEST_F(FlowSlotsTest, CancelledRequestsFillNothingAndKeepTheKeptFlow) {
+  const FlowParams params = preset("facsimile");
+  std::vector<ImageF> f;
+  for (int i : {0, 1, 3}) f.push_back(testing::crop(megamind().images[i], 120, 80, 200, 160));
+  auto check = [&](auto& flow, auto& reference, const char* backend) {
+    SCOPED_TRACE(backend);
+    FlowField step[2], anchor[2], kept;
+    for (auto* each : {&flow, &reference}) {
+      each->load(0, f[0]);
+      each->load(1, f[1]);
+      const FlowRequest keep{0, 1, &kept, nullptr, -1, true};
+      each->compute(std::span(&keep, 1));
+    }
+    flow.load(2, f[0]);  // the wrong frame, computed ahead and withdrawn
+    const FlowRequest early[] = {{0, 2, &anchor[0], nullptr, -1, true}, {1, 2, &step[0], nullptr, 0, false}};
+    flow.submit(early);
+    flow.cancel();
+    EXPECT_TRUE(step[0].flow.empty());
+    EXPECT_TRUE(anchor[0].flow.empty());
+    flow.cancel();  // nothing submitted: nothing to do
+    for (auto* each : {&flow, &reference}) {
+      const int i = each == &flow ? 0 : 1;
+      each->load(2, f[2]);
+      const FlowRequest chained[] = {{0, 2, &anchor[i], nullptr, -1, true}, {1, 2, &step[i], nullptr, 0, false}};
+      each->compute(chained);  // chains on 0 → 1, kept before the cancel
+    }
+    EXPECT_EQ(maxDifference(step[0].flow, step[1].flow), 0.0);
+    EXPECT_EQ(maxDifference(anchor[0].flow, anchor[1].flow), 0.0);
+  };
+  {
+    cpu::CpuFlow flow(params), reference(params);
+    check(flow, reference, "cpu");
+  }
+  gpu::GpuFlow flow(gpuContext(), params), reference(gpuContext(), params);
+  check(flow, reference, "gpu");
+}
+
+// TrackFlows::withdrawNext: the next frame's flows submitted and taken back leave the
+// track as it was — the same frame's flows, chained on the kept anchor flow, a
+// redone step and the frame after are those of a track that never looked ahead, to
+// the bit — and what cannot run with flows submitted is refused.
+TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  app::FlowRunner plainRunner(app::Backend::Gpu, params), aheadRunner(app::Backend::Gpu, params);
+  app::TrackFlows plain(plainRunner), ahead(aheadRunner);
+  const Roi roi = roiAround({160, 90, 290, 250}, kRoiMargin + kMotionAllowance, 440, 330, params);
+  FlowField step[2], fromAnchor[2], spare, spareAnchor;
+  auto both = [&](auto&& action) {
+    action(plain, step[0], fromAnchor[0]);
+    action(ahead, step[1], fromAnchor[1]);
+  };
+  auto expectSame = [&] {
+    EXPECT_TRUE(sameBits(step[0].flow, step[1].flow));
+    EXPECT_TRUE(sameBits(fromAnchor[0].flow, fromAnchor[1].flow));
+    EXPECT_EQ(plain.lastStepChained(), ahead.lastStepChained());
+  };
+  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) {
+    flows.start(f[0], roi);
+    flows.next(f[1], s, a);
+    flows.next(f[2], s, a);
+  });
+  // A frame looked ahead to and withdrawn (begin() was given another), then the
+  // right one: chained on the anchor flow kept before.
+  ahead.submitNext(f[1], spare, spareAnchor);
+  EXPECT_TRUE(ahead.submitted());
+  EXPECT_THROW(ahead.setRoi(roi), Error);
+  EXPECT_THROW(ahead.reanchor(roi), Error);
+  EXPECT_THROW(ahead.start(f[0], roi), Error);
+  EXPECT_THROW(ahead.redoStep(spare), Error);
+  ahead.withdrawNext();
+  EXPECT_FALSE(ahead.submitted());
+  EXPECT_THROW(ahead.withdrawNext(), Error);
+  EXPECT_TRUE(spare.flow.empty());
+  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[3], s, a); });
+  EXPECT_TRUE(ahead.lastStepChained());
+  expectSame();
+  // Looked ahead, then the step redone (the chained step lost the face): the
+  // pyramid's step, and the frame after not chained.
+  ahead.submitNext(f[1], spare, spareAnchor);
+  ahead.withdrawNext();
+  EXPECT_TRUE(ahead.lastStepChained());  // f[3]'s, as before submitNext
+  both([&](app::TrackFlows& flows, FlowField& s, FlowField&) { flows.redoStep(s); });
+  expectSame();
+  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[1], s, a); });
+  EXPECT_FALSE(ahead.lastStepChained());
+  expectSame();
 }
 
 TEST_F(FlowSlotsTest, RefusesMisuse) {
