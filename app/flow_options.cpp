@@ -62,6 +62,10 @@ void FlowRunner::load(int slot, const ImageF& gray, const flow::Roi& roi) {
   else cpu_->load(slot, gray, roi);
 }
 
+void FlowRunner::reserve(int width, int height, int regionWidth, int regionHeight) {
+  if (gpu_) gpu_->reserve(width, height, regionWidth, regionHeight);
+}
+
 void FlowRunner::compute(std::span<const flow::FlowRequest> requests) {
   submit(requests);
   finish();

@@ -44,6 +44,9 @@ class FlowRunner {
   // GpuFlow::load / CpuFlow::load: the frame, or its crop `roi`, into a slot.
   void load(int slot, const ImageF& gray);
   void load(int slot, const ImageF& gray, const flow::Roi& roi);
+  // GpuFlow::reserve: the device's buffers made and touched before the first frame.
+  // The CPU backend has nothing to prepare: its images are made as it goes.
+  void reserve(int width, int height, int regionWidth, int regionHeight);
   // GpuFlow::compute(requests) / CpuFlow::compute(requests), and its two halves.
   void compute(std::span<const flow::FlowRequest> requests);
   void submit(std::span<const flow::FlowRequest> requests);

@@ -39,6 +39,10 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
     motion::validateRegions(*settings.regions, width, height, "the first frame's regions");
   else
     detector_.emplace();
+  // The flows' buffers before the first frame; with given regions the first
+  // region of interest is known, with the cascades it is not yet.
+  const flow::Roi roi = settings.regions ? roiOf(*settings.regions) : flow::Roi{0, 0, 0, 0};
+  flow_.reserve(width, height, roi.width, roi.height);
 }
 
 FrameTracker::~FrameTracker() = default;

@@ -106,6 +106,65 @@ void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
   s.loaded = s.pending = true;
 }
 
+void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) {
+  if (submission_.inFlight()) throw Error("GpuFlow::reserve with a submission in flight: finish() it first");
+  const bool known = regionWidth > 0 && regionHeight > 0;
+  if (width < 1 || height < 1 || regionWidth < 0 || regionHeight < 0 || regionWidth > width || regionHeight > height)
+    throw Error("GpuFlow::reserve: a " + std::to_string(regionWidth) + "x" + std::to_string(regionHeight) +
+                " region of " + std::to_string(width) + "x" + std::to_string(height) + " frames");
+  const size_t frame = static_cast<size_t>(width) * height, region = static_cast<size_t>(regionWidth) * regionHeight;
+  const auto sizes = pyramidSizes(width, height, params_.levels);
+  const auto regionSizes = pyramidSizes(std::max(regionWidth, 1), std::max(regionHeight, 1), params_.levels);
+  for (Slot& s : slots_) {
+    if (s.loaded) continue;
+    s.levels.resize(sizes.size());
+    for (size_t l = 0; l < sizes.size(); ++l) {
+      Level& level = s.levels[l];
+      const size_t n = static_cast<size_t>(sizes[l].width) * sizes[l].height;
+      if (level.capacity < n) {
+        level.gray = makeStorage(*context_, n, "gray");
+        level.bandpass = makeStorage(*context_, n, "bandpass");
+        level.capacity = n;
+      }
+      // A level's crop is the region's level, give or take the alignment's pixel.
+      const size_t c = std::min(n, static_cast<size_t>(regionSizes[l].width + 2) * (regionSizes[l].height + 2));
+      if (known && level.croppedCapacity < c) {
+        level.cropped = makeStorage(*context_, c, "bandpass region");
+        level.croppedCapacity = c;
+      }
+    }
+    if (!s.upload || s.upload.size() < frame * sizeof(float)) {
+      s.upload = Buffer(*context_, frame * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload,
+                        "flow upload");
+      const std::vector<float> zeros(frame, 0.0f);
+      s.upload.write(zeros.data(), frame * sizeof(float));
+    }
+  }
+  ensureScratch(frame);  // a whole level's band-pass runs in it
+  if (known) {
+    ensureChain(region);
+    if (!keptFlow_ || keptFlow_.size() < 2 * region * sizeof(float))
+      keptFlow_ = makeStorage(*context_, 2 * region, "kept flow");
+    ensureReadback(2 * (2 + kC) * region);
+  }
+
+  VkCommandBuffer cmd = submission_.begin();
+  auto clear = [&](const Buffer& buffer) {
+    if (buffer) vkCmdFillBuffer(cmd, buffer.handle(), 0, VK_WHOLE_SIZE, 0);
+  };
+  for (const Slot& s : slots_)
+    if (!s.loaded)
+      for (const Level& level : s.levels) {
+        clear(level.gray);
+        clear(level.bandpass);
+        clear(level.cropped);
+      }
+  for (const Buffer* b : {&lowpass_, &warped_, &ucc_, &scc_, &covariance_, &flowA_, &flowB_, &flowC_, &keptFlow_,
+                          &nextKept_, &chainStep_, &chainStart_, &readback_})
+    clear(*b);
+  submission_.submitAndWait();
+}
+
 void GpuFlow::ensureScratch(size_t pixels) {
   if (pixels <= scratchPixels_) return;
   lowpass_ = makeStorage(*context_, pixels, "lowpass L1");

@@ -43,6 +43,14 @@ class GpuFlow {
   // a frame or region the flow cannot work on, Error for a slot out of range.
   void load(int slot, const ImageF& gray);
   void load(int slot, const ImageF& gray, const Roi& roi);
+  // Makes, before the first load(), the buffers that flows between width×height
+  // frames use — each slot's levels and upload, the stages' scratch — and, given a
+  // region size (0×0: not known yet), those of flows on such regions: the levels'
+  // crops, the chains, two requests' readback. Then clears them on the device once.
+  // On lavapipe device memory is host memory that the first write maps page by
+  // page, and a video's first frames otherwise pay that, and the allocations, in
+  // their flows. Slots already loaded keep their buffers.
+  void reserve(int width, int height, int regionWidth, int regionHeight);
   // Every request's flow, one after the other in one submission. Both slots of a
   // request must hold frames of one size loaded with the same region; requests are
   // chained and kept as FlowRequest says. Throws Error for an empty slot, slots that

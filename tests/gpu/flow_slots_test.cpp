@@ -451,6 +451,33 @@ TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
   expectSame();
 }
 
+// GpuFlow::reserve makes the buffers ahead of the frames: the flows are the same to
+// the bit, a slot loaded before keeps its frame, and sizes that cannot be are refused.
+TEST_F(FlowSlotsTest, ReservedBuffersGiveTheSameFlows) {
+  const auto& f = megamind().images;
+  const FlowParams params = preset("facsimile");
+  gpu::GpuFlow reserved(gpuContext(), params), plain(gpuContext(), params);
+  const Roi roi = roiAround({160, 90, 290, 250}, kRoiMargin + kMotionAllowance, 440, 330, params);
+  reserved.load(0, f[0], roi);  // before reserve(): kept as it is
+  reserved.reserve(440, 330, roi.width, roi.height);
+  EXPECT_THROW(reserved.reserve(440, 330, 441, 100), Error);
+  EXPECT_THROW(reserved.reserve(0, 330, 0, 0), Error);
+  plain.load(0, f[0], roi);
+  FlowField step[2], anchor[2];
+  for (auto* flow : {&reserved, &plain}) {
+    const int i = flow == &reserved ? 0 : 1;
+    flow->load(1, f[1], roi);
+    flow->load(2, f[2], roi);
+    const FlowRequest keep{0, 1, &step[i], nullptr, -1, true};
+    flow->compute(std::span(&keep, 1));
+    const FlowRequest chained[] = {{0, 2, &anchor[i], nullptr, -1, true}, {1, 2, &step[i], nullptr, 0, false}};
+    flow->compute(chained);
+  }
+  EXPECT_TRUE(sameBits(anchor[0].flow, anchor[1].flow));
+  EXPECT_TRUE(sameBits(step[0].flow, step[1].flow));
+  EXPECT_TRUE(sameBits(step[0].covariance, step[1].covariance));
+}
+
 TEST_F(FlowSlotsTest, RefusesMisuse) {
   const auto& f = megamind().images;
   const FlowParams params = preset("facsimile");
