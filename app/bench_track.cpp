@@ -118,8 +118,8 @@ void run(const TrackBench& c) {
   std::printf("\n");
   std::printf("re-anchors: %d; next frames' flows started ahead and withdrawn: %d\n", s.reanchors, s.withdrawn);
   std::printf(
-      "decode: reading frames; flow: the two flows a frame (previous and anchor to this one; the next frame's start\n"
-      "before this one's fit and run beside it and the writing); fit: region tracking;\n"
+      "decode: reading frames; flow: the two flows a frame (previous and anchor to this one), run beside the frame\n"
+      "before's writing (on a GPU, also beside its fit: FrameTrackerSettings::lookAhead); fit: region tracking;\n"
       "detect: the cascades' search (none here: the regions are given); face fit: the 3D face fitted once to the\n"
       "first frame; au: Table 2 and the AUs; deform, render: the 3D face (with readback); encode: the three videos;\n"
       "write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb\n");

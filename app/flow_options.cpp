@@ -81,6 +81,10 @@ void FlowRunner::finish() {
   else cpu_->finish();
 }
 
+bool FlowRunner::worksBesideHost() const {
+  return gpu_ && context_->info().type != VK_PHYSICAL_DEVICE_TYPE_CPU && !context_->info().isLavapipe();
+}
+
 void FlowRunner::cancel() {
   if (gpu_) gpu_->cancel();
   else cpu_->cancel();

@@ -52,6 +52,10 @@ class FlowRunner {
   void submit(std::span<const flow::FlowRequest> requests);
   void finish();
   void cancel();
+  // Whether the flows run beside the caller's own work: on a device of their own (a
+  // GPU), not on the cores that work needs (the CPU backend, or a CPU device such
+  // as lavapipe).
+  [[nodiscard]] bool worksBesideHost() const;
   // Stage times of the last compute(requests).
   [[nodiscard]] const flow::StageTimes& lastTimes() const;
   [[nodiscard]] const flow::FlowParams& params() const { return params_; }

@@ -43,6 +43,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
   // region of interest is known, with the cascades it is not yet.
   const flow::Roi roi = settings.regions ? roiOf(*settings.regions) : flow::Roi{0, 0, 0, 0};
   flow_.reserve(width, height, roi.width, roi.height);
+  lookAhead_ = settings.lookAhead == FrameTrackerSettings::LookAhead::Always || flow_.worksBesideHost();
 }
 
 FrameTracker::~FrameTracker() = default;
@@ -205,7 +206,7 @@ void FrameTracker::finishFrame() {
         flows_.finishNext();
         shown_ = 1 - shown_;
         // The next frame's flows, while this one's are fitted (finish(upcoming)).
-        if (ahead_ && !ahead_->cut) {
+        if (ahead_ && !ahead_->cut && lookAhead_) {
           flows_.submitNext(*ahead_->gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
           ahead_->submitted = true;
         }

@@ -53,6 +53,13 @@ struct FrameTrackerSettings {
   // Also compute the flow between frames while no face is tracked (the viewer's
   // overlay shows it); `track` has no use for it.
   bool flowWithoutFace = false;
+  // finish(upcoming)'s look-ahead: where the flows run beside the fits (a GPU,
+  // FlowRunner::worksBesideHost), or always. On a CPU device such as lavapipe the
+  // flows and the fits share the cores, and starting one beside the other bought
+  // nothing (bench track on this 2-core machine: 27.4 fps with it, 28.5 without,
+  // means of nine runs), so there it is left to the look-ahead's test.
+  enum class LookAhead { BesideHost, Always };
+  LookAhead lookAhead = LookAhead::BesideHost;
 };
 
 class FrameTracker {
@@ -72,10 +79,10 @@ class FrameTracker {
   // finish() takes them and does the rest. In between every accessor still tells of
   // the frame before, and `colour` and `gray` must stay as they are.
   //
-  // finish(upcoming) also looks ahead: `upcoming` is the grey frame the next begin()
-  // will be given (the same image, unchanged until then). Its flows start as soon as
-  // this frame's are in, so this frame's region fits run while the device works on
-  // the next ones. Where the fits then change what those flows must be — a
+  // finish(upcoming) also looks ahead (FrameTrackerSettings::lookAhead): `upcoming`
+  // is the grey frame the next begin() will be given (the same image, unchanged
+  // until then). Its flows start as soon as this frame's are in, so this frame's
+  // region fits run while the device works on the next ones. Where the fits then change what those flows must be — a
   // re-anchoring, a moved region of interest, a redone step, a lost face — they are
   // withdrawn (TrackFlows::withdrawNext) and begin() starts the right ones. The
   // results are the same either way, to the bit.
@@ -141,6 +148,7 @@ class FrameTracker {
   // device fills while the last one's are still in use.
   flow::FlowField step_[2], fromAnchor_[2];
   int shown_ = 0;
+  bool lookAhead_ = false;  // settings_.lookAhead, for this device
   bool haveFlow_ = false, tracked_ = false, started_ = false;
   int frames_ = 0, tracks_ = 0, reanchors_ = 0, withdrawn_ = 0;
   std::vector<double> intensities_;

@@ -84,6 +84,7 @@ TEST_F(FrameTrackerLookAhead, ReadsWhatATrackWithoutItReads) {
   settings.regions = seq.truth[0];
   settings.flow = flow::preset("facsimile");
   settings.neutralFrames = 3;
+  settings.lookAhead = FrameTrackerSettings::LookAhead::Always;  // on lavapipe too
   const int width = seq.frames[0].width, height = seq.frames[0].height;
   FrameTracker plain(settings, width, height), ahead(settings, width, height);
   const cv::Mat colour;  // given regions: the cascades never look at it
