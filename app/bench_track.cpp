@@ -90,6 +90,9 @@ void run(const TrackBench& c) {
   settings.backend = c.backend;
   settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
   settings.fps = synth::kFrameRate;
+  // One device for every run's flows, as the demo's: stage 1 compiled once.
+  const std::unique_ptr<gpu::Context> flowContext = c.backend == Backend::Gpu ? makeContext() : nullptr;
+  settings.flowContext = flowContext.get();
   // Every run writes the same outputs over the last one's.
   std::vector<TrackSummary> runs;
   for (int i = 0; i < c.repeat; ++i) runs.push_back(trackSequence(settings));

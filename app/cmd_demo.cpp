@@ -89,6 +89,8 @@ void run(const DemoCommand& c) {
   report["face"] = face.description;
   report["targets"] = {{"correlation", synth::kTargetCorrelation}, {"leakage", synth::kTargetLeakage}};
   bool allMet = true;
+  // One device for the three tracks' flows: stage 1 is compiled once, not three times.
+  const std::unique_ptr<gpu::Context> flowContext = c.backend == Backend::Gpu ? makeContext() : nullptr;
   for (const std::string& name : synth::sequenceNames()) {
     const synth::Sequence sequence = synth::parseSequence(name);
     const int frames = std::max(2, static_cast<int>(std::lround(synth::defaultFrames(sequence) * c.lengthScale)));
@@ -96,7 +98,7 @@ void run(const DemoCommand& c) {
     const fs::path folder = fs::path(c.output) / name;
     SynthResult made;
     {
-      // The renderer's context goes before the tracker makes its own.
+      // The renderer's context goes before the track makes the 3D face's.
       const std::unique_ptr<gpu::Context> context = makeContext();
       made = writeSynthFolder(*context, face, timeline, folder.string());
     }
@@ -110,6 +112,7 @@ void run(const DemoCommand& c) {
     // (the first frame has no motion yet).
     settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
     settings.fps = synth::kFrameRate;
+    settings.flowContext = flowContext.get();
     const TrackSummary tracked = trackSequence(settings);
 
     const AusTable truth = readAusCsv((folder / "truth_aus.csv").string());

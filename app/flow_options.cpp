@@ -38,9 +38,13 @@ std::unique_ptr<gpu::Context> makeContext() {
   return std::make_unique<gpu::Context>(options);
 }
 
-FlowRunner::FlowRunner(Backend backend, const flow::FlowParams& params) : params_(params) {
+FlowRunner::FlowRunner(Backend backend, const flow::FlowParams& params, gpu::Context* context) : params_(params) {
   if (backend == Backend::Gpu) {
-    context_ = makeContext();
+    if (!context) {
+      ownContext_ = makeContext();
+      context = ownContext_.get();
+    }
+    context_ = context;
     gpu_.emplace(*context_, params);
   } else {
     cpu_.emplace(params);

@@ -37,7 +37,12 @@ std::unique_ptr<gpu::Context> makeContext();
 // frames in one call, each frame's band-passed pyramid built once.
 class FlowRunner {
  public:
-  FlowRunner(Backend backend, const flow::FlowParams& params);
+  // On `context` when given (it must outlive the runner): the device's compiled
+  // kernels (flow::gpu::GpuStages, made once per context) then serve every runner
+  // on it. llvmpipe takes 2-3 s to compile stage 1, so a command that tracks
+  // several inputs makes one context for them all. Without one the runner makes
+  // its own.
+  FlowRunner(Backend backend, const flow::FlowParams& params, gpu::Context* context = nullptr);
   // One pair, nothing kept (the slots are left as they are).
   void compute(const ImageF& a, const ImageF& b, flow::FlowField& out);
 
@@ -62,7 +67,8 @@ class FlowRunner {
 
  private:
   flow::FlowParams params_;
-  std::unique_ptr<gpu::Context> context_;
+  std::unique_ptr<gpu::Context> ownContext_;
+  const gpu::Context* context_ = nullptr;
   std::optional<flow::gpu::GpuFlow> gpu_;
   std::optional<flow::cpu::CpuFlow> cpu_;
 };

@@ -24,7 +24,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
       width_(width),
       height_(height),
       times_(times ? times : &scratchTimes_),
-      flow_(settings.backend, settings.flow),
+      flow_(settings.backend, settings.flow, settings.flowContext),
       flows_(flow_),
       intensities_(motion::actionUnitNames().size(), 0.0),
       curves_(motion::actionUnitNames().size()) {

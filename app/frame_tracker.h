@@ -60,6 +60,8 @@ struct FrameTrackerSettings {
   // means of nine runs), so there it is left to the look-ahead's test.
   enum class LookAhead { BesideHost, Always };
   LookAhead lookAhead = LookAhead::BesideHost;
+  // The flows' device (FlowRunner), shared with other trackers; null: their own.
+  gpu::Context* flowContext = nullptr;
 };
 
 class FrameTracker {

@@ -83,6 +83,7 @@ TrackSummary trackSequence(const TrackSettings& c) {
   trackerSettings.backend = c.backend;
   trackerSettings.neutralFrames = c.neutralFrames;
   trackerSettings.fps = fps;
+  trackerSettings.flowContext = c.flowContext;
   FrameTracker tracker(trackerSettings, width, height, &times);
   // The 3D face's own device: the flow's (if any) is FlowRunner's to keep. Made
   // before the animator, so it outlives the animator's renderer.

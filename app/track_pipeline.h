@@ -38,6 +38,9 @@ struct TrackSettings {
   // generic face fitted to the first tracked frame.
   FaceSourceOptions face;
   bool progress = false;   // a progress bar (or lines) on stderr while it works
+  // The flows' device, for commands that track several inputs (FlowRunner): its
+  // compiled kernels serve them all. Null: the track makes its own.
+  gpu::Context* flowContext = nullptr;
 };
 
 struct TrackSummary {

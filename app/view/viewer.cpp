@@ -89,6 +89,10 @@ void runViewer(const ViewerSettings& s) {
   const gpu::Context context(system.contextOptions(options));
   const FaceAssets face = loadFace(s.face);
   auto openInput = [&]() { return synthetic ? openSynthetic(context, face, sequence) : openGiven(); };
+  // The flows' device, kept across restarts: each tracking session started on it
+  // finds stage 1 compiled (2-3 s on llvmpipe). Made before the playback, whose
+  // session runs on it.
+  const std::unique_ptr<gpu::Context> flowContext = s.backend == Backend::Gpu ? makeContext() : nullptr;
   // After the context: the synthetic input renders on it and must go first.
   Playback play;
   play.input = synthetic ? openInput() : std::move(given);
@@ -101,6 +105,7 @@ void runViewer(const ViewerSettings& s) {
   tracking.backend = s.backend;
   tracking.neutralFrames = s.neutralFrames;
   tracking.fps = play.input->fps();
+  tracking.flowContext = flowContext.get();
   const bool live = play.input->live();
   const std::string description = play.input->description();
 
