@@ -10,6 +10,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/image_sample.h"
 #include "flow/shader_limits.h"
 
 namespace facsimile::flow::cpu {
@@ -17,20 +18,6 @@ namespace facsimile::flow::cpu {
 namespace {
 
 int clampi(int v, int lo, int hi) { return std::min(std::max(v, lo), hi); }
-
-float bilinear(const ImageF& img, float sx, float sy, int c) {
-  sx = std::min(std::max(sx, 0.0f), static_cast<float>(img.width - 1));
-  sy = std::min(std::max(sy, 0.0f), static_cast<float>(img.height - 1));
-  const int x0 = static_cast<int>(std::floor(sx));
-  const int y0 = static_cast<int>(std::floor(sy));
-  const int x1 = std::min(x0 + 1, img.width - 1);
-  const int y1 = std::min(y0 + 1, img.height - 1);
-  const float fx = sx - static_cast<float>(x0);
-  const float fy = sy - static_cast<float>(y0);
-  const float top = (1.0f - fx) * img.at(x0, y0, c) + fx * img.at(x1, y0, c);
-  const float bottom = (1.0f - fx) * img.at(x0, y1, c) + fx * img.at(x1, y1, c);
-  return (1.0f - fy) * top + fy * bottom;
-}
 
 }  // namespace
 
@@ -79,7 +66,7 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
   ImageF out(src.width, src.height);
   for (int y = 0; y < src.height; ++y)
     for (int x = 0; x < src.width; ++x)
-      out.at(x, y) = bilinear(src, static_cast<float>(x) + flow.at(x, y, 0), static_cast<float>(y) + flow.at(x, y, 1), 0);
+      out.at(x, y) = sampleBilinear(src, static_cast<float>(x) + flow.at(x, y, 0), static_cast<float>(y) + flow.at(x, y, 1), 0);
   return out;
 }
 
@@ -266,7 +253,7 @@ ImageF flowBetween(const ImageF& toFrom, const ImageF& toTo) {
   for (int y = 0; y < toFrom.height; ++y)
     for (int x = 0; x < toFrom.width; ++x) {
       const float sx = static_cast<float>(x) - toFrom.at(x, y, 0), sy = static_cast<float>(y) - toFrom.at(x, y, 1);
-      for (int c = 0; c < 2; ++c) out.at(x, y, c) = bilinear(toTo, sx, sy, c) - bilinear(toFrom, sx, sy, c);
+      for (int c = 0; c < 2; ++c) out.at(x, y, c) = sampleBilinear(toTo, sx, sy, c) - sampleBilinear(toFrom, sx, sy, c);
     }
   return out;
 }
@@ -276,7 +263,7 @@ ImageF upsample(const ImageF& coarse, int width, int height, float offsetX, floa
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 2; ++c)
-        out.at(x, y, c) = 2.0f * bilinear(coarse, 0.5f * static_cast<float>(x) + offsetX,
+        out.at(x, y, c) = 2.0f * sampleBilinear(coarse, 0.5f * static_cast<float>(x) + offsetX,
                                           0.5f * static_cast<float>(y) + offsetY, c);
   return out;
 }

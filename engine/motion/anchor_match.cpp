@@ -4,19 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "core/image_sample.h"
+
 namespace facsimile::motion {
-
-namespace {
-
-float bilinear(const ImageF& image, float x, float y) {
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const float fx = x - x0, fy = y - y0;
-  const float top = (1 - fx) * image.at(x0, y0) + fx * image.at(x0 + 1, y0);
-  const float bottom = (1 - fx) * image.at(x0, y0 + 1) + fx * image.at(x0 + 1, y0 + 1);
-  return (1 - fy) * top + fy * bottom;
-}
-
-}  // namespace
 
 double anchorMismatch(const ImageF& anchor, const ImageF& current, const ImageF& fromAnchor,
                       const std::vector<Point>& polygon) {
@@ -28,7 +18,7 @@ double anchorMismatch(const ImageF& anchor, const ImageF& current, const ImageF&
     if (!std::isfinite(u) || !std::isfinite(v)) continue;
     const float x = p.x + u, y = p.y + v;
     if (!(x >= 0.0f && y >= 0.0f && x < current.width - 1 && y < current.height - 1)) continue;
-    differences.push_back(std::abs(anchor.at(p.x, p.y) - bilinear(current, x, y)));
+    differences.push_back(std::abs(anchor.at(p.x, p.y) - sampleBilinear(current, x, y)));
   }
   if (differences.empty()) return std::numeric_limits<double>::quiet_NaN();
   const auto middle = differences.begin() + differences.size() / 2;
