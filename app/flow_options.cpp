@@ -86,7 +86,7 @@ void FlowRunner::finish() {
 }
 
 bool FlowRunner::worksBesideHost() const {
-  return gpu_ && context_->info().type != VK_PHYSICAL_DEVICE_TYPE_CPU && !context_->info().isLavapipe();
+  return gpu_ && context_->info().type != VK_PHYSICAL_DEVICE_TYPE_CPU;  // lavapipe is one
 }
 
 void FlowRunner::cancel() {
@@ -100,8 +100,8 @@ const flow::StageTimes& FlowRunner::lastTimes() const { return gpu_ ? gpu_->last
 static_assert(flow::kFlowSlots >= 4, "TrackFlows needs four slots");
 
 int TrackFlows::freeSlot() const {
-  // Not the last step flow's first frame either: redoStep() may need it again, also
-  // after a withdrawNext().
+  // Not the last finished step flow's first frame either: redoStep() may need it
+  // again after a withdrawNext().
   for (int slot = 0; slot < flow::kFlowSlots; ++slot)
     if (slot != anchor_ && slot != previous_ && slot != stepFrom_) return slot;
   return 0;  // unreachable: kFlowSlots > 3
@@ -165,10 +165,7 @@ void TrackFlows::submitNext(const ImageF& frame, flow::FlowField& step, flow::Fl
     runner_->submit(requests);
   }
   submittedSlot_ = slot;
-  withdrawnStepFrom_ = stepFrom_;
-  withdrawnStepChained_ = stepChained_;
-  stepFrom_ = previous_;
-  stepChained_ = anchor_ != previous_ && kept_;
+  submittedChained_ = anchor_ != previous_ && kept_;
   submittedStep_ = &step;
   submittedFromAnchor_ = &fromAnchor;
 }
@@ -179,6 +176,8 @@ void TrackFlows::finishNext() {
   submittedSlot_ = -1;
   runner_->finish();
   if (anchor_ == previous_) *submittedFromAnchor_ = *submittedStep_;
+  stepFrom_ = previous_;
+  stepChained_ = submittedChained_;
   previous_ = slot;
   kept_ = chained_;
 }
@@ -187,8 +186,6 @@ void TrackFlows::withdrawNext() {
   if (submittedSlot_ < 0) throw Error("TrackFlows::withdrawNext without a submitNext");
   runner_->cancel();
   submittedSlot_ = -1;
-  stepFrom_ = withdrawnStepFrom_;
-  stepChained_ = withdrawnStepChained_;
   submittedStep_ = submittedFromAnchor_ = nullptr;
 }
 

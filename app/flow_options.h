@@ -122,7 +122,8 @@ class TrackFlows {
   // included.
   void withdrawNext();
   [[nodiscard]] bool submitted() const { return submittedSlot_ >= 0; }
-  // Whether the last next()'s step flow was chained (refined from the anchor flows).
+  // Whether the last finished next()'s step flow was chained (refined from the
+  // anchor flows); a submitted one does not count until finishNext().
   [[nodiscard]] bool lastStepChained() const { return stepChained_; }
   // The last next()'s step flow again, through the whole pyramid, into `step`: for a
   // frame whose chained step lost the face. The next frame's step is not chained.
@@ -142,16 +143,15 @@ class TrackFlows {
   // The backend holds anchor → previous (FlowRequest::keep): only when chained, from
   // the second next() of a track or region on, until a redoStep().
   bool kept_ = false;
-  // Between submitNext() and finishNext(): the new frame's slot, and where the one
-  // flow goes when the anchor is the previous frame.
+  // Between submitNext() and finishNext(): the new frame's slot, whether its step
+  // flow is chained, and where the one flow goes when the anchor is the previous frame.
   int submittedSlot_ = -1;
-  int stepFrom_ = -1;  // the last step flow's first frame
+  bool submittedChained_ = false;
+  // The last finished next()'s step flow: its first frame, and whether it was
+  // chained. A submitted next() changes them only when it finishes.
+  int stepFrom_ = -1;
   bool stepChained_ = false;
   flow::FlowField *submittedStep_ = nullptr, *submittedFromAnchor_ = nullptr;
-  // Before the submitted next(): the step flow's first frame and whether it was
-  // chained, for withdrawNext().
-  int withdrawnStepFrom_ = -1;
-  bool withdrawnStepChained_ = false;
   // Each slot's frame, to load it again when the region moves.
   std::array<ImageF, flow::kFlowSlots> frames_;
 };

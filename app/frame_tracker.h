@@ -84,10 +84,10 @@ class FrameTracker {
   // finish(upcoming) also looks ahead (FrameTrackerSettings::lookAhead): `upcoming`
   // is the grey frame the next begin() will be given (the same image, unchanged
   // until then). Its flows start as soon as this frame's are in, so this frame's
-  // region fits run while the device works on the next ones. Where the fits then change what those flows must be — a
-  // re-anchoring, a moved region of interest, a redone step, a lost face — they are
-  // withdrawn (TrackFlows::withdrawNext) and begin() starts the right ones. The
-  // results are the same either way, to the bit.
+  // region fits run while the device works on the next ones. Where the fits then
+  // change what those flows must be — a re-anchoring, a moved region of interest, a
+  // redone step, a lost face — they are withdrawn (TrackFlows::withdrawNext) and
+  // begin() starts the right ones. The results are the same either way, to the bit.
   void begin(const cv::Mat& colour, const ImageF& gray);
   void finish(const ImageF* upcoming = nullptr);
 

@@ -140,8 +140,8 @@ TrackSummary trackSequence(const TrackSettings& c) {
   try {
     // *thisGray is frame `frame`. The next frame is read before this one is
     // finished, so that on a GPU its flows start while this one's regions are fitted
-    // (FrameTracker::finish(upcoming)); on any device they run while this one's
-    // files are written. An error reading frame k, or one in its size, is thrown only once
+    // (FrameTracker::finish(upcoming)); on any device they run while this one's files
+    // are written. An error reading frame k, or one in its size, is thrown only once
     // frame k-1 is written, so the files are complete up to k-1. The tracker holds on
     // to the frame begun until finish(), so the two frames' images stay where they
     // are and trade roles.

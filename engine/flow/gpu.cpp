@@ -28,6 +28,8 @@ constexpr uint32_t kMarks = 512;
 constexpr VkDeviceSize kC = kCovarianceChannels;
 constexpr VkDeviceSize covarianceAt = 2, bandpass1At = covarianceAt + kC, bandpass2At = bandpass1At + 1,
                        uccAt = bandpass2At + 1, sccAt = uccAt + 2;
+// Planes a request's readback takes.
+constexpr VkDeviceSize readbackPlanes(bool trace) { return trace ? sccAt + kC : covarianceAt + kC; }
 
 Buffer makeStorage(const vkg::Context& context, size_t floats, const char* name) {
   return Buffer(context, floats * sizeof(float), kStageBufferUsage, vkg::MemoryUse::Device, name);
@@ -85,20 +87,10 @@ void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
     level.whole = sizes[l];
     level.crop = levelRoi(roi, gray.width, gray.height, static_cast<int>(l));
     // Smaller frames and regions reuse the buffers.
-    const size_t n = static_cast<size_t>(sizes[l].width) * sizes[l].height;
-    if (level.capacity < n) {
-      level.gray = makeStorage(*context_, n, "gray");
-      level.bandpass = makeStorage(*context_, n, "bandpass");
-      level.capacity = n;
-    }
-    const size_t c = static_cast<size_t>(level.crop.width) * level.crop.height;
-    if (level.isCropped() && level.croppedCapacity < c) {
-      level.cropped = makeStorage(*context_, c, "bandpass region");
-      level.croppedCapacity = c;
-    }
+    growLevel(level, static_cast<size_t>(sizes[l].width) * sizes[l].height,
+              level.isCropped() ? static_cast<size_t>(level.crop.width) * level.crop.height : 0);
   }
-  if (!s.upload || s.upload.size() < gray.bytes())
-    s.upload = Buffer(*context_, gray.bytes(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload, "flow upload");
+  growUpload(s, gray.bytes());
   s.upload.write(gray.data.data(), gray.bytes());
   s.frameWidth = gray.width;
   s.frameHeight = gray.height;
@@ -119,24 +111,13 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
     if (s.loaded) continue;
     s.levels.resize(sizes.size());
     for (size_t l = 0; l < sizes.size(); ++l) {
-      Level& level = s.levels[l];
       const size_t n = static_cast<size_t>(sizes[l].width) * sizes[l].height;
-      if (level.capacity < n) {
-        level.gray = makeStorage(*context_, n, "gray");
-        level.bandpass = makeStorage(*context_, n, "bandpass");
-        level.capacity = n;
-      }
       // A level's crop is the region's level, give or take the alignment's pixel.
       const size_t c = std::min(n, static_cast<size_t>(regionSizes[l].width + 2) * (regionSizes[l].height + 2));
-      if (known && level.croppedCapacity < c) {
-        level.cropped = makeStorage(*context_, c, "bandpass region");
-        level.croppedCapacity = c;
-      }
+      growLevel(s.levels[l], n, known ? c : 0);
     }
-    if (!s.upload || s.upload.size() < frame * sizeof(float)) {
-      s.upload = Buffer(*context_, frame * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload,
-                        "flow upload");
-      const std::vector<float> zeros(frame, 0.0f);
+    if (growUpload(s, frame * sizeof(float))) {
+      const std::vector<float> zeros(frame, 0.0f);  // its pages mapped now, not by the first load()
       s.upload.write(zeros.data(), frame * sizeof(float));
     }
   }
@@ -145,7 +126,7 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
     ensureChain(region);
     if (!keptFlow_ || keptFlow_.size() < 2 * region * sizeof(float))
       keptFlow_ = makeStorage(*context_, 2 * region, "kept flow");
-    ensureReadback(2 * (2 + kC) * region);
+    ensureReadback(2 * readbackPlanes(false) * region);
   }
 
   VkCommandBuffer cmd = submission_.begin();
@@ -163,6 +144,24 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
                           &nextKept_, &chainStep_, &chainStart_, &readback_})
     clear(*b);
   submission_.submitAndWait();
+}
+
+void GpuFlow::growLevel(Level& level, size_t pixels, size_t croppedPixels) {
+  if (level.capacity < pixels) {
+    level.gray = makeStorage(*context_, pixels, "gray");
+    level.bandpass = makeStorage(*context_, pixels, "bandpass");
+    level.capacity = pixels;
+  }
+  if (level.croppedCapacity < croppedPixels) {
+    level.cropped = makeStorage(*context_, croppedPixels, "bandpass region");
+    level.croppedCapacity = croppedPixels;
+  }
+}
+
+bool GpuFlow::growUpload(Slot& slot, VkDeviceSize bytes) {
+  if (slot.upload && slot.upload.size() >= bytes) return false;
+  slot.upload = Buffer(*context_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vkg::MemoryUse::Upload, "flow upload");
+  return true;
 }
 
 void GpuFlow::ensureScratch(size_t pixels) {
@@ -298,7 +297,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
     // The scratch buffers hold the largest level a flow works on: a small region's
     // crop can be smaller than the whole coarse levels.
     for (const Level& level : a.levels) pixels = std::max(pixels, static_cast<size_t>(level.crop.width) * level.crop.height);
-    floats += (r.trace ? 6 + 2 * kCovarianceChannels : 2 + kCovarianceChannels) * n;
+    floats += readbackPlanes(r.trace != nullptr) * n;
     if (r.keep || r.via >= 0) chainPixels = std::max(chainPixels, n);
   }
   for (const Slot& s : slots_)
@@ -367,7 +366,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
       copy(cmd, ucc_, 0, readback_, offset + uccAt * plane, 2 * plane);
       copy(cmd, scc_, 0, readback_, offset + sccAt * plane, kC * plane);
     }
-    offset += (r.trace ? sccAt + kC : covarianceAt + kC) * plane;
+    offset += readbackPlanes(r.trace != nullptr) * plane;
     if (i + 1 < requests.size()) vkg::transferToComputeBarrier(cmd);
     mark(cmd, Category::Transfer);
   }

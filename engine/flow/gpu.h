@@ -100,6 +100,10 @@ class GpuFlow {
   void loadInto(Slot& slot, const ImageF& gray, const Roi& roi);
   // submit() on any slots, the pair's own two included.
   void record(std::span<const FlowRequest> requests);
+  // A level's buffers for `pixels` (and a crop of `croppedPixels`, 0: none), and a
+  // slot's upload buffer for `bytes` (true when it was made): grown, never shrunk.
+  void growLevel(Level& level, size_t pixels, size_t croppedPixels);
+  bool growUpload(Slot& slot, VkDeviceSize bytes);
   void ensureScratch(size_t pixels);
   void ensureReadback(size_t floats);
   void recordPyramid(VkCommandBuffer cmd, Slot& slot);

@@ -449,6 +449,12 @@ TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
   both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[1], s, a); });
   EXPECT_FALSE(ahead.lastStepChained());
   expectSame();
+  // While a chained next() is submitted, lastStepChained() still tells of the last
+  // finished one, which was not: the fits of that frame ask it.
+  ahead.submitNext(f[2], spare, spareAnchor);
+  EXPECT_FALSE(ahead.lastStepChained());
+  ahead.finishNext();
+  EXPECT_TRUE(ahead.lastStepChained());
 }
 
 // GpuFlow::reserve makes the buffers ahead of the frames: the flows are the same to
