@@ -88,7 +88,7 @@ void GpuFlow::loadInto(Slot& s, const ImageF& gray, const Roi& roi) {
     level.crop = levelRoi(roi, gray.width, gray.height, static_cast<int>(l));
     // Smaller frames and regions reuse the buffers.
     growLevel(level, static_cast<size_t>(sizes[l].width) * sizes[l].height,
-              level.isCropped() ? static_cast<size_t>(level.crop.width) * level.crop.height : 0);
+              static_cast<size_t>(level.crop.width) * level.crop.height);
   }
   growUpload(s, gray.bytes());
   s.upload.write(gray.data.data(), gray.bytes());
@@ -106,15 +106,14 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
                 " region of " + std::to_string(width) + "x" + std::to_string(height) + " frames");
   const size_t frame = static_cast<size_t>(width) * height, region = static_cast<size_t>(regionWidth) * regionHeight;
   const auto sizes = pyramidSizes(width, height, params_.levels);
-  const auto regionSizes = pyramidSizes(std::max(regionWidth, 1), std::max(regionHeight, 1), params_.levels);
   for (Slot& s : slots_) {
     if (s.loaded) continue;
     s.levels.resize(sizes.size());
     for (size_t l = 0; l < sizes.size(); ++l) {
+      // The band-pass of the whole level: a track loses its face, and its region,
+      // now and then.
       const size_t n = static_cast<size_t>(sizes[l].width) * sizes[l].height;
-      // A level's crop is the region's level, give or take the alignment's pixel.
-      const size_t c = std::min(n, static_cast<size_t>(regionSizes[l].width + 2) * (regionSizes[l].height + 2));
-      growLevel(s.levels[l], n, known ? c : 0);
+      growLevel(s.levels[l], n, n);
     }
     if (growUpload(s, frame * sizeof(float))) {
       const std::vector<float> zeros(frame, 0.0f);  // its pages mapped now, not by the first load()
@@ -138,7 +137,6 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
       for (const Level& level : s.levels) {
         clear(level.gray);
         clear(level.bandpass);
-        clear(level.cropped);
       }
   for (const Buffer* b : {&lowpass_, &warped_, &ucc_, &scc_, &covariance_, &flowA_, &flowB_, &flowC_, &keptFlow_,
                           &nextKept_, &chainStep_, &chainStart_, &readback_})
@@ -146,15 +144,14 @@ void GpuFlow::reserve(int width, int height, int regionWidth, int regionHeight) 
   submission_.submitAndWait();
 }
 
-void GpuFlow::growLevel(Level& level, size_t pixels, size_t croppedPixels) {
-  if (level.capacity < pixels) {
+void GpuFlow::growLevel(Level& level, size_t pixels, size_t regionPixels) {
+  if (level.grayCapacity < pixels) {
     level.gray = makeStorage(*context_, pixels, "gray");
-    level.bandpass = makeStorage(*context_, pixels, "bandpass");
-    level.capacity = pixels;
+    level.grayCapacity = pixels;
   }
-  if (level.croppedCapacity < croppedPixels) {
-    level.cropped = makeStorage(*context_, croppedPixels, "bandpass region");
-    level.croppedCapacity = croppedPixels;
+  if (level.bandpassCapacity < regionPixels) {
+    level.bandpass = makeStorage(*context_, regionPixels, "bandpass");
+    level.bandpassCapacity = regionPixels;
   }
 }
 
@@ -222,25 +219,11 @@ void GpuFlow::recordPyramid(VkCommandBuffer cmd, Slot& s) {
   for (size_t l = 0; l < s.levels.size(); ++l) {
     Level& level = s.levels[l];
     if (l > 0) stages_.downsample(cmd, s.levels[l - 1].gray, level.gray, s.levels[l - 1].whole, level.whole);
-    stages_.bandpass(cmd, level.gray, lowpass_, level.bandpass, level.whole, params_);
+    // The band-pass of the level's region alone, each value the whole level's: the
+    // crop edge never reaches it (flow/roi.h).
+    stages_.bandpass(cmd, level.gray, lowpass_, level.bandpass, level.whole, level.crop, params_);
   }
   s.pending = false;
-}
-
-void GpuFlow::recordCrops(VkCommandBuffer cmd, const Slot& s) {
-  // The band-pass of the whole level, then its rows inside the region: the crop edge
-  // never reaches the band-pass (flow/roi.h).
-  for (const Level& level : s.levels) {
-    if (!level.isCropped()) continue;
-    rowRegions_.clear();
-    const VkDeviceSize row = static_cast<VkDeviceSize>(level.crop.width) * sizeof(float);
-    for (int y = 0; y < level.crop.height; ++y)
-      rowRegions_.push_back({(static_cast<VkDeviceSize>(level.crop.y + y) * level.whole.width + level.crop.x) *
-                                 sizeof(float),
-                             y * row, row});
-    vkCmdCopyBuffer(cmd, level.bandpass.handle(), level.cropped.handle(), static_cast<uint32_t>(rowRegions_.size()),
-                    rowRegions_.data());
-  }
 }
 
 const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine) {
@@ -258,10 +241,10 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
     }
     for (int pass = 0; pass < params_.warps; ++pass) {
       if (!flow) {
-        stages_.correlate(cmd, a.input(), b.input(), nullptr, ucc_, scc_, size, params_);
+        stages_.correlate(cmd, a.bandpass, b.bandpass, nullptr, ucc_, scc_, size, params_);
       } else {
-        stages_.warp(cmd, b.input(), *flow, warped_, size);
-        stages_.correlate(cmd, a.input(), warped_, flow, ucc_, scc_, size, params_);
+        stages_.warp(cmd, b.bandpass, *flow, warped_, size);
+        stages_.correlate(cmd, a.bandpass, warped_, flow, ucc_, scc_, size, params_);
       }
       mark(cmd, Category::Correlation);
       flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_, iterationsAt(params_, l));
@@ -325,18 +308,9 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
     vkg::transferToComputeBarrier(cmd);
     mark(cmd, Category::Transfer);
     // Pyramid and band-pass of every frame loaded since the last compute, every
-    // level, then the regions' crops.
+    // level, on its region.
     for (Slot* s : pending) recordPyramid(cmd, *s);
     mark(cmd, Category::Bandpass);
-    bool crops = false;
-    for (const Slot* s : pending)
-      for (const Level& level : s->levels) crops = crops || level.isCropped();
-    if (crops) {
-      vkg::computeToTransferBarrier(cmd);
-      for (const Slot* s : pending) recordCrops(cmd, *s);
-      vkg::transferToComputeBarrier(cmd);
-      mark(cmd, Category::Transfer);
-    }
   }
 
   // Each request's flow, then its readback (the layout above). The next request
@@ -361,8 +335,8 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
     if (r.keep) copy(cmd, flow, 0, nextKept_, 0, 2 * plane);
     if (r.covariance) copy(cmd, covariance_, 0, readback_, offset + covarianceAt * plane, kC * plane);
     if (r.trace) {
-      copy(cmd, from.levels[0].input(), 0, readback_, offset + bandpass1At * plane, plane);
-      copy(cmd, to.levels[0].input(), 0, readback_, offset + bandpass2At * plane, plane);
+      copy(cmd, from.levels[0].bandpass, 0, readback_, offset + bandpass1At * plane, plane);
+      copy(cmd, to.levels[0].bandpass, 0, readback_, offset + bandpass2At * plane, plane);
       copy(cmd, ucc_, 0, readback_, offset + uccAt * plane, 2 * plane);
       copy(cmd, scc_, 0, readback_, offset + sccAt * plane, kC * plane);
     }
@@ -475,14 +449,22 @@ ImageF StageRunner::download(const Buffer& buffer, int width, int height, int ch
 }
 
 ImageF StageRunner::bandpass(const ImageF& gray, const FlowParams& params) {
+  return bandpass(gray, wholeFrame(gray.width, gray.height), params);
+}
+
+ImageF StageRunner::bandpass(const ImageF& gray, const Roi& region, const FlowParams& params) {
+  if (region.x < 0 || region.y < 0 || region.width < 1 || region.height < 1 || region.x + region.width > gray.width ||
+      region.y + region.height > gray.height)
+    throw Error("StageRunner::bandpass: a region outside the " + std::to_string(gray.width) + "x" +
+                std::to_string(gray.height) + " image");
   const Buffer in = upload(gray, "gray");
   const Buffer lowpass = storage(gray.pixels(), "lowpass");
-  const Buffer out = storage(gray.pixels(), "bandpass");
+  const Buffer out = storage(static_cast<size_t>(region.width) * region.height, "bandpass");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
-  stages_.bandpass(cmd, in, lowpass, out, {gray.width, gray.height}, params);
+  stages_.bandpass(cmd, in, lowpass, out, {gray.width, gray.height}, region, params);
   submission_.submitAndWait();
-  return download(out, gray.width, gray.height, 1);
+  return download(out, region.width, region.height, 1);
 }
 
 ImageF StageRunner::downsample(const ImageF& image) {

@@ -74,15 +74,13 @@ class GpuFlow {
   [[nodiscard]] const FlowParams& params() const { return params_; }
 
  private:
-  // One pyramid level of a loaded frame: the whole level's grey and band-pass, and
-  // the band-pass's crop to the level's region (levelRoi) where that is not all of it.
+  // One pyramid level of a loaded frame: the whole level's grey, and the band-pass
+  // of its region (levelRoi: a crop, or all of it), the rows of the region only.
   struct Level {
     LevelSize whole{0, 0};
     Roi crop;
-    Buffer gray, bandpass, cropped;
-    size_t capacity = 0, croppedCapacity = 0;  // floats the buffers hold
-    [[nodiscard]] bool isCropped() const { return crop.width != whole.width || crop.height != whole.height; }
-    [[nodiscard]] const Buffer& input() const { return isCropped() ? cropped : bandpass; }
+    Buffer gray, bandpass;
+    size_t grayCapacity = 0, bandpassCapacity = 0;  // floats the buffers hold
     [[nodiscard]] LevelSize size() const { return {crop.width, crop.height}; }
   };
   // One loaded frame: its band-passed pyramid, every level.
@@ -100,14 +98,13 @@ class GpuFlow {
   void loadInto(Slot& slot, const ImageF& gray, const Roi& roi);
   // submit() on any slots, the pair's own two included.
   void record(std::span<const FlowRequest> requests);
-  // A level's buffers for `pixels` (and a crop of `croppedPixels`, 0: none), and a
-  // slot's upload buffer for `bytes` (true when it was made): grown, never shrunk.
-  void growLevel(Level& level, size_t pixels, size_t croppedPixels);
+  // A level's buffers for `pixels` (its band-pass for a region of `regionPixels`),
+  // and a slot's upload buffer for `bytes` (true when it was made): grown, never shrunk.
+  void growLevel(Level& level, size_t pixels, size_t regionPixels);
   bool growUpload(Slot& slot, VkDeviceSize bytes);
   void ensureScratch(size_t pixels);
   void ensureReadback(size_t floats);
   void recordPyramid(VkCommandBuffer cmd, Slot& slot);
-  void recordCrops(VkCommandBuffer cmd, const Slot& slot);
   // Records one request's coarse-to-fine flow, or with `refine` its full-resolution
   // level only, from that flow (FlowRequest::via); returns the buffer holding the flow.
   const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine);
@@ -138,7 +135,6 @@ class GpuFlow {
   std::vector<FlowRequest> submitted_;  // until finish()
   std::vector<VkDeviceSize> offsets_;   // of each submitted request's readback
   FlowField cropped_;  // a region's flow before it is placed into the full frame
-  std::vector<VkBufferCopy> rowRegions_;  // one per row of a level's crop
 };
 
 // Each stage alone: upload the inputs, run one kernel, read back — for parity tests
@@ -147,6 +143,8 @@ class StageRunner {
  public:
   explicit StageRunner(const ::facsimile::gpu::Context& context);
   ImageF bandpass(const ImageF& gray, const FlowParams& params);
+  // The band-pass of `region` alone, as the flow builds a cropped level's.
+  ImageF bandpass(const ImageF& gray, const Roi& region, const FlowParams& params);
   ImageF downsample(const ImageF& image);
   ImageF warp(const ImageF& src, const ImageF& flow);
   Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior, const FlowParams& params);

@@ -82,7 +82,7 @@ void GpuStages::warmUp(const FlowParams& params) const {
   vkg::transferToComputeBarrier(cmd);
   // What a flow records: the pyramid, both stages at a coarse and a fine level, and
   // the chained start.
-  bandpass(cmd, gray, lowpass, bandpassed, fine, params);
+  bandpass(cmd, gray, lowpass, bandpassed, fine, Roi{0, 0, fine.width, fine.height}, params);
   downsample(cmd, gray, small, fine, coarse);
   correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
   propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, coarseIterations);
@@ -143,21 +143,32 @@ StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, i
 }
 
 void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out,
-                         LevelSize size, const FlowParams& params) const {
+                         LevelSize size, const Roi& region, const FlowParams& params) const {
   shader::BandpassPush push{};
   push.width = size.width;
   push.height = size.height;
   const auto weights = gaussianWeights(params);
   std::copy(weights.begin(), weights.end(), push.weights);
-  const StripDispatch d = strips(size.width, size.height, shader::kBandBlock, shader::kBandRows, kBandMinRows);
-  push.strips = d.layout;
   const auto& kernel = bandpassKernel(params.radius);
-  push.subtract = 0;
-  kernel.dispatch(cmd, {&gray, &lowpass, &gray}, push, d.threadsX, d.threadsY);  // L1 = G*I
-  vkg::computeBarrier(cmd);
-  push.subtract = 1;
-  kernel.dispatch(cmd, {&lowpass, &out, &lowpass}, push, d.threadsX, d.threadsY);  // BP = L1 - G*L1
-  vkg::computeBarrier(cmd);
+  auto pass = [&](const Roi& pixels, const Buffer& src, const Buffer& dst, bool subtract) {
+    const StripDispatch d = strips(pixels.width, pixels.height, shader::kBandBlock, shader::kBandRows, kBandMinRows);
+    push.strips = d.layout;
+    push.regionX = pixels.x;
+    push.regionY = pixels.y;
+    push.regionWidth = pixels.width;
+    push.regionHeight = pixels.height;
+    push.dstIsRegion = subtract ? 1 : 0;
+    push.subtract = subtract ? 1 : 0;
+    kernel.dispatch(cmd, {&src, &dst, &src}, push, d.threadsX, d.threadsY);  // the first pass reads no minuend
+    vkg::computeBarrier(cmd);
+  };
+  // L1 = G*I wherever BP = L1 - G*L1 reads it: the region grown by the radius.
+  const int r = params.radius;
+  const int x0 = std::max(region.x - r, 0), y0 = std::max(region.y - r, 0);
+  const int x1 = std::min(region.x + region.width + r, size.width);
+  const int y1 = std::min(region.y + region.height + r, size.height);
+  pass({x0, y0, x1 - x0, y1 - y0}, gray, lowpass, false);
+  pass(region, lowpass, out, true);  // L1 is also the minuend
 }
 
 void GpuStages::downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,

@@ -13,6 +13,7 @@
 
 #include "flow/params.h"
 #include "flow/pyramid.h"
+#include "flow/roi.h"
 #include "flow/strip_layout.h"
 #include "gpu/kernel.h"
 
@@ -41,9 +42,13 @@ class GpuStages {
   // frames. Once per set of kernels; waits for the device.
   void prepare(const FlowParams& params) const;
 
-  // BP = G*I - G*(G*I) in two dispatches, G*I kept in `lowpass` (L1).
-  void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass,
-                const Buffer& out, LevelSize size, const FlowParams& params) const;
+  // BP = G*I - G*(G*I) in two dispatches, G*I kept in `lowpass` (L1), on the pixels
+  // of `region` of a `size` level: `gray` and `lowpass` hold the whole level, `out`
+  // the region alone (its rows one after the other). Each value is the whole level's
+  // band-pass there: L1 is computed within the radius around the region, and the
+  // taps clamp at the level's edges only.
+  void bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out, LevelSize size,
+                const Roi& region, const FlowParams& params) const;
   void downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                   LevelSize dstSize) const;
   void warp(VkCommandBuffer cmd, const Buffer& src, const Buffer& flow, const Buffer& dst, LevelSize size) const;

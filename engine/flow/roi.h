@@ -8,9 +8,10 @@
 // there cut what matters most: at 1/8 scale the band-pass reaches 80 px and 18
 // propagation steps 144 px, so with every level cropped a 40-px margin let a 5-px
 // brow raise read as 11 px at the forehead (1.8% of the face's pixels off by more
-// than 0.5 px on the synthetic surprise). On the cropped levels the band-pass,
-// the correlation window and search and stage 2 still see a replicated crop edge
-// instead of the image beyond it; kRoiMargin keeps that small inside the box
+// than 0.5 px on the synthetic surprise). On the cropped levels the correlation
+// window and search and stage 2 see a replicated crop edge instead of the image
+// beyond it (the band-pass does not: it is the whole level's there, computed on the
+// region alone); kRoiMargin keeps that small inside the box
 // (tests/gpu/flow_slots_test.cpp pins the numbers). The crop's origin is even at
 // every cropped level, so each samples the same pixels as the whole frame's.
 #pragma once

@@ -5,6 +5,11 @@
 // result, each summed over the taps -r..r in order, exactly as flow::cpu::bandpassPass
 // does it twice (`precise` keeps the CPU's rounding order).
 //
+// A region of the level: a flow on a region of interest (flow/roi.h) needs the
+// band-pass there only, and the low-pass L1 only within the radius around it. The
+// taps clamp at the level's edges, never the region's, so every value computed is
+// the whole level's, bit for bit.
+//
 // Speed: on lavapipe every read is a gather and every write a loop over the SIMD
 // lanes (gpu/kernel.h's Binding), far dearer than arithmetic, so both
 // passes run in one dispatch and the row pass's results never leave registers. An
@@ -43,9 +48,13 @@ void blurRow(int x0, int y) {
 }
 
 void main() {
-  const int w = p.width, h = p.height;
+  const int w = p.width;
   int x0, y0, yEnd;
-  if (!stripBlock(p.strips, kBlock, h, x0, y0, yEnd)) return;
+  if (!stripBlock(p.strips, kBlock, p.regionHeight, x0, y0, yEnd)) return;
+  x0 += p.regionX;
+  y0 += p.regionY;
+  yEnd += p.regionY;
+  const int xEnd = p.regionX + p.regionWidth;
 
   // Rows y0-r .. y0+r-1 into slots 0..kTaps-2; each step adds row y+r as the newest.
   [[unroll]] for (int t = 1; t < kTaps; ++t) {
@@ -57,10 +66,10 @@ void main() {
     [[unroll]] for (int b = 0; b < kBlock; ++b) {
       precise float sum = 0.0;
       [[unroll]] for (int t = 0; t < kTaps; ++t) sum += p.weights[abs(t - kRadius)] * blurred[t * kBlock + b];
-      if (x0 + b < w) {
+      if (x0 + b < xEnd) {
         const int index = y * w + x0 + b;
         precise float result = p.subtract != 0 ? texelFetch(minuend, index).x - sum : sum;
-        dst[index] = result;
+        dst[p.dstIsRegion != 0 ? (y - p.regionY) * p.regionWidth + x0 + b - p.regionX : index] = result;
       }
     }
     [[unroll]] for (int i = 0; i < (kTaps - 1) * kBlock; ++i) blurred[i] = blurred[i + kBlock];

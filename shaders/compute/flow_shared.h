@@ -76,11 +76,18 @@ FS_CONST int kResponseSingh = 1;
 FS_CONST int kResponseRelative = 2;
 
 // One Gaussian low-pass, along rows then columns: out = G*src, or, with
-// `subtract`, out = minuend - G*src (the band-pass difference of §4.2.1).
+// `subtract`, out = minuend - G*src (the band-pass difference of §4.2.1), at the
+// pixels of a region of a level; src and minuend hold the whole level, whose edges
+// the taps clamp to, and dst the whole level or, with `dstIsRegion`, the region alone.
 struct BandpassPush {
-  StripLayout strips;
-  int width;
+  StripLayout strips;  // over the region
+  int width;  // the whole level
   int height;
+  int regionX;
+  int regionY;
+  int regionWidth;
+  int regionHeight;
+  int dstIsRegion;
   int subtract;
   float weights[8];  // weights[|i|], i = -radius..radius
 };

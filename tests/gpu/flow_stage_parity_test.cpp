@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "flow/cpu.h"
 #include "flow/gpu.h"
 #include "flow/metrics.h"
 #include "flow/params.h"
+#include "flow/roi.h"
 #include "support/gpu_test.h"
 #include "support/test_images.h"
 
@@ -123,6 +125,32 @@ TEST_F(FlowStageParityTest, BandpassIsBitExact) {
       EXPECT_EQ(measure(std::string("bandpass ") + presetName + " " + input.name, gpu, cpu).maxAbs, 0.0);
     }
   }
+}
+
+// A cropped pyramid level's band-pass is computed on its region alone (and L1 within
+// the radius around it): it must be the whole image's band-pass there, bit for bit,
+// wherever the region lies — inside, on each edge and corner, narrower than the kernel,
+// and all of the image.
+TEST_F(FlowStageParityTest, RegionBandpassIsTheWholeImagesThere) {
+  const ImageF& image = images().mega30;  // 720×528
+  const Roi regions[] = {{200, 120, 290, 294}, {0, 0, 160, 100},   {600, 400, 120, 128}, {0, 300, 33, 228},
+                         {715, 10, 5, 200},    {3, 523, 400, 5},   {0, 0, 720, 528},     {357, 261, 1, 1}};
+  for (const char* presetName : {"paper", "facsimile"}) {
+    const FlowParams params = preset(presetName);
+    const ImageF whole = cpu::bandpass(image, params);
+    for (const Roi& region : regions) {
+      const std::string what = std::string("bandpass ") + presetName + " region " + std::to_string(region.width) +
+                               "x" + std::to_string(region.height) + "+" + std::to_string(region.x) + "+" +
+                               std::to_string(region.y);
+      SCOPED_TRACE(what);
+      ImageF expected;
+      cropImage(whole, region, expected);
+      const ImageF gpu = runner().bandpass(image, region, params);
+      ASSERT_TRUE(gpu.sameShape(expected));
+      EXPECT_EQ(measure(what, gpu, expected).maxAbs, 0.0);
+    }
+  }
+  EXPECT_THROW(runner().bandpass(image, Roi{700, 0, 30, 10}, preset("paper")), Error);
 }
 
 // --- Downsample, warp, upsample --------------------------------------------------------
