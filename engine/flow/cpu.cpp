@@ -141,10 +141,11 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
       std::fill(byColumn.begin(), byColumn.end(), 0.0f);
       std::fill(byRow.begin(), byRow.end(), 0.0f);
       float suv = 0.0f;
+      const float k2 = k * shader::kLog2E;  // exp(-k·ΔE) = 2^(-k·log2(e)·ΔE) (flowExp2)
       for (int v = -N; v <= N; ++v) {
         for (int u = -N; u <= N; ++u) {
-          const float exponent = k * (energy[(v + N) * side + u + N] - eMin);
-          const float r = shader::flowExp(-exponent);
+          const float exponent = k2 * (energy[(v + N) * side + u + N] - eMin);
+          const float r = shader::flowExp2(-exponent);
           byColumn[u + N] += r;
           byRow[v + N] += r;
           if (u != 0 && v != 0) suv += r * static_cast<float>(u * v);

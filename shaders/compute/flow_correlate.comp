@@ -112,13 +112,18 @@ void respond(int row, int y, int x0) {
     byRow[t] = 0.0;
   }
   [[unroll]] for (int b = 0; b < kBlock; ++b) suv[b] = 0.0;
+  // exp(-k·ΔE) = 2^(-k·log2(e)·ΔE): log2(e) folded into k once (flowExp2).
+  float k2[kBlock];
+  [[unroll]] for (int b = 0; b < kBlock; ++b) {
+    precise float scaled = k[row * kBlock + b] * kLog2E;
+    k2[b] = scaled;
+  }
   [[unroll]] for (int v = 0; v < kSearchSide; ++v) {
     [[unroll]] for (int u = 0; u < kSearchSide; ++u) {
       const float uv = float((u - N) * (v - N));
       [[unroll]] for (int b = 0; b < kBlock; ++b) {
-        precise float exponent =
-            k[row * kBlock + b] * (energy[energyAt(row, v * kSearchSide + u, b)] - eMin[row * kBlock + b]);
-        precise float r = flowExp(-exponent);
+        precise float exponent = k2[b] * (energy[energyAt(row, v * kSearchSide + u, b)] - eMin[row * kBlock + b]);
+        precise float r = flowExp2(-exponent);
         byColumn[u * kBlock + b] += r;
         byRow[v * kBlock + b] += r;
         if (u != N && v != N) suv[b] += r * uv;

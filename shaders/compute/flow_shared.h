@@ -148,20 +148,28 @@ struct UpsamplePush {
 // measured 10-15% faster than 8 on lavapipe, 4 twice as slow.
 FS_INLINE int correlateBlock(int search) { return (2 * search + 1) * (2 * search + 1) <= 25 ? 16 : 4; }
 
-// exp(x) for the responses of eq. 13, written once for both backends out of
+// log2(e): stage 1 takes its responses exp(-k·ΔE) as 2^(-k·log2(e)·ΔE) (flowExp2).
+FS_CONST float kLog2E = 1.44269504f;
+
+// 2^x for x ≤ 0, the responses of eq. 13, written once for both backends out of
 // operations IEEE rounds exactly (add, multiply, floor; the C++ build and `precise`
 // forbid contraction), so the CPU and the GPU get the same bits. A libm or GLSL exp
 // may differ by an ulp, and at ill-conditioned pixels stage 2 and the pyramid
-// amplify that past 1e-3 px. Cody–Waite reduction x = m·ln2 + r with a split ln2,
-// then a degree-6 Taylor polynomial on |r| ≤ ln2/2 (error ≈ 1e-7, an ulp), then
-// p·2^m with 2^m built from its exponent bits (exact: |x| ≤ 80 keeps m within the
-// normal range, and ldexp costs lavapipe a dozen instructions more).
-FS_INLINE float flowExp(float x) {
-  FS_PRECISE float a = min(max(x, -80.0f), 80.0f);
-  FS_PRECISE float m = floor(a * 1.44269504f + 0.5f);
-  FS_PRECISE float r = (a - m * 0.693145751953125f) - m * 1.428606765330187e-6f;
+// amplify that past 1e-3 px. x = m + f with m the nearest integer (f = x - m is
+// exact), a degree-5 Taylor polynomial of 2^f = e^(f ln2) on |f| ≤ 1/2 (relative
+// error below 3.3e-6: the responses only weight the search's displacements in
+// eq. 14-15), then p·2^m with 2^m built from its exponent bits: x ≥ -100 keeps m,
+// and p·2^m, within the normal range, where ldexp would cost lavapipe a dozen
+// instructions more. Stage 1 spends most of its arithmetic here, 25 responses a
+// pixel: against e^x by a Cody–Waite split of ln2 and a degree-6 polynomial this
+// saves the reduction's two products, two terms and the scaling by log2(e), which
+// the caller folds into its k once per pixel.
+FS_INLINE float flowExp2(float x) {
+  FS_PRECISE float a = max(x, -100.0f);
+  FS_PRECISE float m = floor(a + 0.5f);
+  FS_PRECISE float f = a - m;
   FS_PRECISE float p =
-      1.0f + r * (1.0f + r * (0.5f + r * (0.16666667f + r * (0.041666668f + r * (0.008333334f + r * 0.0013888889f)))));
+      1.0f + f * (0.69314718f + f * (0.24022651f + f * (0.055504109f + f * (0.0096181291f + f * 0.0013333558f))));
   return p * FS_BITS_TO_FLOAT((int(m) + 127) << 23);
 }
 

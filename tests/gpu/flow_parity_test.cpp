@@ -8,7 +8,7 @@
 // On another driver division may round differently by an ulp, and stage 2's 2×2
 // inverse at edge pixels (aperture problem: Scc and Sn both nearly rank one) is
 // ill-conditioned — up to |S| / 2ε ≈ 8e3 — while the pyramid feeds each level's flow to
-// the next level's warp. Before stage 1's exp was shared by both backends (flowExp), a
+// the next level's warp. Before stage 1's exp was shared by both backends (flowExp2), a
 // few ulps there grew to 1.86e-3 px on basketball with the facsimile preset and to
 // 9.9e-3 px with warps=2, at single pixels (mean 5e-6 px). So elsewhere the tolerances
 // below are the requirement, 1e-3 px, with the covariance and trace bounds they imply.
