@@ -34,6 +34,8 @@ facsimile_embed_shaders(facsimile_shaders
   shaders/compute/flow_propagate.comp
   shaders/compute/flow_upsample.comp
   shaders/compute/flow_between.comp
+  shaders/compute/flow_upsample_warp.comp
+  shaders/compute/flow_between_warp.comp
   shaders/graphics/face_flat.vert
   shaders/graphics/face_textured.vert
   shaders/graphics/face_solid.vert

@@ -226,26 +226,31 @@ void GpuFlow::recordPyramid(VkCommandBuffer cmd, Slot& s) {
   s.pending = false;
 }
 
-const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine) {
+const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, bool chained) {
   // Coarse to fine, as flow::cpu::flowFromPyramids.
-  const Buffer* flow = refine;
-  for (int l = refine ? 0 : params_.levels - 1; l >= 0; --l) {
+  const Buffer* flow = nullptr;
+  for (int l = chained ? 0 : params_.levels - 1; l >= 0; --l) {
     const Level &a = from.levels[l], &b = to.levels[l];
     const LevelSize size = a.size();
-    if (flow && !refine) {
-      const Level& coarse = from.levels[l + 1];
-      stages_.upsample(cmd, *flow, flowC_, coarse.size(), size, 0.5f * static_cast<float>(a.crop.x) - coarse.crop.x,
-                       0.5f * static_cast<float>(a.crop.y) - coarse.crop.y);
-      flow = &flowC_;
-      mark(cmd, Category::Propagation);
-    }
     for (int pass = 0; pass < params_.warps; ++pass) {
-      if (!flow) {
-        stages_.correlate(cmd, a.bandpass, b.bandpass, nullptr, ucc_, scc_, size, params_);
-      } else {
+      // Each pass warps frame t+1 by the flow so far, the level's first by the one it
+      // starts from, made in the same dispatch: the chain's start, the coarser
+      // level's flow upsampled, or none at the coarsest.
+      if (pass == 0 && chained) {
+        // From the kept flow via → from and this call's via → to (copied there when
+        // that request was recorded).
+        stages_.betweenWarp(cmd, keptFlow_, chainStep_, chainStart_, b.bandpass, warped_, size);
+        flow = &chainStart_;
+      } else if (pass == 0 && l < params_.levels - 1) {
+        const Level& coarse = from.levels[l + 1];
+        stages_.upsampleWarp(cmd, *flow, flowC_, coarse.size(), size,
+                             0.5f * static_cast<float>(a.crop.x) - coarse.crop.x,
+                             0.5f * static_cast<float>(a.crop.y) - coarse.crop.y, b.bandpass, warped_);
+        flow = &flowC_;
+      } else if (flow) {
         stages_.warp(cmd, b.bandpass, *flow, warped_, size);
-        stages_.correlate(cmd, a.bandpass, warped_, flow, ucc_, scc_, size, params_);
       }
+      stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, params_);
       mark(cmd, Category::Correlation);
       flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_, iterationsAt(params_, l));
       mark(cmd, Category::Propagation);
@@ -320,13 +325,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
   for (size_t i = 0; i < requests.size(); ++i) {
     const FlowRequest& r = requests[i];
     const Slot &from = slots_[r.from], &to = slots_[r.to];
-    if (chainedOn[i] >= 0) {
-      // From the kept flow via → from and this call's via → to (copied below when
-      // that request was recorded): where this flow starts.
-      stages_.between(cmd, keptFlow_, chainStep_, chainStart_, from.levels[0].size());
-      mark(cmd, Category::Correlation);
-    }
-    const Buffer& flow = recordFlow(cmd, from, to, chainedOn[i] >= 0 ? &chainStart_ : nullptr);
+    const Buffer& flow = recordFlow(cmd, from, to, chainedOn[i] >= 0);
     const VkDeviceSize plane = static_cast<VkDeviceSize>(from.roi.width) * from.roi.height * sizeof(float);
     vkg::computeToTransferBarrier(cmd);
     offsets.push_back(offset);
@@ -530,6 +529,30 @@ ImageF StageRunner::between(const ImageF& toFrom, const ImageF& toTo) {
   stages_.between(cmd, a, b, out, {toFrom.width, toFrom.height});
   submission_.submitAndWait();
   return download(out, toFrom.width, toFrom.height, 2);
+}
+
+std::pair<ImageF, ImageF> StageRunner::upsampleWarp(const ImageF& coarseFlow, const ImageF& src, float offsetX,
+                                                    float offsetY) {
+  const int w = src.width, h = src.height;
+  const Buffer coarse = upload(coarseFlow, "coarse flow"), image = upload(src, "src");
+  const Buffer fine = storage(2 * src.pixels(), "fine flow"), warped = storage(src.pixels(), "warped");
+  VkCommandBuffer cmd = submission_.begin();
+  vkg::transferToComputeBarrier(cmd);
+  stages_.upsampleWarp(cmd, coarse, fine, {coarseFlow.width, coarseFlow.height}, {w, h}, offsetX, offsetY, image,
+                       warped);
+  submission_.submitAndWait();
+  return {download(fine, w, h, 2), download(warped, w, h, 1)};
+}
+
+std::pair<ImageF, ImageF> StageRunner::betweenWarp(const ImageF& toFrom, const ImageF& toTo, const ImageF& src) {
+  const int w = src.width, h = src.height;
+  const Buffer a = upload(toFrom, "flow A to F"), b = upload(toTo, "flow A to T"), image = upload(src, "src");
+  const Buffer start = storage(2 * src.pixels(), "flow F to T"), warped = storage(src.pixels(), "warped");
+  VkCommandBuffer cmd = submission_.begin();
+  vkg::transferToComputeBarrier(cmd);
+  stages_.betweenWarp(cmd, a, b, start, image, warped, {w, h});
+  submission_.submitAndWait();
+  return {download(start, w, h, 2), download(warped, w, h, 1)};
 }
 
 }  // namespace facsimile::flow::gpu

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/image.h"
@@ -105,9 +106,10 @@ class GpuFlow {
   void ensureScratch(size_t pixels);
   void ensureReadback(size_t floats);
   void recordPyramid(VkCommandBuffer cmd, Slot& slot);
-  // Records one request's coarse-to-fine flow, or with `refine` its full-resolution
-  // level only, from that flow (FlowRequest::via); returns the buffer holding the flow.
-  const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, const Buffer* refine);
+  // Records one request's coarse-to-fine flow, or, `chained`, its full-resolution
+  // level only, from the flow between the kept one and this call's via → to
+  // (FlowRequest::via); returns the buffer holding the flow.
+  const Buffer& recordFlow(VkCommandBuffer cmd, const Slot& from, const Slot& to, bool chained);
   // The chains' buffers for flows of `pixels` pixels (the kept one never moves).
   void ensureChain(size_t pixels);
   void mark(VkCommandBuffer cmd, Category category);
@@ -151,6 +153,11 @@ class StageRunner {
   FlowField propagate(const Correlation& correlation, const FlowParams& params);
   ImageF upsample(const ImageF& coarseFlow, int width, int height);
   ImageF between(const ImageF& toFrom, const ImageF& toTo);
+  // The fused kernels a flow starts its levels with: the flow (upsampled from
+  // `coarseFlow` to src's size, or between two flows of src's size) and src warped by it.
+  std::pair<ImageF, ImageF> upsampleWarp(const ImageF& coarseFlow, const ImageF& src, float offsetX = 0.0f,
+                                         float offsetY = 0.0f);
+  std::pair<ImageF, ImageF> betweenWarp(const ImageF& toFrom, const ImageF& toTo, const ImageF& src);
 
  private:
   Buffer upload(const ImageF& image, const char* name);

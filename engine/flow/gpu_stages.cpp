@@ -59,8 +59,8 @@ void GpuStages::warmUp(const FlowParams& params) const {
   // A one-level flow has no coarse level: its kernels are the full resolution's.
   const int fineIterations = iterationsAt(params, 0);
   const int coarseIterations = params.levels > 1 ? iterationsAt(params, 1) : fineIterations;
-  const std::array<int, 6> key{params.n, params.N, params.radius, params.maskCentre ? 1 : 0, fineIterations,
-                               coarseIterations};
+  const std::array<int, 7> key{params.n,       params.N,         params.radius,         params.maskCentre ? 1 : 0,
+                               fineIterations, coarseIterations, params.warps > 1 ? 1 : 0};
   if (warmed_.count(key)) return;
   // Not a power of two: llvmpipe compiles separate code for texel buffers whose
   // size is one, which a frame's never are.
@@ -80,17 +80,18 @@ void GpuStages::warmUp(const FlowParams& params) const {
                           &covariance})
     vkCmdFillBuffer(cmd, b->handle(), 0, VK_WHOLE_SIZE, 0);
   vkg::transferToComputeBarrier(cmd);
-  // What a flow records: the pyramid, both stages at a coarse and a fine level, and
-  // the chained start.
+  // What a flow records (GpuFlow::recordFlow): the pyramid, both stages at a coarse
+  // and a fine level, the warps that start a level and a chain, and the warp of a
+  // level's later passes.
   bandpass(cmd, gray, lowpass, bandpassed, fine, Roi{0, 0, fine.width, fine.height}, params);
   downsample(cmd, gray, small, fine, coarse);
   correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
   propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, coarseIterations);
-  upsample(cmd, flowC, flowA, coarse, fine);
-  warp(cmd, bandpassed, flowA, warped, fine);
+  upsampleWarp(cmd, flowC, flowA, coarse, fine, 0.0f, 0.0f, bandpassed, warped);
   correlate(cmd, bandpassed, warped, &flowA, ucc, scc, fine, params);
   propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, fineIterations);
-  between(cmd, flowA, flowB, flowC, fine);
+  betweenWarp(cmd, flowA, flowB, flowC, bandpassed, warped, fine);
+  if (params.warps > 1) warp(cmd, bandpassed, flowA, warped, fine);
   submission.submitAndWait();
   warmed_.insert(key);
 }
@@ -103,7 +104,12 @@ GpuStages::GpuStages(const vkg::Context& context)
       between_(context, "flow_between.comp", Bindings{kFlowTexels, kFlowTexels, kWritten}, sizeof(shader::WarpPush),
                kGroup),
       upsample_(context, "flow_upsample.comp", Bindings{kFlowTexels, kWritten}, sizeof(shader::UpsamplePush),
-                kGroup) {}
+                kGroup),
+      upsampleWarp_(context, "flow_upsample_warp.comp", Bindings{kFlowTexels, kGreyTexels, kWritten, kWritten},
+                    sizeof(shader::UpsamplePush), kGroup),
+      betweenWarp_(context, "flow_between_warp.comp",
+                   Bindings{kFlowTexels, kFlowTexels, kGreyTexels, kWritten, kWritten}, sizeof(shader::WarpPush),
+                   kGroup) {}
 
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
   auto& kernel = bandpass_[radius];
@@ -249,6 +255,22 @@ void GpuStages::upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer
   const shader::UpsamplePush push{coarseSize.width, coarseSize.height, fineSize.width, fineSize.height, offsetX,
                                   offsetY};
   upsample_.dispatch(cmd, {&coarse, &fine}, push, u(fineSize.width), u(fineSize.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::upsampleWarp(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
+                             LevelSize fineSize, float offsetX, float offsetY, const Buffer& src,
+                             const Buffer& warped) const {
+  const shader::UpsamplePush push{coarseSize.width, coarseSize.height, fineSize.width, fineSize.height, offsetX,
+                                  offsetY};
+  upsampleWarp_.dispatch(cmd, {&coarse, &src, &fine, &warped}, push, u(fineSize.width), u(fineSize.height));
+  vkg::computeBarrier(cmd);
+}
+
+void GpuStages::betweenWarp(VkCommandBuffer cmd, const Buffer& toFrom, const Buffer& toTo, const Buffer& start,
+                            const Buffer& src, const Buffer& warped, LevelSize size) const {
+  const shader::WarpPush push{size.width, size.height};
+  betweenWarp_.dispatch(cmd, {&toFrom, &toTo, &src, &start, &warped}, push, u(size.width), u(size.height));
   vkg::computeBarrier(cmd);
 }
 

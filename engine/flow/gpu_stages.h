@@ -68,6 +68,14 @@ class GpuStages {
   // in coarse pixels, less x/2 (flow/roi.h's level regions; 0 for whole levels).
   void upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
                 LevelSize fineSize, float offsetX = 0.0f, float offsetY = 0.0f) const;
+  // upsample() into `fine`, then warp() of `src` by it into `warped`, in one dispatch
+  // (a level's first warp); the same values as the two.
+  void upsampleWarp(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
+                    LevelSize fineSize, float offsetX, float offsetY, const Buffer& src, const Buffer& warped) const;
+  // between() into `start`, then warp() of `src` by it into `warped`, in one
+  // dispatch (a chained flow's first warp); the same values as the two.
+  void betweenWarp(VkCommandBuffer cmd, const Buffer& toFrom, const Buffer& toTo, const Buffer& start,
+                   const Buffer& src, const Buffer& warped, LevelSize size) const;
 
  private:
   // Stage 1 specialised on (n, N) so that its loops unroll; built on first use.
@@ -88,12 +96,14 @@ class GpuStages {
   ::facsimile::gpu::Kernel warp_;
   ::facsimile::gpu::Kernel between_;
   ::facsimile::gpu::Kernel upsample_;
+  ::facsimile::gpu::Kernel upsampleWarp_;
+  ::facsimile::gpu::Kernel betweenWarp_;
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
   mutable std::map<std::pair<int, bool>, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
-  // The parameters (n, N, radius, centre, iterations at the two kinds of level) whose
-  // kernels have run once.
-  mutable std::set<std::array<int, 6>> warmed_;
+  // The parameters (n, N, radius, centre, iterations at the two kinds of level,
+  // whether a level warps more than once) whose kernels have run once.
+  mutable std::set<std::array<int, 7>> warmed_;
 };
 
 }  // namespace facsimile::flow::gpu

@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "flow_shared.h"
 #include "flow_sample.glsl"
+#include "flow_warp.glsl"
 
 layout(local_size_x = kGroupX, local_size_y = kGroupY) in;
 layout(binding = 0) uniform samplerBuffer src;   // R32
@@ -15,8 +16,5 @@ void main() {
   const ivec2 xy = ivec2(gl_GlobalInvocationID.xy);
   if (xy.x >= p.width || xy.y >= p.height) return;
   const int index = xy.y * p.width + xy.x;
-  const vec2 u = texelFetch(flow, index).xy;
-  precise float sx = float(xy.x) + u.x;
-  precise float sy = float(xy.y) + u.y;
-  dst[index] = bilinear(src, p.width, p.height, sx, sy).x;
+  dst[index] = warpedAt(src, p.width, p.height, xy, texelFetch(flow, index).xy);
 }

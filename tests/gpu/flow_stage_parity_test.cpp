@@ -3,7 +3,7 @@
 //
 // The shaders mirror the CPU reference operation by operation, with `precise` on the
 // arithmetic and -ffp-contract=off on the C++ side; stage 1's exp is one function of
-// exactly rounded operations shared by both (flowExp in flow_shared.h). So on
+// exactly rounded operations shared by both (flowExp2 in flow_shared.h). So on
 // lavapipe, where division is correctly rounded too, every stage is bit-exact and is
 // held to 0. Each tolerance below also says what another driver may differ by.
 #include <algorithm>
@@ -260,9 +260,39 @@ TEST_F(FlowStageParityTest, FlowBetweenMatches) {
   }
 }
 
+// The kernels that start a level's warp: each output as upsample (or the flow
+// between) and then warp give it, on a real image with samples past every border.
+TEST_F(FlowStageParityTest, FusedWarpsMatchTheirTwoStages) {
+  const ImageF src = cpu::bandpass(crop(images().mega30, 280, 120, 147, 95), preset("facsimile"));
+  const int w = src.width, h = src.height;
+  {
+    const ImageF coarse = smoothFlow(80, 52, 2.3f, 1.7f);  // a cropped level inside a whole coarser one
+    const float offsetX = 3.0f, offsetY = 1.5f;
+    const ImageF flow = cpu::upsample(coarse, w, h, offsetX, offsetY);
+    const ImageF warped = cpu::warp(src, flow);
+    const auto [gpuFlow, gpuWarped] = runner().upsampleWarp(coarse, src, offsetX, offsetY);
+    ASSERT_TRUE(gpuFlow.sameShape(flow));
+    ASSERT_TRUE(gpuWarped.sameShape(warped));
+    ASSERT_GT(compareImages(warped, src).meanAbs, 0.1) << "the warp should move the image";
+    EXPECT_LE(measure("upsample + warp: flow", gpuFlow, flow).maxAbs, resampleTolerance());
+    EXPECT_LE(measure("upsample + warp: warped", gpuWarped, warped).maxAbs, resampleTolerance());
+  }
+  {
+    const ImageF toFrom = smoothFlow(w, h, 4.5f, 6.0f), toTo = smoothFlow(w, h, 2.0f, -3.0f);
+    const ImageF start = cpu::flowBetween(toFrom, toTo);
+    const ImageF warped = cpu::warp(src, start);
+    const auto [gpuStart, gpuWarped] = runner().betweenWarp(toFrom, toTo, src);
+    ASSERT_TRUE(gpuStart.sameShape(start));
+    ASSERT_TRUE(gpuWarped.sameShape(warped));
+    ASSERT_GT(compareImages(warped, src).meanAbs, 0.1) << "the warp should move the image";
+    EXPECT_LE(measure("between + warp: flow", gpuStart, start).maxAbs, resampleTolerance());
+    EXPECT_LE(measure("between + warp: warped", gpuWarped, warped).maxAbs, resampleTolerance());
+  }
+}
+
 // --- Stage 1, correlation (eq. 12-15) ------------------------------------------------
 // The energies Ec are sums of products in the CPU's order and the responses go through
-// the shared flowExp: bit-exact on lavapipe (0). Before flowExp, GLSL's exp differed
+// the shared flowExp2: bit-exact on lavapipe (0). Before it, GLSL's exp differed
 // from libm's by ulps (measured Ucc 4.6e-6 px, Scc 1.7e-5 px² at N = 6). Elsewhere a
 // driver's division may round differently, so there the tolerance is 1e-4 px and
 // 1e-4 px² at N = 4, scaled by N/4 and (N/4)² (Ucc lies in [-N, N], Scc in [0, N²]).
