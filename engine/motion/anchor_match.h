@@ -7,6 +7,7 @@
 // motion spreads over most of the skin, and the planar model cannot explain it).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "core/image.h"
@@ -19,5 +20,12 @@ namespace facsimile::motion {
 // frame left out. NaN when no pixel is usable.
 double anchorMismatch(const ImageF& anchor, const ImageF& current, const ImageF& fromAnchor,
                       const std::vector<Point>& polygon);
+
+// anchorMismatch in pieces, for a caller that spreads the pixels over threads (the
+// median does not depend on their order): the differences at `pixels` appended to
+// `out`, and their median, which reorders them (NaN when there are none).
+void appendAnchorDifferences(const ImageF& anchor, const ImageF& current, const ImageF& fromAnchor,
+                             std::span<const Pixel> pixels, std::vector<float>& out);
+double medianDifference(std::vector<float>& differences);
 
 }  // namespace facsimile::motion

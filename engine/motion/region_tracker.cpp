@@ -4,6 +4,7 @@
 #include <future>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/error.h"
@@ -103,18 +104,40 @@ void RegionTracker::anchoredStep(const ImageF& flow, const ImageF* covariance, c
   const RegionFits previous = accumulated_;
   RegionFits fromAnchor;
   double mismatch = std::numeric_limits<double>::quiet_NaN();
+  // The two fits side by side, each followed by half of the photometric check, which
+  // needs no fit: its median does not depend on which thread found which difference.
+  thread_local RegionPixels face;
+  thread_local std::vector<float> differences;  // this thread's half, then all
+  std::vector<float>* workerDifferences = nullptr;
+  if (anchorFrame) rasterize(anchor_[RegionId::Face], width_, height_, face);
+  const std::span<const Pixel> facePixels =
+      anchorFrame ? std::span<const Pixel>(face.pixels) : std::span<const Pixel>();
+  const size_t half = facePixels.size() / 2;
   std::future<void> anchorFit = worker_->run([&] {
     fromAnchor = fitHierarchy(fromFirst, fromFirstCovariance, anchor_, width_, height_, previous, options_);
-    if (anchorFrame) mismatch = motion::anchorMismatch(*anchorFrame, *current, fromFirst, anchor_[RegionId::Face]);
+    if (anchorFrame) {
+      thread_local std::vector<float> workerHalf;
+      workerHalf.clear();
+      appendAnchorDifferences(*anchorFrame, *current, fromFirst, facePixels.subspan(half), workerHalf);
+      workerDifferences = &workerHalf;
+    }
   });
   RegionFits velocities;
   try {
     velocities = fitHierarchy(flow, covariance, current_, width_, height_, velocities_, options_);
+    if (anchorFrame) {
+      differences.clear();
+      appendAnchorDifferences(*anchorFrame, *current, fromFirst, facePixels.first(half), differences);
+    }
   } catch (...) {
     anchorFit.wait();  // it reads this frame's flow and regions
     throw;
   }
   anchorFit.get();  // what it threw, if anything
+  if (anchorFrame) {
+    differences.insert(differences.end(), workerDifferences->begin(), workerDifferences->end());
+    mismatch = medianDifference(differences);
+  }
   velocities_ = std::move(velocities);
   accumulated_ = std::move(fromAnchor);
   mismatch_ = mismatch;
