@@ -66,7 +66,8 @@ ImageF warp(const ImageF& src, const ImageF& flow) {
   ImageF out(src.width, src.height);
   for (int y = 0; y < src.height; ++y)
     for (int x = 0; x < src.width; ++x)
-      out.at(x, y) = sampleBilinear(src, static_cast<float>(x) + flow.at(x, y, 0), static_cast<float>(y) + flow.at(x, y, 1), 0);
+      out.at(x, y) =
+          sampleBilinear(src, static_cast<float>(x) + flow.at(x, y, 0), static_cast<float>(y) + flow.at(x, y, 1));
   return out;
 }
 
@@ -265,7 +266,7 @@ ImageF upsample(const ImageF& coarse, int width, int height, float offsetX, floa
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 2; ++c)
         out.at(x, y, c) = 2.0f * sampleBilinear(coarse, 0.5f * static_cast<float>(x) + offsetX,
-                                          0.5f * static_cast<float>(y) + offsetY, c);
+                                                0.5f * static_cast<float>(y) + offsetY, c);
   return out;
 }
 

@@ -284,7 +284,8 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
     const size_t n = static_cast<size_t>(a.roi.width) * a.roi.height;
     // The scratch buffers hold the largest level a flow works on: a small region's
     // crop can be smaller than the whole coarse levels.
-    for (const Level& level : a.levels) pixels = std::max(pixels, static_cast<size_t>(level.crop.width) * level.crop.height);
+    for (const Level& level : a.levels)
+      pixels = std::max(pixels, static_cast<size_t>(level.crop.width) * level.crop.height);
     floats += readbackPlanes(r.trace != nullptr) * n;
     if (r.keep || r.via >= 0) chainPixels = std::max(chainPixels, n);
   }
