@@ -312,7 +312,7 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
       spent.correlation += since(t0);
       t0 = Clock::now();
       FlowParams levelParams = params;
-      levelParams.iterations = iterationsAt(params, l);
+      levelParams.iterations = iterationsAt(params, l, refine != nullptr);
       result = propagate(correlation, levelParams);
       spent.propagation += since(t0);
     }

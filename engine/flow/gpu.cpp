@@ -252,7 +252,8 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
       }
       stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, params_);
       mark(cmd, Category::Correlation);
-      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_, iterationsAt(params_, l));
+      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_,
+                                iterationsAt(params_, l, chained));
       mark(cmd, Category::Propagation);
     }
   }

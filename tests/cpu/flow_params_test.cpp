@@ -28,8 +28,9 @@ TEST(FlowParams, PaperPresetIsExactlyThePaper) {
 
 TEST(FlowParams, OverridesReachEveryField) {
   FlowParams p = preset("paper");
-  applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,coarse_iterations=9,eps=0.01,"
-                    "response=relative,centre=0,levels=2,warps=3");
+  EXPECT_EQ(iterationsAt(p, 0, true), p.iterations);  // -1: a chained flow takes `iterations`
+  applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,coarse_iterations=9,"
+                    "chained_iterations=4,eps=0.01,response=relative,centre=0,levels=2,warps=3");
   EXPECT_EQ(p.n, 2);
   EXPECT_EQ(p.N, 5);
   EXPECT_FLOAT_EQ(p.k, 0.05f);
@@ -41,6 +42,8 @@ TEST(FlowParams, OverridesReachEveryField) {
   EXPECT_EQ(p.coarseIterations, 9);
   EXPECT_EQ(iterationsAt(p, 0), 7);
   EXPECT_EQ(iterationsAt(p, 1), 9);
+  EXPECT_EQ(p.chainedIterations, 4);
+  EXPECT_EQ(iterationsAt(p, 0, true), 4);
   EXPECT_FLOAT_EQ(p.eps, 0.01f);
   EXPECT_EQ(p.response, Response::Relative);
   EXPECT_FALSE(p.maskCentre);
@@ -66,6 +69,7 @@ TEST(FlowParams, BadOverridesAreRefusedByName) {
   refuses("k=0", "k");
   refuses("sigma=nan", "sigma");
   refuses("iterations=1000", "iterations");
+  refuses("chained_iterations=-2", "chained_iterations");
   refuses("response=magic", "magic");
   refuses("levels=9", "levels");
   refuses("n", "name=value");
