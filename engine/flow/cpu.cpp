@@ -305,15 +305,14 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
     spent.propagation += since(t0);
     for (int pass = 0; pass < params.warps; ++pass) {
       t0 = Clock::now();
+      const FlowParams at = levelParams(params, l, refine != nullptr);
       if (result.flow.empty())
-        correlation = correlate(bp1[l], bp2[l], nullptr, params);
+        correlation = correlate(bp1[l], bp2[l], nullptr, at);
       else
-        correlation = correlate(bp1[l], warp(bp2[l], result.flow), &result.flow, params);
+        correlation = correlate(bp1[l], warp(bp2[l], result.flow), &result.flow, at);
       spent.correlation += since(t0);
       t0 = Clock::now();
-      FlowParams levelParams = params;
-      levelParams.iterations = iterationsAt(params, l, refine != nullptr);
-      result = propagate(correlation, levelParams);
+      result = propagate(correlation, at);
       spent.propagation += since(t0);
     }
   }

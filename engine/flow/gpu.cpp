@@ -250,10 +250,10 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
       } else if (flow) {
         stages_.warp(cmd, b.bandpass, *flow, warped_, size);
       }
-      stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, params_);
+      const FlowParams at = levelParams(params_, l, chained);
+      stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, at);
       mark(cmd, Category::Correlation);
-      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, params_,
-                                iterationsAt(params_, l, chained));
+      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, at, at.iterations);
       mark(cmd, Category::Propagation);
     }
   }

@@ -49,6 +49,7 @@ std::vector<int> dispatchSteps(int iterations) {
 
 void GpuStages::prepare(const FlowParams& params) const {
   correlateKernel(params.n, params.N);
+  correlateKernel(params.n, levelParams(params, 0, true).N);
   bandpassKernel(params.radius);
   for (int level = 0; level < std::min(params.levels, 2); ++level)
     for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps, params.maskCentre);
@@ -60,9 +61,10 @@ void GpuStages::warmUp(const FlowParams& params) const {
   // A one-level flow has no coarse level: its kernels are the full resolution's.
   const int fineIterations = iterationsAt(params, 0);
   const int coarseIterations = params.levels > 1 ? iterationsAt(params, 1) : fineIterations;
-  const int chainedIterations = iterationsAt(params, 0, true);
-  const std::array<int, 8> key{params.n,       params.N,         params.radius,     params.maskCentre ? 1 : 0,
-                               fineIterations, coarseIterations, chainedIterations, params.warps > 1 ? 1 : 0};
+  const FlowParams chained = levelParams(params, 0, true);
+  const std::array<int, 9> key{params.n,       params.N,         params.radius, params.maskCentre ? 1 : 0,
+                               fineIterations, coarseIterations, chained.N,     chained.iterations,
+                               params.warps > 1 ? 1 : 0};
   if (warmed_.count(key)) return;
   // Not a power of two: llvmpipe compiles separate code for texel buffers whose
   // size is one, which a frame's never are.
@@ -84,7 +86,7 @@ void GpuStages::warmUp(const FlowParams& params) const {
   vkg::transferToComputeBarrier(cmd);
   // What a flow records (GpuFlow::recordFlow): the pyramid, both stages at a coarse
   // and a fine level, the warps that start a level and a chain, the chain's own
-  // stage 2, and the warp of a level's later passes.
+  // stages, and the warp of a level's later passes.
   bandpass(cmd, gray, lowpass, bandpassed, fine, Roi{0, 0, fine.width, fine.height}, params);
   downsample(cmd, gray, small, fine, coarse);
   correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
@@ -93,8 +95,8 @@ void GpuStages::warmUp(const FlowParams& params) const {
   correlate(cmd, bandpassed, warped, &flowA, ucc, scc, fine, params);
   propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, fineIterations);
   betweenWarp(cmd, flowA, flowB, flowC, bandpassed, warped, fine);
-  correlate(cmd, bandpassed, warped, &flowC, ucc, scc, fine, params);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, chainedIterations);
+  correlate(cmd, bandpassed, warped, &flowC, ucc, scc, fine, chained);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, chained, chained.iterations);
   if (params.warps > 1) warp(cmd, bandpassed, flowA, warped, fine);
   submission.submitAndWait();
   warmed_.insert(key);

@@ -101,9 +101,10 @@ class GpuStages {
   mutable std::map<std::pair<int, int>, std::unique_ptr<::facsimile::gpu::Kernel>> correlate_;
   mutable std::map<int, std::unique_ptr<::facsimile::gpu::Kernel>> bandpass_;
   mutable std::map<std::pair<int, bool>, std::unique_ptr<::facsimile::gpu::Kernel>> propagate_;
-  // The parameters (n, N, radius, centre, iterations at the two kinds of level and
-  // for a chain, whether a level warps more than once) whose kernels have run once.
-  mutable std::set<std::array<int, 8>> warmed_;
+  // The parameters (n, N, radius, centre, iterations at the two kinds of level, a
+  // chain's N and iterations, whether a level warps more than once) whose kernels
+  // have run once.
+  mutable std::set<std::array<int, 9>> warmed_;
 };
 
 }  // namespace facsimile::flow::gpu

@@ -41,14 +41,17 @@ FlowParams paperPreset() { return FlowParams{}; }
 //  - warps 1: re-warping at the same level re-used noisy flow and made it worse
 //    (0.498 → 0.537 px); noise 0: a noise energy in the normalisation flattened real
 //    texture too (noise 0.05: 0.159 → 0.183 px).
-//  - chained_iterations 3: the tracker's step flow is chained (FlowRequest::via): it
-//    starts from the flow between two anchor flows that went through the whole
-//    pyramid, stage 2 included, and is refined at full resolution only. After its
-//    stage 1, 3 Jacobi steps explain the two frames as well as 6 (mean grey-level
-//    residual on a Megamind face: 1.591 against 1.585; the pyramid's own flow
-//    1.530; no steps: 1.621), in half of stage 2's time there. The demo's
-//    velocities move by under 1% of their mean; its AUs, read from the anchor
-//    flows' shapes, not at all (tests/gpu/flow_slots_test.cpp pins the residual).
+//  - chained_search 1, chained_iterations 3: the tracker's step flow is chained
+//    (FlowRequest::via): it starts from the flow between two anchor flows that went
+//    through the whole pyramid, stage 2 included, and is refined at full resolution
+//    only, where the residual motion is a fraction of a pixel. Measured against the
+//    exact flows of tests/support/region_sequence.h's 60-frame script (mean EPE on
+//    the face, every step): through the pyramid as a pair 0.175 px; chained with
+//    N = 2 and 6 steps 0.089 (3: 0.099); N = 1 and 3 steps 0.069 (6: 0.064, 0: 0.087);
+//    a 5×5 window instead of 7×7 was worse with either search (N = 1, 3 steps:
+//    0.080). A 3×3 search is 9 responses a pixel, not 25. The AUs, read from the
+//    anchor flows' shapes, do not depend on it (tests/gpu/flow_slots_test.cpp pins
+//    the chained step's grey-level residual on a Megamind face).
 FlowParams facsimilePreset() {
   FlowParams p;
   p.response = Response::Relative;
@@ -61,6 +64,7 @@ FlowParams facsimilePreset() {
   p.levels = 4;
   p.iterations = 6;
   p.coarseIterations = 18;
+  p.chainedSearch = 1;
   p.chainedIterations = 3;
   return p;
 }
@@ -127,6 +131,7 @@ void applyOverrides(FlowParams& p, std::string_view overrides) {
     else if (name == "radius") p.radius = parseNumber<int>(name, value);
     else if (name == "iterations" || name == "K") p.iterations = parseNumber<int>(name, value);
     else if (name == "coarse_iterations") p.coarseIterations = parseNumber<int>(name, value);
+    else if (name == "chained_search") p.chainedSearch = parseNumber<int>(name, value);
     else if (name == "chained_iterations") p.chainedIterations = parseNumber<int>(name, value);
     else if (name == "eps") p.eps = parseNumber<float>(name, value);
     else if (name == "response") p.response = parseResponse(value);
@@ -154,6 +159,8 @@ void validate(const FlowParams& p) {
   requireRange(std::isfinite(p.noise) && p.noise >= 0.0f && p.noise <= 100.0f, "noise", "0..100");
   requireRange(p.iterations >= 0 && p.iterations <= 100, "iterations", "0..100");
   requireRange(p.coarseIterations >= -1 && p.coarseIterations <= 100, "coarse_iterations", "-1..100 (-1: as iterations)");
+  requireRange(p.chainedSearch == -1 || (p.chainedSearch >= 1 && p.chainedSearch <= shader::kMaxSearch),
+               "chained_search", "1.." + std::to_string(shader::kMaxSearch) + " or -1 (as N)");
   requireRange(p.chainedIterations >= -1 && p.chainedIterations <= 100, "chained_iterations",
                "-1..100 (-1: as iterations)");
   requireRange(std::isfinite(p.eps) && p.eps >= 1e-6f && p.eps <= 100.0f, "eps", "1e-6..100");
@@ -185,7 +192,7 @@ std::string describe(const FlowParams& p) {
   if (p.response == Response::Relative) s << " kappa=" << p.kappa << " noise=" << p.noise;
   s << " iterations=" << p.iterations;
   if (p.levels > 1) s << " coarse_iterations=" << iterationsAt(p, 1);
-  s << " chained_iterations=" << iterationsAt(p, 0, true);
+  s << " chained_search=" << levelParams(p, 0, true).N << " chained_iterations=" << iterationsAt(p, 0, true);
   s << " eps=" << p.eps << " centre=" << (p.maskCentre ? 1 : 0)
     << " levels=" << p.levels << " warps=" << p.warps;
   return s.str();
@@ -199,6 +206,13 @@ float propagationScale(const FlowParams& p) {
 int iterationsAt(const FlowParams& p, int level, bool chained) {
   if (chained && p.chainedIterations >= 0) return p.chainedIterations;
   return level == 0 || p.coarseIterations < 0 ? p.iterations : p.coarseIterations;
+}
+
+FlowParams levelParams(const FlowParams& p, int level, bool chained) {
+  FlowParams at = p;
+  at.iterations = iterationsAt(p, level, chained);
+  if (chained && p.chainedSearch > 0) at.N = p.chainedSearch;
+  return at;
 }
 
 float noiseEnergy(const FlowParams& p) {

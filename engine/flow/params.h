@@ -44,8 +44,10 @@ struct FlowParams {
   // Stage 2, propagation (eq. 16-21).
   int iterations = 3;   // K Jacobi iterations of eq. 21 (at the finest level)
   int coarseIterations = -1;  // K at the coarser pyramid levels; -1: the same as `iterations`
-  // K for a chained flow (FlowRequest::via): refined at full resolution only, from the
-  // flow between two flows that went through the whole pyramid. -1: `iterations`.
+  // A chained flow (FlowRequest::via) is refined at full resolution only, from the
+  // flow between two flows that went through the whole pyramid: its own search N
+  // and K. -1: `N`, `iterations`.
+  int chainedSearch = -1;
   int chainedIterations = -1;
   float eps = 1e-3f;    // ε·I added to every covariance before inversion (px²)
   bool maskCentre = true;  // Table 1's centre weight 4/16 takes part in eq. 16-17
@@ -63,8 +65,8 @@ FlowParams preset(std::string_view name);
 
 // The names --set accepts, in the order help texts list them.
 inline constexpr const char* kParameterNames =
-    "n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, chained_iterations, eps, response, centre, "
-    "levels, warps";
+    "n, N, k, kappa, noise, sigma, radius, iterations, coarse_iterations, chained_search, chained_iterations, eps, "
+    "response, centre, levels, warps";
 
 // Applies "name=value,name=value" overrides, by the names of kParameterNames (K is
 // also accepted for iterations, center for centre). Throws InputError for an unknown
@@ -83,6 +85,9 @@ std::string responseName(Response response);
 
 // K at pyramid level `level` (0 = full resolution); a chained flow's (its one level, 0).
 int iterationsAt(const FlowParams& params, int level, bool chained = false);
+// What both stages use at `level` (a chained flow's: at 0): `params` with that
+// level's K as `iterations`, and a chained flow's own search as `N`.
+FlowParams levelParams(const FlowParams& params, int level, bool chained = false);
 // Table 1's mask for eq. 16-17's weighted mean and covariance is (1 2 1)ᵀ(1 2 1),
 // its centre zeroed when !maskCentre, normalised to sum 1: the weights sum to 16
 // (12 without the centre), and this is their sum's inverse, which the stages

@@ -30,7 +30,7 @@ TEST(FlowParams, OverridesReachEveryField) {
   FlowParams p = preset("paper");
   EXPECT_EQ(iterationsAt(p, 0, true), p.iterations);  // -1: a chained flow takes `iterations`
   applyOverrides(p, "n=2,N=5,k=0.05,kappa=3,noise=0.5,sigma=1.5,radius=5,iterations=7,coarse_iterations=9,"
-                    "chained_iterations=4,eps=0.01,response=relative,centre=0,levels=2,warps=3");
+                    "chained_search=1,chained_iterations=4,eps=0.01,response=relative,centre=0,levels=2,warps=3");
   EXPECT_EQ(p.n, 2);
   EXPECT_EQ(p.N, 5);
   EXPECT_FLOAT_EQ(p.k, 0.05f);
@@ -42,8 +42,14 @@ TEST(FlowParams, OverridesReachEveryField) {
   EXPECT_EQ(p.coarseIterations, 9);
   EXPECT_EQ(iterationsAt(p, 0), 7);
   EXPECT_EQ(iterationsAt(p, 1), 9);
+  EXPECT_EQ(p.chainedSearch, 1);
   EXPECT_EQ(p.chainedIterations, 4);
   EXPECT_EQ(iterationsAt(p, 0, true), 4);
+  // What a chained flow's stages get, and a level of a flow through the pyramid.
+  EXPECT_EQ(levelParams(p, 0, true).N, 1);
+  EXPECT_EQ(levelParams(p, 0, true).iterations, 4);
+  EXPECT_EQ(levelParams(p, 1).N, 5);
+  EXPECT_EQ(levelParams(p, 1).iterations, 9);
   EXPECT_FLOAT_EQ(p.eps, 0.01f);
   EXPECT_EQ(p.response, Response::Relative);
   EXPECT_FALSE(p.maskCentre);
@@ -70,6 +76,7 @@ TEST(FlowParams, BadOverridesAreRefusedByName) {
   refuses("sigma=nan", "sigma");
   refuses("iterations=1000", "iterations");
   refuses("chained_iterations=-2", "chained_iterations");
+  refuses("chained_search=0", "chained_search");
   refuses("response=magic", "magic");
   refuses("levels=9", "levels");
   refuses("n", "name=value");

@@ -175,9 +175,7 @@ TEST_F(FlowParityTest, GpuFlowIsTheChainOfItsStages) {
         correlation = chained.flow.empty()
                           ? runner.correlate(bp1[l], bp2[l], nullptr, params)
                           : runner.correlate(bp1[l], runner.warp(bp2[l], chained.flow), &chained.flow, params);
-        FlowParams levelParams = params;
-        levelParams.iterations = iterationsAt(params, l);
-        chained = runner.propagate(correlation, levelParams);
+        chained = runner.propagate(correlation, levelParams(params, l));
       }
     }
 

@@ -296,10 +296,11 @@ TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
     std::printf("[chain] step flow to frame %d, chained against through the pyramid, on the face: mean %.4f px, "
                 "max %.3f px, %.2f%% over 0.05 px; grey residual %.3f against %.3f\n",
                 i, d.mean, d.max, 100 * d.above, chainedResidual, directResidual);
-    // Measured 1.591 against 1.530 grey levels (adjacent frames) and 3.152 against
+    // Measured 1.597 against 1.530 grey levels (adjacent frames) and 3.172 against
     // 2.893 (four frames apart): the flows differ where the face's texture is weak.
-    // The preset's 3 Jacobi steps for a chain (chained_iterations); with 6, as the
-    // pyramid's finest level takes, 1.585 and 3.147.
+    // With the finest level's search and K for the chain instead of the preset's
+    // chained_search and chained_iterations, 1.585 and 3.147: a flow closer to the
+    // grey levels, but further from the truth (flow/params.cpp).
     EXPECT_LE(chainedResidual, 1.15 * directResidual);
     EXPECT_TRUE(flows.lastStepChained());
   }
