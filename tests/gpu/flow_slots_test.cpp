@@ -1,8 +1,9 @@
 // The slot API (GpuFlow / CpuFlow load + compute(requests), app's TrackFlows): frames
 // loaded once give, flow for flow, the pair API's answer bit for bit; the CPU twin
 // agrees with the GPU; a region of interest (flow/roi.h) gives the whole frame's
-// flow inside its box (measured, printed, bounded) and NaN outside; and misuse is
-// refused.
+// flow inside its box (measured, printed, bounded) and NaN outside; a chained step
+// flow is nearer the exact flow than the pair's; and misuse is refused.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include "flow/roi.h"
 #include "flow/synthetic.h"
 #include "support/gpu_test.h"
+#include "support/region_sequence.h"
 #include "support/test_images.h"
 
 namespace facsimile::flow {
@@ -318,6 +320,52 @@ TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
   EXPECT_FALSE(flows.lastStepChained());
   EXPECT_EQ(maxDifference(step.flow, pairs.compute(f[1], f[0]).flow), 0.0);
   EXPECT_EQ(maxDifference(fromAnchor.flow, step.flow), 0.0);
+}
+
+// Against the exact flows of a synthetic sequence (support/region_sequence.h's 60-step
+// script on a Megamind face: the head turns, nods and drifts while the brows, eyes and
+// mouth move), the mean end-point error of every step flow on the face: chained, with
+// the preset's own search and K for a chain (chained_search, chained_iterations), the
+// step is nearer the truth than with the finest level's, and both are nearer than the
+// pair's flow through the whole pyramid.
+TEST_F(FlowSlotsTest, ChainedStepFlowIsNearestTheTruth) {
+  const testing::RegionSequence seq = testing::makeRegionSequence(
+      testing::megamindFace(30), testing::megamindRegions(), testing::expressionScript(60), /*falloff=*/8.0);
+  const int w = seq.frames[0].width, h = seq.frames[0].height;
+  double minX = w, minY = h, maxX = 0, maxY = 0;
+  for (const motion::Point& p : seq.truth[0][motion::RegionId::Face]) {
+    minX = std::min(minX, p.x);
+    minY = std::min(minY, p.y);
+    maxX = std::max(maxX, p.x);
+    maxY = std::max(maxY, p.y);
+  }
+  auto stepError = [&](const FlowParams& params, bool chained) {
+    app::FlowRunner runner(app::Backend::Gpu, params, &gpuContext());
+    app::TrackFlows flows(runner, chained);
+    flows.start(seq.frames[0], wholeFrame(w, h));
+    FlowField step, fromAnchor;
+    double sum = 0.0;
+    long count = 0;
+    for (size_t t = 0; t + 1 < seq.frames.size(); ++t) {
+      flows.next(seq.frames[t + 1], step, fromAnchor);
+      for (int y = static_cast<int>(minY) + 4; y < static_cast<int>(maxY) - 4; ++y)
+        for (int x = static_cast<int>(minX) + 4; x < static_cast<int>(maxX) - 4; ++x, ++count)
+          sum += std::hypot(step.flow.at(x, y, 0) - seq.flows[t].at(x, y, 0),
+                            step.flow.at(x, y, 1) - seq.flows[t].at(x, y, 1));
+    }
+    return sum / static_cast<double>(count);
+  };
+  const FlowParams params = preset("facsimile");
+  FlowParams finest = params;
+  finest.chainedSearch = finest.chainedIterations = -1;
+  const double pairs = stepError(params, false), chainedFinest = stepError(finest, true),
+               chained = stepError(params, true);
+  std::printf("[chain] step flows against the exact ones, mean EPE on the face: each pair through the pyramid %.4f "
+              "px; chained with the finest level's search and K %.4f, with the preset's for a chain %.4f\n",
+              pairs, chainedFinest, chained);
+  // Measured 0.1752, 0.0888 and 0.0693 px.
+  EXPECT_LT(chained, 0.9 * chainedFinest);
+  EXPECT_LT(chainedFinest, 0.75 * pairs);
 }
 
 // A chained request on the CPU twin is the GPU's, bit for bit on lavapipe; chains
