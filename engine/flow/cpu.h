@@ -45,7 +45,8 @@ std::vector<ImageF> bandpassPyramid(const ImageF& gray, const FlowParams& params
 // holds where each level's image starts in the whole level (a region of interest's
 // crops, flow/roi.h), which places each coarse flow in the finer level. With
 // `refine`, a flow at full resolution already close to the answer (FlowRequest::via),
-// only level 0 runs: warped by it, stage 1 and stage 2 measure and smooth the residual.
+// only level 0 runs: warped by it, stage 1 and stage 2 measure and smooth the residual,
+// with a chain's search and K (levelParams(params, 0, true)).
 FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<ImageF>& bp2, const FlowParams& params,
                            FlowTrace* trace = nullptr, StageTimes* times = nullptr,
                            std::span<const std::pair<int, int>> origins = {}, const ImageF* refine = nullptr);

@@ -50,8 +50,9 @@ FlowParams paperPreset() { return FlowParams{}; }
 //    N = 2 and 6 steps 0.089 (3: 0.099); N = 1 and 3 steps 0.069 (6: 0.064, 0: 0.087);
 //    a 5×5 window instead of 7×7 was worse with either search (N = 1, 3 steps:
 //    0.080). A 3×3 search is 9 responses a pixel, not 25. The AUs, read from the
-//    anchor flows' shapes, do not depend on it (tests/gpu/flow_slots_test.cpp pins
-//    the chained step's grey-level residual on a Megamind face).
+//    anchor flows' shapes, do not depend on it. tests/gpu/flow_slots_test.cpp pins
+//    the pair, N = 2 with 6 steps, and the preset in that order, and the chained
+//    step's grey-level residual on a Megamind face.
 FlowParams facsimilePreset() {
   FlowParams p;
   p.response = Response::Relative;

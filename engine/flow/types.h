@@ -45,7 +45,8 @@ constexpr int kFlowSlots = 4;
 // request with `keep` leaves its flow with the backend for the next compute(). A
 // request with `via` = slot v starts from the flow between the two flows out of v's
 // frame — v → from, kept by the last compute(), and v → to, an earlier request of this
-// call (flow::cpu::flowBetween) — and refines it at full resolution only: the coarse
+// call (flow::cpu::flowBetween) — and refines it at full resolution only, with the
+// chain's own search and K (FlowParams::chainedSearch, chainedIterations): the coarse
 // levels, which only find where to look, are skipped. Loading slot `from` or v again
 // drops the kept flow.
 //
