@@ -303,9 +303,9 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
       result.flow = upsample(result.flow, bp1[l].width, bp1[l].height, dx, dy);
     }
     spent.propagation += since(t0);
+    const FlowParams at = levelParams(params, l, refine != nullptr);
     for (int pass = 0; pass < params.warps; ++pass) {
       t0 = Clock::now();
-      const FlowParams at = levelParams(params, l, refine != nullptr);
       if (result.flow.empty())
         correlation = correlate(bp1[l], bp2[l], nullptr, at);
       else

@@ -232,6 +232,7 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
   for (int l = chained ? 0 : params_.levels - 1; l >= 0; --l) {
     const Level &a = from.levels[l], &b = to.levels[l];
     const LevelSize size = a.size();
+    const FlowParams at = levelParams(params_, l, chained);
     for (int pass = 0; pass < params_.warps; ++pass) {
       // Each pass warps frame t+1 by the flow so far, the level's first by the one it
       // starts from, made in the same dispatch: the chain's start, the coarser
@@ -250,7 +251,6 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
       } else if (flow) {
         stages_.warp(cmd, b.bandpass, *flow, warped_, size);
       }
-      const FlowParams at = levelParams(params_, l, chained);
       stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, at);
       mark(cmd, Category::Correlation);
       flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, at, at.iterations);

@@ -332,28 +332,22 @@ TEST_F(FlowSlotsTest, ChainedStepFlowIsNearestTheTruth) {
   const testing::RegionSequence seq = testing::makeRegionSequence(
       testing::megamindFace(30), testing::megamindRegions(), testing::expressionScript(60), /*falloff=*/8.0);
   const int w = seq.frames[0].width, h = seq.frames[0].height;
-  double minX = w, minY = h, maxX = 0, maxY = 0;
-  for (const motion::Point& p : seq.truth[0][motion::RegionId::Face]) {
-    minX = std::min(minX, p.x);
-    minY = std::min(minY, p.y);
-    maxX = std::max(maxX, p.x);
-    maxY = std::max(maxY, p.y);
-  }
+  // The face quad's bounds in the first frame, less 4 px.
+  Box face{static_cast<double>(w), static_cast<double>(h), 0.0, 0.0};
+  for (const motion::Point& p : seq.truth[0][motion::RegionId::Face])
+    face = {std::min(face.minX, p.x), std::min(face.minY, p.y), std::max(face.maxX, p.x), std::max(face.maxY, p.y)};
+  face = {face.minX + 4, face.minY + 4, face.maxX - 4, face.maxY - 4};
   auto stepError = [&](const FlowParams& params, bool chained) {
     app::FlowRunner runner(app::Backend::Gpu, params, &gpuContext());
     app::TrackFlows flows(runner, chained);
     flows.start(seq.frames[0], wholeFrame(w, h));
     FlowField step, fromAnchor;
-    double sum = 0.0;
-    long count = 0;
+    double sum = 0.0;  // the box is the same every frame: the mean of the frames' means
     for (size_t t = 0; t + 1 < seq.frames.size(); ++t) {
       flows.next(seq.frames[t + 1], step, fromAnchor);
-      for (int y = static_cast<int>(minY) + 4; y < static_cast<int>(maxY) - 4; ++y)
-        for (int x = static_cast<int>(minX) + 4; x < static_cast<int>(maxX) - 4; ++x, ++count)
-          sum += std::hypot(step.flow.at(x, y, 0) - seq.flows[t].at(x, y, 0),
-                            step.flow.at(x, y, 1) - seq.flows[t].at(x, y, 1));
+      sum += inBox(step.flow, seq.flows[t], face, wholeFrame(w, h)).mean;
     }
-    return sum / static_cast<double>(count);
+    return sum / static_cast<double>(seq.frames.size() - 1);
   };
   const FlowParams params = preset("facsimile");
   FlowParams finest = params;
@@ -363,7 +357,7 @@ TEST_F(FlowSlotsTest, ChainedStepFlowIsNearestTheTruth) {
   std::printf("[chain] step flows against the exact ones, mean EPE on the face: each pair through the pyramid %.4f "
               "px; chained with the finest level's search and K %.4f, with the preset's for a chain %.4f\n",
               pairs, chainedFinest, chained);
-  // Measured 0.1752, 0.0888 and 0.0693 px.
+  // Measured 0.1750, 0.0886 and 0.0692 px.
   EXPECT_LT(chained, 0.9 * chainedFinest);
   EXPECT_LT(chainedFinest, 0.75 * pairs);
 }
