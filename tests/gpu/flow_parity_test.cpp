@@ -171,11 +171,12 @@ TEST_F(FlowParityTest, GpuFlowIsTheChainOfItsStages) {
     Correlation correlation;
     for (int l = params.levels - 1; l >= 0; --l) {
       if (!chained.flow.empty()) chained.flow = runner.upsample(chained.flow, sizes[l].width, sizes[l].height);
+      const FlowParams at = levelParams(params, l);
       for (int pass = 0; pass < params.warps; ++pass) {
         correlation = chained.flow.empty()
-                          ? runner.correlate(bp1[l], bp2[l], nullptr, params)
-                          : runner.correlate(bp1[l], runner.warp(bp2[l], chained.flow), &chained.flow, params);
-        chained = runner.propagate(correlation, levelParams(params, l));
+                          ? runner.correlate(bp1[l], bp2[l], nullptr, at)
+                          : runner.correlate(bp1[l], runner.warp(bp2[l], chained.flow), &chained.flow, at);
+        chained = runner.propagate(correlation, at);
       }
     }
 
