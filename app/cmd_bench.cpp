@@ -48,6 +48,7 @@ flow::StageTimes medianStages(int repeat, F&& run) {
   flow::StageTimes t;
   t.valid = all.front().valid;
   t.bandpass = medianOf(&flow::StageTimes::bandpass);
+  t.warp = medianOf(&flow::StageTimes::warp);
   t.correlation = medianOf(&flow::StageTimes::correlation);
   t.propagation = medianOf(&flow::StageTimes::propagation);
   t.transfer = medianOf(&flow::StageTimes::transfer);
@@ -118,10 +119,11 @@ void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const Image
     return slots.lastTimes();
   }));
   std::printf("\ntracked frame (facsimile preset: previous -> t and anchor -> t), ms per frame:\n");
-  std::printf("  %-46s %9s %9s %9s %9s\n", "", "bandpass", "correlate", "propagate", "wall ms");
-  std::printf("  %-46s %9s %9s %9s %9.2f\n", "two pair computations", "", "", "", twoPairs);
+  std::printf("  %-46s %9s %9s %9s %9s %9s\n", "", "bandpass", "warp", "correlate", "propagate", "wall ms");
+  std::printf("  %-46s %9s %9s %9s %9s %9.2f\n", "two pair computations", "", "", "", "", twoPairs);
   auto row = [&](const std::string& name, const flow::StageTimes& t, double wall) {
-    std::printf("  %-46s %9.2f %9.2f %9.2f %9.2f\n", name.c_str(), t.bandpass, t.correlation, t.propagation, wall);
+    std::printf("  %-46s %9.2f %9.2f %9.2f %9.2f %9.2f\n", name.c_str(), t.bandpass, t.warp, t.correlation,
+                t.propagation, wall);
   };
   row("slots: one pyramid + two flows, one submission", stages[0], whole);
   char name[96];
@@ -162,8 +164,8 @@ void runFlowBench(const BenchCommand& c) {
   const double disMs = medianMs(c.repeat, [&] { flow::peers::disMedium(a, b); });
   const double farnebackMs = medianMs(c.repeat, [&] { flow::peers::farneback(a, b); });
 
-  std::printf("%-10s %-8s %10s %10s %10s %10s %10s %9s %9s\n", "preset", "backend", "bandpass", "correlate",
-              "propagate", "transfer", "wall ms", "/DIS", "/Farneb.");
+  std::printf("%-10s %-8s %10s %10s %10s %10s %10s %10s %9s %9s\n", "preset", "backend", "bandpass", "warp",
+              "correlate", "propagate", "transfer", "wall ms", "/DIS", "/Farneb.");
   for (const std::string name : {"paper", "facsimile"}) {
     const flow::FlowParams params = flow::preset(name);
     flow::gpu::GpuFlow gpu(*context, params);
@@ -175,8 +177,9 @@ void runFlowBench(const BenchCommand& c) {
     });
     const double gpuWall = medianMs(c.repeat, [&] { gpu.compute(a, b, out); });
     auto row = [&](const char* backend, const flow::StageTimes& t, double wall) {
-      std::printf("%-10s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %9.2f\n", name.c_str(), backend, t.bandpass,
-                  t.correlation, t.propagation, t.transfer, wall, wall / disMs, wall / farnebackMs);
+      std::printf("%-10s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %9.2f\n", name.c_str(), backend,
+                  t.bandpass, t.warp, t.correlation, t.propagation, t.transfer, wall, wall / disMs,
+                  wall / farnebackMs);
     };
     row("gpu", g, gpuWall);
     if (c.cpu) {
@@ -191,8 +194,8 @@ void runFlowBench(const BenchCommand& c) {
     }
   }
   runTrackFlowBench(*context, a, b, c.repeat);
-  std::printf("%-10s %-8s %54.2f\n", "OpenCV", "DIS-med", disMs);
-  std::printf("%-10s %-8s %54.2f\n", "OpenCV", "Farneb.", farnebackMs);
+  std::printf("%-10s %-8s %65.2f\n", "OpenCV", "DIS-med", disMs);
+  std::printf("%-10s %-8s %65.2f\n", "OpenCV", "Farneb.", farnebackMs);
   std::printf("\n/DIS, /Farneb.: wall time as a multiple of the peer's (below 1 is faster).\n");
   std::printf("GPU stage columns are device timestamps; wall includes submit, wait and host copies.\n");
 }

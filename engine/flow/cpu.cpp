@@ -302,14 +302,18 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
       }
       result.flow = upsample(result.flow, bp1[l].width, bp1[l].height, dx, dy);
     }
-    spent.propagation += since(t0);
+    spent.warp += since(t0);
     const FlowParams at = levelParams(params, l, refine != nullptr);
     for (int pass = 0; pass < params.warps; ++pass) {
       t0 = Clock::now();
-      if (result.flow.empty())
+      if (result.flow.empty()) {
         correlation = correlate(bp1[l], bp2[l], nullptr, at);
-      else
-        correlation = correlate(bp1[l], warp(bp2[l], result.flow), &result.flow, at);
+      } else {
+        const ImageF warped = warp(bp2[l], result.flow);
+        spent.warp += since(t0);
+        t0 = Clock::now();
+        correlation = correlate(bp1[l], warped, &result.flow, at);
+      }
       spent.correlation += since(t0);
       t0 = Clock::now();
       result = propagate(correlation, at);
@@ -318,6 +322,7 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
   }
   if (trace) *trace = {bp1[0], bp2[0], correlation};
   if (times) {
+    times->warp += spent.warp;
     times->correlation += spent.correlation;
     times->propagation += spent.propagation;
     times->valid = true;

@@ -86,7 +86,7 @@ void CpuFlow::finish() {
     if (chainedOn[i] >= 0) {
       const auto t1 = Clock::now();
       start = flowBetween(keptFlow_, onRegion[chainedOn[i]]);
-      times_.correlation += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
+      times_.warp += std::chrono::duration<double, std::milli>(Clock::now() - t1).count();
     }
     FlowField flow = flowFromPyramids(from.bandpass, to.bandpass, params_, r.trace, &times_, from.origins,
                                       chainedOn[i] >= 0 ? &start : nullptr);

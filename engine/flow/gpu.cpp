@@ -20,7 +20,7 @@ namespace vkg = ::facsimile::gpu;
 
 namespace {
 
-// Timestamp marks per submission: a flow takes ~3 per level and warp.
+// Timestamp marks per submission: a flow takes ~3 per level and warp pass.
 constexpr uint32_t kMarks = 512;
 
 // A request's readback: flow, covariance and (for parity checks) the full-resolution
@@ -242,14 +242,17 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
         // that request was recorded).
         stages_.betweenWarp(cmd, keptFlow_, chainStep_, chainStart_, b.bandpass, warped_, size);
         flow = &chainStart_;
+        mark(cmd, Category::Warp);
       } else if (pass == 0 && l < params_.levels - 1) {
         const Level& coarse = from.levels[l + 1];
         stages_.upsampleWarp(cmd, *flow, flowC_, coarse.size(), size,
                              0.5f * static_cast<float>(a.crop.x) - coarse.crop.x,
                              0.5f * static_cast<float>(a.crop.y) - coarse.crop.y, b.bandpass, warped_);
         flow = &flowC_;
+        mark(cmd, Category::Warp);
       } else if (flow) {
         stages_.warp(cmd, b.bandpass, *flow, warped_, size);
+        mark(cmd, Category::Warp);
       }
       stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, at);
       mark(cmd, Category::Correlation);
@@ -413,6 +416,7 @@ void GpuFlow::collectTimes() {
     switch (marks_[i + 1]) {
       case Category::Transfer: times_.transfer += intervals[i]; break;
       case Category::Bandpass: times_.bandpass += intervals[i]; break;
+      case Category::Warp: times_.warp += intervals[i]; break;
       case Category::Correlation: times_.correlation += intervals[i]; break;
       case Category::Propagation: times_.propagation += intervals[i]; break;
     }

@@ -93,7 +93,7 @@ class GpuFlow {
     std::vector<Level> levels;
     Buffer upload;
   };
-  enum class Category { Transfer, Bandpass, Correlation, Propagation };
+  enum class Category { Transfer, Bandpass, Warp, Correlation, Propagation };
 
   Slot& slotAt(int slot);
   void loadInto(Slot& slot, const ImageF& gray, const Roi& roi);

@@ -68,10 +68,11 @@ struct FlowRequest {
 struct StageTimes {
   bool valid = false;
   double bandpass = 0.0;     // pyramid and band-pass of both frames
-  double correlation = 0.0;  // warps and stage 1
-  double propagation = 0.0;  // stage 2 and coarse-to-fine upsampling
+  double warp = 0.0;         // the flow each level starts from (upsampled, or a chain's) and the warps by it
+  double correlation = 0.0;  // stage 1
+  double propagation = 0.0;  // stage 2
   double transfer = 0.0;     // GPU only: upload and readback copies
-  [[nodiscard]] double total() const { return bandpass + correlation + propagation + transfer; }
+  [[nodiscard]] double total() const { return bandpass + warp + correlation + propagation + transfer; }
 };
 
 }  // namespace facsimile::flow
