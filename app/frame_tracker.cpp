@@ -12,6 +12,12 @@
 
 namespace facsimile::app {
 
+void checkNeutralFrames(int frames) {
+  if (frames < 1 || frames > kMaxNeutralFrames)
+    throw InputError("--neutral-frames " + std::to_string(frames) + ": expected 1.." +
+                     std::to_string(kMaxNeutralFrames));
+}
+
 // One stretch of frames with a tracked face, from the frame its regions belong to.
 struct FrameTracker::Track {
   ImageF anchor;  // the anchor frame, for the tracker's photometric staleness check
@@ -28,8 +34,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
       flows_(flow_),
       intensities_(motion::actionUnitNames().size(), 0.0),
       curves_(motion::actionUnitNames().size()) {
-  if (settings.neutralFrames < 1 || settings.neutralFrames > 1000)
-    throw InputError("--neutral-frames: expected 1..1000");
+  checkNeutralFrames(settings.neutralFrames);
   try {
     flow::checkFramePair(ImageF(width, height), ImageF(width, height), settings.flow);
   } catch (const InputError& e) {

@@ -42,6 +42,13 @@ double lostResidual(const motion::FitResult& face);
 // head turning fast changes a 440×330 frame by ~10).
 constexpr double kCutDifference = 30.0;
 
+// The frames at rest that Table 2's thresholds are learnt from
+// (FrameTrackerSettings::neutralFrames): 1..kMaxNeutralFrames. Throws InputError
+// naming --neutral-frames and the value otherwise; every command that takes the
+// option checks it before any work.
+constexpr int kMaxNeutralFrames = 1000;
+void checkNeutralFrames(int frames);
+
 struct FrameTrackerSettings {
   // Regions on the first frame; none: the cascades find the face (track --init
   // auto), again after every cut or loss.

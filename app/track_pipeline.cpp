@@ -39,7 +39,7 @@ constexpr int kStandInSkinSize = 256;
 TrackSummary trackSequence(const TrackSettings& c) {
   if (c.regions.empty() == c.init.empty()) throw InputError("track: give either --regions FILE or --init auto");
   if (!c.init.empty() && c.init != "auto") throw InputError("--init " + c.init + ": the only automatic mode is 'auto'");
-  if (c.neutralFrames < 1 || c.neutralFrames > 1000) throw InputError("--neutral-frames: expected 1..1000");
+  checkNeutralFrames(c.neutralFrames);
   if (c.maxFrames < 0 || c.maxFrames == 1) throw InputError("--frames: expected 2 or more (0: the whole input)");
   // Before any work: an output folder that cannot be written, a photo or face that
   // cannot be read or fitted.

@@ -60,7 +60,7 @@ void runViewer(const ViewerSettings& s) {
   if (s.frames < 0) throw InputError("--frames " + std::to_string(s.frames) + ": expected 1 or more");
   if (!s.screenshot.empty()) io::checkImageWritable(s.screenshot);
   if (!s.input.empty() && s.camera >= 0) throw InputError("view: give an input or --camera, not both");
-  if (s.neutralFrames < 1 || s.neutralFrames > 1000) throw InputError("--neutral-frames: expected 1..1000");
+  checkNeutralFrames(s.neutralFrames);
   const int frames = !s.screenshot.empty() && s.frames == 0 ? 1 : s.frames;
   ViewerState state;
   state.face.mode = render::parseRenderMode(s.mode);
