@@ -256,7 +256,7 @@ const Buffer& GpuFlow::recordFlow(VkCommandBuffer cmd, const Slot& from, const S
       }
       stages_.correlate(cmd, a.bandpass, flow ? warped_ : b.bandpass, flow, ucc_, scc_, size, at);
       mark(cmd, Category::Correlation);
-      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, at, at.iterations);
+      flow = &stages_.propagate(cmd, ucc_, scc_, flowA_, flowB_, covariance_, size, at);
       mark(cmd, Category::Propagation);
     }
   }
@@ -512,7 +512,7 @@ FlowField StageRunner::propagate(const Correlation& correlation, const FlowParam
   const Buffer cov = storage(kCovarianceChannels * correlation.ucc.pixels(), "covariance");
   VkCommandBuffer cmd = submission_.begin();
   vkg::transferToComputeBarrier(cmd);
-  const Buffer* current = &stages_.propagate(cmd, ucc, scc, a, b, cov, {w, h}, params, params.iterations);
+  const Buffer* current = &stages_.propagate(cmd, ucc, scc, a, b, cov, {w, h}, params);
   submission_.submitAndWait();
   return {download(*current, w, h, 2), download(cov, w, h, kCovarianceChannels)};
 }

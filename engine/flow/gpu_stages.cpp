@@ -47,23 +47,16 @@ std::vector<int> dispatchSteps(int iterations) {
 }
 }  // namespace
 
-void GpuStages::prepare(const FlowParams& params) const {
-  correlateKernel(params.n, params.N);
-  correlateKernel(params.n, levelParams(params, 0, true).N);
-  bandpassKernel(params.radius);
-  for (int level = 0; level < std::min(params.levels, 2); ++level)
-    for (int steps : dispatchSteps(iterationsAt(params, level))) propagateKernel(steps, params.maskCentre);
-  for (int steps : dispatchSteps(iterationsAt(params, 0, true))) propagateKernel(steps, params.maskCentre);
-  warmUp(params);
-}
+// warmUp's dispatches build each kernel they record (correlateKernel and the others
+// make theirs on first use), so running them once is the whole of prepare().
+void GpuStages::prepare(const FlowParams& params) const { warmUp(params); }
 
 void GpuStages::warmUp(const FlowParams& params) const {
   // A one-level flow has no coarse level: its kernels are the full resolution's.
-  const int fineIterations = iterationsAt(params, 0);
-  const int coarseIterations = params.levels > 1 ? iterationsAt(params, 1) : fineIterations;
+  const FlowParams fineAt = levelParams(params, 0), coarseAt = levelParams(params, params.levels > 1 ? 1 : 0);
   const FlowParams chained = levelParams(params, 0, true);
-  const std::array<int, 9> key{params.n,       params.N,         params.radius, params.maskCentre ? 1 : 0,
-                               fineIterations, coarseIterations, chained.N,     chained.iterations,
+  const std::array<int, 9> key{params.n,          params.N,           params.radius, params.maskCentre ? 1 : 0,
+                               fineAt.iterations, coarseAt.iterations, chained.N,     chained.iterations,
                                params.warps > 1 ? 1 : 0};
   if (warmed_.count(key)) return;
   // Not a power of two: llvmpipe compiles separate code for texel buffers whose
@@ -90,13 +83,13 @@ void GpuStages::warmUp(const FlowParams& params) const {
   bandpass(cmd, gray, lowpass, bandpassed, fine, Roi{0, 0, fine.width, fine.height}, params);
   downsample(cmd, gray, small, fine, coarse);
   correlate(cmd, bandpassed, bandpassed, nullptr, ucc, scc, fine, params);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, coarseIterations);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, coarseAt);
   upsampleWarp(cmd, flowC, flowA, coarse, fine, 0.0f, 0.0f, bandpassed, warped);
   correlate(cmd, bandpassed, warped, &flowA, ucc, scc, fine, params);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, params, fineIterations);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, fineAt);
   betweenWarp(cmd, flowA, flowB, flowC, bandpassed, warped, fine);
   correlate(cmd, bandpassed, warped, &flowC, ucc, scc, fine, chained);
-  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, chained, chained.iterations);
+  propagate(cmd, ucc, scc, flowA, flowB, covariance, fine, chained);
   if (params.warps > 1) warp(cmd, bandpassed, flowA, warped, fine);
   submission.submitAndWait();
   warmed_.insert(key);
@@ -229,8 +222,8 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
 }
 
 const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& a,
-                                  const Buffer& b, const Buffer& covariance, LevelSize size, const FlowParams& params,
-                                  int iterations) const {
+                                  const Buffer& b, const Buffer& covariance, LevelSize size,
+                                  const FlowParams& params) const {
   shader::PropagatePush push{};
   push.width = size.width;
   push.height = size.height;
@@ -246,7 +239,7 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
     vkg::computeBarrier(cmd);
   };
   // Jacobi: U^{k+1} from U^k (DESIGN §1), from U^0 = Ucc.
-  const std::vector<int> chunks = dispatchSteps(iterations);
+  const std::vector<int> chunks = dispatchSteps(params.iterations);
   const Buffer* current = &ucc;
   for (size_t i = 0; i < chunks.size(); ++i) {
     const Buffer* next = current == &a ? &b : &a;

@@ -58,12 +58,13 @@ class GpuStages {
   // `prior` may be null (first pass at the coarsest level: no warp, no prior).
   void correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& bp2, const Buffer* prior, const Buffer& ucc,
                  const Buffer& scc, LevelSize size, const FlowParams& params) const;
-  // `iterations` Jacobi steps of eq. 21 from U = Ucc (K = 0: U = Ucc, covariance
-  // Scc + ε·I), up to kMaxFused per dispatch, ping-ponging between `a` and `b`.
-  // Returns the one that holds the result; `covariance` gets the last step's.
+  // params.iterations Jacobi steps of eq. 21 from U = Ucc (K = 0: U = Ucc, covariance
+  // Scc + ε·I), up to kMaxFused per dispatch, ping-ponging between `a` and `b`; a
+  // pyramid level's K is its levelParams()'. Returns the one that holds the result;
+  // `covariance` gets the last step's.
   const Buffer& propagate(VkCommandBuffer cmd, const Buffer& ucc, const Buffer& scc, const Buffer& a,
-                          const Buffer& b, const Buffer& covariance, LevelSize size, const FlowParams& params,
-                          int iterations) const;
+                          const Buffer& b, const Buffer& covariance, LevelSize size,
+                          const FlowParams& params) const;
   // `offsetX`, `offsetY`: where the fine level's (0, 0) falls in the coarse level,
   // in coarse pixels, less x/2 (flow/roi.h's level regions; 0 for whole levels).
   void upsample(VkCommandBuffer cmd, const Buffer& coarse, const Buffer& fine, LevelSize coarseSize,
