@@ -55,6 +55,20 @@ flow::StageTimes medianStages(int repeat, F&& run) {
   return t;
 }
 
+// Per-stage device times over `repeat` runs of `run` on `gpu`, with its timestamps
+// on for those runs only: they cost a little themselves (GpuFlow::setStageTiming),
+// so the wall columns come from runs without them.
+template <typename F>
+flow::StageTimes deviceStages(flow::gpu::GpuFlow& gpu, int repeat, F&& run) {
+  gpu.setStageTiming(true);
+  const flow::StageTimes t = medianStages(repeat, [&] {
+    run();
+    return gpu.lastTimes();
+  });
+  gpu.setStageTiming(false);
+  return t;
+}
+
 // A tracked frame's flows with the facsimile preset (app/frame_tracker.cpp):
 // previous → t and anchor → t. As two pair computations (each building both
 // pyramids), with the slot API (TrackFlows: one new pyramid, both flows in one
@@ -89,10 +103,7 @@ void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const Image
     };
     frame();  // warm-up, and the anchor's and previous frame's pyramids
     const double ms = medianMs(repeat, frame);
-    stages.push_back(medianStages(repeat, [&] {
-      frame();
-      return slots.lastTimes();
-    }));
+    stages.push_back(deviceStages(slots, repeat, frame));
     return ms;
   };
   const double whole = perFrame(flow::wholeFrame(a.width, a.height));
@@ -114,10 +125,7 @@ void runTrackFlowBench(const gpu::Context& context, const ImageF& a, const Image
   };
   chainedFrame();
   const double chained = medianMs(repeat, chainedFrame);
-  stages.push_back(medianStages(repeat, [&] {
-    chainedFrame();
-    return slots.lastTimes();
-  }));
+  stages.push_back(deviceStages(slots, repeat, chainedFrame));
   std::printf("\ntracked frame (facsimile preset: previous -> t and anchor -> t), ms per frame:\n");
   std::printf("  %-46s %9s %9s %9s %9s %9s\n", "", "bandpass", "warp", "correlate", "propagate", "wall ms");
   std::printf("  %-46s %9s %9s %9s %9s %9.2f\n", "two pair computations", "", "", "", "", twoPairs);
@@ -171,10 +179,7 @@ void runFlowBench(const BenchCommand& c) {
     flow::gpu::GpuFlow gpu(*context, params);
     flow::FlowField out;  // reused, as a video loop would
     gpu.compute(a, b, out);  // warm-up
-    const flow::StageTimes g = medianStages(c.repeat, [&] {
-      gpu.compute(a, b, out);
-      return gpu.lastTimes();
-    });
+    const flow::StageTimes g = deviceStages(gpu, c.repeat, [&] { gpu.compute(a, b, out); });
     const double gpuWall = medianMs(c.repeat, [&] { gpu.compute(a, b, out); });
     auto row = [&](const char* backend, const flow::StageTimes& t, double wall) {
       std::printf("%-10s %-8s %10.2f %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %9.2f\n", name.c_str(), backend,
@@ -197,7 +202,8 @@ void runFlowBench(const BenchCommand& c) {
   std::printf("%-10s %-8s %65.2f\n", "OpenCV", "DIS-med", disMs);
   std::printf("%-10s %-8s %65.2f\n", "OpenCV", "Farneb.", farnebackMs);
   std::printf("\n/DIS, /Farneb.: wall time as a multiple of the peer's (below 1 is faster).\n");
-  std::printf("GPU stage columns are device timestamps; wall includes submit, wait and host copies.\n");
+  std::printf("GPU stage columns are device timestamps, taken in runs of their own; wall (runs without them) includes\n"
+              "submit, wait and host copies.\n");
 }
 
 // Fitting the six regions of one frame (the region tracker's per-frame work, one

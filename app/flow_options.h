@@ -61,8 +61,6 @@ class FlowRunner {
   // GPU), not on the cores that work needs (the CPU backend, or a CPU device such
   // as lavapipe).
   [[nodiscard]] bool worksBesideHost() const;
-  // Stage times of the last compute(requests).
-  [[nodiscard]] const flow::StageTimes& lastTimes() const;
   [[nodiscard]] const flow::FlowParams& params() const { return params_; }
 
  private:

@@ -51,7 +51,12 @@ GpuFlow::GpuFlow(const vkg::Context& context, const FlowParams& params)
       slots_(kFlowSlots + 2) {
   validate(params_);
   stages_.prepare(params_);
-  if (vkg::Timestamps::supported(context)) timestamps_ = std::make_unique<vkg::Timestamps>(context, kMarks);
+}
+
+void GpuFlow::setStageTiming(bool on) {
+  if (on && !timestamps_ && vkg::Timestamps::supported(*context_))
+    timestamps_ = std::make_unique<vkg::Timestamps>(*context_, kMarks);
+  stageTiming_ = on;
 }
 
 GpuFlow::~GpuFlow() {
@@ -193,7 +198,7 @@ void GpuFlow::ensureReadback(size_t floats) {
 
 void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
   // Past the pool's capacity (many requests in one call) the times are not kept.
-  if (!timestamps_ || marks_.size() >= kMarks) return;
+  if (!stageTiming_ || !timestamps_ || marks_.size() >= kMarks) return;
   timestamps_->mark(cmd, static_cast<uint32_t>(marks_.size()));
   marks_.push_back(category);
 }
@@ -306,7 +311,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
 
   VkCommandBuffer cmd = submission_.begin();
   marks_.clear();
-  if (timestamps_) timestamps_->reset(cmd);
+  if (stageTiming_ && timestamps_) timestamps_->reset(cmd);
   mark(cmd, Category::Transfer);
   std::vector<Slot*> pending;
   for (Slot& s : slots_)

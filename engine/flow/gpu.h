@@ -69,8 +69,15 @@ class GpuFlow {
   // kept, whatever the requests said; the slots loaded for it keep their pyramids.
   void cancel();
 
-  // GPU time of the last compute() by stage, from device timestamps (valid = false
-  // where the queue has none); for compute(requests), of all its loads and flows.
+  // Device timestamps between the stages of the computes submitted from now on, for
+  // lastTimes(); off until asked for. They are not free on lavapipe: each one is a
+  // query that the next barrier waits on while its rasterizer threads run a scene
+  // for it, about 1 ms of a tracked frame's 18 (bench flow, "track's way", with
+  // and without them), so only the benchmark asks for them.
+  void setStageTiming(bool on);
+  // GPU time of the last compute() by stage (valid = false unless it was submitted
+  // with stage timing on, on a queue that has timestamps); for compute(requests),
+  // of all its loads and flows.
   [[nodiscard]] const StageTimes& lastTimes() const { return times_; }
   [[nodiscard]] const FlowParams& params() const { return params_; }
 
@@ -119,8 +126,9 @@ class GpuFlow {
   FlowParams params_;
   const GpuStages& stages_;  // shared by every user of the device (Context::perDevice)
   ::facsimile::gpu::Submission submission_;
-  std::unique_ptr<::facsimile::gpu::Timestamps> timestamps_;
-  std::vector<Category> marks_;
+  std::unique_ptr<::facsimile::gpu::Timestamps> timestamps_;  // made by setStageTiming(true)
+  bool stageTiming_ = false;
+  std::vector<Category> marks_;  // of the submission in flight or last finished
   StageTimes times_;
 
   // kFlowSlots for the caller, then two for compute(gray1, gray2).
