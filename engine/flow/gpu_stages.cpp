@@ -97,6 +97,7 @@ void GpuStages::warmUp(const FlowParams& params) const {
 
 GpuStages::GpuStages(const vkg::Context& context)
     : context_(&context),
+      hostThreads_(context.info().isLavapipe() ? lavapipeThreads() : 0),
       downsample_(context, "flow_downsample.comp", Bindings{kGreyTexels, kWritten}, sizeof(shader::DownsamplePush),
                   kStrip),
       warp_(context, "flow_warp.comp", Bindings{kGreyTexels, kFlowTexels, kWritten}, sizeof(shader::WarpPush), kGroup),
@@ -142,9 +143,10 @@ const vkg::Kernel& GpuStages::propagateKernel(int steps, bool centre) const {
   return *kernel;
 }
 
-StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, int minRows, int rowMultiple) const {
+StripDispatch GpuStages::strips(int width, int height, int block, int maxRows, int minRows, int leadRows,
+                                int rowMultiple) const {
   return planStrips(width, height, block, maxRows, minRows, context_->limits().maxComputeWorkGroupCount[0],
-                    rowMultiple);
+                    rowMultiple, HostSplit{hostThreads_, leadRows});
 }
 
 void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& lowpass, const Buffer& out,
@@ -156,7 +158,8 @@ void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& 
   std::copy(weights.begin(), weights.end(), push.weights);
   const auto& kernel = bandpassKernel(params.radius);
   auto pass = [&](const Roi& pixels, const Buffer& src, const Buffer& dst, bool subtract) {
-    const StripDispatch d = strips(pixels.width, pixels.height, shader::kBandBlock, shader::kBandRows, kBandMinRows);
+    const StripDispatch d =
+        strips(pixels.width, pixels.height, shader::kBandBlock, shader::kBandRows, kBandMinRows, 2 * params.radius);
     push.strips = d.layout;
     push.regionX = pixels.x;
     push.regionY = pixels.y;
@@ -178,8 +181,9 @@ void GpuStages::bandpass(VkCommandBuffer cmd, const Buffer& gray, const Buffer& 
 
 void GpuStages::downsample(VkCommandBuffer cmd, const Buffer& src, const Buffer& dst, LevelSize srcSize,
                            LevelSize dstSize) const {
+  // Each output row reads two source rows, and a strip's first three more.
   const StripDispatch d = strips(dstSize.width, dstSize.height, shader::kDownsampleBlock, shader::kDownsampleRows,
-                                 kDownsampleMinRows);
+                                 kDownsampleMinRows, 2);
   const shader::DownsamplePush push{d.layout, srcSize.width, srcSize.height, dstSize.width, dstSize.height};
   downsample_.dispatch(cmd, {&src, &dst}, push, d.threadsX, d.threadsY);
   vkg::computeBarrier(cmd);
@@ -214,7 +218,7 @@ void GpuStages::correlate(VkCommandBuffer cmd, const Buffer& bp1, const Buffer& 
   // With no prior the binding still needs a buffer; the shader does not read it.
   // Stage 1 computes rows in pairs 2i, 2i+1: strips start on even rows.
   const StripDispatch d = strips(size.width, size.height, shader::correlateBlock(params.N), shader::kCorrelateRows,
-                                 kCorrelateMinRows, 2);
+                                 kCorrelateMinRows, 2 * (params.n + params.N), 2);
   push.strips = d.layout;
   correlateKernel(params.n, params.N)
       .dispatch(cmd, {&bp1, &bp2, prior ? prior : &ucc, &ucc, &scc}, push, d.threadsX, d.threadsY);
@@ -229,8 +233,9 @@ const Buffer& GpuStages::propagate(VkCommandBuffer cmd, const Buffer& ucc, const
   push.height = size.height;
   push.eps = params.eps;
   push.maskScale = propagationScale(params);
-  const StripDispatch d =
-      strips(size.width, size.height, shader::kPropagateBlock, shader::kPropagateRows, kPropagateMinRows);
+  // The sweep starts kMaxFused rows above the strip and ends as many below it.
+  const StripDispatch d = strips(size.width, size.height, shader::kPropagateBlock, shader::kPropagateRows,
+                                 kPropagateMinRows, 2 * shader::kMaxFused);
   push.strips = d.layout;
   auto dispatch = [&](int steps, const Buffer& current, const Buffer& next, bool last) {
     push.writeCovariance = last ? 1 : 0;

@@ -88,11 +88,13 @@ class GpuStages {
   const ::facsimile::gpu::Kernel& propagateKernel(int steps, bool centre) const;
   // prepare()'s run of every kernel `params` needs, on a 15×13 level.
   void warmUp(const FlowParams& params) const;
-  // A block stage's dispatch over a level (flow/strip_layout.h), within this device's limits.
-  [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows,
+  // A block stage's dispatch over a level (flow/strip_layout.h), within this device's
+  // limits and, on lavapipe, balanced over its threads; `leadRows`: the stage's halo.
+  [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows, int leadRows,
                                      int rowMultiple = 1) const;
 
   const ::facsimile::gpu::Context* context_;
+  int hostThreads_ = 0;  // lavapipe's compute threads; 0 on a GPU (HostSplit)
   ::facsimile::gpu::Kernel downsample_;
   ::facsimile::gpu::Kernel warp_;
   ::facsimile::gpu::Kernel between_;

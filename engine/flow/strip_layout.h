@@ -1,12 +1,19 @@
 // How a block stage's dispatch covers a level (the band-pass, the pyramid, stage 1
 // and stage 2; flow_shared.h's StripLayout, shaders/compute/flow_strip.glsl).
 //
-// lavapipe runs a workgroup of 8 invocations as one SIMD batch and hands each of its
-// threads (one per core) one contiguous run of the dispatch's workgroups. So a level
-// is cut into blocks that cost the same, numbered so that every batch is full, and
-// into enough strips that every thread gets a fair share even on a small pyramid
-// level: a 144×146 level as 2×3 workgroups of 16×64-pixel blocks kept one thread on
-// three full strips while the other had two short ones and a batch with one lane.
+// lavapipe runs a workgroup of 8 invocations as one SIMD batch, which lasts as long
+// as its slowest lane, and hands each of its threads (one per core) one contiguous
+// run of ⌊G / threads⌋ of the dispatch's G workgroups, the remainder one at a time to
+// whichever thread is free: a dispatch lasts as long as its busiest thread, and one
+// thread may wait for the other through most of it. So on lavapipe (HostSplit) the
+// strips are the count that makes the busiest thread's rows fewest: stage 2 on a
+// 55×41 level cut into five 9-row strips is three workgroups, the third after one
+// of the others, where four 11-row strips are two, one a thread (26 rows of work
+// for the busiest thread, with the fused steps' lead, against 17). On small frames,
+// whose levels are all like that, the flow got 14% faster (bench flow --size
+// 176x132, its time against DIS's in the same run, three runs each way).
+// On a GPU, whose scheduler hands workgroups out as its cores free up, a level is cut
+// into at least kStripTarget blocks, as evenly as the height allows.
 #pragma once
 
 #include <cstdint>
@@ -21,15 +28,33 @@ struct StripDispatch {
   uint32_t threadsX = 0, threadsY = 0;
 };
 
-// Blocks `block` columns wide across `width`; strips of at most `maxRows` rows, cut
-// finer (down to `minRows`) until there are kStripTarget blocks, and as even as the
-// height allows, each a multiple of `rowMultiple` rows (the last may have fewer).
-// `maxGroupsX`: the device's workgroup count limit along x.
-StripDispatch planStrips(int width, int height, int block, int maxRows, int minRows, uint32_t maxGroupsX,
-                         int rowMultiple = 1);
+// How the device shares a dispatch's workgroups out: lavapipe's `threads` compute
+// threads as above (0 or 1: a GPU, or a lavapipe without threads), and the rows an
+// invocation of the stage works through before its strip's first (its halo: the
+// band-pass's blur ahead, stage 1's window and search, stage 2's fused steps).
+struct HostSplit {
+  int threads = 0;
+  int leadRows = 0;
+};
 
-// Blocks a level is cut into at least, where its height allows: eight full batches,
-// four for each of two threads.
+// Blocks `block` columns wide across `width`; strips of at most `maxRows` rows and
+// at least `minRows` (where the height allows), each a multiple of `rowMultiple` rows
+// (the last may have fewer), as even as the height allows. How many: with
+// split.threads > 1, the count whose busiest thread (busiestThreadRows) is least,
+// then the fewer rows in all, then the fewer strips; otherwise enough for
+// kStripTarget blocks. `maxGroupsX`: the device's workgroup count limit along x.
+StripDispatch planStrips(int width, int height, int block, int maxRows, int minRows, uint32_t maxGroupsX,
+                         int rowMultiple = 1, const HostSplit& split = {});
+
+// The rows (each with the split's lead) that lavapipe's busiest thread works through
+// for dispatch `d` over a level `height` rows high: each workgroup as many as its
+// tallest strip's, the threads' runs as lavapipe hands them out.
+double busiestThreadRows(const StripDispatch& d, int height, const HostSplit& split);
+
+// lavapipe's compute threads: LP_NUM_THREADS where set, else one a core (at most 16).
+int lavapipeThreads();
+
+// Blocks a level is cut into at least on a GPU, where its height allows.
 constexpr int kStripTarget = 64;
 
 }  // namespace facsimile::flow::gpu

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 
 namespace facsimile::flow::gpu {
 namespace {
@@ -68,6 +70,43 @@ TEST(StripLayout, SmallLevelsAreCutIntoEnoughBlocks) {
   EXPECT_GE(wide.layout.columns * wide.layout.strips, kStripTarget);
   // minRows larger than the level: one strip.
   EXPECT_EQ(planStrips(16, 10, 16, 64, 16, 65535).layout.strips, 1);
+}
+
+TEST(StripLayout, OnLavapipeTheBusiestThreadHasTheFewestRows) {
+  // Stage 2 on the tracked pyramid's coarsest level, 55×41 (4 columns of 16): five
+  // strips of 9 rows are 20 blocks, three workgroups, one a thread and the third (the
+  // last strip, 5 rows) after one of them; four of 11 are two workgroups, one a thread.
+  const HostSplit two{2, 6};
+  const StripDispatch even = planStrips(55, 41, 16, 64, 8, 65535, 1, two);
+  EXPECT_EQ(even.layout.strips, 4);
+  EXPECT_EQ(even.layout.rows, 11);
+  EXPECT_DOUBLE_EQ(busiestThreadRows(even, 41, two), 11 + 6);
+  const StripDispatch gpu = planStrips(55, 41, 16, 64, 8, 65535);
+  EXPECT_EQ(gpu.layout.strips, 5);
+  EXPECT_DOUBLE_EQ(busiestThreadRows(gpu, 41, two), (9 + 6) + (5 + 6));
+  // Never a busier thread than the GPU's plan would give, every level still covered.
+  for (auto [w, h] : {std::pair{440, 330}, {290, 294}, {145, 147}, {110, 83}, {55, 42}, {28, 21}, {3, 2}})
+    for (int threads : {2, 3, 4, 16})
+      for (int multiple : {1, 2}) {
+        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + ", " + std::to_string(threads) + " threads");
+        const HostSplit split{threads, 6};
+        const StripDispatch d = planStrips(w, h, 16, 64, 8, 65535, multiple, split);
+        expectCovers(d, w, h, 16);
+        EXPECT_EQ(d.layout.rows % multiple, 0);
+        EXPECT_LE(busiestThreadRows(d, h, split), busiestThreadRows(planStrips(w, h, 16, 64, 8, 65535, multiple), h, split));
+      }
+}
+
+TEST(StripLayout, LavapipeThreadsFollowLpNumThreads) {
+  const char* before = std::getenv("LP_NUM_THREADS");
+  const std::string saved = before ? before : "";
+  ::setenv("LP_NUM_THREADS", "3", 1);
+  EXPECT_EQ(lavapipeThreads(), 3);
+  ::setenv("LP_NUM_THREADS", "99", 1);
+  EXPECT_EQ(lavapipeThreads(), 16);
+  ::unsetenv("LP_NUM_THREADS");
+  EXPECT_GE(lavapipeThreads(), 0);
+  if (before) ::setenv("LP_NUM_THREADS", saved.c_str(), 1);
 }
 
 TEST(StripLayout, FoldsDispatchesWiderThanTheDevice) {
