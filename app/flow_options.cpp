@@ -94,7 +94,6 @@ void FlowRunner::cancel() {
   else cpu_->cancel();
 }
 
-
 // The anchor, the previous frame, the last step flow's first frame and the new one.
 static_assert(flow::kFlowSlots >= 4, "TrackFlows needs four slots");
 
