@@ -56,7 +56,7 @@ GpuFlow::GpuFlow(const vkg::Context& context, const FlowParams& params)
 void GpuFlow::setStageTiming(bool on) {
   if (on && !timestamps_ && vkg::Timestamps::supported(*context_))
     timestamps_ = std::make_unique<vkg::Timestamps>(*context_, kMarks);
-  stageTiming_ = on;
+  stageTiming_ = on && timestamps_;  // a queue without timestamps times nothing
 }
 
 GpuFlow::~GpuFlow() {
@@ -198,7 +198,7 @@ void GpuFlow::ensureReadback(size_t floats) {
 
 void GpuFlow::mark(VkCommandBuffer cmd, Category category) {
   // Past the pool's capacity (many requests in one call) the times are not kept.
-  if (!stageTiming_ || !timestamps_ || marks_.size() >= kMarks) return;
+  if (!stageTiming_ || marks_.size() >= kMarks) return;
   timestamps_->mark(cmd, static_cast<uint32_t>(marks_.size()));
   marks_.push_back(category);
 }
@@ -311,7 +311,7 @@ void GpuFlow::record(std::span<const FlowRequest> requests) {
 
   VkCommandBuffer cmd = submission_.begin();
   marks_.clear();
-  if (stageTiming_ && timestamps_) timestamps_->reset(cmd);
+  if (stageTiming_) timestamps_->reset(cmd);
   mark(cmd, Category::Transfer);
   std::vector<Slot*> pending;
   for (Slot& s : slots_)

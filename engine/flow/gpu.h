@@ -127,7 +127,7 @@ class GpuFlow {
   const GpuStages& stages_;  // shared by every user of the device (Context::perDevice)
   ::facsimile::gpu::Submission submission_;
   std::unique_ptr<::facsimile::gpu::Timestamps> timestamps_;  // made by setStageTiming(true)
-  bool stageTiming_ = false;
+  bool stageTiming_ = false;  // asked for, and timestamps_ made
   std::vector<Category> marks_;  // of the submission in flight or last finished
   StageTimes times_;
 

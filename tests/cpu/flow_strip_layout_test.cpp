@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace facsimile::flow::gpu {
 namespace {
@@ -104,8 +105,15 @@ TEST(StripLayout, LavapipeThreadsFollowLpNumThreads) {
   EXPECT_EQ(lavapipeThreads(), 3);
   ::setenv("LP_NUM_THREADS", "99", 1);
   EXPECT_EQ(lavapipeThreads(), 16);
+  ::setenv("LP_NUM_THREADS", "0", 1);
+  EXPECT_EQ(lavapipeThreads(), 0);
+  // Unset or unreadable: one a core, none on a single core, as llvmpipe counts them.
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  const int perCore = cores > 1 ? std::min(cores, 16) : 0;
+  ::setenv("LP_NUM_THREADS", "two", 1);
+  EXPECT_EQ(lavapipeThreads(), perCore);
   ::unsetenv("LP_NUM_THREADS");
-  EXPECT_GE(lavapipeThreads(), 0);
+  EXPECT_EQ(lavapipeThreads(), perCore);
   if (before) ::setenv("LP_NUM_THREADS", saved.c_str(), 1);
 }
 
