@@ -47,11 +47,9 @@ std::vector<int> dispatchSteps(int iterations) {
 }
 }  // namespace
 
-// warmUp's dispatches build each kernel they record (correlateKernel and the others
-// make theirs on first use), so running them once is the whole of prepare().
-void GpuStages::prepare(const FlowParams& params) const { warmUp(params); }
-
-void GpuStages::warmUp(const FlowParams& params) const {
+// The dispatches below build each kernel they record (correlateKernel and the others
+// make theirs on first use): running them once on a small level is the whole of it.
+void GpuStages::prepare(const FlowParams& params) const {
   // A one-level flow has no coarse level: its kernels are the full resolution's.
   const FlowParams fineAt = levelParams(params, 0), coarseAt = levelParams(params, params.levels > 1 ? 1 : 0);
   const FlowParams chained = levelParams(params, 0, true);

@@ -86,8 +86,6 @@ class GpuStages {
   // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused) and on
   // Table 1's centre weight (FlowParams::maskCentre).
   const ::facsimile::gpu::Kernel& propagateKernel(int steps, bool centre) const;
-  // prepare()'s run of every kernel `params` needs, on a 15×13 level.
-  void warmUp(const FlowParams& params) const;
   // A block stage's dispatch over a level (flow/strip_layout.h), within this device's
   // limits and, on lavapipe, balanced over its threads; `leadRows`: the stage's halo.
   [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows, int leadRows,
