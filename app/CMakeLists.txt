@@ -1,9 +1,6 @@
 add_library(facsimile_app_options STATIC flow_options.cpp)
 target_include_directories(facsimile_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(facsimile_app_options PUBLIC facsimile_flow CLI11::CLI11)
-# The per-frame tracking loop that `track` and the viewer share (app/frame_tracker.h).
-add_library(facsimile_app_tracking STATIC frame_tracker.cpp)
-target_link_libraries(facsimile_app_tracking PUBLIC facsimile_app_options facsimile_motion facsimile_flow)
 
 add_executable(facsimile
   main.cpp
@@ -14,19 +11,20 @@ add_executable(facsimile
   bench_face.cpp
   bench_track.cpp
   cmd_track.cpp
-  track_outputs.cpp
-  au_plot.cpp
   face_source.cpp
   cmd_face.cpp
   face_figures.cpp
   cmd_fit.cpp
   cmd_render.cpp
   cmd_show.cpp
-  track_pipeline.cpp synth_folder.cpp cmd_synth.cpp cmd_demo.cpp
-  face_animator.cpp fit_points_from_regions.cpp head_pose_from_face.cpp progress.cpp side_by_side.cpp video_file.cpp)
+  cmd_synth.cpp
+  cmd_demo.cpp
+  progress.cpp)
 # facsimile_window (GLFW) is for `show` alone; every other command is headless.
-target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_app_tracking facsimile_flow facsimile_motion facsimile_io
+target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_track facsimile_flow facsimile_motion facsimile_io
   facsimile_face facsimile_fit facsimile_export facsimile_render facsimile_window facsimile_synth nlohmann_json::nlohmann_json)
+# app/ is the command line: argument parsing, the viewer and the benchmarks' printing,
+# over engine/ (the tracking pipeline itself is engine/track/).
 # The CLI lands at build/facsimile, where the README says it is.
 set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -1,7 +1,7 @@
 // facsimile bench track: the whole of `facsimile track` on a 440×330 synthetic
 // sequence (the demo's, rendered first and not timed), with every output written —
 // the CSVs, aus.png, the three videos, animation.glb — and the wall time of each
-// stage of the loop per frame (app/track_pipeline.h's StageTimes). The issue's
+// stage of the loop per frame (track/stage_times.h). The issue's
 // target: 30 fps for the whole pipeline, the paper's system in real time on a CPU.
 // A 60-frame run lasts two seconds, and a shared machine's neighbours move it by
 // 10-20%: the track runs --repeat times and the median run is the one reported.
@@ -18,13 +18,14 @@
 #include <utility>
 #include <vector>
 
-#include "app/face_source.h"
 #include "app/flow_options.h"
-#include "app/synth_folder.h"
-#include "app/track_pipeline.h"
 #include "core/error.h"
+#include "fit/face_source.h"
 #include "gpu/context.h"
+#include "io/output_folder.h"
 #include "synth/au_timeline.h"
+#include "synth/synth_folder.h"
+#include "track/track_run.h"
 
 namespace facsimile::app {
 
@@ -69,7 +70,7 @@ void run(const TrackBench& c) {
   if (c.repeat < 1 || c.repeat > 100) throw InputError("--repeat " + std::to_string(c.repeat) + ": expected 1..100");
   const int frames = c.frames > 0 ? c.frames : synth::defaultFrames(sequence);
   const flow::FlowParams params = c.flow.params();
-  if (!c.keep.empty()) checkOutputFolder(c.keep, "--keep");
+  if (!c.keep.empty()) io::checkOutputFolder(c.keep, "--keep");
 
   std::unique_ptr<ScratchFolder> scratch;
   if (c.keep.empty()) scratch = std::make_unique<ScratchFolder>();
@@ -79,12 +80,11 @@ void run(const TrackBench& c) {
   {
     const std::unique_ptr<gpu::Context> context = makeContext();
     device = context->info().name;
-    writeSynthFolder(*context, loadFace(FaceSourceOptions{}), timeline, (folder / "sequence").string());
+    synth::writeSynthFolder(*context, fit::loadFace(fit::FaceSource{}), timeline, (folder / "sequence").string());
   }
 
-  TrackSettings settings;
+  track::TrackSettings settings;
   settings.input = (folder / "sequence" / "frames").string();
-  settings.output = (folder / "track").string();
   settings.regions = (folder / "sequence" / "regions.json").string();
   settings.flow = params;
   settings.backend = c.backend;
@@ -93,17 +93,19 @@ void run(const TrackBench& c) {
   // One device for every run's flows, as the demo's: stage 1 compiled once.
   const std::unique_ptr<gpu::Context> flowContext = c.backend == Backend::Gpu ? makeContext() : nullptr;
   settings.flowContext = flowContext.get();
+  settings.device = deviceOption();
   // Every run writes the same outputs over the last one's.
-  std::vector<TrackSummary> runs;
-  for (int i = 0; i < c.repeat; ++i) runs.push_back(trackSequence(settings));
-  std::vector<const TrackSummary*> bySpeed;
-  for (const TrackSummary& run : runs) bySpeed.push_back(&run);
-  std::sort(bySpeed.begin(), bySpeed.end(), [](const TrackSummary* a, const TrackSummary* b) { return a->fps() < b->fps(); });
-  const TrackSummary& s = *bySpeed[bySpeed.size() / 2];
+  std::vector<track::TrackSummary> runs;
+  for (int i = 0; i < c.repeat; ++i) runs.push_back(track::trackToFolder(settings, (folder / "track").string()));
+  std::vector<const track::TrackSummary*> bySpeed;
+  for (const track::TrackSummary& run : runs) bySpeed.push_back(&run);
+  std::sort(bySpeed.begin(), bySpeed.end(),
+            [](const track::TrackSummary* a, const track::TrackSummary* b) { return a->fps() < b->fps(); });
+  const track::TrackSummary& s = *bySpeed[bySpeed.size() / 2];
 
   std::printf("bench track: %s, %d frames of 440x330, %s backend, device %s\nflow: %s\n\n", c.sequence.c_str(), s.frames,
               c.backend == Backend::Gpu ? "gpu" : "cpu", device.c_str(), flow::describe(params).c_str());
-  const StageTimes& t = s.stages;
+  const track::StageTimes& t = s.stages;
   const double n = std::max(1, s.frames), total = t.total();
   std::printf("%-9s %9s %7s\n", "stage", "ms/frame", "share");
   const std::pair<const char*, double> rows[] = {
@@ -116,7 +118,7 @@ void run(const TrackBench& c) {
               fps >= kTargetFps ? "met" : "MISSED");
   if (runs.size() > 1) {
     std::printf(", the median of %zu runs:", runs.size());
-    for (const TrackSummary& run : runs) std::printf(" %.1f", run.fps());
+    for (const track::TrackSummary& run : runs) std::printf(" %.1f", run.fps());
   }
   std::printf("\n");
   std::printf("re-anchors: %d; next frames' flows started ahead and withdrawn: %d\n", s.reanchors, s.withdrawn);

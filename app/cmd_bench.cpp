@@ -69,7 +69,7 @@ flow::StageTimes deviceStages(flow::gpu::GpuFlow& gpu, int repeat, F&& run) {
   return t;
 }
 
-// A tracked frame's flows with the facsimile preset (app/frame_tracker.cpp):
+// A tracked frame's flows with the facsimile preset (track/frame_tracker.cpp):
 // previous → t and anchor → t. As two pair computations (each building both
 // pyramids), with the slot API (TrackFlows: one new pyramid, both flows in one
 // submission) on the whole frame, on a region of interest the size of the synthetic

@@ -1,6 +1,6 @@
 // facsimile demo [-o DIR] [--length-scale S] [flow options]: the closed loop of issue 5. Each of the
 // paper's three sequences (surprise, smile, blink; engine/synth/au_timeline.h) is
-// rendered on the 3D face (app/synth_folder.h) into DIR/<sequence>/, tracked
+// rendered on the 3D face (synth/synth_folder.h) into DIR/<sequence>/, tracked
 // in-process from its known first-frame regions into DIR/<sequence>/track/ (the
 // files of `facsimile track`), and what the tracker read is scored against the truth
 // (engine/synth/loop_metrics.h). The table goes to stdout and, with the numbers, to
@@ -16,13 +16,14 @@
 #include "app/commands.h"
 #include "app/face_source.h"
 #include "app/flow_options.h"
-#include "app/synth_folder.h"
-#include "app/track_outputs.h"
-#include "app/track_pipeline.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
+#include "motion/aus_csv.h"
 #include "synth/au_timeline.h"
 #include "synth/loop_metrics.h"
+#include "synth/synth_folder.h"
+#include "track/track_run.h"
 
 namespace facsimile::app {
 
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 
 struct DemoCommand {
   std::string output = "demo";
-  FaceSourceOptions source;
+  fit::FaceSource source;
   double lengthScale = 1.0;
   FlowOptions flow;
   Backend backend = Backend::Gpu;
@@ -81,9 +82,9 @@ void printTable(const std::vector<SequenceRun>& runs) {
 void run(const DemoCommand& c) {
   if (!(c.lengthScale >= 0.1 && c.lengthScale <= 10.0))
     throw InputError("--length-scale " + std::to_string(c.lengthScale) + ": expected 0.1..10");
-  checkOutputFolder(c.output);
+  io::checkOutputFolder(c.output);
   const flow::FlowParams flowParams = c.flow.params();  // a bad --preset or --set before any work
-  const FaceAssets face = loadFace(c.source);
+  const fit::FaceAssets face = fit::loadFace(c.source);
   std::vector<SequenceRun> runs;
   nlohmann::json report = nlohmann::json::object();
   report["face"] = face.description;
@@ -96,15 +97,14 @@ void run(const DemoCommand& c) {
     const int frames = std::max(2, static_cast<int>(std::lround(synth::defaultFrames(sequence) * c.lengthScale)));
     const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, frames);
     const fs::path folder = fs::path(c.output) / name;
-    SynthResult made;
+    synth::SynthResult made;
     {
       // The renderer's context goes before the track makes the 3D face's.
       const std::unique_ptr<gpu::Context> context = makeContext();
-      made = writeSynthFolder(*context, face, timeline, folder.string());
+      made = synth::writeSynthFolder(*context, face, timeline, folder.string());
     }
-    TrackSettings settings;
+    track::TrackSettings settings;
     settings.input = (folder / "frames").string();
-    settings.output = (folder / "track").string();
     settings.regions = (folder / "regions.json").string();
     settings.flow = flowParams;
     settings.backend = c.backend;
@@ -113,10 +113,11 @@ void run(const DemoCommand& c) {
     settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
     settings.fps = synth::kFrameRate;
     settings.flowContext = flowContext.get();
-    const TrackSummary tracked = trackSequence(settings);
+    settings.device = deviceOption();
+    const track::TrackSummary tracked = track::trackToFolder(settings, (folder / "track").string());
 
-    const AusTable truth = readAusCsv((folder / "truth_aus.csv").string());
-    const AusTable read = readAusCsv((folder / "track" / "aus.csv").string());
+    const motion::AusTable truth = motion::readAusCsv((folder / "truth_aus.csv").string());
+    const motion::AusTable read = motion::readAusCsv((folder / "track" / "aus.csv").string());
     synth::AuCurves truthCurves;
     for (const std::string& au : timeline.driven()) {
       const auto found = truth.intensities.find(au);

@@ -31,7 +31,7 @@ bool endsWithGlb(const std::string& path) {
 void run(const FitCommand& c) {
   if (!endsWithGlb(c.output)) throw InputError("-o '" + c.output + "': the face is written as binary glTF; name it .glb");
   io::checkWritable(c.output);  // before the fit, not after it
-  FaceAssets fitted = fitPhoto(c.photo, c.points);
+  fit::FaceAssets fitted = fit::fitPhoto(c.photo, c.points);
   // One morph target per basis target (and per side where FACS has one-sided
   // action); the basis is built on the person's own shape, so a wider mouth opens
   // over its own width. Head movements (AU51-56) are rotations, not morphs.

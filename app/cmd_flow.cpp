@@ -61,7 +61,7 @@ void run(const FlowCommand& c) {
     throw InputError("'" + c.first + "' and '" + c.second + "': " + e.what());
   }
   flow::FlowField result;
-  FlowRunner(c.backend, params).compute(a, b, result);
+  flow::FlowRunner(c.backend, params, nullptr, deviceOption()).compute(a, b, result);
   if (c.png.empty()) {
     flow::writeFlo(c.output, result.flow);
     return;

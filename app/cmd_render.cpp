@@ -25,7 +25,7 @@ namespace facsimile::app {
 namespace {
 
 struct RenderCommand {
-  FaceSourceOptions source;
+  fit::FaceSource source;
   std::string aus, expression, scale = "unit", mode = "textured", size = "512x512", output;
   float yaw = 0.0f, pitch = 0.0f;
 };
@@ -50,7 +50,7 @@ void run(const RenderCommand& c) {
 
   const std::unique_ptr<gpu::Context> context = makeContext();
   render::checkRenderSize(*context, width, height);
-  const FaceAssets face = loadFace(c.source);
+  const fit::FaceAssets face = fit::loadFace(c.source);
   const std::vector<glm::vec3> positions = face::deform(face.mesh, face.basis, intensities);
 
   render::Renderer renderer(*context);

@@ -30,7 +30,7 @@ namespace facsimile::app {
 namespace {
 
 struct ShowCommand {
-  FaceSourceOptions source;
+  fit::FaceSource source;
   std::string mode = "textured";
   std::string size = "800x800";
   int frames = 0;  // 0: until closed
@@ -135,7 +135,7 @@ void run(const ShowCommand& c) {
   options.device = deviceOption();
   const gpu::Context context(system->contextOptions(options));
 
-  const FaceAssets face = loadFace(c.source);
+  const fit::FaceAssets face = fit::loadFace(c.source);
   const face::FaceMesh& mesh = face.mesh;
   const face::AuBasis& basis = face.basis;
   std::vector<glm::vec3> positions = mesh.positions;

@@ -1,7 +1,7 @@
 // facsimile synth --sequence surprise|smile|blink [--photo P [--points F]] [--frames N]
 // -o DIR: the closed loop's input — the textured face driven by a scripted AU
 // timeline (engine/synth/au_timeline.h) rendered into 440×330 grey frames, with the
-// truth and the first frame's regions (app/synth_folder.h).
+// truth and the first frame's regions (synth/synth_folder.h).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -9,7 +9,8 @@
 #include "app/commands.h"
 #include "app/face_source.h"
 #include "app/flow_options.h"
-#include "app/synth_folder.h"
+#include "io/output_folder.h"
+#include "synth/synth_folder.h"
 #include "core/error.h"
 #include "synth/au_timeline.h"
 
@@ -19,7 +20,7 @@ namespace {
 
 struct SynthCommand {
   std::string sequence, output;
-  FaceSourceOptions source;
+  fit::FaceSource source;
   int frames = 0;
 };
 
@@ -28,10 +29,10 @@ void run(const SynthCommand& c) {
   const synth::Sequence sequence = synth::parseSequence(c.sequence);
   if (c.frames != 0 && c.frames < 2) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more");
   const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, c.frames);
-  checkOutputFolder(c.output);
+  io::checkOutputFolder(c.output);
   const std::unique_ptr<gpu::Context> context = makeContext();
-  const FaceAssets face = loadFace(c.source);
-  const SynthResult result = writeSynthFolder(*context, face, timeline, c.output);
+  const fit::FaceAssets face = fit::loadFace(c.source);
+  const synth::SynthResult result = synth::writeSynthFolder(*context, face, timeline, c.output);
   std::printf("%s: %d frames %dx%d grey (%s), %.1f fps; wrote frames/, truth_aus.csv, regions.json in '%s'\n",
               c.sequence.c_str(), timeline.frames, synth::kFrameWidth, synth::kFrameHeight, face.description.c_str(),
               timeline.frames / std::max(result.seconds, 1e-9), c.output.c_str());

@@ -1,21 +1,23 @@
 // facsimile track INPUT -o DIR [--regions F | --init auto] [--face F | --photo P
 // [--points F]] [--backend] [--preset] [--set]: the regions of paper §4.3-4.5
 // tracked through a video (or an image pattern, or a folder of images), with their
-// motion, Table 2's actions and the AUs written frame by frame into DIR
-// (app/track_outputs.h), and the 3D face driven by them (face.mp4,
-// side_by_side.mp4, animation.glb; app/face_animator.h). A progress bar on stderr
-// while it works (plain lines when stderr is not a terminal), the summary on stdout.
+// motion, Table 2's actions and the AUs written frame by frame into DIR, and the 3D
+// face driven by them (track/track_outputs.h lists the files). A progress bar on
+// stderr while it works (plain lines when stderr is not a terminal), the summary on
+// stdout.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/commands.h"
 #include "app/face_source.h"
 #include "app/flow_options.h"
-#include "app/track_pipeline.h"
+#include "app/progress.h"
 #include "core/error.h"
+#include "track/track_run.h"
 
 namespace facsimile::app {
 
@@ -24,16 +26,36 @@ namespace {
 struct TrackCommand {
   std::string input, output, regions, init;
   FlowOptions flow;
-  FaceSourceOptions face;
+  fit::FaceSource face;
   Backend backend = Backend::Gpu;
   int neutralFrames = 10;
   int maxFrames = 0;  // 0: all
 };
 
+// The run's progress on stderr, and the cascades' finds on stdout between its bars.
+class ProgressObserver final : public track::TrackObserver {
+ public:
+  void started(int frames) override { progress_.emplace(stderr, Progress::stderrIsTerminal(), frames, "track"); }
+  void detected(int frame, const motion::Detection& found) override {
+    if (progress_) progress_->clear();
+    std::printf("frame %d: face %dx%d at (%d, %d), eyes %s, mouth %s\n", frame, found.face.width, found.face.height,
+                found.face.x, found.face.y, found.eyesFound ? "detected" : "placed by proportion",
+                found.mouthFound ? "detected" : "placed by proportion");
+  }
+  void written(int frame, double seconds) override {
+    if (progress_) progress_->update(frame, seconds);
+  }
+  void ended(int frames, double seconds) override {
+    if (progress_) progress_->finish(frames, seconds);
+  }
+
+ private:
+  std::optional<Progress> progress_;
+};
+
 void run(const TrackCommand& c) {
-  TrackSettings settings;
+  track::TrackSettings settings;
   settings.input = c.input;
-  settings.output = c.output;
   settings.regions = c.regions;
   settings.init = c.init;
   settings.flow = c.flow.params();
@@ -41,15 +63,16 @@ void run(const TrackCommand& c) {
   settings.neutralFrames = c.neutralFrames;
   settings.maxFrames = c.maxFrames;
   settings.face = c.face;
-  settings.progress = true;
-  const TrackSummary s = trackSequence(settings);
-  auto name = [](const std::string& path) { return std::filesystem::path(path).filename().string(); };
+  settings.device = deviceOption();
+  ProgressObserver progress;
+  const track::TrackSummary s = track::trackToFolder(settings, c.output, &progress);
+  std::string files;
+  for (const std::string& path : s.files)
+    files += (files.empty() ? "" : ", ") + std::filesystem::path(path).filename().string();
   std::printf("3D face: %s\n", s.faceDescription.c_str());
-  std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote params.csv, actions.csv, aus.csv, aus.png, "
-              "regions.json, %s, %s, %s, %s in '%s'\n",
-              s.frames, s.withFace, s.tracks, s.fps(), name(s.videoPath).c_str(), name(s.facePath).c_str(),
-              name(s.sideBySidePath).c_str(), name(s.glbPath).c_str(), c.output.c_str());
-  const StageTimes& t = s.stages;
+  std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote %s in '%s'\n", s.frames, s.withFace,
+              s.tracks, s.fps(), files.c_str(), c.output.c_str());
+  const track::StageTimes& t = s.stages;
   const double n = std::max(1, s.frames);
   std::printf("per frame (ms): decode %.1f, flow %.1f, fit %.1f, detect %.1f, au %.2f, deform %.2f, render %.1f, "
               "encode %.1f, write %.1f; once: the 3D face's fit %.0f ms\n",

@@ -18,9 +18,11 @@ add_library(facsimile_io STATIC
   io/image_io.cpp
   io/mat_convert.cpp
   io/frame_source.cpp
-  io/color_image.cpp)
+  io/color_image.cpp
+  io/output_folder.cpp
+  io/video_file.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS})
+target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS} Threads::Threads)
 
 add_library(facsimile_flow STATIC
   flow/params.cpp
@@ -34,7 +36,8 @@ add_library(facsimile_flow STATIC
   flow/synthetic.cpp
   flow/peers.cpp
   flow/roi.cpp
-  flow/cpu_flow.cpp)
+  flow/cpu_flow.cpp
+  flow/flow_runner.cpp)
 target_include_directories(facsimile_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(facsimile_flow PUBLIC facsimile_gpu)
 target_link_libraries(facsimile_flow PUBLIC facsimile_io)
@@ -52,7 +55,8 @@ add_library(facsimile_motion STATIC
   motion/anthropometric.cpp
   motion/action_units.cpp
   motion/face_detector.cpp
-  motion/affine_map.cpp)
+  motion/affine_map.cpp
+  motion/aus_csv.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
 
@@ -79,7 +83,7 @@ target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_jso
 
 # Modules with their own list file: render/ (Vulkan graphics pass), fit/ (fit to a
 # photo), export/ (glTF).
-foreach(module render fit export synth)
+foreach(module render fit export synth track)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -39,14 +39,14 @@ facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)
 facsimile_test(flow_strip_layout_test LABEL cpu SOURCES cpu/flow_strip_layout_test.cpp)
 facsimile_test(frame_read_ahead_test LABEL cpu SOURCES cpu/frame_read_ahead_test.cpp)
 facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)
-target_link_libraries(flow_slots_test PRIVATE facsimile_app_options)
+target_link_libraries(flow_slots_test PRIVATE facsimile_track)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
 target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
 facsimile_test(region_tracking_test LABEL gpu SOURCES gpu/region_tracking_test.cpp)
-# The tracking loop's look-ahead (app/frame_tracker.h's finish(upcoming)).
+# The tracking loop's look-ahead (track/frame_tracker.h's finish(upcoming)).
 facsimile_test(frame_tracker_lookahead_test LABEL gpu SOURCES gpu/frame_tracker_lookahead_test.cpp)
-target_link_libraries(frame_tracker_lookahead_test PRIVATE facsimile_app_tracking)
+target_link_libraries(frame_tracker_lookahead_test PRIVATE facsimile_track)
 facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
 facsimile_test(action_units_flow_test LABEL gpu SOURCES gpu/action_units_flow_test.cpp)
 
@@ -130,12 +130,10 @@ target_compile_definitions(view_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsim
 add_dependencies(view_test facsimile)
 
 # track's 3D face (issue 5): head pose, fitting points, the .glb's rotation channel
-# and the progress lines (cpu, app sources compiled in); face.mp4, side_by_side.mp4,
+# and the progress lines (cpu, app's progress compiled in); face.mp4, side_by_side.mp4,
 # animation.glb and failing writes of `facsimile track` as a child process (gpu).
-facsimile_test(track_face_test LABEL cpu SOURCES cpu/track_face_test.cpp
-  ${PROJECT_SOURCE_DIR}/app/head_pose_from_face.cpp ${PROJECT_SOURCE_DIR}/app/fit_points_from_regions.cpp)
-target_include_directories(track_face_test PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(track_face_test PRIVATE facsimile_face facsimile_fit facsimile_export)
+facsimile_test(track_face_test LABEL cpu SOURCES cpu/track_face_test.cpp)
+target_link_libraries(track_face_test PRIVATE facsimile_track)
 facsimile_test(track_progress_test LABEL cpu SOURCES cpu/track_progress_test.cpp ${PROJECT_SOURCE_DIR}/app/progress.cpp)
 target_include_directories(track_progress_test PRIVATE ${PROJECT_SOURCE_DIR})
 facsimile_test(track_face_cli_test LABEL gpu SOURCES cli/track_face_cli_test.cpp cli/cli_support.cpp)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "app/track_outputs.h"
+#include "track/region_overlay.h"
 #include "flow/flow_color.h"
 #include "io/mat_convert.h"
 
@@ -47,7 +47,7 @@ void drawVideoPanel(const cv::Mat& colour, const flow::FlowField* flow, const mo
       std::vector<cv::Point> points;
       for (const motion::Point& p : (*regions)[id])
         points.emplace_back(cvRound((p.x + 0.5) * sx - 0.5), cvRound((p.y + 0.5) * sy - 0.5));
-      cv::polylines(scaled, points, true, regionColour(id), 1, cv::LINE_AA);
+      cv::polylines(scaled, points, true, track::regionColour(id), 1, cv::LINE_AA);
     }
   if (out.width != width || out.height != height) out = ImageRGBA(width, height);
   cv::Mat rgba(height, width, CV_8UC4, out.data.data());

@@ -20,7 +20,7 @@ namespace facsimile::synth {
 enum class Sequence;
 }
 
-namespace facsimile::app {
+namespace facsimile::fit {
 struct FaceAssets;
 }
 
@@ -52,6 +52,6 @@ std::unique_ptr<ViewInput> openVideo(const std::string& path);
 std::unique_ptr<ViewInput> openCamera(int index);
 // The scripted sequence rendered with `face` at the paper's 440x330. `context` and
 // `face` must outlive it.
-std::unique_ptr<ViewInput> openSynthetic(const gpu::Context& context, const FaceAssets& face, synth::Sequence sequence);
+std::unique_ptr<ViewInput> openSynthetic(const gpu::Context& context, const fit::FaceAssets& face, synth::Sequence sequence);
 
 }  // namespace facsimile::app::view

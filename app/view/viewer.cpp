@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "app/frame_tracker.h"
+#include "track/frame_tracker.h"
 #include "app/view/frame_composer.h"
 #include "app/view/imgui_layer.h"
 #include "app/view/layout.h"
@@ -43,7 +43,7 @@ FlowOverlay parseOverlay(const std::string& name) {
 // The input and the tracking on it, from its first frame; made anew by Restart.
 struct Playback {
   std::unique_ptr<ViewInput> input;
-  std::unique_ptr<FrameTracker> session;
+  std::unique_ptr<track::FrameTracker> session;
   cv::Mat colour;  // the frame shown
   int frame = 0;
   bool ended = false;
@@ -60,7 +60,7 @@ void runViewer(const ViewerSettings& s) {
   if (s.frames < 0) throw InputError("--frames " + std::to_string(s.frames) + ": expected 1 or more");
   if (!s.screenshot.empty()) io::checkImageWritable(s.screenshot);
   if (!s.input.empty() && s.camera >= 0) throw InputError("view: give an input or --camera, not both");
-  checkNeutralFrames(s.neutralFrames);
+  track::checkNeutralFrames(s.neutralFrames);
   const int frames = !s.screenshot.empty() && s.frames == 0 ? 1 : s.frames;
   ViewerState state;
   state.face.mode = render::parseRenderMode(s.mode);
@@ -87,7 +87,7 @@ void runViewer(const ViewerSettings& s) {
   gpu::ContextOptions options;
   options.device = deviceOption();
   const gpu::Context context(system.contextOptions(options));
-  const FaceAssets face = loadFace(s.face);
+  const fit::FaceAssets face = fit::loadFace(s.face);
   auto openInput = [&]() { return synthetic ? openSynthetic(context, face, sequence) : openGiven(); };
   // The flows' device, kept across restarts: each tracking session started on it
   // finds stage 1 compiled (2-3 s on llvmpipe). Made before the playback, whose
@@ -98,7 +98,7 @@ void runViewer(const ViewerSettings& s) {
   play.input = synthetic ? openInput() : std::move(given);
   if (!regions) regions = play.input->knownRegions();
 
-  FrameTrackerSettings tracking;
+  track::FrameTrackerSettings tracking;
   tracking.regions = regions;
   tracking.flowWithoutFace = true;  // the overlay shows the flow while a face is searched for
   tracking.flow = s.flow;
@@ -118,7 +118,7 @@ void runViewer(const ViewerSettings& s) {
       state.playing = false;
       return;
     }
-    if (!play.session) play.session = std::make_unique<FrameTracker>(tracking, gray.width, gray.height);
+    if (!play.session) play.session = std::make_unique<track::FrameTracker>(tracking, gray.width, gray.height);
     const auto start = Clock::now();  // the flow's set-up (pipelines compiled) is not a frame's
     play.session->add(colour, gray);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();

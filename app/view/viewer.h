@@ -3,7 +3,7 @@
 // six regions), the 3D face beside it moves with the tracked AUs or by hand (AU
 // sliders, the six expression presets), and the AU curves grow underneath
 // (app/view/layout.h has the arrangement). Frames are tracked as they are shown, by
-// the loop `facsimile track` runs (app/frame_tracker.h).
+// the loop `facsimile track` runs (track/frame_tracker.h).
 #pragma once
 
 #include <string>
@@ -19,7 +19,7 @@ struct ViewerSettings {
   int camera = -1;       // a camera's number (-1: none)
   std::string sequence;  // the built-in synthetic sequence ("": surprise), without input or camera
   std::string regions;   // the first frame's regions.json (else found by the cascades)
-  FaceSourceOptions face;
+  fit::FaceSource face;
   flow::FlowParams flow;
   Backend backend = Backend::Gpu;
   int neutralFrames = 10;

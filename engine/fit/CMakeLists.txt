@@ -7,6 +7,7 @@ add_library(facsimile_fit STATIC
   landmark_map.cpp
   thin_plate_spline.cpp
   photo_fit.cpp
-  detect_points.cpp)
+  detect_points.cpp
+  face_source.cpp)
 target_include_directories(facsimile_fit PUBLIC ${PROJECT_SOURCE_DIR}/engine)
-target_link_libraries(facsimile_fit PUBLIC facsimile_face facsimile_io facsimile_motion PRIVATE Eigen3::Eigen)
+target_link_libraries(facsimile_fit PUBLIC facsimile_face facsimile_io facsimile_motion PRIVATE facsimile_export Eigen3::Eigen)

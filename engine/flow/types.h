@@ -41,7 +41,7 @@ constexpr int kFlowSlots = 4;
 // full-frame field, NaN outside the slots' region of interest. `trace`, if given,
 // gets the intermediate results on the region's pixels.
 //
-// Chaining, for a track's two flows a frame (app/flow_options.h's TrackFlows): a
+// Chaining, for a track's two flows a frame (track/track_flows.h's TrackFlows): a
 // request with `keep` leaves its flow with the backend for the next compute(). A
 // request with `via` = slot v starts from the flow between the two flows out of v's
 // frame — v → from, kept by the last compute(), and v → to, an earlier request of this

@@ -1,5 +1,5 @@
 // The parts of `track`'s 3D face that need no GPU (issue 5):
-//  - the head pose read off the tracked face quad (app/head_pose_from_face.h): a
+//  - the head pose read off the tracked face quad (track/head_pose_from_face.h): a
 //    face-sized quad on the 3D face turned by face::applyHeadPose — the engine's own
 //    head movements — and seen through a pinhole camera reads back as that turn
 //    (sign and size), while moving closer or sideways reads as no turn at all;
@@ -8,7 +8,7 @@
 //    re-read with tinygltf: keyframes, targets, the rotation per frame, and the
 //    node hierarchy putting the rotation about the neck pivot;
 //  - the 39 fitting points placed from the tracked regions
-//    (app/fit_points_from_regions.h).
+//    (track/fit_points_from_regions.h).
 #include <gtest/gtest.h>
 
 #include <tiny_gltf.h>
@@ -20,15 +20,15 @@
 #include <string>
 #include <vector>
 
-#include "app/fit_points_from_regions.h"
-#include "app/head_pose_from_face.h"
+#include "track/fit_points_from_regions.h"
+#include "track/head_pose_from_face.h"
 #include "core/error.h"
 #include "export/gltf_export.h"
 #include "export/gltf_read.h"
 #include "face/action_units.h"
 #include "face/generic_face.h"
 
-namespace facsimile::app {
+namespace facsimile::track {
 namespace {
 
 // A pinhole camera on +z looking at the face (x right = the subject's left, y up in
@@ -277,4 +277,4 @@ TEST(TrackFitPoints, PlacedFromTheRegionsOfAKnownFace) {
 }
 
 }  // namespace
-}  // namespace facsimile::app
+}  // namespace facsimile::track

@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "app/flow_options.h"
+#include "flow/flow_runner.h"
+#include "track/track_flows.h"
 #include "core/error.h"
 #include "flow/cpu.h"
 #include "flow/cpu_flow.h"
@@ -220,9 +221,9 @@ TEST_F(FlowSlotsTest, CpuSlotsAreTheGpuSlotsTwin) {
 TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
   const auto& f = megamind().images;
   const FlowParams params = preset("facsimile");
-  app::FlowRunner runner(app::Backend::Gpu, params);
+  flow::FlowRunner runner(flow::Backend::Gpu, params);
   gpu::GpuFlow pairs(gpuContext(), params);
-  app::TrackFlows flows(runner, /*chained=*/false);
+  track::TrackFlows flows(runner, /*chained=*/false);
   const Roi whole = wholeFrame(440, 330);
   flows.start(f[0], whole);
   FlowField step, fromAnchor;
@@ -270,9 +271,9 @@ TEST_F(FlowSlotsTest, TrackFlowsFollowsTheAnchoredLoop) {
 TEST_F(FlowSlotsTest, ChainedTrackFlowsRefineTheStepFromTheAnchorFlows) {
   const auto& f = megamind().images;
   const FlowParams params = preset("facsimile");
-  app::FlowRunner runner(app::Backend::Gpu, params);
+  flow::FlowRunner runner(flow::Backend::Gpu, params);
   gpu::GpuFlow pairs(gpuContext(), params);
-  app::TrackFlows flows(runner);
+  track::TrackFlows flows(runner);
   const Roi whole = wholeFrame(440, 330);
   const Box face{160, 90, 290, 250};
   flows.start(f[0], whole);
@@ -338,8 +339,8 @@ TEST_F(FlowSlotsTest, ChainedStepFlowIsNearestTheTruth) {
     face = {std::min(face.minX, p.x), std::min(face.minY, p.y), std::max(face.maxX, p.x), std::max(face.maxY, p.y)};
   face = {face.minX + 4, face.minY + 4, face.maxX - 4, face.maxY - 4};
   auto stepError = [&](const FlowParams& params, bool chained) {
-    app::FlowRunner runner(app::Backend::Gpu, params, &gpuContext());
-    app::TrackFlows flows(runner, chained);
+    flow::FlowRunner runner(flow::Backend::Gpu, params, &gpuContext());
+    track::TrackFlows flows(runner, chained);
     flows.start(seq.frames[0], wholeFrame(w, h));
     FlowField step, fromAnchor;
     double sum = 0.0;  // the box is the same every frame: the mean of the frames' means
@@ -451,8 +452,8 @@ TEST_F(FlowSlotsTest, CancelledRequestsFillNothingAndKeepTheKeptFlow) {
 TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
   const auto& f = megamind().images;
   const FlowParams params = preset("facsimile");
-  app::FlowRunner plainRunner(app::Backend::Gpu, params), aheadRunner(app::Backend::Gpu, params);
-  app::TrackFlows plain(plainRunner), ahead(aheadRunner);
+  flow::FlowRunner plainRunner(flow::Backend::Gpu, params), aheadRunner(flow::Backend::Gpu, params);
+  track::TrackFlows plain(plainRunner), ahead(aheadRunner);
   const Roi roi = roiAround({160, 90, 290, 250}, kRoiMargin + kMotionAllowance, 440, 330, params);
   FlowField step[2], fromAnchor[2], spare, spareAnchor;
   auto both = [&](auto&& action) {
@@ -464,7 +465,7 @@ TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
     EXPECT_TRUE(sameBits(fromAnchor[0].flow, fromAnchor[1].flow));
     EXPECT_EQ(plain.lastStepChained(), ahead.lastStepChained());
   };
-  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) {
+  both([&](track::TrackFlows& flows, FlowField& s, FlowField& a) {
     flows.start(f[0], roi);
     flows.next(f[1], s, a);
     flows.next(f[2], s, a);
@@ -481,7 +482,7 @@ TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
   EXPECT_FALSE(ahead.submitted());
   EXPECT_THROW(ahead.withdrawNext(), Error);
   EXPECT_TRUE(spare.flow.empty());
-  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[3], s, a); });
+  both([&](track::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[3], s, a); });
   EXPECT_TRUE(ahead.lastStepChained());
   expectSame();
   // Looked ahead, then the step redone (the chained step lost the face): the
@@ -489,9 +490,9 @@ TEST_F(FlowSlotsTest, WithdrawnNextLeavesTrackFlowsAsBefore) {
   ahead.submitNext(f[1], spare, spareAnchor);
   ahead.withdrawNext();
   EXPECT_TRUE(ahead.lastStepChained());  // f[3]'s, as before submitNext
-  both([&](app::TrackFlows& flows, FlowField& s, FlowField&) { flows.redoStep(s); });
+  both([&](track::TrackFlows& flows, FlowField& s, FlowField&) { flows.redoStep(s); });
   expectSame();
-  both([&](app::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[1], s, a); });
+  both([&](track::TrackFlows& flows, FlowField& s, FlowField& a) { flows.next(f[1], s, a); });
   EXPECT_FALSE(ahead.lastStepChained());
   expectSame();
   // While a chained next() is submitted, lastStepChained() still tells of the last

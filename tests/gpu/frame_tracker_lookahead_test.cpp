@@ -10,13 +10,13 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "app/frame_tracker.h"
+#include "track/frame_tracker.h"
 #include "flow/params.h"
 #include "support/gpu_test.h"
 #include "support/region_sequence.h"
 #include "support/test_images.h"
 
-namespace facsimile::app {
+namespace facsimile::track {
 namespace {
 
 using motion::RegionId;
@@ -115,4 +115,4 @@ TEST_F(FrameTrackerLookAhead, ReadsWhatATrackWithoutItReads) {
 }
 
 }  // namespace
-}  // namespace facsimile::app
+}  // namespace facsimile::track

@@ -1,7 +1,7 @@
 // `facsimile synth` as a user meets it, run as a child process (tests/cli/cli_support.h):
 // its refusals before any work (one line, nothing left behind) and what a run leaves —
 // the frame count, 440×330 single-channel 8-bit frames, a truth_aus.csv whose header is
-// aus.csv's (the one writer, app/track_outputs.h) and whose curve is the scripted one,
+// aus.csv's (the one writer, track/track_outputs.h) and whose curve is the scripted one,
 // and a regions.json that `track --regions` accepts. Labelled gpu: it renders on lavapipe.
 #include <gtest/gtest.h>
 

@@ -1,0 +1,66 @@
+#include "synth/synth_folder.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/image_io.h"
+#include "motion/action_units.h"
+#include "motion/aus_csv.h"
+#include "motion/regions_json.h"
+#include "synth/sequence_renderer.h"
+
+namespace facsimile::synth {
+
+namespace fs = std::filesystem;
+
+SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets& face, const AuTimeline& timeline,
+                             const std::string& folder) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path frames = fs::path(folder) / "frames";
+  std::error_code ec;
+  fs::create_directories(frames, ec);
+  if (!fs::is_directory(frames, ec)) throw InputError("-o '" + folder + "': cannot create the folder");
+
+  SequenceRenderer renderer(context, face.mesh, face.basis, face.texture, kFrameWidth,
+                                   kFrameHeight);
+  // Regions first: a face whose features fall outside the frame is refused before
+  // any frame is rendered.
+  const std::string regions = motion::regionsToJson(renderer.neutralRegions()).dump(1) + "\n";
+  io::writeFileAtomically((fs::path(folder) / "regions.json").string(), {regions.data(), regions.size()});
+
+  const auto& columns = motion::actionUnitNames();
+  std::ostringstream truth;
+  motion::writeAusHeader(truth);
+  for (int i = 0; i < timeline.frames; ++i) {
+    const face::AuIntensities intensities = timeline.at(i);
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.png", i + 1);
+    io::saveImage((frames / name).string(), renderer.render(intensities));
+    std::vector<double> row(columns.size(), 0.0);
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const auto found = intensities.find(columns[c]);
+      if (found != intensities.end()) row[c] = 5.0 * found->second;  // OpenFace's 0-5
+    }
+    motion::writeAusRow(truth, i + 1, kFrameRate, 1.0, true, row);
+  }
+  // A folder written before by a longer run keeps no frames beyond this one's, so
+  // that `track frames/` reads this sequence alone.
+  for (int k = timeline.frames + 1;; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.png", k);
+    if (!fs::remove(frames / name, ec)) break;
+  }
+  const std::string text = truth.str();
+  io::writeFileAtomically((fs::path(folder) / "truth_aus.csv").string(), {text.data(), text.size()});
+  SynthResult result;
+  result.timeline = timeline;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace facsimile::synth

@@ -1,0 +1,85 @@
+#include "track/au_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "io/color_image.h"
+
+namespace facsimile::track {
+
+namespace {
+
+constexpr int kWidth = 1200, kHeight = 480;
+constexpr int kLeft = 60, kRight = 150, kTop = 44, kBottom = 48;  // margins: axes, legend, title, time axis
+constexpr double kMaxIntensity = 5.0;
+
+// Ten colours that stay apart on white (Tableau's), as BGR for OpenCV.
+const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},   {189, 103, 148},
+                               {75, 86, 140},  {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};
+
+void text(cv::Mat& image, const std::string& s, cv::Point at, double scale, const cv::Scalar& colour) {
+  cv::putText(image, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+void writeAuPlot(const std::string& path, const motion::AusTable& table, double fps, const std::string& title) {
+  cv::Mat image(kHeight, kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int frames = static_cast<int>(table.success.size());
+  const cv::Rect plot(kLeft, kTop, kWidth - kLeft - kRight, kHeight - kTop - kBottom);
+  auto xAt = [&](double frame) {
+    return plot.x + static_cast<int>(std::lround(plot.width * frame / std::max(1, frames - 1)));
+  };
+  auto yAt = [&](double value) {
+    return plot.y + plot.height - static_cast<int>(std::lround(plot.height * std::clamp(value, 0.0, kMaxIntensity) / kMaxIntensity));
+  };
+
+  // No face: shaded, so a flat line there is read as "not measured", not as neutral.
+  for (int f = 0; f < frames; ++f)
+    if (!table.success[f])
+      cv::rectangle(image, cv::Point(xAt(f - 0.5), plot.y), cv::Point(xAt(f + 0.5), plot.y + plot.height),
+                    cv::Scalar(235, 235, 235), cv::FILLED);
+  for (int level = 0; level <= 5; ++level) {
+    const int y = yAt(level);
+    cv::line(image, {plot.x, y}, {plot.x + plot.width, y}, level == 0 ? cv::Scalar(90, 90, 90) : cv::Scalar(215, 215, 215));
+    text(image, std::to_string(level), {plot.x - 22, y + 5}, 0.45, cv::Scalar(60, 60, 60));
+  }
+  // Time ticks at a round step that gives five to ten of them.
+  const double seconds = std::max(1, frames - 1) / fps;
+  double step = 0.1;
+  for (double s : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 60.0, 120.0, 300.0})
+    if (seconds / s <= 10.0) {
+      step = s;
+      break;
+    }
+  for (double t = 0.0; t <= seconds + 1e-9; t += step) {
+    const int x = xAt(t * fps);
+    cv::line(image, {x, plot.y + plot.height}, {x, plot.y + plot.height + 5}, cv::Scalar(90, 90, 90));
+    char label[32];
+    std::snprintf(label, sizeof label, step < 1.0 ? "%.1f s" : "%.0f s", t);
+    text(image, label, {x - 14, plot.y + plot.height + 22}, 0.42, cv::Scalar(60, 60, 60));
+  }
+  text(image, title + "  (intensity 0-5 over time)", {kLeft, 28}, 0.6, cv::Scalar(20, 20, 20));
+
+  int legend = 0;
+  for (const auto& [name, curve] : table.intensities) {
+    if (curve.empty() || *std::max_element(curve.begin(), curve.end()) < kActive) continue;
+    const cv::Scalar colour = kPalette[legend % std::size(kPalette)];
+    std::vector<cv::Point> line;
+    for (int f = 0; f < frames && f < static_cast<int>(curve.size()); ++f) line.emplace_back(xAt(f), yAt(curve[f]));
+    cv::polylines(image, line, false, colour, 2, cv::LINE_AA);
+    const int y = plot.y + 12 + 22 * legend;
+    cv::line(image, {plot.x + plot.width + 16, y - 4}, {plot.x + plot.width + 40, y - 4}, colour, 3, cv::LINE_AA);
+    text(image, name, {plot.x + plot.width + 46, y}, 0.5, cv::Scalar(20, 20, 20));
+    ++legend;
+  }
+  if (legend == 0) text(image, "no AU above 0.5", {plot.x + plot.width + 16, plot.y + 12}, 0.45, cv::Scalar(60, 60, 60));
+
+  io::saveColor(path, io::fromMat(image));
+}
+
+}  // namespace facsimile::track

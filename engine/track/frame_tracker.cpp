@@ -1,0 +1,304 @@
+#include "track/frame_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "flow/metrics.h"
+#include "flow/roi.h"
+#include "motion/regions_json.h"
+
+namespace facsimile::track {
+
+void checkNeutralFrames(int frames) {
+  if (frames < 1 || frames > kMaxNeutralFrames)
+    throw InputError("--neutral-frames " + std::to_string(frames) + ": expected 1.." +
+                     std::to_string(kMaxNeutralFrames));
+}
+
+// One stretch of frames with a tracked face, from the frame its regions belong to.
+struct FrameTracker::Track {
+  ImageF anchor;  // the anchor frame, for the tracker's photometric staleness check
+  motion::RegionTracker tracker;
+  motion::ActionUnitEstimator actions;
+};
+
+FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times)
+    : settings_(settings),
+      width_(width),
+      height_(height),
+      times_(times ? times : &scratchTimes_),
+      flow_(settings.backend, settings.flow, settings.flowContext, settings.device),
+      flows_(flow_),
+      intensities_(motion::actionUnitNames().size(), 0.0),
+      curves_(motion::actionUnitNames().size()) {
+  checkNeutralFrames(settings.neutralFrames);
+  try {
+    flow::checkFramePair(ImageF(width, height), ImageF(width, height), settings.flow);
+  } catch (const InputError& e) {
+    throw InputError("frames of " + std::to_string(width) + "x" + std::to_string(height) + ": " + e.what());
+  }
+  if (settings.regions)
+    motion::validateRegions(*settings.regions, width, height, "the first frame's regions");
+  else
+    detector_.emplace();
+  // The flows' buffers before the first frame; with given regions the first
+  // region of interest is known, with the cascades it is not yet.
+  const flow::Roi roi = settings.regions ? roiOf(*settings.regions) : flow::Roi{0, 0, 0, 0};
+  flow_.reserve(width, height, roi.width, roi.height);
+  lookAhead_ = settings.lookAhead == FrameTrackerSettings::LookAhead::Always || flow_.worksBesideHost();
+}
+
+FrameTracker::~FrameTracker() = default;
+
+const motion::FaceRegions* FrameTracker::regions() const {
+  return tracked_ && track_ ? &track_->tracker.regions() : nullptr;
+}
+
+const motion::RegionFits* FrameTracker::velocities() const {
+  return tracked_ && track_ && !started_ ? &track_->tracker.velocities() : nullptr;
+}
+
+const motion::ActionUnitEstimator* FrameTracker::actions() const {
+  return tracked_ && track_ ? &track_->actions : nullptr;
+}
+
+double lostResidual(const motion::FitResult& face) {
+  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
+}
+
+namespace {
+
+// The face's model still explains the flow.
+bool faceHolds(const motion::FitResult& face) { return face.ok && face.rmse <= lostResidual(face); }
+
+flow::Box boxOf(const motion::FaceRegions& regions) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  flow::Box box{inf, inf, -inf, -inf};
+  for (const auto& outline : regions.outlines)
+    for (const motion::Point& p : outline) {
+      box.minX = std::min(box.minX, p.x), box.minY = std::min(box.minY, p.y);
+      box.maxX = std::max(box.maxX, p.x), box.maxY = std::max(box.maxY, p.y);
+    }
+  return box;
+}
+
+}  // namespace
+
+flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
+  const flow::Box box = boxOf(regions);
+  // Regions that have drifted off the frame with a face walking out of it (the face
+  // is then lost): the whole frame, until they are given or found again.
+  if (!(box.maxX >= 0.0 && box.maxY >= 0.0 && box.minX <= width_ && box.minY <= height_))
+    return flow::wholeFrame(width_, height_);
+  // Room for the face's translation until the tracker re-anchors (kReanchorDistance)
+  // and for a feature's own motion (a jaw drop) beyond the box (kRoiMargin); the
+  // region is moved with the face when it comes nearer its edge than that
+  // (followFace).
+  return flow::roiAround(box, flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance), width_,
+                         height_, settings_.flow);
+}
+
+void FrameTracker::followFace() {
+  const flow::Box box = boxOf(track_->tracker.regions());
+  const flow::Roi& roi = flows_.roi();
+  const double margin = flow::kRoiMargin;
+  const bool insideLeft = box.minX - margin >= roi.x || roi.x == 0;
+  const bool insideRight = box.maxX + margin <= roi.x + roi.width || roi.x + roi.width == width_;
+  const bool insideTop = box.minY - margin >= roi.y || roi.y == 0;
+  const bool insideBottom = box.maxY + margin <= roi.y + roi.height || roi.y + roi.height == height_;
+  if (!(insideLeft && insideRight && insideTop && insideBottom)) {
+    withdrawAhead();  // computed on the old region
+    flows_.setRoi(roiOf(track_->tracker.regions()));
+  }
+}
+
+void FrameTracker::withdrawAhead() {
+  if (!ahead_ || !ahead_->submitted) return;
+  ahead_->submitted = false;
+  ++withdrawn_;
+  flows_.withdrawNext();
+}
+
+void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& gray) {
+  motion::ActionUnitOptions options;
+  options.neutralFrames = settings_.neutralFrames;
+  options.fps = settings_.fps;
+  track_ = std::make_unique<Track>(
+      Track{gray, motion::RegionTracker(regions, width_, height_), motion::ActionUnitEstimator(regions, options)});
+  flows_.start(gray, roiOf(regions));
+  ++tracks_;
+}
+
+bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
+  motion::Detection detection;
+  if (!detector_->detect(colour, detection)) return false;
+  try {
+    motion::validateRegions(detection.regions, width_, height_, "--init auto");
+  } catch (const InputError&) {
+    return false;  // a face too small or cut by the border: keep looking
+  }
+  startTrack(detection.regions, gray);
+  detection_ = detection;
+  return true;
+}
+
+void FrameTracker::add(const cv::Mat& colour, const ImageF& gray) {
+  begin(colour, gray);
+  finish();
+}
+
+void FrameTracker::begin(const cv::Mat& colour, const ImageF& gray) {
+  if (begun_) throw Error("FrameTracker::begin before the last frame's finish");
+  // The frame finish() looked ahead to, or another one: then its flows are not these.
+  if (ahead_ && (ahead_->gray != &gray || gray.width != width_ || gray.height != height_)) withdrawAhead();
+  const bool lookedAhead = ahead_.has_value() && ahead_->gray == &gray;
+  const bool submitted = lookedAhead && ahead_->submitted;
+  const bool aheadCut = lookedAhead && ahead_->cut;
+  ahead_.reset();
+  if (gray.width != width_ || gray.height != height_)
+    throw InputError("frame " + std::to_string(frames_ + 1) + " is " + std::to_string(gray.width) + "x" +
+                     std::to_string(gray.height) + ", the first was " + std::to_string(width_) + "x" +
+                     std::to_string(height_));
+  bool cut = aheadCut;
+  if (!lookedAhead && !previous_.empty()) {
+    StageClock clock(times_->fit);
+    cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
+  }
+  if (track_ && !cut && !submitted) {
+    StageClock clock(times_->flow);
+    flows_.submitNext(gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
+  }
+  begun_ = {&colour, &gray, cut};
+}
+
+void FrameTracker::finish(const ImageF* upcoming) {
+  if (!begun_) throw Error("FrameTracker::finish without a begin");
+  // A frame of another size is begin()'s to refuse: nothing is started for it.
+  if (upcoming && upcoming->width == width_ && upcoming->height == height_) {
+    StageClock clock(times_->fit);
+    ahead_ = Ahead{upcoming, flow::compareImages(*begun_->gray, *upcoming).meanAbs > kCutDifference, false};
+  }
+  try {
+    finishFrame();
+  } catch (...) {
+    // What threw left the track as it was: the next frame's flows start afresh.
+    try {
+      withdrawAhead();
+    } catch (const std::exception&) {
+      // The failure that stopped the frame is the one to report.
+    }
+    ahead_.reset();
+    throw;
+  }
+}
+
+void FrameTracker::finishFrame() {
+  const Begun frame = *begun_;
+  begun_.reset();
+  const cv::Mat& colour = *frame.colour;
+  const ImageF& gray = *frame.gray;
+  const bool cut = frame.cut;
+  ++frames_;
+  tracked_ = started_ = haveFlow_ = false;
+  detection_.reset();
+  if (track_) {
+    if (!cut) {
+      {
+        StageClock clock(times_->flow);
+        flows_.finishNext();
+        shown_ = 1 - shown_;
+        // The next frame's flows, while this one's are fitted (finish(upcoming)).
+        if (ahead_ && !ahead_->cut && lookAhead_) {
+          flows_.submitNext(*ahead_->gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
+          ahead_->submitted = true;
+        }
+      }
+      haveFlow_ = true;
+      motion::RegionTracker& tracker = track_->tracker;
+      // The fits are the tracker's defaults, which do not weight by the flows'
+      // covariance: TrackFlows leaves it out.
+      // A chained step flow (TrackFlows) that loses the face gets one more try
+      // through the whole pyramid, from the tracker as it was, before the face is
+      // called lost: a fast turn the anchor flows' difference misses.
+      std::optional<motion::RegionTracker> before;
+      {
+        StageClock clock(times_->fit);
+        if (flows_.lastStepChained()) before = tracker;
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
+      }
+      if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
+        {
+          StageClock clock(times_->flow);
+          withdrawAhead();  // chained on the step flow redone here
+          flows_.redoStep(step_[shown_]);
+        }
+        StageClock clock(times_->fit);
+        tracker = *before;
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
+      }
+      {
+        StageClock clock(times_->fit);
+        if (tracker.anchorStale()) {
+          withdrawAhead();  // from the old anchor
+          tracker.reanchor();
+          flows_.reanchor(roiOf(tracker.regions()));
+          track_->anchor = gray;
+          ++reanchors_;
+        } else {
+          // The anchor holds while the face moves on without a re-anchoring (an eye
+          // closed, a zoom): the region must still hold it.
+          followFace();
+        }
+      }
+      {
+        StageClock clock(times_->au);
+        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions());
+      }
+      tracked_ = faceHolds(track_->tracker.velocities()[motion::RegionId::Face]);
+    }
+    state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";
+    if (!tracked_) {
+      withdrawAhead();  // the track ends or starts again here
+      if (detector_) {
+        track_.reset();  // look for the face again, in this frame already
+      } else {
+        // Given regions have nothing to find them again with: this frame is not
+        // tracked, and tracking goes on from where they are, anchored here.
+        StageClock clock(times_->fit);
+        track_->tracker.reanchor();
+        track_->anchor = gray;
+        flows_.start(gray, roiOf(track_->tracker.regions()));
+        state_ += "; tracking on from here";
+      }
+    }
+  } else if (settings_.flowWithoutFace && !previous_.empty() && !cut) {
+    StageClock clock(times_->flow);
+    flow_.compute(previous_, gray, step_[shown_]);
+    haveFlow_ = true;
+  }
+  if (!track_) {
+    {
+      StageClock clock(detector_ ? times_->detect : times_->fit);
+      if (detector_)
+        search(colour, gray);
+      else
+        startTrack(*settings_.regions, gray);
+    }
+    tracked_ = started_ = track_ != nullptr;
+    state_ = tracked_ ? "face found" : "searching for a face";
+  }
+  if (tracked_ && !track_->actions.calibrated())
+    state_ = "learning the neutral face (" +
+             std::to_string(std::min(track_->tracker.frames(), settings_.neutralFrames)) + "/" +
+             std::to_string(settings_.neutralFrames) + ")";
+  for (size_t i = 0; i < intensities_.size(); ++i) {
+    intensities_[i] = tracked_ ? track_->actions.intensities()[i] : 0.0;
+    curves_[i].push_back(static_cast<float>(intensities_[i]));
+  }
+  previous_ = gray;
+}
+
+}  // namespace facsimile::track

@@ -1,0 +1,42 @@
+#include "track/sinks/video_sink.h"
+
+#include "core/error.h"
+#include "track/side_by_side.h"
+
+namespace facsimile::track {
+
+namespace {
+
+cv::Size pictureSize(const TrackStream& stream, VideoSink::Picture picture) {
+  switch (picture) {
+    case VideoSink::Picture::Overlay: return stream.frameSize;
+    case VideoSink::Picture::Face: return stream.faceSize;
+    case VideoSink::Picture::SideBySide: return sideBySideSize(stream.frameSize, stream.faceSize);
+  }
+  return stream.frameSize;
+}
+
+}  // namespace
+
+VideoSink::VideoSink(const std::string& stem, const TrackStream& stream, Picture picture)
+    : picture_(picture), video_(stem, stream.fps, pictureSize(stream, picture)) {}
+
+void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
+  if (!frame.colour || !frame.overlay || !frame.face) throw Error("VideoSink: a frame without its pictures");
+  const cv::Mat* picture = frame.overlay;
+  if (picture_ == Picture::Face) picture = frame.face;
+  if (picture_ == Picture::SideBySide) {
+    StageClock clock(times.write);
+    composeSideBySide(*frame.colour, *frame.overlay, *frame.face, row_);
+    picture = &row_;
+  }
+  StageClock clock(times.encode);
+  video_.write(*picture);
+}
+
+void VideoSink::finish(StageTimes& times) {
+  StageClock clock(times.encode);
+  video_.close();
+}
+
+}  // namespace facsimile::track
