@@ -1,10 +1,13 @@
-// facsimile bench track: the whole of `facsimile track` on a 440×330 synthetic
-// sequence (the demo's, rendered first and not timed), with every output written —
-// the CSVs, aus.png, the three videos, animation.glb — and the wall time of each
-// stage of the loop per frame (track/stage_times.h). The issue's
-// target: 30 fps for the whole pipeline, the paper's system in real time on a CPU.
-// A 60-frame run lasts two seconds, and a shared machine's neighbours move it by
-// 10-20%: the track runs --repeat times and the median run is the one reported.
+// facsimile bench track: the whole of `facsimile track` on a synthetic sequence (the
+// demo's, rendered first and not timed) at each frame size asked for — 440×330,
+// 1280×720 and 1920×1080 by default, the same scene with the face at the same share
+// of the frame — with every output written (the CSVs, aus.png, the three videos,
+// animation.glb), and per size the wall time of each stage per frame
+// (track/stage_times.h), the fps, its ratio to the first size's (issue 18's target:
+// 1920×1080 at 0.8× or more of 440×330) and the peak resident memory. A 60-frame
+// run lasts about two seconds and a shared machine's neighbours move it by 10-20%:
+// each size is tracked --repeat times and its median run is the one reported; the
+// sizes' runs are interleaved, so a slow minute falls on all of them alike.
 #include "app/bench_track.h"
 
 #include <unistd.h>
@@ -12,6 +15,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <system_error>
@@ -24,6 +28,7 @@
 #include "gpu/context.h"
 #include "io/output_folder.h"
 #include "synth/au_timeline.h"
+#include "synth/sequence_renderer.h"
 #include "synth/synth_folder.h"
 #include "track/track_run.h"
 
@@ -33,13 +38,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kTargetFps = 30.0;
+constexpr double kTargetFps = 30.0;    // the first size's, the paper's system in real time
+constexpr double kTargetRatio = 0.8;   // the last size's fps over the first's (issue 18)
 
 struct TrackBench {
   std::string sequence = "surprise";
+  std::vector<std::string> sizes{"440x330", "1280x720", "1920x1080"};
   int frames = 0;    // 0: the sequence's own length
-  int repeat = 3;    // tracks of the sequence; the median is reported
-  std::string keep;  // keep the sequence and the outputs here instead of a temporary folder
+  int repeat = 3;    // tracks of the sequence at each size; the median is reported
+  std::string keep;  // keep the sequences and the outputs here instead of a temporary folder
   FlowOptions flow;
   Backend backend = Backend::Gpu;
 };
@@ -64,10 +71,53 @@ class ScratchFolder {
   fs::path path_;
 };
 
+// This process's resident memory now, MiB (Linux's /proc/self/status VmRSS; 0 elsewhere).
+double residentMiB() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      double kib = 0.0;
+      status >> kib;
+      return kib / 1024.0;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0.0;
+}
+
+// The peak of residentMiB() over a run's frames.
+class MemoryWatch final : public track::TrackObserver {
+ public:
+  void written(int, double) override { peak_ = std::max(peak_, residentMiB()); }
+  [[nodiscard]] double peak() const { return peak_; }
+
+ private:
+  double peak_ = 0.0;
+};
+
+struct SizeRuns {
+  int width = 0, height = 0;
+  track::TrackSettings settings;
+  fs::path output;
+  std::vector<track::TrackSummary> runs;
+  double peakMiB = 0.0;
+  [[nodiscard]] const track::TrackSummary& median() const {
+    std::vector<const track::TrackSummary*> bySpeed;
+    for (const track::TrackSummary& run : runs) bySpeed.push_back(&run);
+    std::sort(bySpeed.begin(), bySpeed.end(),
+              [](const track::TrackSummary* a, const track::TrackSummary* b) { return a->fps() < b->fps(); });
+    return *bySpeed[bySpeed.size() / 2];
+  }
+};
+
 void run(const TrackBench& c) {
   const synth::Sequence sequence = synth::parseSequence(c.sequence);
   if (c.frames < 0 || c.frames == 1) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more (0: the sequence's own length)");
   if (c.repeat < 1 || c.repeat > 100) throw InputError("--repeat " + std::to_string(c.repeat) + ": expected 1..100");
+  if (c.sizes.empty()) throw InputError("--sizes: expected one or more WIDTHxHEIGHT");
+  std::vector<SizeRuns> sizes(c.sizes.size());
+  for (size_t i = 0; i < c.sizes.size(); ++i) parseSize(c.sizes[i], "--sizes", sizes[i].width, sizes[i].height);
   const int frames = c.frames > 0 ? c.frames : synth::defaultFrames(sequence);
   const flow::FlowParams params = c.flow.params();
   if (!c.keep.empty()) io::checkOutputFolder(c.keep, "--keep");
@@ -80,68 +130,105 @@ void run(const TrackBench& c) {
   {
     const std::unique_ptr<gpu::Context> context = makeContext();
     device = context->info().name;
-    synth::writeSynthFolder(*context, fit::loadFace(fit::FaceSource{}), timeline, (folder / "sequence").string());
+    const fit::FaceAssets face = fit::loadFace(fit::FaceSource{});
+    for (SizeRuns& size : sizes) {
+      const std::string name = std::to_string(size.width) + "x" + std::to_string(size.height);
+      synth::SynthFraming framing;
+      framing.width = size.width;
+      framing.height = size.height;
+      synth::writeSynthFolder(*context, face, timeline, (folder / name / "sequence").string(), framing);
+      size.settings.input = (folder / name / "sequence" / "frames").string();
+      size.settings.regions = (folder / name / "sequence" / "regions.json").string();
+      size.output = folder / name / "track";
+    }
   }
-
-  track::TrackSettings settings;
-  settings.input = (folder / "sequence" / "frames").string();
-  settings.regions = (folder / "sequence" / "regions.json").string();
-  settings.flow = params;
-  settings.backend = c.backend;
-  settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
-  settings.fps = synth::kFrameRate;
   // One device for every run's flows, as the demo's: stage 1 compiled once.
   const std::unique_ptr<gpu::Context> flowContext = c.backend == Backend::Gpu ? makeContext() : nullptr;
-  settings.flowContext = flowContext.get();
-  settings.device = deviceOption();
-  // Every run writes the same outputs over the last one's.
-  std::vector<track::TrackSummary> runs;
-  for (int i = 0; i < c.repeat; ++i) runs.push_back(track::trackToFolder(settings, (folder / "track").string()));
-  std::vector<const track::TrackSummary*> bySpeed;
-  for (const track::TrackSummary& run : runs) bySpeed.push_back(&run);
-  std::sort(bySpeed.begin(), bySpeed.end(),
-            [](const track::TrackSummary* a, const track::TrackSummary* b) { return a->fps() < b->fps(); });
-  const track::TrackSummary& s = *bySpeed[bySpeed.size() / 2];
-
-  std::printf("bench track: %s, %d frames of 440x330, %s backend, device %s\nflow: %s\n\n", c.sequence.c_str(), s.frames,
-              c.backend == Backend::Gpu ? "gpu" : "cpu", device.c_str(), flow::describe(params).c_str());
-  const track::StageTimes& t = s.stages;
-  const double n = std::max(1, s.frames), total = t.total();
-  std::printf("%-9s %9s %7s\n", "stage", "ms/frame", "share");
-  const std::pair<const char*, double> rows[] = {
-      {"decode", t.decode}, {"flow", t.flow},     {"fit", t.fit},       {"detect", t.detect}, {"face fit", t.faceFit},
-      {"au", t.au},         {"deform", t.deform}, {"render", t.render}, {"encode", t.encode}, {"write", t.write}};
-  for (const auto& [name, ms] : rows) std::printf("%-9s %9.2f %6.1f%%\n", name, ms / n, 100.0 * ms / std::max(total, 1e-9));
-  std::printf("%-9s %9.2f\n\n", "total", total / n);
-  const double fps = s.fps();
-  std::printf("%d frames in %.2f s: %.1f fps (target %.0f fps: %s)", s.frames, s.seconds, fps, kTargetFps,
-              fps >= kTargetFps ? "met" : "MISSED");
-  if (runs.size() > 1) {
-    std::printf(", the median of %zu runs:", runs.size());
-    for (const track::TrackSummary& run : runs) std::printf(" %.1f", run.fps());
+  for (SizeRuns& size : sizes) {
+    size.settings.flow = params;
+    size.settings.backend = c.backend;
+    size.settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
+    size.settings.fps = synth::kFrameRate;
+    size.settings.flowContext = flowContext.get();
+    size.settings.device = deviceOption();
   }
+  // Interleaved: round k tracks every size once, each writing over its last outputs.
+  for (int k = 0; k < c.repeat; ++k)
+    for (SizeRuns& size : sizes) {
+      MemoryWatch memory;
+      size.runs.push_back(track::trackToFolder(size.settings, size.output.string(), &memory));
+      size.peakMiB = std::max(size.peakMiB, memory.peak());
+    }
+
+  std::printf("bench track: %s, %d frames, the face at %.0f%% of the frame's height, %s backend, device %s\nflow: %s\n\n",
+              c.sequence.c_str(), frames, 100.0 * synth::kFaceHeightShare, c.backend == Backend::Gpu ? "gpu" : "cpu",
+              device.c_str(), flow::describe(params).c_str());
+  std::printf("%-10s", "ms/frame");
+  for (const SizeRuns& size : sizes) std::printf(" %11s", (std::to_string(size.width) + "x" + std::to_string(size.height)).c_str());
   std::printf("\n");
-  std::printf("re-anchors: %d; next frames' flows started ahead and withdrawn: %d\n", s.reanchors, s.withdrawn);
+  using Stage = double track::StageTimes::*;
+  const std::pair<const char*, Stage> rows[] = {
+      {"decode", &track::StageTimes::decode}, {"flow", &track::StageTimes::flow},
+      {"fit", &track::StageTimes::fit},       {"detect", &track::StageTimes::detect},
+      {"face fit", &track::StageTimes::faceFit}, {"au", &track::StageTimes::au},
+      {"deform", &track::StageTimes::deform}, {"render", &track::StageTimes::render},
+      {"encode", &track::StageTimes::encode}, {"write", &track::StageTimes::write}};
+  for (const auto& [name, stage] : rows) {
+    std::printf("%-10s", name);
+    for (const SizeRuns& size : sizes) {
+      const track::TrackSummary& s = size.median();
+      std::printf(" %11.2f", s.stages.*stage / std::max(1, s.frames));
+    }
+    std::printf("\n");
+  }
+  std::printf("%-10s", "total");
+  for (const SizeRuns& size : sizes) std::printf(" %11.2f", size.median().stages.total() / std::max(1, size.median().frames));
+  std::printf("\n%-10s", "fps");
+  for (const SizeRuns& size : sizes) std::printf(" %11.1f", size.median().fps());
+  std::printf("\n%-10s", "vs first");
+  for (const SizeRuns& size : sizes) std::printf(" %10.2fx", size.median().fps() / sizes.front().median().fps());
+  std::printf("\n%-10s", "peak MiB");
+  for (const SizeRuns& size : sizes) std::printf(" %11.0f", size.peakMiB);
+  std::printf("\n%-10s", "re-anchors");
+  for (const SizeRuns& size : sizes) std::printf(" %11d", size.median().reanchors);
+  std::printf("\n%-10s", "re-frames");
+  for (const SizeRuns& size : sizes) std::printf(" %11d", size.median().reframes);
+  std::printf("\n\n");
+  for (const SizeRuns& size : sizes) {
+    std::printf("%dx%d: every run's fps:", size.width, size.height);
+    for (const track::TrackSummary& r : size.runs) std::printf(" %.1f", r.fps());
+    std::printf("\n");
+  }
+  const double first = sizes.front().median().fps(), last = sizes.back().median().fps();
+  std::printf("\n%s: %.1f fps (target %.0f: %s)", c.sizes.front().c_str(), first, kTargetFps,
+              first >= kTargetFps ? "met" : "MISSED");
+  if (sizes.size() > 1)
+    std::printf("; %s at %.2fx of it (target %.1fx: %s)", c.sizes.back().c_str(), last / first, kTargetRatio,
+                last / first >= kTargetRatio ? "met" : "MISSED");
+  std::printf("\n");
   std::printf(
-      "decode: reading frames; flow: the two flows a frame (previous and anchor to this one), run beside the frame\n"
-      "before's writing (on a GPU, also beside its fit: FrameTrackerSettings::lookAhead); fit: region tracking;\n"
-      "detect: the cascades' search (none here: the regions are given); face fit: the 3D face fitted once to the\n"
-      "first frame; au: Table 2 and the AUs; deform, render: the 3D face (with readback); encode: the three videos;\n"
-      "write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb\n");
-  if (!c.keep.empty()) std::printf("kept the sequence and the outputs in '%s'\n", c.keep.c_str());
+      "decode: reading frames; flow: the two flows a frame (previous and anchor to this one) in the face's frame,\n"
+      "with its resampling, run beside the frame before's writing; fit: region tracking and the cut test; detect:\n"
+      "the cascades' search (none here: the regions are given); face fit: the 3D face fitted once to the first\n"
+      "frame; au: Table 2 and the AUs; deform, render: the 3D face (with readback); encode: the three videos;\n"
+      "write: the CSVs, overlays, side-by-side composition, aus.png, animation.glb; peak MiB: resident memory\n");
+  if (!c.keep.empty()) std::printf("kept the sequences and the outputs in '%s'\n", c.keep.c_str());
 }
 
 }  // namespace
 
 void addTrackBench(CLI::App& bench) {
   auto c = std::make_shared<TrackBench>();
-  auto* command = bench.add_subcommand("track", "fps and ms per stage of the whole track pipeline on a 440x330 sequence");
+  auto* command = bench.add_subcommand("track", "fps and ms per stage of the whole track pipeline at several frame sizes");
   command->add_option("--sequence", c->sequence, "surprise, smile or blink")->capture_default_str();
+  command->add_option("--sizes", c->sizes, "frame sizes WxH, the first the reference of the ratios")
+      ->delimiter(',')
+      ->capture_default_str();
   command->add_option("--frames", c->frames, "frames to render and track (0: the sequence's own length)")
       ->capture_default_str();
-  command->add_option("--repeat", c->repeat, "tracks of the sequence, the median reported (1..100)")
+  command->add_option("--repeat", c->repeat, "tracks of the sequence at each size, the median reported (1..100)")
       ->capture_default_str();
-  command->add_option("--keep", c->keep, "keep the sequence and the outputs in this folder");
+  command->add_option("--keep", c->keep, "keep the sequences and the outputs in this folder");
   addFlowOptions(*command, c->flow);
   addBackendOption(*command, c->backend);
   command->callback([c] { run(*c); });

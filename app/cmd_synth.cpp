@@ -22,6 +22,8 @@ struct SynthCommand {
   std::string sequence, output;
   fit::FaceSource source;
   int frames = 0;
+  std::string size = "440x330";
+  double faceHeight = 0.0;  // 0: SequenceRenderer's default share of the height
 };
 
 void run(const SynthCommand& c) {
@@ -29,12 +31,17 @@ void run(const SynthCommand& c) {
   const synth::Sequence sequence = synth::parseSequence(c.sequence);
   if (c.frames != 0 && c.frames < 2) throw InputError("--frames " + std::to_string(c.frames) + ": expected 2 or more");
   const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, c.frames);
+  synth::SynthFraming framing;
+  parseSize(c.size, "--size", framing.width, framing.height);
+  if (c.faceHeight != 0.0 && !(c.faceHeight >= 40.0))
+    throw InputError("--face-height " + std::to_string(c.faceHeight) + ": expected 40 px or more (0: the default)");
+  framing.faceHeight = c.faceHeight;
   io::checkOutputFolder(c.output);
   const std::unique_ptr<gpu::Context> context = makeContext();
   const fit::FaceAssets face = fit::loadFace(c.source);
-  const synth::SynthResult result = synth::writeSynthFolder(*context, face, timeline, c.output);
+  const synth::SynthResult result = synth::writeSynthFolder(*context, face, timeline, c.output, framing);
   std::printf("%s: %d frames %dx%d grey (%s), %.1f fps; wrote frames/, truth_aus.csv, regions.json in '%s'\n",
-              c.sequence.c_str(), timeline.frames, synth::kFrameWidth, synth::kFrameHeight, face.description.c_str(),
+              c.sequence.c_str(), timeline.frames, framing.width, framing.height, face.description.c_str(),
               timeline.frames / std::max(result.seconds, 1e-9), c.output.c_str());
 }
 
@@ -46,6 +53,10 @@ void registerSynth(CLI::App& app) {
   command->add_option("--sequence", c->sequence, "surprise (60 frames), smile (30) or blink (42)")->required();
   addFaceSourceOptions(*command, c->source);
   command->add_option("--frames", c->frames, "frames (the sequence's shape stretched to fit; 0: its own length)")
+      ->capture_default_str();
+  command->add_option("--size", c->size, "the frames' size, WxH")->capture_default_str();
+  command->add_option("--face-height", c->faceHeight,
+                      "the neutral face's height (chin to hairline) in px; 0: 90% of the frame's")
       ->capture_default_str();
   command->add_option("-o,--output", c->output, "output folder (created if missing)")->required();
   command->callback([c] { run(*c); });

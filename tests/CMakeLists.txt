@@ -134,6 +134,9 @@ add_dependencies(view_test facsimile)
 # animation.glb and failing writes of `facsimile track` as a child process (gpu).
 facsimile_test(track_face_test LABEL cpu SOURCES cpu/track_face_test.cpp)
 target_link_libraries(track_face_test PRIVATE facsimile_track)
+# The face's own frame (issue 18): its map round-trips, its working image and fits.
+facsimile_test(face_frame_test LABEL cpu SOURCES cpu/face_frame_test.cpp)
+target_link_libraries(face_frame_test PRIVATE facsimile_track)
 facsimile_test(track_progress_test LABEL cpu SOURCES cpu/track_progress_test.cpp ${PROJECT_SOURCE_DIR}/app/progress.cpp)
 target_include_directories(track_progress_test PRIVATE ${PROJECT_SOURCE_DIR})
 facsimile_test(track_face_cli_test LABEL gpu SOURCES cli/track_face_cli_test.cpp cli/cli_support.cpp)

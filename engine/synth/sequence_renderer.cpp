@@ -5,6 +5,7 @@
 #include <glm/vec4.hpp>
 #include <string>
 
+#include "core/error.h"
 #include "render/render_target.h"
 
 namespace facsimile::synth {
@@ -19,9 +20,15 @@ ImageF toGray(const ImageRGBA& image) {
 }
 
 SequenceRenderer::SequenceRenderer(const gpu::Context& context, const face::FaceMesh& mesh,
-                                   const face::AuBasis& basis, const ImageRGBA& texture, int width, int height)
+                                   const face::AuBasis& basis, const ImageRGBA& texture, int width, int height,
+                                   double faceHeight)
     : mesh_(&mesh), basis_(&basis), renderer_(context) {
   render::checkRenderSize(context, width, height);
+  const float target = faceHeight > 0.0 ? static_cast<float>(faceHeight) : kFaceHeightShare * height;
+  if (faceHeight > 0.0 && faceHeight > kFaceHeightShare * height)
+    throw InputError("a " + std::to_string(static_cast<int>(std::lround(faceHeight))) + "-px face does not fit a " +
+                     std::to_string(width) + "x" + std::to_string(height) + " frame (at most " +
+                     std::to_string(static_cast<int>(kFaceHeightShare * height)) + " px)");
   renderer_.setMesh(mesh);
   renderer_.setTexture(texture);
   view_.mode = render::RenderMode::Textured;
@@ -41,7 +48,7 @@ SequenceRenderer::SequenceRenderer(const gpu::Context& context, const face::Face
       left = std::min(left, q.x), right = std::max(right, q.x);
     }
     const float spanY = std::max(bottom - top, 1.0f), spanX = std::max(right - left, 1.0f);
-    view_.camera.zoom(std::min(kFaceHeightShare * height / spanY, 0.95f * width / spanX));
+    view_.camera.zoom(std::min(target / spanY, 0.95f * width / spanX));
   }
   positions_.resize(mesh.vertexCount());
 }

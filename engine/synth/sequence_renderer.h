@@ -26,15 +26,18 @@ class Context;
 
 namespace facsimile::synth {
 
-// The share of the frame's height the neutral face (chin to hairline) fills.
+// The share of the frame's height the neutral face (chin to hairline) fills by
+// default.
 inline constexpr float kFaceHeightShare = 0.9f;
 
 class SequenceRenderer {
  public:
   // `mesh` and `basis` are kept by reference and must outlive the renderer.
-  // InputError if width×height cannot be rendered on this device.
+  // `faceHeight`: the neutral face's height (chin to hairline) in pixels, centred;
+  // 0: kFaceHeightShare of the frame's. InputError if width×height cannot be
+  // rendered on this device, or the face would not fit in the frame.
   SequenceRenderer(const gpu::Context& context, const face::FaceMesh& mesh, const face::AuBasis& basis,
-                   const ImageRGBA& texture, int width, int height);
+                   const ImageRGBA& texture, int width, int height, double faceHeight = 0.0);
 
   // The face with these intensities (0..1), as grey 0..255 (ITU-R BT.601 luma).
   [[nodiscard]] ImageF render(const face::AuIntensities& intensities);

@@ -19,15 +19,15 @@ namespace facsimile::synth {
 namespace fs = std::filesystem;
 
 SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets& face, const AuTimeline& timeline,
-                             const std::string& folder) {
+                             const std::string& folder, const SynthFraming& framing) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path frames = fs::path(folder) / "frames";
   std::error_code ec;
   fs::create_directories(frames, ec);
   if (!fs::is_directory(frames, ec)) throw InputError("-o '" + folder + "': cannot create the folder");
 
-  SequenceRenderer renderer(context, face.mesh, face.basis, face.texture, kFrameWidth,
-                                   kFrameHeight);
+  SequenceRenderer renderer(context, face.mesh, face.basis, face.texture, framing.width, framing.height,
+                            framing.faceHeight);
   // Regions first: a face whose features fall outside the frame is refused before
   // any frame is rendered.
   const std::string regions = motion::regionsToJson(renderer.neutralRegions()).dump(1) + "\n";

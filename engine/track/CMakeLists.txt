@@ -4,6 +4,7 @@
 # animation.glb). `facsimile track`, `demo`, `view` and `bench track` call it.
 add_library(facsimile_track STATIC
   track_flows.cpp
+  face_frame.cpp
   frame_tracker.cpp
   head_pose_from_face.cpp
   fit_points_from_regions.cpp

@@ -20,15 +20,19 @@ void checkNeutralFrames(int frames) {
 
 // One stretch of frames with a tracked face, from the frame its regions belong to.
 struct FrameTracker::Track {
-  ImageF anchor;  // the anchor frame, for the tracker's photometric staleness check
-  motion::RegionTracker tracker;
+  ImageF anchor;  // the anchor frame (working image), for the tracker's photometric staleness check
+  motion::RegionTracker tracker;  // in the face frame's pixels
   motion::ActionUnitEstimator actions;
+  FaceFrame frame;
+  int framesBefore = 0;  // frames tracked under the face frames placed before this one
 };
 
 FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times)
     : settings_(settings),
       width_(width),
       height_(height),
+      workWidth_(faceFrameSize().width),
+      workHeight_(faceFrameSize().height),
       times_(times ? times : &scratchTimes_),
       flow_(settings.backend, settings.flow, settings.flowContext, settings.device),
       flows_(flow_),
@@ -37,6 +41,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
   checkNeutralFrames(settings.neutralFrames);
   try {
     flow::checkFramePair(ImageF(width, height), ImageF(width, height), settings.flow);
+    flow::checkFramePair(ImageF(workWidth_, workHeight_), ImageF(workWidth_, workHeight_), settings.flow);
   } catch (const InputError& e) {
     throw InputError("frames of " + std::to_string(width) + "x" + std::to_string(height) + ": " + e.what());
   }
@@ -46,20 +51,36 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
     detector_.emplace();
   // The flows' buffers before the first frame; with given regions the first
   // region of interest is known, with the cascades it is not yet.
-  const flow::Roi roi = settings.regions ? roiOf(*settings.regions) : flow::Roi{0, 0, 0, 0};
-  flow_.reserve(width, height, roi.width, roi.height);
+  const flow::Roi roi = settings.regions
+                            ? roiOf(FaceFrame::around(*settings.regions, width, height).toFace(*settings.regions))
+                            : flow::Roi{0, 0, 0, 0};
+  flow_.reserve(workWidth_, workHeight_, roi.width, roi.height);
   lookAhead_ = settings.lookAhead == FrameTrackerSettings::LookAhead::Always || flow_.worksBesideHost();
 }
 
 FrameTracker::~FrameTracker() = default;
 
 const motion::FaceRegions* FrameTracker::regions() const {
-  return tracked_ && track_ ? &track_->tracker.regions() : nullptr;
+  return tracked_ && track_ ? &regionsInput_ : nullptr;
 }
 
 const motion::RegionFits* FrameTracker::velocities() const {
-  return tracked_ && track_ && !started_ ? &track_->tracker.velocities() : nullptr;
+  return tracked_ && track_ && !started_ ? &velocitiesInput_ : nullptr;
 }
+
+const FaceFrame* FrameTracker::faceFrame() const { return track_ ? &track_->frame : nullptr; }
+
+const flow::FlowField* FrameTracker::flow() const {
+  if (!haveFlow_) return nullptr;
+  if (!flowInFace_) return &step_[shown_];
+  if (!flowInputMade_) {
+    flowFrame_.flowToInput(step_[shown_].flow, flowInput_.flow);
+    flowInputMade_ = true;
+  }
+  return &flowInput_;
+}
+
+void FrameTracker::toWorking(const ImageF& gray, ImageF& out) { track_->frame.resample(gray, out); }
 
 const motion::ActionUnitEstimator* FrameTracker::actions() const {
   return tracked_ && track_ ? &track_->actions : nullptr;
@@ -91,14 +112,14 @@ flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
   const flow::Box box = boxOf(regions);
   // Regions that have drifted off the frame with a face walking out of it (the face
   // is then lost): the whole frame, until they are given or found again.
-  if (!(box.maxX >= 0.0 && box.maxY >= 0.0 && box.minX <= width_ && box.minY <= height_))
-    return flow::wholeFrame(width_, height_);
+  if (!(box.maxX >= 0.0 && box.maxY >= 0.0 && box.minX <= workWidth_ && box.minY <= workHeight_))
+    return flow::wholeFrame(workWidth_, workHeight_);
   // Room for the face's translation until the tracker re-anchors (kReanchorDistance)
   // and for a feature's own motion (a jaw drop) beyond the box (kRoiMargin); the
   // region is moved with the face when it comes nearer its edge than that
   // (followFace).
-  return flow::roiAround(box, flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance), width_,
-                         height_, settings_.flow);
+  return flow::roiAround(box, flow::kRoiMargin + static_cast<int>(motion::RegionTracker::kReanchorDistance),
+                         workWidth_, workHeight_, settings_.flow);
 }
 
 void FrameTracker::followFace() {
@@ -106,9 +127,9 @@ void FrameTracker::followFace() {
   const flow::Roi& roi = flows_.roi();
   const double margin = flow::kRoiMargin;
   const bool insideLeft = box.minX - margin >= roi.x || roi.x == 0;
-  const bool insideRight = box.maxX + margin <= roi.x + roi.width || roi.x + roi.width == width_;
+  const bool insideRight = box.maxX + margin <= roi.x + roi.width || roi.x + roi.width == workWidth_;
   const bool insideTop = box.minY - margin >= roi.y || roi.y == 0;
-  const bool insideBottom = box.maxY + margin <= roi.y + roi.height || roi.y + roi.height == height_;
+  const bool insideBottom = box.maxY + margin <= roi.y + roi.height || roi.y + roi.height == workHeight_;
   if (!(insideLeft && insideRight && insideTop && insideBottom)) {
     withdrawAhead();  // computed on the old region
     flows_.setRoi(roiOf(track_->tracker.regions()));
@@ -126,10 +147,27 @@ void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& 
   motion::ActionUnitOptions options;
   options.neutralFrames = settings_.neutralFrames;
   options.fps = settings_.fps;
-  track_ = std::make_unique<Track>(
-      Track{gray, motion::RegionTracker(regions, width_, height_), motion::ActionUnitEstimator(regions, options)});
-  flows_.start(gray, roiOf(regions));
+  const FaceFrame frame = FaceFrame::around(regions, width_, height_);
+  frame.resample(gray, work_);
+  const motion::FaceRegions inFrame = frame.toFace(regions);
+  track_ = std::make_unique<Track>(Track{work_, motion::RegionTracker(inFrame, workWidth_, workHeight_),
+                                         motion::ActionUnitEstimator(inFrame, options), frame});
+  flows_.start(work_, roiOf(inFrame));
+  regionsInput_ = frame.toInput(track_->tracker.regions());
   ++tracks_;
+}
+
+void FrameTracker::reframe(const ImageF& gray) {
+  withdrawAhead();  // in the old frame
+  const FaceFrame frame = FaceFrame::around(regionsInput_, width_, height_);
+  frame.resample(gray, work_);
+  const motion::FaceRegions inFrame = frame.toFace(regionsInput_);
+  track_->framesBefore += track_->tracker.frames();
+  track_->tracker = motion::RegionTracker(inFrame, workWidth_, workHeight_);
+  track_->anchor = work_;
+  track_->frame = frame;
+  flows_.start(work_, roiOf(inFrame));
+  ++reframes_;
 }
 
 bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
@@ -167,9 +205,11 @@ void FrameTracker::begin(const cv::Mat& colour, const ImageF& gray) {
     StageClock clock(times_->fit);
     cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
   }
+  if (submitted) std::swap(work_, aheadWork_);  // resampled when its flows were submitted
   if (track_ && !cut && !submitted) {
     StageClock clock(times_->flow);
-    flows_.submitNext(gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
+    toWorking(gray, work_);
+    flows_.submitNext(work_, step_[1 - shown_], fromAnchor_[1 - shown_]);
   }
   begun_ = {&colour, &gray, cut};
 }
@@ -201,8 +241,9 @@ void FrameTracker::finishFrame() {
   const cv::Mat& colour = *frame.colour;
   const ImageF& gray = *frame.gray;
   const bool cut = frame.cut;
+  const ImageF& work = work_;  // this frame in the track's face frame (begin())
   ++frames_;
-  tracked_ = started_ = haveFlow_ = false;
+  tracked_ = started_ = haveFlow_ = flowInFace_ = flowInputMade_ = false;
   detection_.reset();
   if (track_) {
     if (!cut) {
@@ -212,11 +253,13 @@ void FrameTracker::finishFrame() {
         shown_ = 1 - shown_;
         // The next frame's flows, while this one's are fitted (finish(upcoming)).
         if (ahead_ && !ahead_->cut && lookAhead_) {
-          flows_.submitNext(*ahead_->gray, step_[1 - shown_], fromAnchor_[1 - shown_]);
+          toWorking(*ahead_->gray, aheadWork_);
+          flows_.submitNext(aheadWork_, step_[1 - shown_], fromAnchor_[1 - shown_]);
           ahead_->submitted = true;
         }
       }
-      haveFlow_ = true;
+      haveFlow_ = flowInFace_ = true;
+      flowFrame_ = track_->frame;
       motion::RegionTracker& tracker = track_->tracker;
       // The fits are the tracker's defaults, which do not weight by the flows'
       // covariance: TrackFlows leaves it out.
@@ -227,7 +270,7 @@ void FrameTracker::finishFrame() {
       {
         StageClock clock(times_->fit);
         if (flows_.lastStepChained()) before = tracker;
-        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, work);
       }
       if (before && !faceHolds(tracker.velocities()[motion::RegionId::Face])) {
         {
@@ -237,7 +280,7 @@ void FrameTracker::finishFrame() {
         }
         StageClock clock(times_->fit);
         tracker = *before;
-        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, gray);
+        tracker.step(step_[shown_].flow, nullptr, fromAnchor_[shown_].flow, nullptr, track_->anchor, work);
       }
       {
         StageClock clock(times_->fit);
@@ -245,7 +288,7 @@ void FrameTracker::finishFrame() {
           withdrawAhead();  // from the old anchor
           tracker.reanchor();
           flows_.reanchor(roiOf(tracker.regions()));
-          track_->anchor = gray;
+          track_->anchor = work;
           ++reanchors_;
         } else {
           // The anchor holds while the face moves on without a re-anchoring (an eye
@@ -257,7 +300,15 @@ void FrameTracker::finishFrame() {
         StageClock clock(times_->au);
         track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions());
       }
+      regionsInput_ = track_->frame.toInput(track_->tracker.regions());
+      velocitiesInput_ = track_->frame.toInput(track_->tracker.velocities());
       tracked_ = faceHolds(track_->tracker.velocities()[motion::RegionId::Face]);
+      // A face that leaves its frame's margin, or grows or shrinks past the
+      // tolerance, gets a new frame from the next frame on.
+      if (tracked_ && !track_->frame.holds(track_->tracker.regions())) {
+        StageClock clock(times_->fit);
+        reframe(gray);
+      }
     }
     state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";
     if (!tracked_) {
@@ -268,9 +319,7 @@ void FrameTracker::finishFrame() {
         // Given regions have nothing to find them again with: this frame is not
         // tracked, and tracking goes on from where they are, anchored here.
         StageClock clock(times_->fit);
-        track_->tracker.reanchor();
-        track_->anchor = gray;
-        flows_.start(gray, roiOf(track_->tracker.regions()));
+        reframe(gray);
         state_ += "; tracking on from here";
       }
     }
@@ -292,7 +341,7 @@ void FrameTracker::finishFrame() {
   }
   if (tracked_ && !track_->actions.calibrated())
     state_ = "learning the neutral face (" +
-             std::to_string(std::min(track_->tracker.frames(), settings_.neutralFrames)) + "/" +
+             std::to_string(std::min(track_->framesBefore + track_->tracker.frames(), settings_.neutralFrames)) + "/" +
              std::to_string(settings_.neutralFrames) + ")";
   for (size_t i = 0; i < intensities_.size(); ++i) {
     intensities_[i] = tracked_ ? track_->actions.intensities()[i] : 0.0;

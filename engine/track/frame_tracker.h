@@ -12,6 +12,13 @@
 // from TrackFlows (track/track_flows.h): each frame's pyramid built once, on a region
 // of interest round the face; the tracker re-anchors when its anchor goes stale
 // (motion::RegionTracker::anchorStale).
+//
+// Within a track everything but the cut test runs in the face's own frame
+// (track/face_frame.h): each frame resampled so that the face has a canonical size,
+// the flows, fits, photometric checks and AU measures on that working image. What
+// the tracker says (regions(), velocities(), flow()) is mapped back to the input's
+// pixels. A face that leaves its frame's margin or changes its size beyond the
+// tolerance gets a new frame, placed round it on that frame: a re-anchoring.
 #pragma once
 
 #include <memory>
@@ -28,6 +35,7 @@
 #include "motion/face_detector.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
+#include "track/face_frame.h"
 #include "track/stage_times.h"
 #include "track/track_flows.h"
 
@@ -107,8 +115,9 @@ class FrameTracker {
   // A track began on the last frame: its regions are where the track starts (given,
   // or found by the cascades), with no motion yet.
   [[nodiscard]] bool startedTrack() const { return started_; }
-  // The last frame's regions, its frame-to-frame fits and its AU estimator: null
-  // where it has no tracked face (velocities also on a track's first frame).
+  // The last frame's regions and its frame-to-frame fits, in the input's pixels, and
+  // its AU estimator: null where it has no tracked face (velocities also on a
+  // track's first frame).
   [[nodiscard]] const motion::FaceRegions* regions() const;
   [[nodiscard]] const motion::RegionFits* velocities() const;
   [[nodiscard]] const motion::ActionUnitEstimator* actions() const;
@@ -116,8 +125,9 @@ class FrameTracker {
   [[nodiscard]] const std::optional<motion::Detection>& detection() const { return detection_; }
   // The flow from the frame before to the last one (null where none was computed:
   // the first frame, a cut, a frame without a track unless flowWithoutFace). Within
-  // a track it is computed on the region of interest only, NaN outside.
-  [[nodiscard]] const flow::FlowField* flow() const { return haveFlow_ ? &step_[shown_] : nullptr; }
+  // a track it is computed in the face's frame on the region of interest only, and
+  // given here in the input's pixels, NaN outside.
+  [[nodiscard]] const flow::FlowField* flow() const;
   // The last frame's AU intensities, 0-5 in motion::actionUnitNames() order (0
   // where no face is tracked or while the neutral frames are being learnt).
   [[nodiscard]] const std::vector<double>& intensities() const { return intensities_; }
@@ -128,6 +138,9 @@ class FrameTracker {
   [[nodiscard]] const std::string& state() const { return state_; }
   [[nodiscard]] int tracks() const { return tracks_; }        // stretches of tracking so far
   [[nodiscard]] int reanchors() const { return reanchors_; }  // stale anchors moved to a later frame
+  [[nodiscard]] int reframes() const { return reframes_; }    // face frames placed again within a track
+  // The last frame's face frame (while a face is tracked).
+  [[nodiscard]] const FaceFrame* faceFrame() const;
   // Flows that finish(upcoming) started ahead and then withdrew: each cost a frame's
   // flows for nothing.
   [[nodiscard]] int withdrawn() const { return withdrawn_; }
@@ -135,7 +148,12 @@ class FrameTracker {
  private:
   struct Track;
   bool search(const cv::Mat& colour, const ImageF& gray);
+  // `regions` in the input's pixels.
   void startTrack(const motion::FaceRegions& regions, const ImageF& gray);
+  // A new face frame round the tracked face, on this frame (`gray`, the input).
+  void reframe(const ImageF& gray);
+  // The working image of `gray` under the track's face frame, into `out`.
+  void toWorking(const ImageF& gray, ImageF& out);
   // The flows' region of interest round `regions`, with room for the motion until
   // the tracker re-anchors.
   [[nodiscard]] flow::Roi roiOf(const motion::FaceRegions& regions) const;
@@ -147,7 +165,8 @@ class FrameTracker {
   void withdrawAhead();
 
   FrameTrackerSettings settings_;
-  int width_, height_;
+  int width_, height_;           // the input's
+  int workWidth_, workHeight_;   // the face frame's working image
   StageTimes scratchTimes_;
   StageTimes* times_;
   flow::FlowRunner flow_;
@@ -162,7 +181,17 @@ class FrameTracker {
   int shown_ = 0;
   bool lookAhead_ = false;  // settings_.lookAhead, for this device
   bool haveFlow_ = false, tracked_ = false, started_ = false;
-  int frames_ = 0, tracks_ = 0, reanchors_ = 0, withdrawn_ = 0;
+  bool flowInFace_ = false;  // the shown flow is in flowFrame_'s pixels, not the input's
+  FaceFrame flowFrame_;
+  int frames_ = 0, tracks_ = 0, reanchors_ = 0, reframes_ = 0, withdrawn_ = 0;
+  // The working images of the frame begun and of the one looked ahead to.
+  ImageF work_, aheadWork_;
+  // The last frame's regions and fits in the input's pixels (regions(), velocities()),
+  // and its flow there, made when asked for (flow()).
+  motion::FaceRegions regionsInput_;
+  motion::RegionFits velocitiesInput_;
+  mutable flow::FlowField flowInput_;
+  mutable bool flowInputMade_ = false;
   std::vector<double> intensities_;
   std::vector<std::vector<float>> curves_;
   std::string state_;

@@ -223,6 +223,7 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
   summary.withFace = withFace;
   summary.tracks = tracker.tracks();
   summary.reanchors = tracker.reanchors();
+  summary.reframes = tracker.reframes();
   summary.withdrawn = tracker.withdrawn();
   summary.seconds = seconds;
   for (const auto& sink : sinks)

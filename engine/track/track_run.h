@@ -74,6 +74,7 @@ struct TrackSummary {
   int withFace = 0;  // of them, with a tracked face
   int tracks = 0;    // stretches of tracking (a cut or a lost face ends one)
   int reanchors = 0; // times the tracker's anchor went stale and moved to a later frame
+  int reframes = 0;  // times the face's frame was placed again within a track (FrameTracker::reframes)
   int withdrawn = 0; // next frames' flows started ahead and then withdrawn (FrameTracker::withdrawn)
   double seconds = 0.0;
   std::vector<std::string> files;  // every sink's files, in the sinks' order

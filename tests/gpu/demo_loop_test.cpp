@@ -1,5 +1,6 @@
 // The closed loop of issue 5, end to end: `facsimile demo` (a child process, as a
-// user runs it) renders surprise, smile and blink on the 3D face, tracks each from
+// user runs it) renders surprise, smile and blink on the 3D face at three face sizes
+// (issue 18: 90 px in 440×330, 297 px in 440×330, 700 px in 1920×1080), tracks each from
 // its known first-frame regions and scores the AUs it read against the truth; this
 // test reads the numbers back from DIR/demo.json and holds them to the targets —
 // correlation ≥ 0.9 for every driven AU the tracker reads, no AU that was not driven
@@ -22,32 +23,35 @@ using namespace facsimile::testing::cli;
 constexpr double kTargetCorrelation = 0.9;
 constexpr double kTargetLeakage = 1.0;
 
-TEST(DemoLoop, TargetsOnTheThreeSequences) {
+TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
   Scratch scratch("facsimile-demo");
   const Result r = scratch.run({"demo", "-o", "demo"});
   ASSERT_TRUE(succeeded(r)) << r;
   std::printf("%s", r.out.c_str());
   const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
-  for (const char* name : {"surprise", "smile", "blink"}) {
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(report["sequences"].contains(name));
-    const auto& s = report["sequences"][name];
-    EXPECT_EQ(s["tracked_frames"].get<int>(), s["frames"].get<int>()) << "every frame should keep its face";
-    int read = 0;
-    for (const auto& d : s["driven"]) {
-      if (!d["read"].get<bool>()) continue;  // AU06: the tracker has no column
-      ++read;
-      const std::string au = d["au"];
-      ASSERT_FALSE(d["correlation"].is_null()) << au << ": a flat recovered curve";
-      const double rho = d["correlation"];
-      std::printf("%-9s %s r = %.3f (target %.2f)\n", name, au.c_str(), rho, kTargetCorrelation);
-      EXPECT_GE(rho, kTargetCorrelation) << au;
+  for (const char* size : {"small", "default", "large"}) {
+    for (const char* name : {"surprise", "smile", "blink"}) {
+      SCOPED_TRACE(std::string(size) + " " + name);
+      ASSERT_TRUE(report["sizes"].contains(size));
+      ASSERT_TRUE(report["sizes"][size]["sequences"].contains(name));
+      const auto& s = report["sizes"][size]["sequences"][name];
+      EXPECT_EQ(s["tracked_frames"].get<int>(), s["frames"].get<int>()) << "every frame should keep its face";
+      int read = 0;
+      for (const auto& d : s["driven"]) {
+        if (!d["read"].get<bool>()) continue;  // AU06: the tracker has no column
+        ++read;
+        const std::string au = d["au"];
+        ASSERT_FALSE(d["correlation"].is_null()) << au << ": a flat recovered curve";
+        const double rho = d["correlation"];
+        std::printf("%-9s %s r = %.3f (target %.2f)\n", name, au.c_str(), rho, kTargetCorrelation);
+        EXPECT_GE(rho, kTargetCorrelation) << au;
+      }
+      EXPECT_GE(read, 1) << "every sequence drives an AU the tracker reads";
+      const double leak = s["leak"];
+      std::printf("%-9s leakage %s %.2f (target <= %.1f)\n", name, s["leak_au"].get<std::string>().c_str(), leak,
+                  kTargetLeakage);
+      EXPECT_LE(leak, kTargetLeakage) << s["leak_au"].get<std::string>();
     }
-    EXPECT_GE(read, 1) << "every sequence drives an AU the tracker reads";
-    const double leak = s["leak"];
-    std::printf("%-9s leakage %s %.2f (target <= %.1f)\n", name, s["leak_au"].get<std::string>().c_str(), leak,
-                kTargetLeakage);
-    EXPECT_LE(leak, kTargetLeakage) << s["leak_au"].get<std::string>();
   }
 }
 

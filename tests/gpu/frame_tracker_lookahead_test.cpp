@@ -29,9 +29,9 @@ std::vector<testing::RegionStep> withdrawingScript() {
   std::vector<testing::RegionStep> script(50);
   for (int t = 0; t < 50; ++t) {
     testing::RegionStep& s = script[t];
-    if (t >= 4 && t < 13) s.face.a[0] = 1.5;
-    if (t >= 21 && t < 33) s.face.a[0] = -1.5;
-    const double lid = t >= 13 && t < 21 ? -0.07 : t >= 33 && t < 41 ? 0.07 : 0.0;
+    if (t >= 4 && t < 13) s.face.a[0] = 1.8;  // 16 px: over kReanchorDistance in the face frame (x0.84)
+    if (t >= 21 && t < 33) s.face.a[0] = -1.8;
+    const double lid = t >= 13 && t < 21 ? -0.08 : t >= 33 && t < 41 ? 0.08 : 0.0;  // to half open and back
     for (RegionId eye : {RegionId::EyeLeft, RegionId::EyeRight}) s.own[static_cast<int>(eye)].a[5] = lid;
     if (t >= 41 && t < 46)
       for (RegionId brow : {RegionId::BrowLeft, RegionId::BrowRight}) s.own[static_cast<int>(brow)].a[3] = -0.15;
