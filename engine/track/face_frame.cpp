@@ -117,22 +117,38 @@ void FaceFrame::resample(const ImageF& gray, ImageF& out) const {
     out = ImageF(size_.width, size_.height, 1);
   const cv::Mat input(gray.height, gray.width, CV_32F, const_cast<float*>(gray.data.data()));
   cv::Mat target(out.height, out.width, CV_32F, out.data.data());
-  const cv::Rect whole(0, 0, gray.width, gray.height);
-  const cv::Rect inside = crop_ & whole;
-  cv::Mat source;
-  if (inside == crop_) {
-    source = input(crop_);
-  } else {
-    // Past the input's edge: its edge pixels repeated (a face near the border).
-    const cv::Rect clipped = inside.area() > 0 ? inside : cv::Rect(std::clamp(crop_.x, 0, gray.width - 1),
-                                                                   std::clamp(crop_.y, 0, gray.height - 1), 1, 1);
-    cv::copyMakeBorder(input(clipped), source, std::max(0, clipped.y - crop_.y),
-                       std::max(0, crop_.y + crop_.height - clipped.y - clipped.height),
-                       std::max(0, clipped.x - crop_.x), std::max(0, crop_.x + crop_.width - clipped.x - clipped.width),
-                       cv::BORDER_REPLICATE);
+  const cv::Rect inside = crop_ & cv::Rect(0, 0, gray.width, gray.height);
+  const double reduction = 1.0 / std::min(scaleX_, scaleY_);
+  if (reduction > 1.0 && reduction < 2.0 && inside == crop_) {
+    // A mild reduction of a crop inside the input: the area filter in one pass.
+    cv::resize(input(crop_), target, size_, 0, 0, cv::INTER_AREA);
+    return;
   }
-  const bool reduce = scaleX_ < 1.0 || scaleY_ < 1.0;
-  cv::resize(source, target, size_, 0, 0, reduce ? cv::INTER_AREA : cv::INTER_LINEAR);
+  // Otherwise in two steps, neither of which copies the crop: an area reduction by
+  // the whole factor k (each pixel the mean of k×k input pixels, centred at
+  // k·i + (k-1)/2), then the bilinear rest (a reduction under 2, or an enlargement)
+  // with the input's edge repeated past it.
+  const int k = std::max(1, static_cast<int>(std::floor(reduction)));
+  cv::Mat source = input;
+  cv::Point2d origin(0.0, 0.0);  // where the source's pixel (0, 0) is centred, in input pixels
+  double step = 1.0;            // input pixels per source pixel
+  if (k > 1) {
+    // The part of the input the frame covers (whole blocks of k), reduced.
+    const cv::Rect blocks = inside.area() > 0 ? inside : cv::Rect(0, 0, gray.width, gray.height);
+    const int x0 = blocks.x, y0 = blocks.y;
+    const int w = std::max(1, blocks.width / k), h = std::max(1, blocks.height / k);
+    const cv::Rect taken(x0, y0, std::min(w * k, gray.width - x0), std::min(h * k, gray.height - y0));
+    cv::resize(input(taken), reduced_, cv::Size(std::max(1, taken.width / k), std::max(1, taken.height / k)), 0, 0,
+               cv::INTER_AREA);
+    source = reduced_;
+    origin = {x0 + 0.5 * (k - 1), y0 + 0.5 * (k - 1)};
+    step = k;
+  }
+  // Output pixel q samples the input at (q + 0.5)/scale - 0.5 + crop origin, i.e.
+  // the source at that less `origin`, over `step`.
+  const cv::Matx23d toSource((1.0 / scaleX_) / step, 0.0, ((0.5 / scaleX_) - 0.5 + crop_.x - origin.x) / step, 0.0,
+                             (1.0 / scaleY_) / step, ((0.5 / scaleY_) - 0.5 + crop_.y - origin.y) / step);
+  cv::warpAffine(source, target, toSource, size_, cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
 }
 
 bool FaceFrame::holds(const motion::FaceRegions& regions) const {

@@ -86,6 +86,23 @@ const motion::ActionUnitEstimator* FrameTracker::actions() const {
   return tracked_ && track_ ? &track_->actions : nullptr;
 }
 
+namespace {
+
+// The cut test's sample of `gray`: every k-th pixel of every k-th row (kCutDifference).
+void cutSample(const ImageF& gray, ImageF& out) {
+  const int k = std::max(1, (gray.width + kCutWidth - 1) / kCutWidth);
+  const int w = (gray.width + k - 1) / k, h = (gray.height + k - 1) / k;
+  if (out.width != w || out.height != h) out = ImageF(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) out.at(x, y) = gray.at(x * k, y * k);
+}
+
+bool isCut(const ImageF& before, const ImageF& after) {
+  return flow::compareImages(before, after).meanAbs > kCutDifference;
+}
+
+}  // namespace
+
 double lostResidual(const motion::FitResult& face) {
   return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
 }
@@ -201,9 +218,12 @@ void FrameTracker::begin(const cv::Mat& colour, const ImageF& gray) {
                      std::to_string(gray.height) + ", the first was " + std::to_string(width_) + "x" +
                      std::to_string(height_));
   bool cut = aheadCut;
-  if (!lookedAhead && !previous_.empty()) {
+  if (lookedAhead) {
+    std::swap(sample_, aheadSample_);  // taken when it was looked ahead to
+  } else {
     StageClock clock(times_->fit);
-    cut = flow::compareImages(previous_, gray).meanAbs > kCutDifference;
+    cutSample(gray, sample_);
+    if (!previousSample_.empty()) cut = isCut(previousSample_, sample_);
   }
   if (submitted) std::swap(work_, aheadWork_);  // resampled when its flows were submitted
   if (track_ && !cut && !submitted) {
@@ -219,7 +239,8 @@ void FrameTracker::finish(const ImageF* upcoming) {
   // A frame of another size is begin()'s to refuse: nothing is started for it.
   if (upcoming && upcoming->width == width_ && upcoming->height == height_) {
     StageClock clock(times_->fit);
-    ahead_ = Ahead{upcoming, flow::compareImages(*begun_->gray, *upcoming).meanAbs > kCutDifference, false};
+    cutSample(*upcoming, aheadSample_);
+    ahead_ = Ahead{upcoming, isCut(sample_, aheadSample_), false};
   }
   try {
     finishFrame();
@@ -347,7 +368,8 @@ void FrameTracker::finishFrame() {
     intensities_[i] = tracked_ ? track_->actions.intensities()[i] : 0.0;
     curves_[i].push_back(static_cast<float>(intensities_[i]));
   }
-  previous_ = gray;
+  std::swap(previousSample_, sample_);
+  if (settings_.flowWithoutFace) previous_ = gray;
 }
 
 }  // namespace facsimile::track

@@ -48,8 +48,12 @@ namespace facsimile::track {
 double lostResidual(const motion::FitResult& face);
 
 // A cut: consecutive frames whose mean absolute grey difference exceeds this (a
-// head turning fast changes a 440×330 frame by ~10).
+// head turning fast changes a 440×330 frame by ~10). Measured on every k-th pixel of
+// every k-th row, k the whole factor that brings the width to kCutWidth or under:
+// a mean over a 1080p frame's two million pixels says no more than over its
+// 440-wide sample, and costs the whole frame's memory traffic twice a frame.
 constexpr double kCutDifference = 30.0;
+constexpr int kCutWidth = 440;
 
 // The frames at rest that Table 2's thresholds are learnt from
 // (FrameTrackerSettings::neutralFrames): 1..kMaxNeutralFrames. Throws InputError
@@ -174,7 +178,10 @@ class FrameTracker {
   std::optional<motion::FaceDetector> detector_;
   std::unique_ptr<Track> track_;
   std::optional<motion::Detection> detection_;
-  ImageF previous_;
+  ImageF previous_;  // the frame before, whole: only for flowWithoutFace
+  // The cut test's samples (kCutWidth) of the frame before, the frame begun and the
+  // one looked ahead to.
+  ImageF previousSample_, sample_, aheadSample_;
   // Two pairs of flows: the last frame's (shown_), and the next frame's, which the
   // device fills while the last one's are still in use.
   flow::FlowField step_[2], fromAnchor_[2];

@@ -4,29 +4,74 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "track/region_overlay.h"
 
 namespace facsimile::track {
 
 namespace {
 
-int faceWidthAt(cv::Size frame, cv::Size face) {
-  return std::max(1, static_cast<int>(std::lround(static_cast<double>(face.width) * frame.height / face.height)));
+cv::Size panelSize(cv::Size frame) {
+  const int height = sideBySidePanelHeight(frame);
+  if (height == frame.height) return frame;
+  return {std::max(1, static_cast<int>(std::lround(static_cast<double>(frame.width) * height / frame.height))) & ~1,
+          height};
+}
+
+// `src` reduced to `size`: by the whole factor with the area filter (OpenCV's fast
+// path: each pixel the mean of k×k), the rest bilinear. A non-whole area reduction
+// of a 1080p frame costs several times as much for a picture no one can tell apart.
+void reduce(const cv::Mat& src, cv::Mat& dst, cv::Size size, cv::Mat& scratch) {
+  const int k = std::max(1, std::min(src.cols / size.width, src.rows / size.height));
+  if (k == 1) {
+    cv::resize(src, dst, size, 0, 0, cv::INTER_LINEAR);
+    return;
+  }
+  cv::resize(src, scratch, cv::Size(src.cols / k, src.rows / k), 0, 0, cv::INTER_AREA);
+  cv::resize(scratch, dst, size, 0, 0, cv::INTER_LINEAR);
+}
+
+int faceWidthAt(int height, cv::Size face) {
+  return std::max(1, static_cast<int>(std::lround(static_cast<double>(face.width) * height / face.height)));
 }
 
 }  // namespace
 
-cv::Size sideBySideSize(cv::Size frame, cv::Size face) {
-  return {2 * frame.width + faceWidthAt(frame, face), frame.height};
+int sideBySidePanelHeight(cv::Size frame) {
+  return frame.height <= kMaxPanelHeight ? frame.height : kMaxPanelHeight;
 }
 
-void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const cv::Mat& face, cv::Mat& out) {
+cv::Size sideBySideSize(cv::Size frame, cv::Size face) {
+  const cv::Size panel = panelSize(frame);
+  return {2 * panel.width + faceWidthAt(panel.height, face), panel.height};
+}
+
+void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motion::FaceRegions* regions, int frame,
+                       const cv::Mat& face, cv::Mat& out) {
   if (input.size() != overlay.size() || input.type() != CV_8UC3 || overlay.type() != CV_8UC3 || face.type() != CV_8UC3)
     throw Error("composeSideBySide: expected 8-bit BGR pictures, input and overlay of one size");
-  const cv::Size frame = input.size();
-  out.create(sideBySideSize(frame, face.size()), CV_8UC3);
-  input.copyTo(out(cv::Rect(0, 0, frame.width, frame.height)));
-  overlay.copyTo(out(cv::Rect(frame.width, 0, frame.width, frame.height)));
-  const cv::Rect right(2 * frame.width, 0, out.cols - 2 * frame.width, frame.height);
+  const cv::Size panel = panelSize(input.size());
+  out.create(sideBySideSize(input.size(), face.size()), CV_8UC3);
+  cv::Mat left = out(cv::Rect(0, 0, panel.width, panel.height));
+  cv::Mat middle = out(cv::Rect(panel.width, 0, panel.width, panel.height));
+  if (panel == input.size()) {
+    input.copyTo(left);
+    overlay.copyTo(middle);
+  } else {
+    // Reduced once; the regions drawn on it where they lie at that size.
+    static thread_local cv::Mat scratch;
+    reduce(input, left, panel, scratch);
+    const double scale = static_cast<double>(panel.height) / input.rows;
+    motion::FaceRegions scaled;
+    if (regions) {
+      scaled = *regions;
+      for (auto& outline : scaled.outlines)
+        for (motion::Point& p : outline) p = {(p.x + 0.5) * scale - 0.5, (p.y + 0.5) * scale - 0.5};
+    }
+    cv::Mat drawn;
+    drawRegionOverlay(left, regions ? &scaled : nullptr, frame, drawn);
+    drawn.copyTo(middle);
+  }
+  const cv::Rect right(2 * panel.width, 0, out.cols - 2 * panel.width, panel.height);
   if (face.size() == right.size()) {
     face.copyTo(out(right));
   } else {

@@ -1,16 +1,26 @@
 // One row of side_by_side.mp4, as the paper shows its results (Fig. 12-14): the
 // input frame | the tracked regions drawn on it | the 3D face driven by what was read.
+// Its panels are at most kMaxPanelHeight tall: an HD input is shown reduced (its
+// regions drawn at the reduced size, where they lie on the input), so that composing
+// and encoding the row costs what a small frame's does.
 #pragma once
 
 #include <opencv2/core.hpp>
 
+#include "motion/face_regions.h"
+
 namespace facsimile::track {
 
-// `input` and `overlay` are the frame's size, `face` any size (scaled to the frame's
-// height, aspect kept); all 8-bit BGR. `out` is reused when its size fits.
-void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const cv::Mat& face, cv::Mat& out);
+inline constexpr int kMaxPanelHeight = 480;
 
-// The width of that row for a frame `size` and a `face` picture.
+// The row's panels' height for frames of `frame`'s size.
+int sideBySidePanelHeight(cv::Size frame);
+// The width and height of that row for a frame `size` and a `face` picture.
 cv::Size sideBySideSize(cv::Size frame, cv::Size face);
+// `input` and `overlay` (the input with `regions` drawn, track/region_overlay.h) are
+// the frame's size, `face` any size (scaled to the row's height, aspect kept); all
+// 8-bit BGR. `out` is reused when its size fits.
+void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motion::FaceRegions* regions, int frame,
+                       const cv::Mat& face, cv::Mat& out);
 
 }  // namespace facsimile::track

@@ -26,9 +26,10 @@ namespace facsimile::track {
 
 namespace {
 
-// The 3D face's picture: a square of the frame's height, at most this (a 4K video's
-// 2160-px face would cost more to render and encode than the tracking itself).
-constexpr int kMaxFaceSize = 720;
+// The 3D face's picture: a square of the frame's height, at most this (an HD video's
+// 1080-px face would cost more to render and encode than the tracking itself, and
+// side_by_side.mp4 shows it at kMaxPanelHeight).
+constexpr int kMaxFaceSize = 480;
 constexpr int kStandInSkinSize = 256;
 
 void checkSettings(const TrackSettings& c) {

@@ -27,7 +27,7 @@ void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
   if (picture_ == Picture::Face) picture = frame.face;
   if (picture_ == Picture::SideBySide) {
     StageClock clock(times.write);
-    composeSideBySide(*frame.colour, *frame.overlay, *frame.face, row_);
+    composeSideBySide(*frame.colour, *frame.overlay, frame.regions, frame.index, *frame.face, row_);
     picture = &row_;
   }
   StageClock clock(times.encode);
