@@ -41,7 +41,7 @@ struct DemoSize {
   int width, height;
   double faceHeight;
 };
-constexpr DemoSize kSizes[] = {{"small", 440, 330, 90.0}, {"default", 440, 330, 297.0}, {"large", 1920, 1080, 700.0}};
+constexpr DemoSize kSizes[] = {{"small", 440, 330, 120.0}, {"default", 440, 330, 297.0}, {"large", 1920, 1080, 700.0}};
 
 struct DemoCommand {
   std::string output = "demo";
@@ -218,7 +218,7 @@ void registerDemo(CLI::App& app) {
   command->add_option("-o,--output", c->output, "output folder (created if missing)")->capture_default_str();
   addFaceSourceOptions(*command, c->source);
   command->add_option("--sizes", c->sizes,
-                      "face sizes: small (a 90-px face in 440x330), default (297 px in 440x330), large (700 px in "
+                      "face sizes: small (a 120-px face in 440x330), default (297 px in 440x330), large (700 px in "
                       "1920x1080)")
       ->delimiter(',')
       ->capture_default_str();

@@ -20,7 +20,8 @@ add_library(facsimile_io STATIC
   io/frame_source.cpp
   io/color_image.cpp
   io/output_folder.cpp
-  io/video_file.cpp)
+  io/video_file.cpp
+  io/image_reduce.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS} Threads::Threads)
 
@@ -58,7 +59,7 @@ add_library(facsimile_motion STATIC
   motion/affine_map.cpp
   motion/aus_csv.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
+target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads facsimile_io)
 
 # The 3D face (paper §3, DESIGN §4): the generic mesh, its Action Units, measurements.
 add_library(facsimile_face STATIC

@@ -1,10 +1,12 @@
 #include "motion/face_detector.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "io/image_reduce.h"
 #include "motion/anthropometric.h"
 
 namespace facsimile::motion {
@@ -41,6 +43,23 @@ FaceDetector::FaceDetector() {
 }
 
 bool FaceDetector::detect(const cv::Mat& frame, Detection& out) {
+  if (frame.rows <= kSearchHeight) return detectAtSize(frame, out);
+  const double scale = static_cast<double>(kSearchHeight) / frame.rows;
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(frame.cols * scale))), kSearchHeight);
+  io::reduceImage(frame, reduced_, size, scratch_);
+  if (!detectAtSize(reduced_, out)) return false;
+  // Back to the frame's pixels (pixel centres: x = (x' + 0.5)/s - 0.5, per axis).
+  const double sx = static_cast<double>(size.width) / frame.cols, sy = static_cast<double>(size.height) / frame.rows;
+  for (auto& outline : out.regions.outlines)
+    for (Point& p : outline) p = {(p.x + 0.5) / sx - 0.5, (p.y + 0.5) / sy - 0.5};
+  out.face = cv::Rect(static_cast<int>(std::lround(out.face.x / sx)), static_cast<int>(std::lround(out.face.y / sy)),
+                      static_cast<int>(std::lround(out.face.width / sx)),
+                      static_cast<int>(std::lround(out.face.height / sy)));
+  clampInto(out.regions, frame.cols, frame.rows);
+  return true;
+}
+
+bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
   cv::Mat gray;  // a copy: equalising must not touch the caller's frame
   if (frame.channels() == 4) cv::cvtColor(frame, gray, cv::COLOR_BGRA2GRAY);
   else if (frame.channels() == 3) cv::cvtColor(frame, gray, cv::COLOR_BGR2GRAY);

@@ -26,9 +26,15 @@ class FaceDetector {
   FaceDetector();
 
   // The largest face in a colour or grey 8-bit frame; false when there is none.
+  // A frame taller than kSearchHeight is searched reduced to that height (the
+  // cascades' smallest face is an eighth of the frame, so they find the same faces),
+  // and the regions are scaled back: a 4K frame costs what a 480-line one does.
   bool detect(const cv::Mat& frame, Detection& out);
+  static constexpr int kSearchHeight = 480;
 
  private:
+  bool detectAtSize(const cv::Mat& frame, Detection& out);
+  cv::Mat reduced_, scratch_;
   cv::CascadeClassifier face_, eye_, mouth_;
 };
 

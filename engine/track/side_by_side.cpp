@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "io/image_reduce.h"
 #include "track/region_overlay.h"
 
 namespace facsimile::track {
@@ -15,19 +16,6 @@ cv::Size panelSize(cv::Size frame) {
   if (height == frame.height) return frame;
   return {std::max(1, static_cast<int>(std::lround(static_cast<double>(frame.width) * height / frame.height))) & ~1,
           height};
-}
-
-// `src` reduced to `size`: by the whole factor with the area filter (OpenCV's fast
-// path: each pixel the mean of k×k), the rest bilinear. A non-whole area reduction
-// of a 1080p frame costs several times as much for a picture no one can tell apart.
-void reduce(const cv::Mat& src, cv::Mat& dst, cv::Size size, cv::Mat& scratch) {
-  const int k = std::max(1, std::min(src.cols / size.width, src.rows / size.height));
-  if (k == 1) {
-    cv::resize(src, dst, size, 0, 0, cv::INTER_LINEAR);
-    return;
-  }
-  cv::resize(src, scratch, cv::Size(src.cols / k, src.rows / k), 0, 0, cv::INTER_AREA);
-  cv::resize(scratch, dst, size, 0, 0, cv::INTER_LINEAR);
 }
 
 int faceWidthAt(int height, cv::Size face) {
@@ -58,8 +46,8 @@ void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motio
     overlay.copyTo(middle);
   } else {
     // Reduced once; the regions drawn on it where they lie at that size.
-    static thread_local cv::Mat scratch;
-    reduce(input, left, panel, scratch);
+    cv::Mat scratch;
+    io::reduceImage(input, left, panel, scratch);
     const double scale = static_cast<double>(panel.height) / input.rows;
     motion::FaceRegions scaled;
     if (regions) {

@@ -1,6 +1,6 @@
 // The closed loop of issue 5, end to end: `facsimile demo` (a child process, as a
 // user runs it) renders surprise, smile and blink on the 3D face at three face sizes
-// (issue 18: 90 px in 440×330, 297 px in 440×330, 700 px in 1920×1080), tracks each from
+// (issue 18: 120 px in 440×330, 297 px in 440×330, 700 px in 1920×1080), tracks each from
 // its known first-frame regions and scores the AUs it read against the truth; this
 // test reads the numbers back from DIR/demo.json and holds them to the targets —
 // correlation ≥ 0.9 for every driven AU the tracker reads, no AU that was not driven
