@@ -493,15 +493,25 @@ TEST(CliBench, BadSizeOrRepeat) {
   expectRefusal(scratch, {"bench", "flow", "--size", "64x64", "--repeat", "0", "--no-cpu"}, kBadInput, {"--repeat"});
   expectRefusal(scratch, {"bench", "track", "--repeat", "0"}, kBadInput, {"--repeat 0"});
   expectRefusal(scratch, {"bench", "track", "--frames", "1"}, kBadInput, {"--frames 1"});
+  expectRefusal(scratch, {"bench", "track", "--sizes", "440x330,abc"}, kBadInput, {"--sizes", "abc"});
 }
 
-// A short bench track: the stage table, and the median of its runs with each run's fps.
-TEST(CliBench, TrackReportsTheMedianRunAndItsStages) {
+// demo's face sizes are named; another name is refused before anything is rendered.
+TEST(CliDemo, UnknownFaceSizeRefused) {
   Scratch scratch;
-  const Result r = scratch.run({"bench", "track", "--frames", "4", "--repeat", "3"});
+  expectRefusal(scratch, {"demo", "-o", "out", "--sizes", "default,tiny"}, kBadInput, {"--sizes", "tiny"});
+  EXPECT_TRUE(scratch.files().empty()) << "a refused demo writes nothing";
+}
+
+// A short bench track at two sizes: the stage table side by side, the ratio to the
+// first size, and every run's fps.
+TEST(CliBench, TrackReportsTheMedianRunAndItsStagesPerSize) {
+  Scratch scratch;
+  const Result r = scratch.run({"bench", "track", "--frames", "4", "--repeat", "3", "--sizes", "440x330,640x480"});
   ASSERT_TRUE(succeeded(r)) << r;
-  for (const char* text : {"bench track: surprise, 4 frames of 440x330", "decode", "flow", "render", "encode",
-                           "4 frames in", "the median of 3 runs:"})
+  for (const char* text : {"bench track: surprise, 4 frames", "440x330", "640x480", "decode", "flow", "render",
+                           "encode", "vs first", "peak MiB", "440x330: every run's fps:", "640x480: every run's fps:",
+                           "640x480 at "})
     EXPECT_NE(r.out.find(text), std::string::npos) << "no '" << text << "'\n" << r;
   EXPECT_TRUE(scratch.files().empty()) << "bench track works in a temporary folder";
 }
