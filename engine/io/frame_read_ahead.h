@@ -7,6 +7,7 @@
 #pragma once
 
 #include <future>
+#include <utility>
 #include <opencv2/core.hpp>
 
 #include "core/image.h"
@@ -22,7 +23,10 @@ class FrameReadAhead {
   FrameReadAhead& operator=(const FrameReadAhead&) = delete;
 
   // The next frame; false at the end of the sequence. The images are the reader's
-  // own, never written again once handed over.
+  // own, never written again once handed over; what `colour` and `gray` held is
+  // taken in exchange and the frame after is decoded into it (a video's frames are
+  // one size, and a fresh 1080p float image a frame is 8 MB the kernel maps anew),
+  // so the caller must be done with them.
   bool read(cv::Mat& colour, ImageF& gray) {
     if (ended_) return false;
     if (!pending_.valid()) start();
@@ -31,10 +35,8 @@ class FrameReadAhead {
       ended_ = true;
       return false;
     }
-    colour = std::move(colour_);
-    gray = std::move(gray_);
-    colour_ = cv::Mat();  // the next frame gets buffers of its own
-    gray_ = ImageF();
+    std::swap(colour, colour_);
+    std::swap(gray, gray_);
     start();
     return true;
   }

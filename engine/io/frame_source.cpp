@@ -78,7 +78,7 @@ bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
                      std::to_string(size_.width) + "x" + std::to_string(size_.height));
   }
   colour = frame;
-  gray = toGrayF(frame);
+  toGrayF(frame, gray);
   ++read_;
   return true;
 }

@@ -8,6 +8,12 @@
 namespace facsimile::io {
 
 ImageF toGrayF(const cv::Mat& mat) {
+  ImageF out;
+  toGrayF(mat, out);
+  return out;
+}
+
+void toGrayF(const cv::Mat& mat, ImageF& out) {
   cv::Mat gray;
   switch (mat.channels()) {
     case 1: gray = mat; break;
@@ -22,9 +28,11 @@ ImageF toGrayF(const cv::Mat& mat) {
     cv::minMaxLoc(gray, &lo, &hi);
     if (hi <= 1.0) scale = 255.0;
   }
-  cv::Mat f;
-  gray.convertTo(f, CV_32F, scale);
-  return fromMatF(f);
+  // Straight into `out`'s pixels, reused when its shape fits: a video's frames are
+  // all one size, and a fresh 1080p float image a frame is 8 MB the kernel maps anew.
+  if (out.width != gray.cols || out.height != gray.rows || out.channels != 1) out = ImageF(gray.cols, gray.rows, 1);
+  cv::Mat target(out.height, out.width, CV_32F, out.data.data());
+  gray.convertTo(target, CV_32F, scale);
 }
 
 cv::Mat toMatF(const ImageF& image) {
