@@ -9,10 +9,11 @@
 #include "app/commands.h"
 #include "app/face_source.h"
 #include "app/flow_options.h"
-#include "io/output_folder.h"
-#include "synth/synth_folder.h"
 #include "core/error.h"
+#include "io/output_folder.h"
 #include "synth/au_timeline.h"
+#include "synth/sequence_renderer.h"
+#include "synth/synth_folder.h"
 
 namespace facsimile::app {
 
@@ -33,8 +34,16 @@ void run(const SynthCommand& c) {
   const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, c.frames);
   synth::SynthFraming framing;
   parseSize(c.size, "--size", framing.width, framing.height);
+  const auto faceHeight = [&] {
+    char text[32];
+    std::snprintf(text, sizeof text, "--face-height %g", c.faceHeight);
+    return std::string(text);
+  };
   if (c.faceHeight != 0.0 && !(c.faceHeight >= 40.0))
-    throw InputError("--face-height " + std::to_string(c.faceHeight) + ": expected 40 px or more (0: the default)");
+    throw InputError(faceHeight() + ": expected 40 px or more (0: the default)");
+  if (c.faceHeight > synth::kFaceHeightShare * framing.height)
+    throw InputError(faceHeight() + ": does not fit a " + c.size + " frame (at most " +
+                     std::to_string(static_cast<int>(synth::kFaceHeightShare * framing.height)) + " px)");
   framing.faceHeight = c.faceHeight;
   io::checkOutputFolder(c.output);
   const std::unique_ptr<gpu::Context> context = makeContext();

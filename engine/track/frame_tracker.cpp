@@ -68,8 +68,6 @@ const motion::RegionFits* FrameTracker::velocities() const {
   return tracked_ && track_ && !started_ ? &velocitiesInput_ : nullptr;
 }
 
-const FaceFrame* FrameTracker::faceFrame() const { return track_ ? &track_->frame : nullptr; }
-
 const flow::FlowField* FrameTracker::flow() const {
   if (!haveFlow_) return nullptr;
   if (!flowInFace_) return &step_[shown_];

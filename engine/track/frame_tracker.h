@@ -143,8 +143,6 @@ class FrameTracker {
   [[nodiscard]] int tracks() const { return tracks_; }        // stretches of tracking so far
   [[nodiscard]] int reanchors() const { return reanchors_; }  // stale anchors moved to a later frame
   [[nodiscard]] int reframes() const { return reframes_; }    // face frames placed again within a track
-  // The last frame's face frame (while a face is tracked).
-  [[nodiscard]] const FaceFrame* faceFrame() const;
   // Flows that finish(upcoming) started ahead and then withdrew: each cost a frame's
   // flows for nothing.
   [[nodiscard]] int withdrawn() const { return withdrawn_; }

@@ -57,6 +57,12 @@ TEST(CliSynthRefusal, BadArguments) {
   expectRefusal(scratch, {"synth", "--sequence", "smile", "--frames", "-4", "-o", "out"}, kBadInput, {"--frames -4"});
   expectRefusal(scratch, {"synth", "--sequence", "smile"}, 2, {"--output"});
   expectRefusal(scratch, {"synth", "-o", "out"}, 2, {"--sequence"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile", "--size", "440x0", "-o", "out"}, kBadInput,
+                {"--size '440x0'"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile", "--face-height", "20", "-o", "out"}, kBadInput,
+                {"--face-height 20"});
+  expectRefusal(scratch, {"synth", "--sequence", "smile", "--face-height", "400", "-o", "out"}, kBadInput,
+                {"--face-height 400", "440x330"});
 }
 
 TEST(CliSynthRefusal, UnwritableFolder) {
