@@ -5,32 +5,26 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
-#include "flow/roi.h"
-
 namespace facsimile::track {
 
 namespace {
-
-struct Bounds {
-  double minX = std::numeric_limits<double>::infinity(), minY = minX;
-  double maxX = -std::numeric_limits<double>::infinity(), maxY = maxX;
-};
-
-Bounds boundsOf(const motion::FaceRegions& regions) {
-  Bounds b;
-  for (const auto& outline : regions.outlines)
-    for (const motion::Point& p : outline) {
-      b.minX = std::min(b.minX, p.x), b.maxX = std::max(b.maxX, p.x);
-      b.minY = std::min(b.minY, p.y), b.maxY = std::max(b.maxY, p.y);
-    }
-  return b;
-}
 
 // The working image's pad that must stay clear: the flow's margin and the motion
 // until a re-anchoring.
 constexpr double kInnerPad = flow::kRoiMargin + motion::RegionTracker::kReanchorDistance;
 
 }  // namespace
+
+flow::Box regionsBox(const motion::FaceRegions& regions) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  flow::Box box{inf, inf, -inf, -inf};
+  for (const auto& outline : regions.outlines)
+    for (const motion::Point& p : outline) {
+      box.minX = std::min(box.minX, p.x), box.minY = std::min(box.minY, p.y);
+      box.maxX = std::max(box.maxX, p.x), box.maxY = std::max(box.maxY, p.y);
+    }
+  return box;
+}
 
 cv::Size faceFrameSize() {
   // A face quad is about 0.9 of its height wide; its box is taken as square.
@@ -47,7 +41,7 @@ FaceFrame FaceFrame::around(const motion::FaceRegions& regions, int width, int h
   const double scale = kCanonicalFaceHeight / faceHeight;
   const int cropWidth = std::max(1, static_cast<int>(std::lround(f.size_.width / scale)));
   const int cropHeight = std::max(1, static_cast<int>(std::lround(f.size_.height / scale)));
-  const Bounds b = boundsOf(regions);
+  const flow::Box b = regionsBox(regions);
   const double cx = 0.5 * (b.minX + b.maxX) + 0.5, cy = 0.5 * (b.minY + b.maxY) + 0.5;  // pixel edges
   f.crop_ = {static_cast<int>(std::lround(cx - 0.5 * cropWidth)), static_cast<int>(std::lround(cy - 0.5 * cropHeight)),
              cropWidth, cropHeight};
@@ -152,7 +146,7 @@ void FaceFrame::resample(const ImageF& gray, ImageF& out) const {
 }
 
 bool FaceFrame::holds(const motion::FaceRegions& regions) const {
-  const Bounds b = boundsOf(regions);
+  const flow::Box b = regionsBox(regions);
   if (!(b.minX >= kInnerPad && b.minY >= kInnerPad && b.maxX <= size_.width - 1 - kInnerPad &&
         b.maxY <= size_.height - 1 - kInnerPad))
     return false;

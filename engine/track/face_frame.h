@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/image.h"
+#include "flow/roi.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
 
@@ -40,6 +41,9 @@ inline constexpr double kScaleTolerance = 1.2;
 
 // The working image's size: the face's box (at most as wide as tall) and the pad.
 cv::Size faceFrameSize();
+
+// The box round every point of `regions`.
+flow::Box regionsBox(const motion::FaceRegions& regions);
 
 class FaceFrame {
  public:

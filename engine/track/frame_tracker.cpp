@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -80,6 +79,10 @@ const flow::FlowField* FrameTracker::flow() const {
 
 void FrameTracker::toWorking(const ImageF& gray, ImageF& out) { track_->frame.resample(gray, out); }
 
+double lostResidual(const motion::FitResult& face) {
+  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
+}
+
 const motion::ActionUnitEstimator* FrameTracker::actions() const {
   return tracked_ && track_ ? &track_->actions : nullptr;
 }
@@ -99,32 +102,13 @@ bool isCut(const ImageF& before, const ImageF& after) {
   return flow::compareImages(before, after).meanAbs > kCutDifference;
 }
 
-}  // namespace
-
-double lostResidual(const motion::FitResult& face) {
-  return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
-}
-
-namespace {
-
 // The face's model still explains the flow.
 bool faceHolds(const motion::FitResult& face) { return face.ok && face.rmse <= lostResidual(face); }
-
-flow::Box boxOf(const motion::FaceRegions& regions) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  flow::Box box{inf, inf, -inf, -inf};
-  for (const auto& outline : regions.outlines)
-    for (const motion::Point& p : outline) {
-      box.minX = std::min(box.minX, p.x), box.minY = std::min(box.minY, p.y);
-      box.maxX = std::max(box.maxX, p.x), box.maxY = std::max(box.maxY, p.y);
-    }
-  return box;
-}
 
 }  // namespace
 
 flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
-  const flow::Box box = boxOf(regions);
+  const flow::Box box = regionsBox(regions);
   // Regions that have drifted off the frame with a face walking out of it (the face
   // is then lost): the whole frame, until they are given or found again.
   if (!(box.maxX >= 0.0 && box.maxY >= 0.0 && box.minX <= workWidth_ && box.minY <= workHeight_))
@@ -138,7 +122,7 @@ flow::Roi FrameTracker::roiOf(const motion::FaceRegions& regions) const {
 }
 
 void FrameTracker::followFace() {
-  const flow::Box box = boxOf(track_->tracker.regions());
+  const flow::Box box = regionsBox(track_->tracker.regions());
   const flow::Roi& roi = flows_.roi();
   const double margin = flow::kRoiMargin;
   const bool insideLeft = box.minX - margin >= roi.x || roi.x == 0;
