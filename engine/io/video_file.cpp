@@ -25,19 +25,28 @@ VideoFile::~VideoFile() {
 }
 
 void VideoFile::write(const cv::Mat& frame) {
-  if (closed_) throw Error("'" + path_ + "': written after close()");
   if (frame.size() != size_ || frame.type() != CV_8UC3)
     throw Error("'" + path_ + "': a frame of another size or type than the video's");
+  writeDrawn([&](cv::Mat& buffer) { frame.copyTo(buffer); });
+}
+
+void VideoFile::writeDrawn(const std::function<void(cv::Mat&)>& draw) {
+  if (closed_) throw Error("'" + path_ + "': written after close()");
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queued_.size() < kQueued || failure_; });
   rethrowFailure();
-  cv::Mat copy;
+  cv::Mat buffer;
   if (!spare_.empty()) {
-    copy = std::move(spare_.back());
+    buffer = std::move(spare_.back());
     spare_.pop_back();
   }
-  frame.copyTo(copy);
-  queued_.push_back(std::move(copy));
+  // Drawn outside the lock: the encoder thread goes on meanwhile.
+  lock.unlock();
+  draw(buffer);
+  if (buffer.size() != size_ || buffer.type() != CV_8UC3)
+    throw Error("'" + path_ + "': a frame drawn at another size or type than the video's");
+  lock.lock();
+  queued_.push_back(std::move(buffer));
   ++frames_;
   if (!encoder_.joinable()) encoder_ = std::thread([this] { encodeQueued(); });
   lock.unlock();

@@ -16,6 +16,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -37,6 +38,10 @@ class VideoFile {
   // One 8-bit BGR frame of the size given (Error otherwise), copied: the caller may
   // reuse it at once.
   void write(const cv::Mat& frame);
+  // One frame drawn straight into the buffer it will be encoded from (a frame
+  // encoded before, or an empty matrix): `draw` must leave it 8-bit BGR of the
+  // video's size (Error otherwise). Saves write()'s copy of a whole frame.
+  void writeDrawn(const std::function<void(cv::Mat&)>& draw);
   // Encodes what is queued, closes the file (playable from then on) and checks it, as
   // above: InputError "'<path>': could not be written (...)". Once closed, later calls
   // do nothing.

@@ -12,7 +12,8 @@ namespace facsimile::track {
 cv::Scalar regionColour(motion::RegionId id);
 
 // `colour` (8-bit BGR) with `regions` (none: null) outlined and the frame's number
-// in its corner, into `out` (reused when its size fits).
+// in its corner, into `out` (reused when its size fits: a view into a larger picture
+// is drawn in place).
 void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out);
 
 }  // namespace facsimile::track

@@ -33,20 +33,19 @@ cv::Size sideBySideSize(cv::Size frame, cv::Size face) {
   return {2 * panel.width + faceWidthAt(panel.height, face), panel.height};
 }
 
-void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motion::FaceRegions* regions, int frame,
-                       const cv::Mat& face, cv::Mat& out) {
-  if (input.size() != overlay.size() || input.type() != CV_8UC3 || overlay.type() != CV_8UC3 || face.type() != CV_8UC3)
-    throw Error("composeSideBySide: expected 8-bit BGR pictures, input and overlay of one size");
+void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions, int frame, const cv::Mat& face,
+                       cv::Mat& out, cv::Mat& scratch) {
+  if (input.type() != CV_8UC3 || face.type() != CV_8UC3)
+    throw Error("composeSideBySide: expected 8-bit BGR pictures");
   const cv::Size panel = panelSize(input.size());
   out.create(sideBySideSize(input.size(), face.size()), CV_8UC3);
   cv::Mat left = out(cv::Rect(0, 0, panel.width, panel.height));
   cv::Mat middle = out(cv::Rect(panel.width, 0, panel.width, panel.height));
   if (panel == input.size()) {
     input.copyTo(left);
-    overlay.copyTo(middle);
+    drawRegionOverlay(input, regions, frame, middle);
   } else {
     // Reduced once; the regions drawn on it where they lie at that size.
-    cv::Mat scratch;
     io::reduceImage(input, left, panel, scratch);
     const double scale = static_cast<double>(panel.height) / input.rows;
     motion::FaceRegions scaled;
@@ -55,9 +54,7 @@ void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motio
       for (auto& outline : scaled.outlines)
         for (motion::Point& p : outline) p = {(p.x + 0.5) * scale - 0.5, (p.y + 0.5) * scale - 0.5};
     }
-    cv::Mat drawn;
-    drawRegionOverlay(left, regions ? &scaled : nullptr, frame, drawn);
-    drawn.copyTo(middle);
+    drawRegionOverlay(left, regions ? &scaled : nullptr, frame, middle);
   }
   const cv::Rect right(2 * panel.width, 0, out.cols - 2 * panel.width, panel.height);
   if (face.size() == right.size()) {

@@ -17,10 +17,11 @@ inline constexpr int kMaxPanelHeight = 480;
 int sideBySidePanelHeight(cv::Size frame);
 // The width and height of that row for a frame `size` and a `face` picture.
 cv::Size sideBySideSize(cv::Size frame, cv::Size face);
-// `input` and `overlay` (the input with `regions` drawn, track/region_overlay.h) are
-// the frame's size, `face` any size (scaled to the row's height, aspect kept); all
-// 8-bit BGR. `out` is reused when its size fits.
-void composeSideBySide(const cv::Mat& input, const cv::Mat& overlay, const motion::FaceRegions* regions, int frame,
-                       const cv::Mat& face, cv::Mat& out);
+// The row of `input` (frame number `frame`, its `regions` drawn in the middle panel by
+// track/region_overlay.h; none: null) and `face`, any size (scaled to the row's
+// height, aspect kept); both 8-bit BGR. `out` is reused when its size fits, and
+// `scratch` holds a reduction's intermediate step between calls.
+void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions, int frame, const cv::Mat& face,
+                       cv::Mat& out, cv::Mat& scratch);
 
 }  // namespace facsimile::track

@@ -19,7 +19,6 @@
 #include "motion/regions_json.h"
 #include "track/face_animator.h"
 #include "track/frame_tracker.h"
-#include "track/region_overlay.h"
 #include "track/track_outputs.h"
 
 namespace facsimile::track {
@@ -118,7 +117,6 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     for (const auto& sink : sinks) failures.attempt([&] { sink->finish(times); });
     failures.rethrow();
   };
-  cv::Mat overlay;
   // One frame into every sink: the 3D face first (fitted on the first tracked frame
   // unless the user gave one; a track's first frame is its head pose's reference).
   auto emit = [&](int frame, const cv::Mat& image, const motion::FaceRegions* regions,
@@ -131,14 +129,9 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     if (success && !velocities) animator.startTrack((*regions)[motion::RegionId::Face]);
     const cv::Mat& face = animator.frame(success ? &actions->intensities() : nullptr,
                                          success ? &(*regions)[motion::RegionId::Face] : nullptr);
-    {
-      StageClock clock(times.write);
-      drawRegionOverlay(image, success ? regions : nullptr, frame, overlay);
-    }
     TrackedFrame tracked;
     tracked.index = frame;
     tracked.colour = &image;
-    tracked.overlay = &overlay;
     tracked.face = &face;
     if (success) {
       tracked.regions = regions;

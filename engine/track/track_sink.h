@@ -27,7 +27,6 @@ struct TrackStream {
 struct TrackedFrame {
   int index = 0;                         // 1-based, as OpenFace numbers frames
   const cv::Mat* colour = nullptr;       // the input frame, 8-bit BGR
-  const cv::Mat* overlay = nullptr;      // the input with the regions drawn (track/region_overlay.h)
   const cv::Mat* face = nullptr;         // the 3D face driven by this frame (track/face_animator.h)
   const motion::FaceRegions* regions = nullptr;          // null: no tracked face
   const motion::RegionFits* velocities = nullptr;        // null also on a track's first frame (no motion yet)

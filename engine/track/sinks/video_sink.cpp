@@ -1,6 +1,7 @@
 #include "track/sinks/video_sink.h"
 
 #include "core/error.h"
+#include "track/region_overlay.h"
 #include "track/side_by_side.h"
 
 namespace facsimile::track {
@@ -22,12 +23,25 @@ VideoSink::VideoSink(const std::string& stem, const TrackStream& stream, Picture
     : picture_(picture), video_(stem, stream.fps, pictureSize(stream, picture)) {}
 
 void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
-  if (!frame.colour || !frame.overlay || !frame.face) throw Error("VideoSink: a frame without its pictures");
-  const cv::Mat* picture = frame.overlay;
-  if (picture_ == Picture::Face) picture = frame.face;
+  if (!frame.colour || !frame.face) throw Error("VideoSink: a frame without its pictures");
+  if (picture_ == Picture::Overlay) {
+    // The drawing is the write stage's, the wait for the encoder the encode stage's.
+    double drawing = 0.0, all = 0.0;
+    {
+      StageClock clock(all);
+      video_.writeDrawn([&](cv::Mat& buffer) {
+        StageClock draw(drawing);
+        drawRegionOverlay(*frame.colour, frame.regions, frame.index, buffer);
+      });
+    }
+    times.write += drawing;
+    times.encode += all - drawing;
+    return;
+  }
+  const cv::Mat* picture = frame.face;
   if (picture_ == Picture::SideBySide) {
     StageClock clock(times.write);
-    composeSideBySide(*frame.colour, *frame.overlay, frame.regions, frame.index, *frame.face, row_);
+    composeSideBySide(*frame.colour, frame.regions, frame.index, *frame.face, row_, scratch_);
     picture = &row_;
   }
   StageClock clock(times.encode);
