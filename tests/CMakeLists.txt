@@ -44,6 +44,9 @@ facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)
 target_link_libraries(motion_fit_test PRIVATE facsimile_motion Eigen3::Eigen)
 facsimile_test(region_tracker_test LABEL cpu SOURCES cpu/region_tracker_test.cpp)
 facsimile_test(region_tracking_test LABEL gpu SOURCES gpu/region_tracking_test.cpp)
+# The tracking pipeline as a library: trackVideo with a program's own sinks (issue 18).
+facsimile_test(track_run_test LABEL gpu SOURCES gpu/track_run_test.cpp)
+target_link_libraries(track_run_test PRIVATE facsimile_track facsimile_synth)
 # The tracking loop's look-ahead (track/frame_tracker.h's finish(upcoming)).
 facsimile_test(frame_tracker_lookahead_test LABEL gpu SOURCES gpu/frame_tracker_lookahead_test.cpp)
 target_link_libraries(frame_tracker_lookahead_test PRIVATE facsimile_track)

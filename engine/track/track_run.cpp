@@ -1,11 +1,10 @@
 #include "track/track_run.h"
 
+#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "core/error.h"

@@ -1,0 +1,152 @@
+// The tracking pipeline as a library (track/track_run.h, issue 18): a program of its
+// own gives trackVideo its sinks and an observer, and gets every frame, in order, in
+// the input's pixels — here a 640×480 synthetic smile whose first regions are known;
+// a sink that fails part-way stops the run with one line naming the frame, after
+// every sink was finished with the frames before.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "core/error.h"
+#include "fit/face_source.h"
+#include "flow/params.h"
+#include "motion/regions_json.h"
+#include "support/gpu_test.h"
+#include "synth/au_timeline.h"
+#include "synth/synth_folder.h"
+#include "track/track_run.h"
+
+namespace facsimile::track {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kFrames = 12, kWidth = 640, kHeight = 480;
+
+// What a sink saw.
+struct Seen {
+  std::vector<int> frames;
+  std::vector<bool> success;
+  std::vector<motion::FaceRegions> regions;
+  int finished = 0;
+};
+
+class RecordingSink final : public TrackSink {
+ public:
+  RecordingSink(Seen& seen, int failAt) : seen_(&seen), failAt_(failAt) {}
+  void write(const TrackedFrame& frame, StageTimes&) override {
+    if (frame.index == failAt_) throw InputError("the recording sink fails at frame " + std::to_string(failAt_));
+    seen_->frames.push_back(frame.index);
+    seen_->success.push_back(frame.success());
+    seen_->regions.push_back(frame.success() ? *frame.regions : motion::FaceRegions{});
+    EXPECT_EQ(frame.colour->cols, kWidth);
+    EXPECT_EQ(frame.colour->rows, kHeight);
+  }
+  void finish(StageTimes&) override { ++seen_->finished; }
+  [[nodiscard]] std::vector<std::string> files() const override { return {"memory"}; }
+
+ private:
+  Seen* seen_;
+  int failAt_;
+};
+
+struct Events final : TrackObserver {
+  int total = -1, last = -1;
+  std::vector<int> frames;
+  void started(int expected) override { total = expected; }
+  void written(int frame, double) override { frames.push_back(frame); }
+  void ended(int written, double) override { last = written; }
+};
+
+class TrackRun : public testing::GpuTest {
+ protected:
+  static void SetUpTestSuite() {
+    folder_ = fs::temp_directory_path() / ("facsimile-track-run-" + std::to_string(::getpid()));
+    synth::SynthFraming framing;
+    framing.width = kWidth;
+    framing.height = kHeight;
+    framing.faceHeight = 300.0;
+    synth::writeSynthFolder(testing::gpuContext(), fit::loadFace(fit::FaceSource{}),
+                            synth::scriptedTimeline(synth::Sequence::Smile, kFrames), folder_.string(), framing);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ignored;
+    fs::remove_all(folder_, ignored);
+  }
+  static TrackSettings settings() {
+    TrackSettings s;
+    s.input = (folder_ / "frames").string();
+    s.regions = (folder_ / "regions.json").string();
+    s.flow = flow::preset("facsimile");
+    s.neutralFrames = 3;
+    s.fps = synth::kFrameRate;
+    s.flowContext = &testing::gpuContext();
+    return s;
+  }
+  static SinkFactory recording(Seen& seen, int failAt = 0) {
+    return [&seen, failAt](const TrackStream& stream, const FaceAnimator&) {
+      EXPECT_EQ(stream.frameSize, cv::Size(kWidth, kHeight));
+      std::vector<std::unique_ptr<TrackSink>> sinks;
+      sinks.push_back(std::make_unique<RecordingSink>(seen, failAt));
+      return sinks;
+    };
+  }
+  static fs::path folder_;
+};
+fs::path TrackRun::folder_;
+
+TEST_F(TrackRun, HandsEveryFrameToItsSinksInTheInputsPixels) {
+  Seen seen;
+  Events events;
+  const TrackSummary summary = trackVideo(settings(), recording(seen), &events);
+  EXPECT_EQ(summary.frames, kFrames);
+  EXPECT_EQ(summary.withFace, kFrames);
+  EXPECT_EQ(summary.files, std::vector<std::string>{"memory"});
+  EXPECT_EQ(seen.finished, 1);
+  std::vector<int> all;
+  for (int f = 1; f <= kFrames; ++f) all.push_back(f);
+  EXPECT_EQ(seen.frames, all);
+  EXPECT_EQ(events.frames, all);
+  EXPECT_EQ(events.total, kFrames);
+  EXPECT_EQ(events.last, kFrames);
+  // The first frame's regions are the given ones, through the face frame and back;
+  // the head holds still, so the face quad stays where it was (a smile moves the
+  // mouth, not the face's corners).
+  const motion::FaceRegions given = motion::readRegionsFile(settings().regions, kWidth, kHeight);
+  ASSERT_EQ(seen.success, std::vector<bool>(kFrames, true));
+  for (size_t r = 0; r < given.outlines.size(); ++r)
+    for (size_t i = 0; i < given.outlines[r].size(); ++i) {
+      EXPECT_NEAR(seen.regions.front().outlines[r][i].x, given.outlines[r][i].x, 1e-3);
+      EXPECT_NEAR(seen.regions.front().outlines[r][i].y, given.outlines[r][i].y, 1e-3);
+    }
+  const auto& first = given[motion::RegionId::Face];
+  const auto& last = seen.regions.back()[motion::RegionId::Face];
+  for (size_t i = 0; i < first.size(); ++i) {
+    EXPECT_NEAR(last[i].x, first[i].x, 1.5) << "face corner " << i;
+    EXPECT_NEAR(last[i].y, first[i].y, 1.5) << "face corner " << i;
+  }
+}
+
+TEST_F(TrackRun, ASinkThatFailsStopsTheRunNamingTheFrame) {
+  Seen seen;
+  Events events;
+  try {
+    trackVideo(settings(), recording(seen, 5), &events);
+    ADD_FAILURE() << "a failing sink should stop the run";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("track stopped at frame 5"), std::string::npos) << what;
+    EXPECT_NE(what.find("the recording sink fails at frame 5"), std::string::npos) << what;
+    EXPECT_NE(what.find("its outputs hold frames 1-4"), std::string::npos) << what;
+  }
+  EXPECT_EQ(seen.frames, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(seen.finished, 1) << "every sink is finished with the frames before";
+  EXPECT_EQ(events.last, 4);
+}
+
+}  // namespace
+}  // namespace facsimile::track
