@@ -106,7 +106,7 @@ void FaceFrame::flowToInput(const ImageF& flow, ImageF& out) const {
     }
 }
 
-void FaceFrame::resample(const ImageF& gray, ImageF& out) const {
+void FaceFrame::resample(const ImageF& gray, ImageF& out, cv::Mat& scratch) const {
   if (out.width != size_.width || out.height != size_.height || out.channels != 1)
     out = ImageF(size_.width, size_.height, 1);
   const cv::Mat input(gray.height, gray.width, CV_32F, const_cast<float*>(gray.data.data()));
@@ -132,9 +132,9 @@ void FaceFrame::resample(const ImageF& gray, ImageF& out) const {
     const int x0 = blocks.x, y0 = blocks.y;
     const int w = std::max(1, blocks.width / k), h = std::max(1, blocks.height / k);
     const cv::Rect taken(x0, y0, std::min(w * k, gray.width - x0), std::min(h * k, gray.height - y0));
-    cv::resize(input(taken), reduced_, cv::Size(std::max(1, taken.width / k), std::max(1, taken.height / k)), 0, 0,
+    cv::resize(input(taken), scratch, cv::Size(std::max(1, taken.width / k), std::max(1, taken.height / k)), 0, 0,
                cv::INTER_AREA);
-    source = reduced_;
+    source = scratch;
     origin = {x0 + 0.5 * (k - 1), y0 + 0.5 * (k - 1)};
     step = k;
   }

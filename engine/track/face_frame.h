@@ -67,8 +67,9 @@ class FaceFrame {
   // `gray` (the input, one channel) resampled into the working image `out`: area
   // filtered where the face is reduced (by whole factors, the rest bilinear),
   // bilinear where enlarged, the input's edge repeated where the frame reaches past
-  // it. Its cost is bounded by the face's pixels, not the frame's.
-  void resample(const ImageF& gray, ImageF& out) const;
+  // it. Its cost is bounded by the face's pixels, not the frame's. `scratch` holds
+  // the whole-factor reduction, kept by the caller between frames.
+  void resample(const ImageF& gray, ImageF& out, cv::Mat& scratch) const;
 
   // Whether `regions` (face frame pixels) still fit this frame: their box at least
   // the flow's margin and the motion until a re-anchoring inside the working image,
@@ -84,7 +85,6 @@ class FaceFrame {
   cv::Size size_;  // the working image
   double scaleX_ = 1.0, scaleY_ = 1.0;
   int inputWidth_ = 0, inputHeight_ = 0;
-  mutable cv::Mat reduced_;  // resample()'s whole-factor reduction, kept between frames
 };
 
 }  // namespace facsimile::track

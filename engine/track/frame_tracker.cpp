@@ -77,7 +77,9 @@ const flow::FlowField* FrameTracker::flow() const {
   return &flowInput_;
 }
 
-void FrameTracker::toWorking(const ImageF& gray, ImageF& out) { track_->frame.resample(gray, out); }
+void FrameTracker::toWorking(const ImageF& gray, ImageF& out) {
+  track_->frame.resample(gray, out, resampleScratch_);
+}
 
 double lostResidual(const motion::FitResult& face) {
   return 3.0 + 0.5 * std::hypot(face.params.a[0], face.params.a[3]);
@@ -146,27 +148,31 @@ void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& 
   motion::ActionUnitOptions options;
   options.neutralFrames = settings_.neutralFrames;
   options.fps = settings_.fps;
-  const FaceFrame frame = FaceFrame::around(regions, width_, height_);
-  frame.resample(gray, work_);
-  const motion::FaceRegions inFrame = frame.toFace(regions);
+  FaceFrame frame;
+  const motion::FaceRegions inFrame = placeFrame(regions, gray, frame);
   track_ = std::make_unique<Track>(Track{work_, motion::RegionTracker(inFrame, workWidth_, workHeight_),
                                          motion::ActionUnitEstimator(inFrame, options), frame});
-  flows_.start(work_, roiOf(inFrame));
   regionsInput_ = frame.toInput(track_->tracker.regions());
   ++tracks_;
 }
 
+motion::FaceRegions FrameTracker::placeFrame(const motion::FaceRegions& regions, const ImageF& gray,
+                                             FaceFrame& frame) {
+  frame = FaceFrame::around(regions, width_, height_);
+  frame.resample(gray, work_, resampleScratch_);
+  motion::FaceRegions inFrame = frame.toFace(regions);
+  flows_.start(work_, roiOf(inFrame));
+  return inFrame;
+}
+
 void FrameTracker::reframe(const ImageF& gray) {
   withdrawAhead();  // in the old frame
-  const FaceFrame frame = FaceFrame::around(regionsInput_, width_, height_);
-  frame.resample(gray, work_);
-  const motion::FaceRegions inFrame = frame.toFace(regionsInput_);
+  FaceFrame frame;
+  const motion::FaceRegions inFrame = placeFrame(regionsInput_, gray, frame);
   track_->framesBefore += track_->tracker.frames();
   track_->tracker = motion::RegionTracker(inFrame, workWidth_, workHeight_);
   track_->anchor = work_;
   track_->frame = frame;
-  flows_.start(work_, roiOf(inFrame));
-  ++reframes_;
 }
 
 bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
@@ -311,6 +317,7 @@ void FrameTracker::finishFrame() {
       if (tracked_ && !track_->frame.holds(track_->tracker.regions())) {
         StageClock clock(times_->fit);
         reframe(gray);
+        ++reframes_;
       }
     }
     state_ = tracked_ ? "tracking" : cut ? "scene cut" : "face lost";

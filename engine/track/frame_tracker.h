@@ -152,7 +152,11 @@ class FrameTracker {
   bool search(const cv::Mat& colour, const ImageF& gray);
   // `regions` in the input's pixels.
   void startTrack(const motion::FaceRegions& regions, const ImageF& gray);
-  // A new face frame round the tracked face, on this frame (`gray`, the input).
+  // A face frame placed round `regions` (the input's pixels) on `gray`, its working
+  // image in work_ and the flows anchored there; returns the regions in it.
+  motion::FaceRegions placeFrame(const motion::FaceRegions& regions, const ImageF& gray, FaceFrame& frame);
+  // The track goes on in a new face frame round its face, from this frame (`gray`,
+  // the input) on.
   void reframe(const ImageF& gray);
   // The working image of `gray` under the track's face frame, into `out`.
   void toWorking(const ImageF& gray, ImageF& out);
@@ -191,6 +195,7 @@ class FrameTracker {
   int frames_ = 0, tracks_ = 0, reanchors_ = 0, reframes_ = 0, withdrawn_ = 0;
   // The working images of the frame begun and of the one looked ahead to.
   ImageF work_, aheadWork_;
+  cv::Mat resampleScratch_;  // FaceFrame::resample's
   // The last frame's regions and fits in the input's pixels (regions(), velocities()),
   // and its flow there, made when asked for (flow()).
   motion::FaceRegions regionsInput_;

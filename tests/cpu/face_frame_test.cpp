@@ -74,7 +74,8 @@ TEST(FaceFrame, WorkingImageHoldsTheInputAtTheMappedPlaces) {
       for (int x = 0; x < c.width; ++x) gray.at(x, y) = static_cast<float>(ramp(x, y));
     const FaceFrame frame = FaceFrame::around(faceAt(c.x, c.y, c.faceHeight), c.width, c.height);
     ImageF work;
-    frame.resample(gray, work);
+    cv::Mat scratch;
+    frame.resample(gray, work, scratch);
     ASSERT_EQ(work.width, faceFrameSize().width);
     ASSERT_EQ(work.height, faceFrameSize().height);
     double worst = 0.0;
