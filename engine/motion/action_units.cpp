@@ -14,6 +14,19 @@ namespace {
 // px/frame for translations, 1/frame for the deformations, 1/(px·frame) for c.
 constexpr double kThresholdFloor[kQuantityCount] = {0.05, 0.05, 0.002, 0.002, 0.002, 2e-5};
 
+// A shut eye against its open template, measured on a 400×300 webcam's 12-px eyes
+// (cap13_edit2's two blinks): similarity ~0.3, the best template scale ~0.6.
+constexpr double kShutSimilarity = 0.35, kShutScale = 0.6;
+// The closure (0-1) at which AU45/AU43 begin, and at which they reach 5: a blink in
+// 25-fps video is caught part-way as often as fully shut, and a gaze down lowers
+// the upper lid by a little (cap13_edit2: 0.1-0.15 while looking down).
+constexpr double kClosureOnset = 0.1, kFullClosure = 0.6;
+double closureScale(double closure) {
+  return 5.0 * std::clamp((closure - kClosureOnset) / (kFullClosure - kClosureOnset), 0.0, 1.0);
+}
+// An eye closing by more than this (where its AU45 reaches 1) turns AU05 off.
+constexpr double kNotClosing = 0.2;
+
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
 
@@ -40,13 +53,17 @@ std::string_view actionLabel(Quantity q, double value, double threshold) {
 }
 
 const std::vector<std::string>& actionUnitNames() {
-  static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18",
-                                                 "AU20", "AU24", "AU25", "AU26", "AU27", "AU43", "AU45"};
+  static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18", "AU20",
+                                                 "AU24", "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R"};
   return names;
 }
 
 ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options)
-    : options_(options), initial_(initial), intensities_(actionUnitNames().size(), 0.0) {
+    : options_(options),
+      initial_(initial),
+      intensities_(actionUnitNames().size(), 0.0),
+      eyes_{EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeLeft]),
+            EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeRight])} {
   if (options.neutralFrames < 1) throw InputError("neutral frames must be 1 or more");
   if (!(options.fps > 0.0)) throw InputError("frame rate must be positive");
   const auto& face = initial[RegionId::Face];
@@ -54,11 +71,6 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   // Corners in order around the quad: the two sides joining top and bottom edges.
   faceHeight_ = std::max(1.0, quadHeight(face));
 }
-
-namespace {
-
-
-}  // namespace
 
 ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions) const {
   // The head's motion out: every point mapped back by the face's corners.
@@ -74,7 +86,13 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) {
     // The outline's points nearest to and farthest from the face's midline.
     const auto& first = initial_[id];
-    const auto now = neutral(id);
+    auto now = neutral(id);
+    // Against the eye under it, where its picture is (EyeAppearance's window, which
+    // follows the eye where the face's corners carry it imperfectly): the brow's
+    // height over the eye, not over a face quad that slides on the face (cap13_edit2:
+    // ~0.09 inter-ocular distances down over 30 s, read as brows raised).
+    const Point eye = eyes_[id == RegionId::BrowLeft ? 0 : 1].offset();
+    for (Point& p : now) p.y -= eye.y;
     size_t inner = 0, outer = 0;
     double rise = 0.0;
     for (size_t i = 0; i < first.size(); ++i) {
@@ -143,10 +161,59 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   return m;
 }
 
-void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions) {
+double ActionUnitEstimator::runningNeutral(double Measures::*field) const {
+  // The median of the recent frames' values together with the neutral frames' mean,
+  // which counts as priorSeconds of frames: a track shorter than that keeps the
+  // neutral of its first frames, a longer one follows the person's slow changes
+  // (OpenFace normalises each person by the median of their descriptors).
+  const double prior = baseline_.*field;
+  const size_t priorFrames = static_cast<size_t>(std::max(1L, std::lround(options_.priorSeconds * options_.fps)));
+  scratch_.clear();
+  size_t below = 0;
+  for (const Measures& m : history_) {
+    scratch_.push_back(m.*field);
+    if (m.*field < prior) ++below;
+  }
+  const size_t total = scratch_.size() + priorFrames, k = total / 2;
+  if (k >= below && k < below + priorFrames) return prior;
+  // The k-th of the combined values is one of the history's: past the prior's block
+  // it sits priorFrames further down the history's own order.
+  const size_t at = k < below ? k : k - priorFrames;
+  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(at), scratch_.end());
+  return scratch_[at];
+}
+
+double ActionUnitEstimator::restSimilarity(int e) const {
+  return eyes_[e].neutralSimilarity() - std::max(0.02, 3.0 * eyes_[e].similaritySpread());
+}
+
+double ActionUnitEstimator::appearanceClosure(int e) const {
+  // Closing takes both: the open eye's pattern gone (its similarity down from its
+  // neutral level, beyond three spreads of it) and the template squashed to match
+  // (a turned head or a gaze aside lowers the similarity too, but matches a
+  // stretched or unscaled template, not a squashed one).
+  const EyeAppearance& eye = eyes_[e];
+  const EyeLook& look = looks_[e];
+  const double rest = restSimilarity(e);
+  const double gone = std::clamp((rest - look.similarity) / std::max(0.05, rest - kShutSimilarity), 0.0, 1.0);
+  const double squashed = std::clamp((1.0 - look.openness) / (1.0 - kShutScale), 0.0, 1.0);
+  return std::min(gone, squashed);
+}
+
+void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image) {
   for (RegionId id : kRegions) velocity_[static_cast<int>(id)] = quantitiesOf(velocities[id].params);
-  const Measures now = measure(regions);
   ++frames_;
+  if (image) {
+    for (int e = 0; e < 2; ++e) {
+      if (frames_ <= options_.neutralFrames) {
+        eyes_[e].learn(*image, regions[RegionId::Face]);
+        if (frames_ == options_.neutralFrames) eyes_[e].finishLearning();
+      } else {
+        looks_[e] = eyes_[e].look(*image, regions[RegionId::Face]);
+      }
+    }
+  }
+  const Measures now = measure(regions);
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)
       for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
@@ -169,17 +236,29 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     return;
   }
 
-  // Each measure from its neutral mean, less its dead zone.
+  // Each measure from the person's neutral, less its dead zone.
+  history_.push_back(now);
+  const size_t window = static_cast<size_t>(std::lround(options_.neutralSeconds * options_.fps));
+  while (history_.size() > std::max<size_t>(1, window)) history_.pop_front();
   Measures d;
   for (auto field : kFields) {
-    const double v = now.*field - baseline_.*field, zone = deadZone_.*field;
+    const double v = now.*field - runningNeutral(field), zone = deadZone_.*field;
     d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen,
                lift = d.cornerLift, width = d.mouthWidth, height = d.mouthHeight;
-  const double closure = scale05(-eyeOpen, 0.30);
+  // Each eye's closure: from its picture where there is one (eye_appearance.h), from
+  // its tracked height otherwise.
+  std::array<double, 2> closures{};
+  for (int e = 0; e < 2; ++e) closures[e] = image ? appearanceClosure(e)
+                              : kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen, 0.30) / 5.0;
+  const double closure = closureScale(0.5 * (closures[0] + closures[1]));
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
+  // The lids raised only where the picture does not see them closing: a closing
+  // lid hides the eye's texture, and its flow can read as an eye opened wider
+  // (a two-second closure read AU05 4.7 from the eye quads alone).
+  const bool closing = image && std::max(closures[0], closures[1]) > kNotClosing;
   const double au12 = scale05(lift, 0.03);
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
@@ -193,7 +272,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
       scale05(browLower, 0.03),                  // AU04 brow lowerer
-      scale05(eyeOpen, 0.15),                    // AU05 upper lid raiser
+      closing ? 0.0 : scale05(eyeOpen, 0.15),    // AU05 upper lid raiser
       au12,                                      // AU12 lip corner puller
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
@@ -204,6 +283,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(height - 0.40, 0.40),              // AU27 mouth stretch
       blink ? 0.0 : closure,                     // AU43 eyes closed
       blink ? closure : 0.0,                     // AU45 blink
+      closureScale(closures[0]),                 // AU45_L the left eye's closure
+      closureScale(closures[1]),                 // AU45_R the right eye's
   };
 }
 

@@ -8,17 +8,29 @@
 // Table 3, extended as FACS describes the movements: AU intensities come from each
 // feature's deformation since the first frame — its tracked outline against its
 // first one, after the head's motion is taken out (the affine map that takes the
-// face's corners back onto their first positions) — less its mean over the neutral
-// frames, measured in units of the face's height so that the scale does not depend
-// on how big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at
-// the saturation values below). Each measure first loses a dead zone of 3× its
-// spread over the neutral frames: a small face in a noisy webcam picture shakes
-// its eyes' shapes by more than a small expression would. Presence (AUxx_c) is
-// intensity ≥ 1. Read from the shapes, the AUs do not depend on how the tracker
-// got there (re-anchoring included).
+// face's corners back onto their first positions) — less the person's neutral,
+// measured in units of the face's height so that the scale does not depend on how
+// big the face is in the picture, mapped linearly onto OpenFace's 0-5 (5 at the
+// saturation values below). Each measure first loses a dead zone of 3× its spread
+// over the neutral frames: a small face in a noisy webcam picture shakes its eyes'
+// shapes by more than a small expression would. Presence (AUxx_c) is intensity ≥ 1.
+// Read from the shapes, the AUs do not depend on how the tracker got there
+// (re-anchoring included).
+//
+// Three things keep a real face at rest reading 0 (issue 19):
+//  - the eyes' closure is read from their picture (eye_appearance.h) where the
+//    frame is given, not from the eye quads, whose flow cannot follow a lid;
+//  - the brows are measured against the eyes under them, where their pictures are,
+//    not against the face quad alone, which slides on a real face;
+//  - the neutral is the person's: the median of each measure over the last half
+//    minute, the neutral frames counting as five seconds of it (OpenFace normalises
+//    each person by the median of their descriptors), so a slow change of the face's
+//    rest — or of the tracker's hold on it — is not read as an expression.
+//
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
-//   eyes:   opened wider → AU5; closed → AU45 for the first `blinkSeconds` of a
-//           closure (a blink), AU43 after that (eyes closed)
+//   eyes:   opened wider → AU5 (never while the picture sees them closing); closed →
+//           AU45 for the first `blinkSeconds` of a closure (a blink), AU43 after
+//           that (eyes closed); each eye's closure either way → AU45_L, AU45_R
 //   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
 //           AU20; narrowed with the lips together → AU18; pressed (thinner) → AU24;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
@@ -27,10 +39,13 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/image.h"
+#include "motion/eye_appearance.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
 
@@ -47,6 +62,10 @@ struct ActionUnitOptions {
   int neutralFrames = 10;     // frames at rest at the start of a sequence
   double fps = 25.0;          // for the blink duration
   double blinkSeconds = 0.5;  // a closure up to this long is a blink (AU45)
+  // The person's neutral follows the median of the last `neutralSeconds` of each
+  // measure, the neutral frames' mean counting as `priorSeconds` of them.
+  double neutralSeconds = 30.0;
+  double priorSeconds = 5.0;
 };
 
 // The AUs reported, in OpenFace's naming and order.
@@ -57,7 +76,12 @@ class ActionUnitEstimator {
   ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options = {});
 
   // One tracked frame: its frame-to-frame fits and the regions in it.
-  void addFrame(const RegionFits& velocities, const FaceRegions& regions);
+  // `image`: the frame the regions lie in, for what is read from the picture (the
+  // eyes' openness); null: from the regions alone.
+  void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr);
+  // Each eye's look in the last frame (eye_appearance.h), left then right; as at rest
+  // until the neutral frames are in, or without an image.
+  [[nodiscard]] const std::array<EyeLook, 2>& eyeLooks() const { return looks_; }
 
   [[nodiscard]] bool calibrated() const { return frames_ >= options_.neutralFrames; }
   // Table 2 labels of the last frame for one region, per quantity ("" within ±θ or
@@ -81,6 +105,12 @@ class ActionUnitEstimator {
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
                                                   &Measures::mouthHeight};
   Measures measure(const FaceRegions& regions) const;
+  // A measure's neutral now: the running median (ActionUnitOptions::neutralSeconds).
+  [[nodiscard]] double runningNeutral(double Measures::*field) const;
+  // The similarity above which eye `e` looks as at rest.
+  [[nodiscard]] double restSimilarity(int e) const;
+  // Eye `e`'s closure (0 open - 1 shut) from its last look.
+  [[nodiscard]] double appearanceClosure(int e) const;
 
   ActionUnitOptions options_;
   FaceRegions initial_;
@@ -89,7 +119,11 @@ class ActionUnitEstimator {
   int closedFrames_ = 0;
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
   Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};
+  std::deque<Measures> history_;          // the frames since the neutral ones, up to neutralSeconds
+  mutable std::vector<double> scratch_;  // runningNeutral's
   std::vector<double> intensities_;
+  std::array<EyeAppearance, 2> eyes_;  // left, right
+  std::array<EyeLook, 2> looks_{};
 };
 
 }  // namespace facsimile::motion

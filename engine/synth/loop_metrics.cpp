@@ -34,12 +34,14 @@ double meanAbsError(const std::vector<double>& a, const std::vector<double>& b) 
 
 std::vector<std::string> coupledAus(const std::string& au) {
   // engine/motion/action_units.cpp: AU25/26/27 are stages of the mouth's opening,
-  // AU43/45 one closure split by its duration.
+  // AU43/45 one closure split by its duration, AU45_L/_R each eye's closure either way.
   if (au == "AU25") return {"AU26", "AU27"};
   if (au == "AU26") return {"AU25", "AU27"};
   if (au == "AU27") return {"AU25", "AU26"};
-  if (au == "AU43") return {"AU45"};
-  if (au == "AU45") return {"AU43"};
+  if (au == "AU43") return {"AU45", "AU45_L", "AU45_R"};
+  if (au == "AU45") return {"AU43", "AU45_L", "AU45_R"};
+  if (au == "AU45_L") return {"AU43", "AU45", "AU45_R"};
+  if (au == "AU45_R") return {"AU43", "AU45", "AU45_L"};
   return {};
 }
 

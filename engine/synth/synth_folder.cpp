@@ -1,5 +1,6 @@
 #include "synth/synth_folder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,25 @@
 namespace facsimile::synth {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The truth of aus.csv's column `column` in a frame rendered with `intensities`
+// (0-1): the AU of that name, and for each eye's closure (AU45_L, AU45_R) all that
+// shuts that eye — a closure, a blink, a wink, either side's one-sided closure.
+double truthOf(const face::AuIntensities& intensities, const std::string& column) {
+  auto of = [&](const std::string& au) {
+    const auto found = intensities.find(au);
+    return found != intensities.end() ? static_cast<double>(found->second) : 0.0;
+  };
+  if (column == "AU45_L" || column == "AU45_R") {
+    const std::string side = column.substr(4);  // "_L" or "_R"
+    return std::min(1.0, of("AU43") + of("AU45") + of("AU43" + side) + of("AU46" + side));
+  }
+  return of(column);
+}
+
+}  // namespace
 
 SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets& face, const AuTimeline& timeline,
                              const std::string& folder, const SynthFraming& framing) {
@@ -42,10 +62,7 @@ SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets&
     std::snprintf(name, sizeof name, "%04d.png", i + 1);
     io::saveImage((frames / name).string(), renderer.render(intensities));
     std::vector<double> row(columns.size(), 0.0);
-    for (size_t c = 0; c < columns.size(); ++c) {
-      const auto found = intensities.find(columns[c]);
-      if (found != intensities.end()) row[c] = 5.0 * found->second;  // OpenFace's 0-5
-    }
+    for (size_t c = 0; c < columns.size(); ++c) row[c] = 5.0 * truthOf(intensities, columns[c]);  // OpenFace's 0-5
     motion::writeAusRow(truth, i + 1, kFrameRate, 1.0, true, row);
   }
   // A folder written before by a longer run keeps no frames beyond this one's, so

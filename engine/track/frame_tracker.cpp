@@ -307,7 +307,7 @@ void FrameTracker::finishFrame() {
       }
       {
         StageClock clock(times_->au);
-        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions());
+        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions(), &work);
       }
       regionsInput_ = track_->frame.toInput(track_->tracker.regions());
       velocitiesInput_ = track_->frame.toInput(track_->tracker.velocities());

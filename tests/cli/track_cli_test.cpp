@@ -185,7 +185,8 @@ std::vector<int> checkAus(const fs::path& folder, int frames) {
   EXPECT_GE(aus.header.size(), fixed.size() + 2);
   if (aus.header.size() < fixed.size() + 2) return {};
   EXPECT_EQ(std::vector<std::string>(aus.header.begin(), aus.header.begin() + 5), fixed);
-  // Then AUxx_r for each AU, sorted, then AUxx_c for the same AUs, sorted.
+  // Then AUxx_r for each AU, sorted, then AUxx_c for the same AUs, sorted; a
+  // one-sided AU is AUxx_L or AUxx_R, after its two-sided one.
   const std::vector<std::string> rest(aus.header.begin() + 5, aus.header.end());
   EXPECT_EQ(rest.size() % 2, 0u);
   const size_t half = rest.size() / 2;
@@ -193,10 +194,12 @@ std::vector<int> checkAus(const fs::path& folder, int frames) {
   for (size_t i = 0; i < rest.size(); ++i) {
     const std::string& name = rest[i];
     const std::string suffix = i < half ? "_r" : "_c";
-    const bool shaped = name.size() == 6 && name.starts_with("AU") && std::isdigit(name[2]) && std::isdigit(name[3]) &&
-                        name.ends_with(suffix);
-    EXPECT_TRUE(shaped) << "column " << i + 5 << " is '" << name << "', expected AUxx" << suffix;
-    (i < half ? rNames : cNames).push_back(name.substr(0, 4));
+    const bool side = name.size() == 8 && (name.substr(4, 2) == "_L" || name.substr(4, 2) == "_R");
+    const bool shaped = (name.size() == 6 || side) && name.starts_with("AU") && std::isdigit(name[2]) &&
+                        std::isdigit(name[3]) && name.ends_with(suffix);
+    EXPECT_TRUE(shaped) << "column " << i + 5 << " is '" << name << "', expected AUxx" << suffix << " or AUxx_L"
+                        << suffix;
+    (i < half ? rNames : cNames).push_back(name.substr(0, name.size() - 2));
   }
   EXPECT_TRUE(std::is_sorted(rNames.begin(), rNames.end()));
   EXPECT_TRUE(std::adjacent_find(rNames.begin(), rNames.end()) == rNames.end()) << "an AU appears twice";

@@ -105,17 +105,18 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   EXPECT_FALSE(fs::exists(out / "frames" / "0013.png"));
 
   // truth_aus.csv: aus.csv's header exactly, one row a frame, AU45 rising to 5
-  // (the scripted blink, ×5) and every other AU at 0.
+  // (the scripted blink, ×5) and with it each eye's closure, every other AU at 0.
   const auto truth = lines(readAll(out / "truth_aus.csv"));
   ASSERT_EQ(truth.size(), kFrames + 1u);
   std::string expectedHeader = "frame, face_id, timestamp, confidence, success";
   for (const char* suffix : {"_r", "_c"})
     for (const char* au : {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18", "AU20", "AU24", "AU25", "AU26",
-                           "AU27", "AU43", "AU45"})
+                           "AU27", "AU43", "AU45", "AU45_L", "AU45_R"})
       expectedHeader += std::string(", ") + au + suffix;
   EXPECT_EQ(truth[0], expectedHeader);
   const auto header = cells(truth[0]);
   const int au45 = column(header, "AU45_r"), au01 = column(header, "AU01_r");
+  const int left = column(header, "AU45_L_r"), right = column(header, "AU45_R_r");
   double peak = 0;
   for (size_t i = 1; i < truth.size(); ++i) {
     const auto row = cells(truth[i]);
@@ -124,6 +125,8 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
     EXPECT_EQ(row[4], "1");
     peak = std::max(peak, std::stod(row[au45]));
     EXPECT_EQ(std::stod(row[au01]), 0.0);
+    EXPECT_EQ(row[left], row[au45]) << "row " << i << ": a blink shuts the left eye as it shuts both";
+    EXPECT_EQ(row[right], row[au45]) << "row " << i;
   }
   EXPECT_NEAR(peak, 5.0, 1e-3);
   EXPECT_EQ(std::stod(cells(truth[1])[au45]), 0.0) << "the sequence starts neutral";

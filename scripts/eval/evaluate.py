@@ -1,0 +1,380 @@
+#!/usr/bin/env python3
+"""Compare facsimile's Action Units with an independent landmark detector's face.
+
+facsimile's closed loop (`facsimile demo`) scores the AUs against the truth it
+rendered; on a real person there is no truth, so this tool compares what `track`
+wrote with what another detector saw, frame by frame:
+
+  python3 scripts/eval/evaluate.py TRACK_DIR/aus.csv VIDEO.landmarks.csv \
+      [--closures VIDEO.closures.txt] [--json OUT.json]
+
+Inputs
+  aus.csv        what `facsimile track` wrote (OpenFace's layout).
+  landmarks      68 iBUG points a frame in OpenFace FeatureExtraction's layout
+                 (frame, ..., success, x_0..x_67, y_0..y_67), e.g. from
+                 scripts/eval/face_api_landmarks.mjs or from OpenFace itself.
+  closures       eye closures counted by eye: one "first last" line each,
+                 1-based frames as in aus.csv, '#' starts a comment.
+
+For every AU the landmarks have a matching measure, taken in the face's own
+frame (origin between the eyes, x along the eye line, lengths in inter-ocular
+distances, IOD), so that a head's translation, roll and scale do not move it:
+brow heights over the eyes for AU01/02/04, the eyes' opening for AU05, the lip
+corners against the lip line (the inner lips' middles) for AU12/15, the mouth's width for AU18/20,
+the lips' thickness for AU24, the lips' gap for AU25/26/27.
+
+Printed per AU, over the frames that both tracked:
+  r        Pearson correlation of the AU with its measure (signed so that the
+           AU's direction is positive);
+  moves    whether the landmarks say the face really makes that movement: the
+           measure's 95th percentile above its median by 4 noise levels (the
+           noise from the landmarks' frame-to-frame jitter) and 0.02 IOD;
+  false    the share of resting frames (measure below median + 1 noise level,
+           or 0.01 IOD) where the AU reads 1 or more;
+  drift    the AU's mean over the last third of the video less the first, and
+           the measure's, in noise levels: an AU that climbs by 1 or more while
+           its measure stays within 2 noise levels has drifted.
+And for the eyes, against the closures: recall (a closure is found when AU45 or
+AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1
+away from every closure) per 30 s, and closed frames that read AU05 >= 1.
+
+With --regions (the regions.json `track` wrote beside aus.csv), the features'
+placement too: per region, how far the tracked region's centre lies from the
+landmarks' (eye quads against each eye's six points, brow outlines against the
+brow's five, the mouth outline's two ends against the lip corners 48 and 54), in
+IOD, on the first frame of each track and over all frames.
+
+Standard library only: it runs wherever Python 3 does, outside the build and CI.
+"""
+
+import argparse
+import csv
+import json
+import math
+import statistics
+import sys
+
+
+def fail(message):
+    print(f"evaluate.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_rows(path):
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f, skipinitialspace=True))
+    except OSError as e:
+        fail(f"'{path}': {e.strerror}")
+    if not rows:
+        fail(f"'{path}': empty")
+    header = [h.strip() for h in rows[0]]
+    return header, [r for r in rows[1:] if r]
+
+
+def read_aus(path):
+    header, rows = read_rows(path)
+    for column in ("frame", "success"):
+        if column not in header:
+            fail(f"'{path}': no '{column}' column (not an aus.csv)")
+    names = [h[:-2] for h in header if h.startswith("AU") and h.endswith("_r")]
+    index = {h: i for i, h in enumerate(header)}
+    frames = {}
+    for n, r in enumerate(rows, start=2):
+        try:
+            frame = int(r[index["frame"]])
+            if int(float(r[index["success"]])) != 1:
+                continue
+            frames[frame] = {au: float(r[index[au + "_r"]]) for au in names}
+        except (ValueError, IndexError):
+            fail(f"'{path}': row {n} is malformed")
+    return names, frames
+
+
+def read_landmarks(path):
+    header, rows = read_rows(path)
+    index = {h: i for i, h in enumerate(header)}
+    needed = ["frame", "success"] + [f"{a}_{i}" for a in "xy" for i in range(68)]
+    missing = [c for c in needed if c not in index]
+    if missing:
+        fail(f"'{path}': no '{missing[0]}' column (expected OpenFace's x_0..x_67, y_0..y_67)")
+    frames = {}
+    for n, r in enumerate(rows, start=2):
+        try:
+            if int(float(r[index["success"]])) != 1:
+                continue
+            frame = int(float(r[index["frame"]]))
+            frames[frame] = [(float(r[index[f"x_{i}"]]), float(r[index[f"y_{i}"]])) for i in range(68)]
+        except (ValueError, IndexError):
+            fail(f"'{path}': row {n} is malformed")
+    return frames
+
+
+def read_closures(path):
+    closures = []
+    try:
+        with open(path) as f:
+            lines = f.readlines()
+    except OSError as e:
+        fail(f"'{path}': {e.strerror}")
+    for n, line in enumerate(lines, start=1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        parts = line.split()
+        try:
+            first, last = int(parts[0]), int(parts[-1])
+        except ValueError:
+            fail(f"'{path}': line {n} is not 'first last'")
+        if last < first:
+            fail(f"'{path}': line {n} ends before it starts")
+        closures.append((first, last))
+    return closures
+
+
+def mean_point(points, indices):
+    return (sum(points[i][0] for i in indices) / len(indices), sum(points[i][1] for i in indices) / len(indices))
+
+
+def face_measures(p):
+    """The landmark measures of one frame, in IOD units, in the face's frame."""
+    right_eye = mean_point(p, range(36, 42))  # the subject's right: the image's left
+    left_eye = mean_point(p, range(42, 48))
+    ox, oy = (right_eye[0] + left_eye[0]) / 2, (right_eye[1] + left_eye[1]) / 2
+    dx, dy = left_eye[0] - right_eye[0], left_eye[1] - right_eye[1]
+    iod = math.hypot(dx, dy)
+    if iod < 1e-6:
+        return None
+    cx, cy = dx / iod, dy / iod
+
+    def local(i):  # x along the eye line, y down the face, in IOD
+        x, y = p[i][0] - ox, p[i][1] - oy
+        return ((x * cx + y * cy) / iod, (-x * cy + y * cx) / iod)
+
+    q = [local(i) for i in range(68)]
+
+    def up(indices):  # height above the eye line (y grows downwards)
+        return -sum(q[i][1] for i in indices) / len(indices)
+
+    def dist(a, b):
+        return math.hypot(q[a][0] - q[b][0], q[a][1] - q[b][1])
+
+    # Each eye's own height under its brow: brow points over the eye's centre line.
+    eye_open = (dist(37, 41) + dist(38, 40) + dist(43, 47) + dist(44, 46)) / 4
+    # The lip line (the inner lips' middles) is where the corners sit at rest and
+    # stay as the jaw opens; a smile lifts them above it, AU15 drops them below.
+    lip_line_y = (q[62][1] + q[66][1]) / 2
+    corners_y = (q[48][1] + q[54][1]) / 2
+    return {
+        "AU01": up([20, 21, 22, 23]),               # inner brows up
+        "AU02": up([17, 18, 25, 26]),               # outer brows up
+        "AU04": -up(range(17, 27)),                  # brows down
+        "AU05": eye_open,                            # lids apart
+        "AU12": lip_line_y - corners_y,              # corners above the lip line
+        "AU15": corners_y - lip_line_y,              # corners below it
+        "AU18": -dist(48, 54),                       # mouth narrower
+        "AU20": dist(48, 54),                        # mouth wider
+        "AU24": -(dist(51, 62) + dist(66, 57)),      # lips thinner
+        "AU25": dist(62, 66),                        # lips apart
+        "AU26": dist(62, 66),                        # jaw down: the lips' gap
+        "AU27": dist(62, 66),                        # stretched open
+        "AU43": -eye_open,
+        "AU45": -eye_open,
+    }
+
+
+def read_regions(path):
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"'{path}': {e}")
+    frames = {}
+    for entry in data.get("frames", []):
+        if entry.get("regions"):
+            frames[int(entry["frame"])] = entry["regions"]
+    return frames
+
+
+def placement(regions, landmarks, aus):
+    """Per region, the distance of the tracked region from the landmarks', in IOD."""
+    def centre(points):
+        return (sum(p[0] for p in points) / len(points), sum(p[1] for p in points) / len(points))
+
+    def dist(a, b):
+        return math.hypot(a[0] - b[0], a[1] - b[1])
+
+    out = {name: {"first": [], "all": []} for name in ("eye_left", "eye_right", "brow_left", "brow_right",
+                                                         "mouth_corners")}
+    tracked = sorted(set(regions) & set(landmarks))
+    previous = None
+    for f in tracked:
+        p, r = landmarks[f], regions[f]
+        right_eye, left_eye = centre(p[36:42]), centre(p[42:48])
+        iod = dist(right_eye, left_eye)
+        if iod < 1e-6:
+            continue
+        first = previous is None or f != previous + 1  # a track's first frame
+        previous = f
+        errors = {
+            "eye_left": dist(centre(r["eye_left"]), left_eye),      # the subject's left: landmarks 42-47
+            "eye_right": dist(centre(r["eye_right"]), right_eye),
+            "brow_left": dist(centre(r["brow_left"]), centre(p[22:27])),
+            "brow_right": dist(centre(r["brow_right"]), centre(p[17:22])),
+        }
+        mouth = r["mouth"]
+        leftmost, rightmost = min(mouth, key=lambda q: q[0]), max(mouth, key=lambda q: q[0])
+        errors["mouth_corners"] = (dist(leftmost, p[48]) + dist(rightmost, p[54])) / 2
+        for name, e in errors.items():
+            out[name]["all"].append(e / iod)
+            if first:
+                out[name]["first"].append(e / iod)
+    return {name: {"first_frames": statistics.fmean(v["first"]) if v["first"] else float("nan"),
+                   "median": statistics.median(v["all"]) if v["all"] else float("nan"),
+                   "p90": quantile(v["all"], 0.9) if v["all"] else float("nan")}
+            for name, v in out.items()}
+
+
+def pearson(a, b):
+    if len(a) < 3:
+        return float("nan")
+    ma, mb = statistics.fmean(a), statistics.fmean(b)
+    sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
+    saa = sum((x - ma) ** 2 for x in a)
+    sbb = sum((y - mb) ** 2 for y in b)
+    return sab / math.sqrt(saa * sbb) if saa > 1e-12 and sbb > 1e-12 else float("nan")
+
+
+def quantile(values, q):
+    s = sorted(values)
+    return s[min(len(s) - 1, max(0, int(round(q * (len(s) - 1)))))]
+
+
+def runs(frames, active):
+    """Runs of consecutive frames (from `frames`, sorted) where active(frame)."""
+    out, start, last = [], None, None
+    for f in frames:
+        if active(f):
+            if start is None or f != last + 1:
+                if start is not None:
+                    out.append((start, last))
+                start = f
+            last = f
+        elif start is not None:
+            out.append((start, last))
+            start = None
+    if start is not None:
+        out.append((start, last))
+    return out
+
+
+def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None):
+    names, aus = read_aus(aus_path)
+    landmarks = read_landmarks(landmarks_path)
+    measures = {f: m for f, p in landmarks.items() if (m := face_measures(p)) is not None}
+    frames = sorted(set(aus) & set(measures))
+    if len(frames) < 10:
+        fail(f"only {len(frames)} frames tracked by both '{aus_path}' and '{landmarks_path}'")
+    report = {"frames": len(frames), "aus": {}}
+    third = len(frames) // 3
+    for au in names:
+        if au not in measures[frames[0]]:
+            continue
+        a = [aus[f][au] for f in frames]
+        m = [measures[f][au] for f in frames]
+        median = statistics.median(m)
+        # The landmarks' own noise: frame-to-frame jitter, robustly (MAD of the steps).
+        steps = [abs(m[i + 1] - m[i]) for i in range(len(m) - 1)]
+        noise = max(1e-4, 1.4826 * statistics.median(steps) / math.sqrt(2))
+        rest_band = max(noise, 0.01)
+        resting = [i for i in range(len(m)) if m[i] - median <= rest_band]
+        moves = quantile(m, 0.95) - median >= max(4 * noise, 0.02)
+        false = sum(1 for i in resting if a[i] >= 1.0) / len(resting) if resting else float("nan")
+        au_climb = statistics.fmean(a[-third:]) - statistics.fmean(a[:third]) if third else 0.0
+        measure_climb = (statistics.fmean(m[-third:]) - statistics.fmean(m[:third])) / noise if third else 0.0
+        report["aus"][au] = {
+            "r": pearson(a, m),
+            "moves": moves,
+            "false_activity": false,
+            "resting_frames": len(resting),
+            "au_climb": au_climb,
+            "measure_climb_noise": measure_climb,
+            "drifted": au_climb >= 1.0 and abs(measure_climb) < 2.0,
+        }
+    moving = [v["r"] for v in report["aus"].values() if v["moves"] and not math.isnan(v["r"])]
+    report["median_r_moving"] = statistics.median(moving) if moving else float("nan")
+    report["min_r_moving"] = min(moving) if moving else float("nan")
+
+    if regions_path:
+        report["placement"] = placement(read_regions(regions_path), landmarks, aus)
+
+    if closures_path:
+        closures = read_closures(closures_path)
+        tracked = sorted(aus)
+
+        def shut(f):
+            return f in aus and max(aus[f].get("AU45", 0.0), aus[f].get("AU43", 0.0)) >= 1.0
+
+        found = [c for c in closures if any(shut(f) for f in range(c[0] - 2, c[1] + 3))]
+        near = lambda run: any(run[0] <= c[1] + 2 and run[1] >= c[0] - 2 for c in closures)
+        alarms = [r for r in runs(tracked, shut) if not near(r)]
+        closed_frames = [f for c in closures for f in range(c[0], c[1] + 1) if f in aus]
+        seconds = len(tracked) / fps
+        report["eyes"] = {
+            "closures": len(closures),
+            "found": len(found),
+            "missed": [list(c) for c in closures if c not in found],
+            "false_blinks": len(alarms),
+            "false_blinks_per_30s": 30.0 * len(alarms) / seconds if seconds > 0 else float("nan"),
+            "false_blink_runs": [list(r) for r in alarms],
+            "closed_frames": len(closed_frames),
+            "closed_frames_au05": sum(1 for f in closed_frames if aus[f].get("AU05", 0.0) >= 1.0),
+        }
+    return report
+
+
+def print_report(report):
+    print(f"{report['frames']} frames tracked by both")
+    print(f"{'AU':6} {'r':>7} {'moves':>6} {'false':>7} {'AU climb':>9} {'lm climb':>9}  drift")
+    for au, v in report["aus"].items():
+        r = "-" if math.isnan(v["r"]) else f"{v['r']:.2f}"
+        false = "-" if math.isnan(v["false_activity"]) else f"{100 * v['false_activity']:.0f}%"
+        print(f"{au:6} {r:>7} {'yes' if v['moves'] else 'no':>6} {false:>7} {v['au_climb']:9.2f} "
+              f"{v['measure_climb_noise']:9.1f}  {'DRIFT' if v['drifted'] else ''}")
+    print(f"median r over the AUs the face moves: {report['median_r_moving']:.2f} "
+          f"(lowest {report['min_r_moving']:.2f})")
+    worst = max(report["aus"].items(), key=lambda kv: -1 if math.isnan(kv[1]["false_activity"])
+                else kv[1]["false_activity"])
+    print(f"highest false activity: {worst[0]} {100 * worst[1]['false_activity']:.0f}% of its resting frames")
+    if "placement" in report:
+        print("placement, distance from the landmarks' in IOD: first frames of tracks / median / 90th percentile")
+        for name, v in report["placement"].items():
+            print(f"  {name:14} {v['first_frames']:.2f} / {v['median']:.2f} / {v['p90']:.2f}")
+    if "eyes" in report:
+        e = report["eyes"]
+        print(f"eye closures found: {e['found']} of {e['closures']}"
+              + (f" (missed {e['missed']})" if e["missed"] else ""))
+        print(f"false blinks: {e['false_blinks']} ({e['false_blinks_per_30s']:.1f} per 30 s) {e['false_blink_runs']}")
+        print(f"closed-eye frames with AU05 >= 1: {e['closed_frames_au05']} of {e['closed_frames']}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("aus", help="aus.csv written by facsimile track")
+    parser.add_argument("landmarks", help="68-point landmarks per frame, OpenFace's CSV layout")
+    parser.add_argument("--closures", help="eye closures counted by eye: 'first last' per line")
+    parser.add_argument("--regions", help="regions.json written by facsimile track, for the features' placement")
+    parser.add_argument("--fps", type=float, default=25.0, help="the video's frame rate (default 25)")
+    parser.add_argument("--json", help="also write the figures to this file")
+    args = parser.parse_args()
+    if not args.fps > 0:
+        fail(f"--fps {args.fps}: expected a positive frame rate")
+    report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions)
+    print_report(report)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(report, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,188 @@
+// An eye's state from its picture (motion/eye_appearance.h) on drawn eyes: an
+// almond of sclera with a dark iris under a lash line, on noisy skin, which a lid
+// closes down onto the lower lid. Open reads as at rest, shut as closed, wherever the
+// head carries the eye; the window follows an eye that drifts from where the face
+// carries it; through the AU estimator a short closure is AU45, a long one AU43, both
+// eyes apart in AU45_L/AU45_R, and AU05 stays 0 while they are shut.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+#include <string>
+
+#include "motion/action_units.h"
+#include "motion/anthropometric.h"
+#include "motion/eye_appearance.h"
+
+using namespace facsimile;
+using namespace facsimile::motion;
+
+namespace {
+
+constexpr int kSize = 200;
+
+// The face box of the drawn face, and its regions by proportion.
+const FaceBox kBox{40, 30, 120, 130};
+
+struct EyeDrawing {
+  double opening = 1.0;  // the upper lid's height over the lower's, 1 open, 0 shut
+  double dy = 0.0;       // the eye drawn this far below where the face carries it
+};
+
+// Skin with a fixed pseudo-random texture, the two eyes drawn into it, everything
+// moved by (shiftX, shiftY).
+ImageF drawFace(EyeDrawing left, EyeDrawing right, double shiftX = 0.0, double shiftY = 0.0) {
+  ImageF img(kSize, kSize, 1, 0.0f);
+  const FaceRegions regions = anthropometricRegions(kBox);
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const uint32_t h = static_cast<uint32_t>((x - static_cast<int>(shiftX)) * 73856093) ^
+                         static_cast<uint32_t>((y - static_cast<int>(shiftY)) * 19349663);
+      img.at(x, y) = 150.0f + static_cast<float>(h % 7) - 3.0f;
+    }
+  auto eye = [&](RegionId id, const EyeDrawing& d) {
+    const auto& quad = regions[id];
+    const double cx = 0.25 * (quad[0].x + quad[1].x + quad[2].x + quad[3].x) + shiftX;
+    const double cy = 0.25 * (quad[0].y + quad[1].y + quad[2].y + quad[3].y) + shiftY + d.dy;
+    const double halfWidth = 0.45 * (quad[1].x - quad[0].x), halfHeight = 0.35 * (quad[3].y - quad[0].y);
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        const double u = (x - cx) / halfWidth;
+        if (std::abs(u) >= 1.0) continue;
+        const double bulge = 1.0 - u * u;
+        const double lower = cy + 0.6 * halfHeight * bulge;
+        const double upper = lower - d.opening * 1.6 * halfHeight * bulge;
+        const double lash = std::abs(y - upper);
+        if (lash < 1.2) {
+          img.at(x, y) = 40.0f;
+        } else if (y > upper && y < lower) {
+          const double iris = std::hypot(x - cx, y - (cy - 0.1 * halfHeight));
+          img.at(x, y) = iris < 0.22 * halfWidth ? 20.0f : iris < 0.45 * halfWidth ? 70.0f : 225.0f;
+        }
+      }
+  };
+  eye(RegionId::EyeLeft, left);
+  eye(RegionId::EyeRight, right);
+  return img;
+}
+
+std::vector<Point> shifted(std::vector<Point> quad, double dx, double dy) {
+  for (Point& p : quad) p.x += dx, p.y += dy;
+  return quad;
+}
+
+EyeAppearance learnt(RegionId id, int frames = 10) {
+  const FaceRegions regions = anthropometricRegions(kBox);
+  EyeAppearance eye(regions[RegionId::Face], regions[id]);
+  const ImageF open = drawFace({}, {});
+  for (int i = 0; i < frames; ++i) eye.learn(open, regions[RegionId::Face]);
+  eye.finishLearning();
+  return eye;
+}
+
+}  // namespace
+
+TEST(EyeAppearance, OpenReadsAsAtRestAndShutAsClosed) {
+  EyeAppearance eye = learnt(RegionId::EyeLeft);
+  const auto face = anthropometricRegions(kBox)[RegionId::Face];
+  const EyeLook open = eye.look(drawFace({}, {}), face);
+  EXPECT_GT(open.similarity, 0.99);
+  EXPECT_NEAR(open.openness, 1.0, 0.051);
+  const EyeLook shut = eye.look(drawFace({0.0}, {}), face);
+  EXPECT_LT(shut.similarity, 0.6);
+  EXPECT_LE(shut.openness, 0.75);
+  const EyeLook half = eye.look(drawFace({0.5}, {}), face);
+  EXPECT_GT(half.similarity, shut.similarity);
+  EXPECT_LT(half.similarity, open.similarity);
+}
+
+TEST(EyeAppearance, TheWindowMovesWithTheFace) {
+  EyeAppearance eye = learnt(RegionId::EyeRight);
+  const auto face = anthropometricRegions(kBox)[RegionId::Face];
+  // The whole face 7.5 px right and 4.25 px down, its quad with it.
+  const ImageF moved = drawFace({}, {}, 7.5, 4.25);
+  const EyeLook look = eye.look(moved, shifted(face, 7.5, 4.25));
+  EXPECT_GT(look.similarity, 0.9);  // sampled half a pixel off the drawing's grid
+  EXPECT_NEAR(look.openness, 1.0, 0.051);
+}
+
+TEST(EyeAppearance, TheWindowFollowsAnEyeThatDrifts) {
+  EyeAppearance eye = learnt(RegionId::EyeLeft);
+  const auto face = anthropometricRegions(kBox)[RegionId::Face];
+  // The eye 2 px lower than the face's corners say (a face quad sliding up).
+  const ImageF drifted = drawFace({1.0, 2.0}, {});
+  const double before = eye.look(drifted, face).similarity;
+  for (int i = 0; i < 20; ++i) eye.look(drifted, face);
+  EXPECT_NEAR(eye.offset().y, 2.0, 0.5);
+  EXPECT_NEAR(eye.offset().x, 0.0, 0.5);
+  const double after = eye.look(drifted, face).similarity;
+  EXPECT_GT(after, before);
+  EXPECT_GT(after, 0.95);
+}
+
+TEST(EyeAppearance, AShutEyeDoesNotPullTheWindow) {
+  EyeAppearance eye = learnt(RegionId::EyeLeft);
+  const auto face = anthropometricRegions(kBox)[RegionId::Face];
+  const ImageF shut = drawFace({0.0}, {});
+  for (int i = 0; i < 50; ++i) eye.look(shut, face);  // two seconds shut
+  EXPECT_LT(std::hypot(eye.offset().x, eye.offset().y), 0.5);
+}
+
+namespace {
+
+// The estimator over `frames` of still regions, the eyes drawn by `drawing(frame)`;
+// per AU, its value in every frame.
+template <typename Drawing>
+std::map<std::string, std::vector<double>> estimate(int frames, Drawing drawing) {
+  const FaceRegions regions = anthropometricRegions(kBox);
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  options.fps = 25.0;
+  ActionUnitEstimator estimator(regions, options);
+  std::map<std::string, std::vector<double>> out;
+  for (int f = 0; f < frames; ++f) {
+    const auto [left, right] = drawing(f);
+    const ImageF image = drawFace(left, right);
+    estimator.addFrame(RegionFits{}, regions, &image);
+    for (size_t i = 0; i < actionUnitNames().size(); ++i) out[actionUnitNames()[i]].push_back(estimator.intensities()[i]);
+  }
+  return out;
+}
+
+double peak(const std::vector<double>& v, int from = 0, int to = 1 << 30) {
+  double best = 0.0;
+  for (int i = from; i < static_cast<int>(v.size()) && i < to; ++i) best = std::max(best, v[i]);
+  return best;
+}
+
+}  // namespace
+
+TEST(EyeAppearance, ABlinkIsAU45AndALongClosureAU43) {
+  // Frames 20-22 a blink, 40-99 shut (2.4 s), open otherwise.
+  const auto aus = estimate(120, [](int f) {
+    const bool shut = (f >= 20 && f <= 22) || (f >= 40 && f < 100);
+    return std::pair{EyeDrawing{shut ? 0.0 : 1.0}, EyeDrawing{shut ? 0.0 : 1.0}};
+  });
+  EXPECT_GE(peak(aus.at("AU45"), 20, 23), 4.0);
+  EXPECT_LT(peak(aus.at("AU43"), 20, 23), 0.5);
+  EXPECT_LT(peak(aus.at("AU45"), 11, 20), 0.5);  // open: nothing
+  EXPECT_LT(peak(aus.at("AU45"), 24, 40), 0.5);
+  EXPECT_GE(peak(aus.at("AU43"), 60, 100), 4.0);  // past half a second: closed, not a blink
+  EXPECT_LT(peak(aus.at("AU45"), 60, 100), 0.5);
+  EXPECT_LT(peak(aus.at("AU05")), 0.5);           // never "opened wider" while shut
+  EXPECT_LT(peak(aus.at("AU45"), 101), 0.5);      // open again
+  EXPECT_LT(peak(aus.at("AU43"), 101), 0.5);
+}
+
+TEST(EyeAppearance, AWinkIsOneEye) {
+  // The subject's left eye shut for frames 20-24, the right one open throughout.
+  const auto aus = estimate(40, [](int f) {
+    return std::pair{EyeDrawing{f >= 20 && f <= 24 ? 0.0 : 1.0}, EyeDrawing{1.0}};
+  });
+  EXPECT_GE(peak(aus.at("AU45_L"), 20, 25), 4.0);
+  EXPECT_LT(peak(aus.at("AU45_R")), 0.5);
+}
