@@ -161,7 +161,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   return m;
 }
 
-double ActionUnitEstimator::runningNeutral(double Measures::*field) const {
+double ActionUnitEstimator::runningNeutral(double Measures::*field, double seconds) const {
   // The median of the recent frames' values together with the neutral frames' mean,
   // which counts as priorSeconds of frames: a track shorter than that keeps the
   // neutral of its first frames, a longer one follows the person's slow changes
@@ -170,9 +170,11 @@ double ActionUnitEstimator::runningNeutral(double Measures::*field) const {
   const size_t priorFrames = static_cast<size_t>(std::max(1L, std::lround(options_.priorSeconds * options_.fps)));
   scratch_.clear();
   size_t below = 0;
-  for (const Measures& m : history_) {
-    scratch_.push_back(m.*field);
-    if (m.*field < prior) ++below;
+  const size_t recent = static_cast<size_t>(std::lround(seconds * options_.fps));
+  for (size_t i = history_.size() > recent ? history_.size() - recent : 0; i < history_.size(); ++i) {
+    const double v = history_[i].*field;
+    scratch_.push_back(v);
+    if (v < prior) ++below;
   }
   const size_t total = scratch_.size() + priorFrames, k = total / 2;
   if (k >= below && k < below + priorFrames) return prior;
@@ -242,7 +244,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   while (history_.size() > std::max<size_t>(1, window)) history_.pop_front();
   Measures d;
   for (auto field : kFields) {
-    const double v = now.*field - runningNeutral(field), zone = deadZone_.*field;
+    // The eyes' tracked height drifts faster than the rest (the lids' texture is
+    // faint, and a blink scrambles it): its neutral follows a shorter stretch.
+    const double seconds = field == &Measures::eyeOpen ? options_.eyeNeutralSeconds : options_.neutralSeconds;
+    const double v = now.*field - runningNeutral(field, seconds), zone = deadZone_.*field;
     d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen,

@@ -65,6 +65,7 @@ struct ActionUnitOptions {
   // The person's neutral follows the median of the last `neutralSeconds` of each
   // measure, the neutral frames' mean counting as `priorSeconds` of them.
   double neutralSeconds = 30.0;
+  double eyeNeutralSeconds = 8.0;  // the eyes' height's (AU05)
   double priorSeconds = 5.0;
 };
 
@@ -105,8 +106,9 @@ class ActionUnitEstimator {
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
                                                   &Measures::mouthHeight};
   Measures measure(const FaceRegions& regions) const;
-  // A measure's neutral now: the running median (ActionUnitOptions::neutralSeconds).
-  [[nodiscard]] double runningNeutral(double Measures::*field) const;
+  // A measure's neutral now: the running median over the last `seconds`
+  // (ActionUnitOptions::neutralSeconds).
+  [[nodiscard]] double runningNeutral(double Measures::*field, double seconds) const;
   // The similarity above which eye `e` looks as at rest.
   [[nodiscard]] double restSimilarity(int e) const;
   // Eye `e`'s closure (0 open - 1 shut) from its last look.

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "io/image_reduce.h"
 #include "motion/anthropometric.h"
+#include "motion/lip_finder.h"
 
 namespace facsimile::motion {
 
@@ -108,6 +109,12 @@ bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
       out.mouthFound = true;
       out.regions[RegionId::Mouth] = mouthOutline(m.x + m.width / 2.0, m.y + m.height / 2.0, m.width, m.height * 0.7);
     }
+  }
+  // The lips by their colour, where a colour frame shows them: the outline on the
+  // lip corners and the lips' edges, not on a cascade's box (lip_finder.h).
+  if (const auto lips = findLips(frame, f)) {
+    out.mouthFound = true;
+    out.regions[RegionId::Mouth] = lipOutline(*lips);
   }
   clampInto(out.regions, gray.cols, gray.rows);
   return true;

@@ -20,12 +20,13 @@ For every AU the landmarks have a matching measure, taken in the face's own
 frame (origin between the eyes, x along the eye line, lengths in inter-ocular
 distances, IOD), so that a head's translation, roll and scale do not move it:
 brow heights over the eyes for AU01/02/04, the eyes' opening for AU05, the lip
-corners against the lip line (the inner lips' middles) for AU12/15, the mouth's width for AU18/20,
+corners' height under the eyes for AU12/15, the mouth's width for AU18/20,
 the lips' thickness for AU24, the lips' gap for AU25/26/27.
 
 Printed per AU, over the frames that both tracked:
   r        Pearson correlation of the AU with its measure (signed so that the
-           AU's direction is positive);
+           AU's direction is positive; 0 for an AU that never moved while its
+           measure did);
   moves    whether the landmarks say the face really makes that movement: the
            measure's 95th percentile above its median by 4 noise levels (the
            noise from the landmarks' frame-to-frame jitter) and 0.02 IOD;
@@ -161,17 +162,16 @@ def face_measures(p):
 
     # Each eye's own height under its brow: brow points over the eye's centre line.
     eye_open = (dist(37, 41) + dist(38, 40) + dist(43, 47) + dist(44, 46)) / 4
-    # The lip line (the inner lips' middles) is where the corners sit at rest and
-    # stay as the jaw opens; a smile lifts them above it, AU15 drops them below.
-    lip_line_y = (q[62][1] + q[66][1]) / 2
+    # The corners' height under the eyes, a rigid reference: the lips' own middles
+    # move with the jaw and with each other as the mouth opens.
     corners_y = (q[48][1] + q[54][1]) / 2
     return {
         "AU01": up([20, 21, 22, 23]),               # inner brows up
         "AU02": up([17, 18, 25, 26]),               # outer brows up
         "AU04": -up(range(17, 27)),                  # brows down
         "AU05": eye_open,                            # lids apart
-        "AU12": lip_line_y - corners_y,              # corners above the lip line
-        "AU15": corners_y - lip_line_y,              # corners below it
+        "AU12": -corners_y,                          # corners up
+        "AU15": corners_y,                           # corners down
         "AU18": -dist(48, 54),                       # mouth narrower
         "AU20": dist(48, 54),                        # mouth wider
         "AU24": -(dist(51, 62) + dist(66, 57)),      # lips thinner
@@ -242,7 +242,10 @@ def pearson(a, b):
     sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
     saa = sum((x - ma) ** 2 for x in a)
     sbb = sum((y - mb) ** 2 for y in b)
-    return sab / math.sqrt(saa * sbb) if saa > 1e-12 and sbb > 1e-12 else float("nan")
+    if sbb <= 1e-12:
+        return float("nan")  # the landmarks saw no movement: nothing to agree with
+    # An AU that never moved while its measure did has missed all of it: r = 0.
+    return sab / math.sqrt(saa * sbb) if saa > 1e-12 else 0.0
 
 
 def quantile(values, q):

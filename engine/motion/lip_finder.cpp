@@ -1,0 +1,112 @@
+#include "motion/lip_finder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace facsimile::motion {
+
+namespace {
+
+// Where the mouth is looked for, in the face box's fractions: across the middle,
+// from under the nose to above the chin.
+constexpr double kSearchLeft = 0.2, kSearchRight = 0.8, kSearchTop = 0.62, kSearchBottom = 0.97;
+// A mouth's width, in the face box's width.
+constexpr double kMinWidth = 0.18, kMaxWidth = 0.6;
+// The valley's reach above and below (the lips' thickness, about), and the middle
+// columns its row is chosen over, in the face box's width.
+constexpr double kValleyReach = 0.04, kMiddleShare = 0.12;
+// The least valley depth (grey levels) that is a mouth's line, the share of it that
+// the line keeps out to the corners, and the columns it may fade for on the way.
+constexpr double kMinDepth = 3.0, kEndShare = 0.3;
+constexpr int kMaxGap = 2;
+// The lips' outer edges above and below the line, in the mouth's width.
+constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
+
+}  // namespace
+
+std::optional<LipBox> findLips(const cv::Mat& colour, const cv::Rect& face) {
+  if (colour.empty() || colour.depth() != CV_8U || face.width <= 0 || face.height <= 0) return {};
+  const cv::Rect search = cv::Rect(static_cast<int>(face.x + kSearchLeft * face.width),
+                                   static_cast<int>(face.y + kSearchTop * face.height),
+                                   static_cast<int>((kSearchRight - kSearchLeft) * face.width),
+                                   static_cast<int>((kSearchBottom - kSearchTop) * face.height)) &
+                          cv::Rect(0, 0, colour.cols, colour.rows);
+  if (search.width < 12 || search.height < 8) return {};
+  cv::Mat grey;
+  if (colour.channels() == 4) cv::cvtColor(colour(search), grey, cv::COLOR_BGRA2GRAY);
+  else if (colour.channels() == 3) cv::cvtColor(colour(search), grey, cv::COLOR_BGR2GRAY);
+  else grey = colour(search).clone();
+  grey.convertTo(grey, CV_32F);
+  cv::GaussianBlur(grey, grey, cv::Size(), std::max(0.7, face.width / 200.0));
+
+  // The valley: how much darker a pixel is than both its neighbours k rows above and
+  // below — the line where the lips meet is the lower face's darkest horizontal line.
+  const int k = std::max(2, static_cast<int>(std::lround(kValleyReach * face.width)));
+  cv::Mat valley(grey.size(), CV_32F, cv::Scalar(0));
+  for (int y = k; y < grey.rows - k; ++y)
+    for (int x = 0; x < grey.cols; ++x) {
+      const float v = grey.at<float>(y, x), above = grey.at<float>(y - k, x), below = grey.at<float>(y + k, x);
+      valley.at<float>(y, x) = std::max(0.0f, std::min(above, below) - v);
+    }
+  // Its row: the strongest over the middle columns (the lips' middle, round the midline).
+  const int mid = static_cast<int>(std::lround(face.x + face.width / 2.0 - search.x));
+  const int half = std::max(2, static_cast<int>(kMiddleShare * face.width / 2.0));
+  int row = -1;
+  double strongest = 0.0;
+  for (int y = k; y < grey.rows - k; ++y) {
+    double sum = 0.0;
+    for (int x = std::max(0, mid - half); x <= std::min(grey.cols - 1, mid + half); ++x) sum += valley.at<float>(y, x);
+    if (sum > strongest) strongest = sum, row = y;
+  }
+  if (row < 0) return {};
+  const double depth = strongest / (2 * half + 1);
+  if (depth < kMinDepth) return {};
+  // Along the line, out from the middle each way while it stays dark (following it
+  // a row up or down a column, as a smile curves it): its ends are the corners.
+  auto walk = [&](int step, double& endY) {
+    int x = mid, y = row;
+    int misses = 0, last = mid;
+    while (x + step >= 0 && x + step < grey.cols && misses <= kMaxGap) {
+      x += step;
+      int bestY = y;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int yy = std::clamp(y + dy, 0, grey.rows - 1);
+        if (valley.at<float>(yy, x) > valley.at<float>(bestY, x)) bestY = yy;
+      }
+      if (valley.at<float>(bestY, x) >= kEndShare * depth) {
+        y = bestY, last = x, misses = 0;
+      } else {
+        ++misses;
+      }
+    }
+    endY = y;
+    return last;
+  };
+  double leftY = row, rightY = row;
+  const int left = walk(-1, leftY), right = walk(+1, rightY);
+  const double width = right - left;
+  if (width < kMinWidth * face.width || width > kMaxWidth * face.width) return {};
+  LipBox out;
+  out.left = search.x + left;
+  out.right = search.x + right;
+  out.cornerY = search.y + 0.5 * (leftY + rightY);
+  // The lips' outer edges by the mouth's usual proportions round its line.
+  out.top = search.y + row - kUpperLip * width;
+  out.bottom = search.y + row + kLowerLip * width;
+  return out;
+}
+
+std::vector<Point> lipOutline(const LipBox& lips) {
+  const double cx = 0.5 * (lips.left + lips.right), quarter = 0.25 * (lips.right - lips.left);
+  return {{lips.left, lips.cornerY},
+          {cx - quarter, lips.top},
+          {cx, lips.top + 0.2 * (lips.cornerY - lips.top)},
+          {cx + quarter, lips.top},
+          {lips.right, lips.cornerY},
+          {cx + quarter, lips.bottom},
+          {cx - quarter, lips.bottom}};
+}
+
+}  // namespace facsimile::motion

@@ -1,0 +1,39 @@
+// The lips found on the image (issue 19: features placed on what the image shows).
+//
+// The face cascade's box says where a mouth should be by proportion, and the smile
+// cascade finds one only now and then; placed by proportion, the mouth outline on a
+// 400×300 webcam video was wider than the lips (its corners 0.14 inter-ocular
+// distances, IOD, from the lip corners that an independent landmark detector finds)
+// and reached down to the chin crease. Where the lips meet is the lower face's
+// darkest horizontal line, in any light and any skin: a valley, darker than the
+// rows a lip's thickness above and below it. So the valley's strongest row over
+// the middle columns is the lip line, and walking out along it each way while it
+// stays dark (a row up or down a column, as a smile curves it) finds the corners —
+// on that video within 0.02 IOD of the landmarks' (scripts/eval/evaluate.py). Lip
+// colour was tried first and found the philtrum's shading and a cheek with the
+// lips: a webcam's skin is nearly as red as its lips.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "motion/region_pixels.h"
+
+namespace facsimile::motion {
+
+struct LipBox {
+  double left = 0, right = 0;  // the corners' x
+  double cornerY = 0;          // their mean y
+  double top = 0, bottom = 0;  // the lips' outer edges, by the mouth's proportions round the line
+};
+
+// The lips in `frame` (8-bit grey, BGR or BGRA) for the face in `face` (a cascade's
+// box: brow to chin, cheek to cheek); none where no line of a mouth's width stands out.
+std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face);
+
+// The mouth outline on those lips, in anthropometric.h's mouthOutline order: the
+// corners, the upper lip's bow (its middle a little under its peaks), the lower lip.
+std::vector<Point> lipOutline(const LipBox& lips);
+
+}  // namespace facsimile::motion

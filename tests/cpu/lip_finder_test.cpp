@@ -1,0 +1,76 @@
+// The lips found on the image (motion/lip_finder.h) on drawn faces: skin with a
+// mouth's dark line between two lips, straight or curved up at the ends as in a
+// smile, in grey and in colour; its corners are found within a pixel or two, and a
+// face with no mouth line gives none.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "motion/lip_finder.h"
+
+using namespace facsimile::motion;
+
+namespace {
+
+const cv::Rect kFace(60, 40, 160, 180);
+constexpr int kLeft = 110, kRight = 170, kLineY = 185;
+
+// Skin with a faint texture; lips a little darker from kLeft to kRight round
+// kLineY, the line between them dark; `smile` lifts the line's ends by that much.
+cv::Mat drawFace(bool mouth, double smile = 0.0) {
+  cv::Mat img(280, 280, CV_8UC3);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const int grain = static_cast<int>((x * 7 + y * 13) % 5) - 2;
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(120 + grain, 140 + grain, 190 + grain);
+    }
+  if (!mouth) return img;
+  for (int x = kLeft; x <= kRight; ++x) {
+    const double u = (x - 0.5 * (kLeft + kRight)) / (0.5 * (kRight - kLeft));
+    const double line = kLineY - smile * u * u;
+    for (int y = static_cast<int>(line) - 7; y <= static_cast<int>(line) + 8; ++y) {
+      const double d = std::abs(y - line);
+      const int lip = d < 1.5 ? 60 : 20;  // the line, then the lips' own darkening
+      cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<uchar>(std::max(0, p[c] - lip));
+    }
+  }
+  return img;
+}
+
+}  // namespace
+
+TEST(LipFinder, FindsTheCornersOfAStraightMouth) {
+  const auto lips = findLips(drawFace(true), kFace);
+  ASSERT_TRUE(lips.has_value());
+  EXPECT_NEAR(lips->left, kLeft, 2.0);
+  EXPECT_NEAR(lips->right, kRight, 2.0);
+  EXPECT_NEAR(lips->cornerY, kLineY, 1.5);
+  EXPECT_LT(lips->top, kLineY);
+  EXPECT_GT(lips->bottom, kLineY);
+}
+
+TEST(LipFinder, FollowsASmilesCurve) {
+  const auto lips = findLips(drawFace(true, 6.0), kFace);
+  ASSERT_TRUE(lips.has_value());
+  EXPECT_NEAR(lips->left, kLeft, 2.0);
+  EXPECT_NEAR(lips->right, kRight, 2.0);
+  EXPECT_NEAR(lips->cornerY, kLineY - 6.0, 1.5);  // the corners up with the curve
+}
+
+TEST(LipFinder, ReadsGreyFramesAsColourOnes) {
+  cv::Mat grey;
+  cv::cvtColor(drawFace(true), grey, cv::COLOR_BGR2GRAY);
+  const auto lips = findLips(grey, kFace);
+  ASSERT_TRUE(lips.has_value());
+  EXPECT_NEAR(lips->left, kLeft, 2.0);
+  EXPECT_NEAR(lips->right, kRight, 2.0);
+}
+
+TEST(LipFinder, NoMouthLineNoLips) {
+  EXPECT_FALSE(findLips(drawFace(false), kFace).has_value());
+  // A face box off the frame's edge, and an empty frame: none, no crash.
+  EXPECT_FALSE(findLips(drawFace(true), cv::Rect(270, 270, 160, 180)).has_value());
+  EXPECT_FALSE(findLips(cv::Mat(), kFace).has_value());
+}
