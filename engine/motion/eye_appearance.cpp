@@ -15,7 +15,9 @@ namespace {
 // the quad's height over its centre to kBelow under it — a closing lid's lash line
 // ends below the open eye's middle line, and the brow must stay out.
 constexpr double kAbove = 0.65, kBelow = 0.75;
-// The template's vertical scales and shifts tried for the openness.
+// The template's vertical scales and shifts tried for the openness, and the row it
+// is scaled about: 0.7 of the way down the window, about the lower lid's line (the
+// quad's bottom edge lies at 0.82), onto which a closing upper lid comes down.
 constexpr double kMinScale = 0.3, kMaxScale = 1.6, kScaleStep = 0.05;
 constexpr int kScaleShift = 2;
 constexpr double kPivot = 0.7;

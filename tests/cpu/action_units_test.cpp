@@ -105,3 +105,47 @@ TEST(ActionUnits, Table2Labels) {
   EXPECT_EQ(actionLabel(Quantity::Curl, 0.2, 0.1), "turns clockwise");
   EXPECT_EQ(actionLabel(Quantity::Deformation, -0.2, 0.1), "stretches vertically");
 }
+
+namespace {
+
+// The brows of `regions` raised by `rise` px (head still, the rest of the face too).
+FaceRegions browsRaised(FaceRegions regions, double rise) {
+  for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight})
+    for (Point& p : regions[id]) p.y -= rise;
+  return regions;
+}
+
+}  // namespace
+
+// The person's neutral (ActionUnitOptions::neutralSeconds): brows that settle 6 px
+// higher and stay there — a tracker's slide on the face, a face relaxing — read as
+// raised at first and as at rest once they have held for most of the neutral's
+// half minute, and a raise from there reads as AU01 again; a track shorter than
+// the prior keeps the neutral frames' own.
+TEST(ActionUnits, TheNeutralFollowsSlowChangesNotExpressions) {
+  const FaceRegions start = facsimile::testing::megamindRegions();
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  options.fps = 25.0;
+  ActionUnitEstimator estimator(start, options);
+  const RegionFits still{};
+  for (int f = 0; f < 10; ++f) estimator.addFrame(still, start);
+  estimator.addFrame(still, browsRaised(start, 6.0));
+  EXPECT_GE(estimator.intensity("AU01"), 1.0) << "a new raise reads as one";
+  for (int f = 0; f < 25 * 25; ++f) estimator.addFrame(still, browsRaised(start, 6.0));
+  EXPECT_LT(estimator.intensity("AU01"), 0.5) << "25 s held: the brows' new rest";
+  for (int f = 0; f < 25; ++f) estimator.addFrame(still, browsRaised(start, 12.0));
+  EXPECT_GE(estimator.intensity("AU01"), 1.0) << "a raise from the new rest";
+
+  // A short track (2 s, under priorSeconds): the raise held for its second half
+  // reads as much at its end as at its start.
+  ActionUnitEstimator brief(start, options);
+  for (int f = 0; f < 10; ++f) brief.addFrame(still, start);
+  double first = 0.0;
+  for (int f = 0; f < 50; ++f) {
+    brief.addFrame(still, browsRaised(start, f < 25 ? 0.0 : 6.0));
+    if (f == 25) first = brief.intensity("AU01");
+  }
+  EXPECT_GE(first, 1.0);
+  EXPECT_NEAR(brief.intensity("AU01"), first, 1e-9);
+}
