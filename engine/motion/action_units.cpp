@@ -252,11 +252,15 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen,
                lift = d.cornerLift, width = d.mouthWidth, height = d.mouthHeight;
-  // Each eye's closure: from its picture where there is one (eye_appearance.h), from
-  // its tracked height otherwise.
+  // Each eye's closure: the more closed of what its picture (eye_appearance.h) and
+  // its tracked height say. Each misses what the other sees: on a real face the
+  // flow cannot follow a lid (cap13_edit2: the quads never shrank through a blink),
+  // while on a sharp render it follows a lid a quarter closed that the picture's
+  // onset passes over (the demo's blink: AU45 r 0.96-0.97 from the picture alone,
+  // 0.997 from both).
   std::array<double, 2> closures{};
-  for (int e = 0; e < 2; ++e) closures[e] = image ? appearanceClosure(e)
-                              : kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen, 0.30) / 5.0;
+  const double tracked = kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen, 0.30) / 5.0;
+  for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
   const double closure = closureScale(0.5 * (closures[0] + closures[1]));
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));

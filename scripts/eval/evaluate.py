@@ -36,8 +36,8 @@ Printed per AU, over the frames that both tracked:
            the measure's, in noise levels: an AU that climbs by 1 or more while
            its measure stays within 2 noise levels has drifted.
 And for the eyes, against the closures: recall (a closure is found when AU45 or
-AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1
-away from every closure) per 30 s, and closed frames that read AU05 >= 1.
+AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1,
+gaps of up to 2 frames bridged, away from every closure) per 30 s, and closed frames that read AU05 >= 1.
 
 With --regions (the regions.json `track` wrote beside aus.csv), the features'
 placement too: per region, how far the tracked region's centre lies from the
@@ -253,19 +253,19 @@ def quantile(values, q):
     return s[min(len(s) - 1, max(0, int(round(q * (len(s) - 1)))))]
 
 
-def runs(frames, active):
-    """Runs of consecutive frames (from `frames`, sorted) where active(frame)."""
+def runs(frames, active, gap=2):
+    """Runs of frames (from `frames`, sorted) where active(frame), one run across
+    gaps of up to `gap` frames: a closure that flickers under the threshold for a
+    frame or two is one event."""
     out, start, last = [], None, None
     for f in frames:
         if active(f):
-            if start is None or f != last + 1:
-                if start is not None:
-                    out.append((start, last))
+            if start is not None and f - last > gap + 1:
+                out.append((start, last))
+                start = None
+            if start is None:
                 start = f
             last = f
-        elif start is not None:
-            out.append((start, last))
-            start = None
     if start is not None:
         out.append((start, last))
     return out
