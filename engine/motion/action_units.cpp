@@ -24,8 +24,11 @@ constexpr double kClosureOnset = 0.1, kFullClosure = 0.6;
 double closureScale(double closure) {
   return 5.0 * std::clamp((closure - kClosureOnset) / (kFullClosure - kClosureOnset), 0.0, 1.0);
 }
-// An eye closing by more than this (where its AU45 reaches 1) turns AU05 off.
+// An eye closing by more than this (where its AU45 reaches 1) turns AU05 off; AU05
+// reaches its full value only where the eyes' pattern has gone from their usual one
+// by at least kWiderEvidence (patternGone: the demo's surprise, AU05 0.8, reads 0.08).
 constexpr double kNotClosing = 0.2;
+constexpr double kWiderEvidence = 0.01;
 
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
@@ -161,32 +164,56 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   return m;
 }
 
+namespace {
+
+// The median of `values` (reordered) together with `priorCount` copies of `prior`.
+double medianWithPrior(std::vector<double>& values, double prior, size_t priorCount) {
+  size_t below = 0;
+  for (double v : values) below += v < prior ? 1 : 0;
+  const size_t k = (values.size() + priorCount) / 2;
+  if (k >= below && k < below + priorCount) return prior;
+  // The k-th of the combined values is one of `values`: past the prior's block it
+  // sits priorCount further down their own order.
+  const size_t at = k < below ? k : k - priorCount;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(at), values.end());
+  return values[at];
+}
+
+}  // namespace
+
+size_t ActionUnitEstimator::framesOf(double seconds) const {
+  return static_cast<size_t>(std::max(1L, std::lround(seconds * options_.fps)));
+}
+
 double ActionUnitEstimator::runningNeutral(double Measures::*field, double seconds) const {
   // The median of the recent frames' values together with the neutral frames' mean,
   // which counts as priorSeconds of frames: a track shorter than that keeps the
   // neutral of its first frames, a longer one follows the person's slow changes
   // (OpenFace normalises each person by the median of their descriptors).
-  const double prior = baseline_.*field;
-  const size_t priorFrames = static_cast<size_t>(std::max(1L, std::lround(options_.priorSeconds * options_.fps)));
   scratch_.clear();
-  size_t below = 0;
-  const size_t recent = static_cast<size_t>(std::lround(seconds * options_.fps));
-  for (size_t i = history_.size() > recent ? history_.size() - recent : 0; i < history_.size(); ++i) {
-    const double v = history_[i].*field;
-    scratch_.push_back(v);
-    if (v < prior) ++below;
-  }
-  const size_t total = scratch_.size() + priorFrames, k = total / 2;
-  if (k >= below && k < below + priorFrames) return prior;
-  // The k-th of the combined values is one of the history's: past the prior's block
-  // it sits priorFrames further down the history's own order.
-  const size_t at = k < below ? k : k - priorFrames;
-  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(at), scratch_.end());
-  return scratch_[at];
+  const size_t recent = framesOf(seconds);
+  for (size_t i = history_.size() > recent ? history_.size() - recent : 0; i < history_.size(); ++i)
+    scratch_.push_back(history_[i].*field);
+  return medianWithPrior(scratch_, baseline_.*field, framesOf(options_.priorSeconds));
+}
+
+double ActionUnitEstimator::usualSimilarity(int e) const {
+  // As runningNeutral: a real eye's similarity settles a little under its neutral
+  // frames' (0.94-0.96 against 0.995 on cap13_edit2, the first frames near copies of
+  // each other), and it is against what is usual for this eye that a closing or a
+  // widening shows.
+  scratch_.clear();
+  for (const auto& s : similarities_) scratch_.push_back(s[e]);
+  return medianWithPrior(scratch_, eyes_[e].neutralSimilarity(), framesOf(options_.priorSeconds));
 }
 
 double ActionUnitEstimator::restSimilarity(int e) const {
-  return eyes_[e].neutralSimilarity() - std::max(0.02, 3.0 * eyes_[e].similaritySpread());
+  return usualSimilarity(e) - std::max(0.02, 3.0 * eyes_[e].similaritySpread());
+}
+
+double ActionUnitEstimator::patternGone(int e) const {
+  const double rest = restSimilarity(e);
+  return std::clamp((rest - looks_[e].similarity) / std::max(0.05, rest - kShutSimilarity), 0.0, 1.0);
 }
 
 double ActionUnitEstimator::appearanceClosure(int e) const {
@@ -194,12 +221,8 @@ double ActionUnitEstimator::appearanceClosure(int e) const {
   // neutral level, beyond three spreads of it) and the template squashed to match
   // (a turned head or a gaze aside lowers the similarity too, but matches a
   // stretched or unscaled template, not a squashed one).
-  const EyeAppearance& eye = eyes_[e];
-  const EyeLook& look = looks_[e];
-  const double rest = restSimilarity(e);
-  const double gone = std::clamp((rest - look.similarity) / std::max(0.05, rest - kShutSimilarity), 0.0, 1.0);
-  const double squashed = std::clamp((1.0 - look.openness) / (1.0 - kShutScale), 0.0, 1.0);
-  return std::min(gone, squashed);
+  const double squashed = std::clamp((1.0 - looks_[e].openness) / (1.0 - kShutScale), 0.0, 1.0);
+  return std::min(patternGone(e), squashed);
 }
 
 void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image) {
@@ -240,8 +263,9 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
 
   // Each measure from the person's neutral, less its dead zone.
   history_.push_back(now);
-  const size_t window = static_cast<size_t>(std::lround(options_.neutralSeconds * options_.fps));
-  while (history_.size() > std::max<size_t>(1, window)) history_.pop_front();
+  if (image) similarities_.push_back({looks_[0].similarity, looks_[1].similarity});
+  while (history_.size() > framesOf(options_.neutralSeconds)) history_.pop_front();
+  while (similarities_.size() > framesOf(options_.neutralSeconds)) similarities_.pop_front();
   Measures d;
   for (auto field : kFields) {
     // The eyes' tracked height drifts faster than the rest (the lids' texture is
@@ -268,6 +292,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // lid hides the eye's texture, and its flow can read as an eye opened wider
   // (a two-second closure read AU05 4.7 from the eye quads alone).
   const bool closing = image && std::max(closures[0], closures[1]) > kNotClosing;
+  // And only where the eyes look unlike their usual selves: a real face's eye quads
+  // drift taller with the flow of the lids' and brows' skin (cap13_edit2: AU05 at 1
+  // or more in half the frames while the landmarks' eyes stayed as they were), but
+  // an eye opened wider shows more sclera, and its picture changes with it.
+  const double widened = image ? std::clamp(0.5 * (patternGone(0) + patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
   const double au12 = scale05(lift, 0.03);
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
@@ -281,7 +310,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
       scale05(browLower, 0.03),                  // AU04 brow lowerer
-      closing ? 0.0 : scale05(eyeOpen, 0.15),    // AU05 upper lid raiser
+      closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
       au12,                                      // AU12 lip corner puller
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted

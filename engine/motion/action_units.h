@@ -23,12 +23,13 @@
 //  - the brows are measured against the eyes under them, where their pictures are,
 //    not against the face quad alone, which slides on a real face;
 //  - the neutral is the person's: the median of each measure over the last half
-//    minute, the neutral frames counting as five seconds of it (OpenFace normalises
+//    minute, the neutral frames counting as 2.5 seconds of it (OpenFace normalises
 //    each person by the median of their descriptors), so a slow change of the face's
 //    rest — or of the tracker's hold on it — is not read as an expression.
 //
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
-//   eyes:   opened wider → AU5 (never while the picture sees them closing); closed →
+//   eyes:   opened wider → AU5 (only as far as their pictures have changed from their
+//           usual ones, never while the pictures see them closing); closed →
 //           AU45 for the first `blinkSeconds` of a closure (a blink), AU43 after
 //           that (eyes closed); each eye's closure either way → AU45_L, AU45_R
 //   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
@@ -66,7 +67,7 @@ struct ActionUnitOptions {
   // measure, the neutral frames' mean counting as `priorSeconds` of them.
   double neutralSeconds = 30.0;
   double eyeNeutralSeconds = 8.0;  // the eyes' height's (AU05)
-  double priorSeconds = 5.0;
+  double priorSeconds = 2.5;
 };
 
 // The AUs reported, in OpenFace's naming and order.
@@ -109,8 +110,14 @@ class ActionUnitEstimator {
   // A measure's neutral now: the running median over the last `seconds`
   // (ActionUnitOptions::neutralSeconds).
   [[nodiscard]] double runningNeutral(double Measures::*field, double seconds) const;
-  // The similarity above which eye `e` looks as at rest.
+  [[nodiscard]] size_t framesOf(double seconds) const;  // at options_.fps, at least 1
+  // Eye `e`'s usual similarity to its template: its running median, as runningNeutral.
+  [[nodiscard]] double usualSimilarity(int e) const;
+  // The similarity above which eye `e` looks as usual.
   [[nodiscard]] double restSimilarity(int e) const;
+  // How far eye `e`'s last look has gone from its usual pattern towards a shut
+  // eye's, 0-1.
+  [[nodiscard]] double patternGone(int e) const;
   // Eye `e`'s closure (0 open - 1 shut) from its last look.
   [[nodiscard]] double appearanceClosure(int e) const;
 
@@ -122,6 +129,7 @@ class ActionUnitEstimator {
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
   Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};
   std::deque<Measures> history_;          // the frames since the neutral ones, up to neutralSeconds
+  std::deque<std::array<double, 2>> similarities_;  // the eyes' similarities in those frames
   mutable std::vector<double> scratch_;  // runningNeutral's
   std::vector<double> intensities_;
   std::array<EyeAppearance, 2> eyes_;  // left, right

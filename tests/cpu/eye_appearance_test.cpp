@@ -137,16 +137,26 @@ namespace {
 // The estimator over `frames` of still regions, the eyes drawn by `drawing(frame)`;
 // per AU, its value in every frame.
 template <typename Drawing>
-std::map<std::string, std::vector<double>> estimate(int frames, Drawing drawing) {
-  const FaceRegions regions = anthropometricRegions(kBox);
+std::map<std::string, std::vector<double>> estimate(int frames, Drawing drawing,
+                                                    double (*taller)(int frame) = nullptr) {
+  const FaceRegions start = anthropometricRegions(kBox);
   ActionUnitOptions options;
   options.neutralFrames = 10;
   options.fps = 25.0;
-  ActionUnitEstimator estimator(regions, options);
+  ActionUnitEstimator estimator(start, options);
   std::map<std::string, std::vector<double>> out;
   for (int f = 0; f < frames; ++f) {
     const auto [left, right] = drawing(f);
     const ImageF image = drawFace(left, right);
+    // The eye quads' top edges raised by `taller(f)` of their height: what their flow
+    // says, whether or not the lids moved.
+    FaceRegions regions = start;
+    if (taller)
+      for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) {
+        const double rise = taller(f) * (regions[id][3].y - regions[id][0].y);
+        regions[id][0].y -= rise;
+        regions[id][1].y -= rise;
+      }
     estimator.addFrame(RegionFits{}, regions, &image);
     for (size_t i = 0; i < actionUnitNames().size(); ++i) out[actionUnitNames()[i]].push_back(estimator.intensities()[i]);
   }
@@ -185,4 +195,21 @@ TEST(EyeAppearance, AWinkIsOneEye) {
   });
   EXPECT_GE(peak(aus.at("AU45_L"), 20, 25), 4.0);
   EXPECT_LT(peak(aus.at("AU45_R")), 0.5);
+}
+
+TEST(EyeAppearance, AU05OnlyWhereThePictureSeesTheLidsRaised) {
+  // Frames 20-59 the eye quads read 20% taller. With the drawn eyes as at rest (a
+  // real face's quads drifting with its skin): no AU05. With the upper lids drawn
+  // raised as well: AU05.
+  auto taller = [](int f) { return f >= 20 && f < 60 ? 0.2 : 0.0; };
+  const auto drift = estimate(80, [](int) { return std::pair{EyeDrawing{}, EyeDrawing{}}; }, taller);
+  EXPECT_LT(peak(drift.at("AU05")), 0.5);
+  const auto raised = estimate(
+      80, [](int f) {
+        const double opening = f >= 20 && f < 60 ? 1.3 : 1.0;
+        return std::pair{EyeDrawing{opening}, EyeDrawing{opening}};
+      },
+      taller);
+  EXPECT_GE(peak(raised.at("AU05"), 20, 60), 2.0);
+  EXPECT_LT(peak(raised.at("AU45")), 0.5);  // wider is not closing
 }
