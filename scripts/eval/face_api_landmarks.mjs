@@ -14,7 +14,7 @@
 //   tests or CI, and its node packages live outside the repository.
 //
 // SETUP (once, outside the repository)
-//   mkdir -p /work/eval-node && cd /work/eval-node && npm init -y
+//   mkdir -p $HOME/face-api-eval && cd $HOME/face-api-eval && npm init -y
 //   npm install @vladmandic/face-api @tensorflow/tfjs @tensorflow/tfjs-backend-wasm
 //
 //   face-api's node-wasm bundle (dist/face-api.node-wasm.js) requires
@@ -36,9 +36,9 @@
 //     --fps X               override the frame rate used for timestamps
 //
 //   Examples (equivalent):
-//     node scripts/eval/face_api_landmarks.mjs --modules /work/eval-node/node_modules \
+//     node scripts/eval/face_api_landmarks.mjs --modules $HOME/face-api-eval/node_modules \
 //         video.mp4 video.landmarks.csv
-//     NODE_PATH=/work/eval-node/node_modules node scripts/eval/face_api_landmarks.mjs \
+//     NODE_PATH=$HOME/face-api-eval/node_modules node scripts/eval/face_api_landmarks.mjs \
 //         video.mp4 video.landmarks.csv
 //
 //   Speed: roughly 0.25-0.5 s per frame on one CPU core (the WASM backend is
