@@ -38,6 +38,7 @@ Printed per AU, over the frames that both tracked:
 And for the eyes, against the closures: recall (a closure is found when AU45 or
 AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1,
 gaps of up to 2 frames bridged, away from every closure) per 30 s, and closed frames that read AU05 >= 1.
+Last, issue 19's targets for real video, each met or missed.
 
 With --regions (the regions.json `track` wrote beside aus.csv), the features'
 placement too: per region, how far the tracked region's centre lies from the
@@ -361,6 +362,29 @@ def print_report(report):
         print(f"closed-eye frames with AU05 >= 1: {e['closed_frames_au05']} of {e['closed_frames']}")
 
 
+def print_targets(report):
+    """Issue 19's targets for real video, each met or missed."""
+    def line(ok, text):
+        print(f"  {'met   ' if ok else 'MISSED'} {text}")
+
+    aus = report["aus"]
+    print("targets:")
+    if "eyes" in report:
+        e = report["eyes"]
+        line(e["found"] == e["closures"], f"every closure found ({e['found']} of {e['closures']})")
+        line(e["false_blinks_per_30s"] <= 1.0, f"at most 1 false blink per 30 s ({e['false_blinks_per_30s']:.1f})")
+        line(e["closed_frames_au05"] == 0, f"no closed-eye frame with AU05 >= 1 ({e['closed_frames_au05']})")
+    over = [f"{au} {100 * v['false_activity']:.0f}%" for au, v in aus.items()
+            if not math.isnan(v["false_activity"]) and v["false_activity"] > 0.10]
+    line(not over, "false activity <= 10% for every AU" + (f" ({', '.join(over)})" if over else ""))
+    low = [f"{au} {v['r']:.2f}" for au, v in aus.items() if v["moves"] and not math.isnan(v["r"]) and v["r"] < 0.3]
+    line(report["median_r_moving"] >= 0.7 and not low,
+         f"median r >= 0.7 over the AUs the face moves ({report['median_r_moving']:.2f}), none below 0.3"
+         + (f" ({', '.join(low)})" if low else ""))
+    drifted = [au for au, v in aus.items() if v["drifted"]]
+    line(not drifted, "no AU that climbs while its measure stays flat" + (f" ({', '.join(drifted)})" if drifted else ""))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("aus", help="aus.csv written by facsimile track")
@@ -374,6 +398,7 @@ def main():
         fail(f"--fps {args.fps}: expected a positive frame rate")
     report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions)
     print_report(report)
+    print_targets(report)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(report, f, indent=1)
