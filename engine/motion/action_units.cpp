@@ -207,12 +207,8 @@ double ActionUnitEstimator::usualSimilarity(int e) const {
   return medianWithPrior(scratch_, eyes_[e].neutralSimilarity(), framesOf(options_.priorSeconds));
 }
 
-double ActionUnitEstimator::restSimilarity(int e) const {
-  return usualSimilarity(e) - std::max(0.02, 3.0 * eyes_[e].similaritySpread());
-}
-
 double ActionUnitEstimator::patternGone(int e) const {
-  const double rest = restSimilarity(e);
+  const double rest = restSimilarity_[e];
   return std::clamp((rest - looks_[e].similarity) / std::max(0.05, rest - kShutSimilarity), 0.0, 1.0);
 }
 
@@ -266,6 +262,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   if (image) similarities_.push_back({looks_[0].similarity, looks_[1].similarity});
   while (history_.size() > framesOf(options_.neutralSeconds)) history_.pop_front();
   while (similarities_.size() > framesOf(options_.neutralSeconds)) similarities_.pop_front();
+  // Above this, each eye looks as usual: once a frame, for patternGone's readers.
+  if (image)
+    for (int e = 0; e < 2; ++e)
+      restSimilarity_[e] = usualSimilarity(e) - std::max(0.02, 3.0 * eyes_[e].similaritySpread());
   Measures d;
   for (auto field : kFields) {
     // The eyes' tracked height drifts faster than the rest (the lids' texture is

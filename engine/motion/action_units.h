@@ -113,10 +113,8 @@ class ActionUnitEstimator {
   [[nodiscard]] size_t framesOf(double seconds) const;  // at options_.fps, at least 1
   // Eye `e`'s usual similarity to its template: its running median, as runningNeutral.
   [[nodiscard]] double usualSimilarity(int e) const;
-  // The similarity above which eye `e` looks as usual.
-  [[nodiscard]] double restSimilarity(int e) const;
-  // How far eye `e`'s last look has gone from its usual pattern towards a shut
-  // eye's, 0-1.
+  // How far eye `e`'s last look has gone from its usual pattern (restSimilarity_)
+  // towards a shut eye's, 0-1.
   [[nodiscard]] double patternGone(int e) const;
   // Eye `e`'s closure (0 open - 1 shut) from its last look.
   [[nodiscard]] double appearanceClosure(int e) const;
@@ -134,6 +132,7 @@ class ActionUnitEstimator {
   std::vector<double> intensities_;
   std::array<EyeAppearance, 2> eyes_;  // left, right
   std::array<EyeLook, 2> looks_{};
+  std::array<double, 2> restSimilarity_{};  // above it each eye looks as usual, this frame
 };
 
 }  // namespace facsimile::motion

@@ -143,8 +143,7 @@ void EyeAppearance::scaleTemplates() {
     }
 }
 
-EyeLook EyeAppearance::scaleMatch(const std::vector<float>& samples) const {
-  const std::vector<float> now = part(samples, columns_, rows_, kSearch, 0, 0);
+EyeLook EyeAppearance::scaleMatch(const std::vector<float>& now) const {
   EyeLook best;
   best.match = -2.0;
   for (const auto& [scale, scaled] : scaled_) {
@@ -157,8 +156,9 @@ EyeLook EyeAppearance::scaleMatch(const std::vector<float>& samples) const {
 EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face) {
   if (!learnt()) return {};
   const std::vector<float> samples = window(image, face);
-  EyeLook out = scaleMatch(samples);
-  out.similarity = similarityAt(samples, 0, 0);
+  const std::vector<float> now = part(samples, columns_, rows_, kSearch, 0, 0);
+  EyeLook out = scaleMatch(now);
+  out.similarity = dot(template_, now);
   // Follow the eye where it matches best nearby, as well as at rest.
   double best = out.similarity;
   int bestX = 0, bestY = 0;

@@ -71,7 +71,8 @@ class EyeAppearance {
  private:
   // NCC of the template with the window's samples shifted by (dx, dy).
   [[nodiscard]] double similarityAt(const std::vector<float>& samples, int dx, int dy) const;
-  [[nodiscard]] EyeLook scaleMatch(const std::vector<float>& samples) const;
+  // The best scale for `now`, the window's centre part normalised.
+  [[nodiscard]] EyeLook scaleMatch(const std::vector<float>& now) const;
   void scaleTemplates();  // scaled_, from template_
 
   std::vector<Point> faceAtStart_;

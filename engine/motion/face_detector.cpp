@@ -98,23 +98,25 @@ bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
       out.regions[browId] = browOutline(cx, box.y + box.height * 0.12, box.width * 1.1, box.height * 0.28);
     }
   }
-  // The mouth in the lower third.
-  const cv::Rect lower(f.x + f.width / 5, f.y + f.height * 13 / 20, f.width * 3 / 5,
-                       std::min(f.height * 2 / 5, gray.rows - (f.y + f.height * 13 / 20)));
-  if (lower.height > 8) {
-    std::vector<cv::Rect> mouths;
-    mouth_.detectMultiScale(gray(lower), mouths, 1.1, 8, 0, cv::Size(f.width / 5, f.width / 10));
-    if (!mouths.empty()) {
-      cv::Rect m = largest(mouths) + lower.tl();
-      out.mouthFound = true;
-      out.regions[RegionId::Mouth] = mouthOutline(m.x + m.width / 2.0, m.y + m.height / 2.0, m.width, m.height * 0.7);
-    }
-  }
-  // The lips by their colour, where a colour frame shows them: the outline on the
-  // lip corners and the lips' edges, not on a cascade's box (lip_finder.h).
+  // The mouth on the line where the lips meet (lip_finder.h): its corners and the
+  // lips' edges, not a cascade's box. Where no such line stands out, the smile
+  // cascade in the lower third.
   if (const auto lips = findLips(frame, f)) {
     out.mouthFound = true;
     out.regions[RegionId::Mouth] = lipOutline(*lips);
+  } else {
+    const cv::Rect lower(f.x + f.width / 5, f.y + f.height * 13 / 20, f.width * 3 / 5,
+                         std::min(f.height * 2 / 5, gray.rows - (f.y + f.height * 13 / 20)));
+    if (lower.height > 8) {
+      std::vector<cv::Rect> mouths;
+      mouth_.detectMultiScale(gray(lower), mouths, 1.1, 8, 0, cv::Size(f.width / 5, f.width / 10));
+      if (!mouths.empty()) {
+        cv::Rect m = largest(mouths) + lower.tl();
+        out.mouthFound = true;
+        out.regions[RegionId::Mouth] =
+            mouthOutline(m.x + m.width / 2.0, m.y + m.height / 2.0, m.width, m.height * 0.7);
+      }
+    }
   }
   clampInto(out.regions, gray.cols, gray.rows);
   return true;

@@ -26,18 +26,18 @@ constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
 
 }  // namespace
 
-std::optional<LipBox> findLips(const cv::Mat& colour, const cv::Rect& face) {
-  if (colour.empty() || colour.depth() != CV_8U || face.width <= 0 || face.height <= 0) return {};
+std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
+  if (frame.empty() || frame.depth() != CV_8U || face.width <= 0 || face.height <= 0) return {};
   const cv::Rect search = cv::Rect(static_cast<int>(face.x + kSearchLeft * face.width),
                                    static_cast<int>(face.y + kSearchTop * face.height),
                                    static_cast<int>((kSearchRight - kSearchLeft) * face.width),
                                    static_cast<int>((kSearchBottom - kSearchTop) * face.height)) &
-                          cv::Rect(0, 0, colour.cols, colour.rows);
+                          cv::Rect(0, 0, frame.cols, frame.rows);
   if (search.width < 12 || search.height < 8) return {};
   cv::Mat grey;
-  if (colour.channels() == 4) cv::cvtColor(colour(search), grey, cv::COLOR_BGRA2GRAY);
-  else if (colour.channels() == 3) cv::cvtColor(colour(search), grey, cv::COLOR_BGR2GRAY);
-  else grey = colour(search).clone();
+  if (frame.channels() == 4) cv::cvtColor(frame(search), grey, cv::COLOR_BGRA2GRAY);
+  else if (frame.channels() == 3) cv::cvtColor(frame(search), grey, cv::COLOR_BGR2GRAY);
+  else grey = frame(search).clone();
   grey.convertTo(grey, CV_32F);
   cv::GaussianBlur(grey, grey, cv::Size(), std::max(0.7, face.width / 200.0));
 
