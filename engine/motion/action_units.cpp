@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "motion/affine_map.h"
+#include "motion/lip_finder.h"
 
 namespace facsimile::motion {
 
@@ -73,6 +74,30 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   if (face.size() != 4) throw Error("ActionUnitEstimator: the face needs 4 corners");
   // Corners in order around the quad: the two sides joining top and bottom edges.
   faceHeight_ = std::max(1.0, quadHeight(face));
+  const auto& mouth = initial[RegionId::Mouth];
+  if (!mouth.empty()) {
+    double top = mouth[0].y, bottom = top;
+    for (const Point& p : mouth) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
+    mouthHeight_ = std::max(1.0, bottom - top);
+  }
+  const Point l = eyes_[0].centreAtStart(), r = eyes_[1].centreAtStart();
+  eyeDistance_ = std::max(1.0, std::hypot(l.x - r.x, l.y - r.y));
+}
+
+double ActionUnitEstimator::eyeScale(const FaceRegions& regions) const {
+  const Point l = eyes_[0].centre(regions[RegionId::Face]), r = eyes_[1].centre(regions[RegionId::Face]);
+  return std::max(1e-6, std::hypot(l.x - r.x, l.y - r.y)) / eyeDistance_;
+}
+
+bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regions) {
+  const auto lips = findLips(image, regions[RegionId::Face]);
+  if (!lips) return false;
+  // Lengths in the start frame's pixels by the eyes' distance, where their windows
+  // are: the face's quad, which the jaw drags, shears and shrinks on a talking face
+  // (cap13_edit2: by 9% against the eyes' distance).
+  const double scale = eyeScale(regions);
+  lipsGap_ = lips->darkRows / scale / mouthHeight_;
+  return true;
 }
 
 ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions) const {
@@ -152,8 +177,18 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     // An outline with no lower-lip point in its middle third (anthropometric.h's).
     m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
   }
-  if (lefts > 0 && rights > 0 && right > left)
-    m.mouthWidth = (nowRight / rights - nowLeft / lefts) / (right - left) - 1.0;
+  // The width against the eyes' distance where their windows are, in this frame's
+  // pixels: the face's quad, which the jaw drags, shrinks and shears on a talking
+  // face (cap13_edit2: by 9% against the eyes' distance, read as the lips stretched).
+  if (lefts > 0 && rights > 0 && right > left) {
+    double nowL = 0.0, nowR = 0.0;
+    for (size_t i = 0; i < first.size(); ++i) {
+      if (first[i].x <= left + 2.0) nowL += regions[RegionId::Mouth][i].x;
+      else if (first[i].x >= right - 2.0) nowR += regions[RegionId::Mouth][i].x;
+    }
+    const double span = nowR / rights - nowL / lefts;
+    m.mouthWidth = span / eyeScale(regions) / (right - left) - 1.0;
+  }
   // The opening: the lower lip's middle against the upper one's, as SY (DESIGN §4)
   // is L2 against L1. Not the outline's bounding height: a smile's rising corners
   // bend the outline and lift its top (closed loop of issue 5: AU25 1.4 in a smile).
@@ -234,7 +269,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       }
     }
   }
-  const Measures now = measure(regions);
+  Measures now = measure(regions);
+  const bool lipsNow = image && readLips(*image, regions);
+  if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
+  now.lipsGap = lipsGap_;
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)
       for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
@@ -243,6 +281,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       baselineSquares_.*field += now.*field * now.*field;
     }
     if (frames_ == options_.neutralFrames) {
+      fromLips_ = lipsInNeutral_ == options_.neutralFrames;
       const double n = options_.neutralFrames;
       for (int r = 0; r < kRegionCount; ++r)
         for (int q = 0; q < kQuantityCount; ++q)
@@ -274,8 +313,23 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     const double v = now.*field - runningNeutral(field, seconds), zone = deadZone_.*field;
     d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
   }
-  const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen,
-               lift = d.cornerLift, width = d.mouthWidth, height = d.mouthHeight;
+  const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen;
+  // Whether the lips are parted, from their picture: the dark band between them
+  // grows as they part (lip_finder.h). It moves by whole rows at each edge, so within
+  // two rows of its neutral height (a tenth of a mouth's height at the working size)
+  // the lips are together, and one row more parts them. How far they are parted is
+  // the outline's to say — the band is the gap's shadow, and grows with a smile's
+  // stretch as well — but not while the picture sees the lips together: on
+  // cap13_edit2 the outline, tracked through each word, kept some of its opening
+  // (AU25 at 1 or more in 60% of the frames where the landmarks' lips are together,
+  // 1% with the picture's say; r with their gap 0.38 → 0.76).
+  const double gapFloor = 2.0 / mouthHeight_;
+  const double parted = fromLips_ ? std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0) : 1.0;
+  const double lift = d.cornerLift, width = d.mouthWidth;
+  // Opened as far as the outline says and the picture allows; pressed thinner only
+  // where the picture sees the lips together.
+  const double opened = parted * std::max(0.0, d.mouthHeight);
+  const double height = opened > 0.0 ? opened : (1.0 - parted) * std::min(0.0, d.mouthHeight);
   // Each eye's closure: the more closed of what its picture (eye_appearance.h) and
   // its tracked height say. Each misses what the other sees: on a real face the
   // flow cannot follow a lid (cap13_edit2: the quads never shrank through a blink),
@@ -305,7 +359,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // has not dropped: at an opening mouth's corners the lips' edges slope, and their
   // downward motion reads partly as outward (the aperture problem) — the demo's
   // surprise widened its tracked mouth by 10%, AU20 2.1, with the corners still.
+  // That is the outline's own artefact, so it is the outline's own opening that
+  // holds AU20 back, whatever the picture says of the lips.
   const double au25 = scale05(height, 0.10), au26 = scale05(height - 0.10, 0.30);
+  const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
@@ -314,7 +371,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au12,                                      // AU12 lip corner puller
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
-      scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - au26 / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
+      scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
       scale05(-height, 0.20),                    // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop

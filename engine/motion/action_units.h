@@ -102,10 +102,13 @@ class ActionUnitEstimator {
     double eyeOpen = 0;                                     // relative change of eye height
     double cornerLift = 0;                                  // mouth corners vs centre, face heights
     double mouthWidth = 0, mouthHeight = 0;                 // relative changes
+    // The dark band between the lips on the picture (lip_finder.h), in the first
+    // outline's heights, lengths scaled by the eyes' distance.
+    double lipsGap = 0;
   };
   static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
-                                                  &Measures::mouthHeight};
+                                                  &Measures::mouthHeight, &Measures::lipsGap};
   Measures measure(const FaceRegions& regions) const;
   // A measure's neutral now: the running median over the last `seconds`
   // (ActionUnitOptions::neutralSeconds).
@@ -133,6 +136,19 @@ class ActionUnitEstimator {
   std::array<EyeAppearance, 2> eyes_;  // left, right
   std::array<EyeLook, 2> looks_{};
   std::array<double, 2> restSimilarity_{};  // above it each eye looks as usual, this frame
+  // The lips on the picture: their band's height the last time they were found
+  // (held through frames where they are not), how many neutral frames found them,
+  // and whether the picture has a say in the mouth's opening (they were found in
+  // every neutral frame).
+  double lipsGap_ = 0.0;
+  int lipsInNeutral_ = 0;
+  bool fromLips_ = false;
+  double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // the first outline's height, the eye windows' distance
+  // The lips in `image` where the regions are `regions`, into lipsGap_; false where
+  // none are found.
+  bool readLips(const ImageF& image, const FaceRegions& regions);
+  // This frame's lengths over the start frame's, by the eye windows' distance.
+  [[nodiscard]] double eyeScale(const FaceRegions& regions) const;
 };
 
 }  // namespace facsimile::motion

@@ -1,5 +1,7 @@
 #include "motion/anthropometric.h"
 
+#include <algorithm>
+
 namespace facsimile::motion {
 
 std::vector<Point> eyeQuad(double cx, double cy, double w, double h) {
@@ -13,18 +15,40 @@ std::vector<Point> browOutline(double cx, double cy, double w, double h) {
           {cx - w / 6, cy + 0.1 * h},  {cx - w / 2, cy + 0.5 * h}};
 }
 
-// Lips: corners at mid-height, the upper lip's bow and the lower lip's curve.
+// Lips: corners at mid-height, the upper lip's bow and the lower lip's curve, each
+// lip with a point in its middle.
 std::vector<Point> mouthOutline(double cx, double cy, double w, double h) {
-  return {{cx - w / 2, cy},           {cx - w / 4, cy - 0.45 * h}, {cx, cy - 0.35 * h},
-          {cx + w / 4, cy - 0.45 * h}, {cx + w / 2, cy},            {cx + w / 4, cy + 0.5 * h},
-          {cx - w / 4, cy + 0.5 * h}};
+  return {{cx - w / 2, cy},            {cx - w / 4, cy - 0.45 * h}, {cx, cy - 0.35 * h},
+          {cx + w / 4, cy - 0.45 * h}, {cx + w / 2, cy},            {cx + w / 4, cy + 0.43 * h},
+          {cx, cy + 0.5 * h},          {cx - w / 4, cy + 0.43 * h}};
+}
+
+namespace {
+
+// The face quad inside its box: its top corners kQuadSide in from the box's sides,
+// the bottom ones kQuadFoot, from kQuadTop to kQuadBottom down.
+constexpr double kQuadSide = 0.06, kQuadFoot = 0.10, kQuadTop = 0.06, kQuadBottom = 0.98;
+
+}  // namespace
+
+FaceBox faceBoxOf(const std::vector<Point>& quad) {
+  if (quad.empty()) return {};
+  double minX = quad[0].x, maxX = minX, minY = quad[0].y, maxY = minY;
+  for (const Point& p : quad) {
+    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
+    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
+  }
+  const double w = (maxX - minX) / (1.0 - 2.0 * kQuadSide), h = (maxY - minY) / (kQuadBottom - kQuadTop);
+  return {minX - kQuadSide * w, minY - kQuadTop * h, w, h};
 }
 
 FaceRegions anthropometricRegions(const FaceBox& b) {
   FaceRegions r;
   const double x = b.x, y = b.y, w = b.width, h = b.height;
-  r[RegionId::Face] = {{x + 0.06 * w, y + 0.06 * h}, {x + 0.94 * w, y + 0.06 * h}, {x + 0.90 * w, y + 0.98 * h},
-                       {x + 0.10 * w, y + 0.98 * h}};
+  r[RegionId::Face] = {{x + kQuadSide * w, y + kQuadTop * h},
+                       {x + (1.0 - kQuadSide) * w, y + kQuadTop * h},
+                       {x + (1.0 - kQuadFoot) * w, y + kQuadBottom * h},
+                       {x + kQuadFoot * w, y + kQuadBottom * h}};
   // Subject's right is the image's left.
   const double eyeY = y + 0.40 * h, eyeW = 0.24 * w, eyeH = 0.11 * h;
   r[RegionId::EyeRight] = eyeQuad(x + 0.30 * w, eyeY, eyeW, eyeH);

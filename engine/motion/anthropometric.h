@@ -15,6 +15,9 @@ struct FaceBox {
 };
 
 FaceRegions anthropometricRegions(const FaceBox& box);
+// The box whose anthropometricRegions face quad is (about) `faceQuad`: the face's
+// box again from its tracked corners, from their bounding box.
+FaceBox faceBoxOf(const std::vector<Point>& faceQuad);
 
 // The parts of anthropometricRegions one at a time, for a detector's own box
 // (an eye box from the eye cascade, a mouth box from the mouth cascade).

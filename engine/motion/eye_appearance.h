@@ -8,26 +8,22 @@
 // one lash line is there instead.
 //
 // So each eye is looked at in a window that moves rigidly with the face (the eye's
-// first quad carried by the affine map of the face's corners, so the lids' own
-// motion does not move it), one sample per working-image pixel, and compared with
-// its own open appearance: the mean of its windows over the neutral frames.
+// first quad carried by the face's corners, feature_window.h), and compared with its
+// own open appearance, the mean of its windows over the neutral frames:
 //  - similarity: the normalised cross-correlation (NCC) of the window with that
 //    template, ~0.95 open, ~0.3 shut on a 400×300 webcam's 12-px eyes;
 //  - openness: the vertical scale of the template that matches the window best
 //    (the template squashed or stretched about the eye's middle line, shifted up
 //    or down a little), ~1 open, ~0.5 shut, above 1 opened wider — it tells a
 //    closing eye from one opened wider, which both lower the similarity.
-// The window follows the eye slowly: where the template matches best a pixel or two
-// away, with the match as good as at rest, the window's offset moves a third of the
-// way there (a head turn the face's corners carry imperfectly, the face quad's slow
-// drift), but not while the eye is closing — a blink is over before the offset has
-// moved.
+// The window follows the eye slowly (feature_window.h), not while it is closing.
 #pragma once
 
 #include <utility>
 #include <vector>
 
 #include "core/image.h"
+#include "motion/feature_window.h"
 #include "motion/region_pixels.h"
 
 namespace facsimile::motion {
@@ -50,43 +46,34 @@ class EyeAppearance {
   // Ends the neutral frames: the template, and the similarity's neutral mean and
   // spread (each neutral window against the template of the others).
   void finishLearning();
-  [[nodiscard]] bool learnt() const { return !template_.empty(); }
+  [[nodiscard]] bool learnt() const { return window_.learnt(); }
 
   // The eye in `image` (the working image) where the face's quad is now `face`;
   // moves the window's offset as above. Before finishLearning(): a look at rest.
   EyeLook look(const ImageF& image, const std::vector<Point>& face);
 
-  [[nodiscard]] double neutralSimilarity() const { return neutralSimilarity_; }
-  [[nodiscard]] double similaritySpread() const { return similaritySpread_; }
+  [[nodiscard]] double neutralSimilarity() const { return window_.neutralSimilarity(); }
+  [[nodiscard]] double similaritySpread() const { return window_.similaritySpread(); }
   // The window's offset from where the face carries it, in start-frame pixels.
-  [[nodiscard]] Point offset() const { return offset_; }
-
-  // The window's samples (rows() × columns(), row-major) at its offset, with
-  // kSearch more on every side.
-  [[nodiscard]] std::vector<float> window(const ImageF& image, const std::vector<Point>& face) const;
-  [[nodiscard]] int columns() const { return columns_; }
-  [[nodiscard]] int rows() const { return rows_; }
-  static constexpr int kSearch = 2;
+  [[nodiscard]] Point offset() const { return window_.offset(); }
+  // The window's centre where the face's quad is now `face` (the eye, as far as the
+  // window has followed it), and where it was in the start frame.
+  [[nodiscard]] Point centre(const std::vector<Point>& face) const;
+  [[nodiscard]] Point centreAtStart() const { return startCentre_; }
 
  private:
-  // NCC of the template with the window's samples shifted by (dx, dy).
-  [[nodiscard]] double similarityAt(const std::vector<float>& samples, int dx, int dy) const;
   // The best scale for `now`, the window's centre part normalised.
   [[nodiscard]] EyeLook scaleMatch(const std::vector<float>& now) const;
-  void scaleTemplates();  // scaled_, from template_
+  void scaleTemplates();  // scaled_, from the window's template
 
   std::vector<Point> faceAtStart_;
-  Point origin_{};  // the window's top-left in the start frame
-  int columns_ = 0, rows_ = 0;
-  Point offset_{};
-  std::vector<std::vector<float>> neutralWindows_;
-  std::vector<float> template_;  // zero mean, unit norm; empty until learnt
+  FeatureWindow window_;
+  Point startCentre_;
   struct Scaled {
     double scale;
     std::vector<float> pattern;  // the template at that scale (its best shift kept apart), normalised
   };
   std::vector<Scaled> scaled_;   // every scale and shift scaleMatch tries
-  double neutralSimilarity_ = 1.0, similaritySpread_ = 0.0;
 };
 
 }  // namespace facsimile::motion

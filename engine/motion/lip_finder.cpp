@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "motion/anthropometric.h"
+
 namespace facsimile::motion {
 
 namespace {
@@ -24,10 +26,37 @@ constexpr int kMaxGap = 2;
 // The lips' outer edges above and below the line, in the mouth's width.
 constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
 
+// The dark band round the lip line at `row` over the columns mid ± half: the rows
+// darker than halfway from the darkest grey within a lip's thickness (k) of the
+// line to the brightest within three — the line itself between closed lips, the
+// gap between parted ones (cap13_edit2: 0.12-0.17 inter-ocular distances closed,
+// 0.2-0.38 open; r 0.90 with an independent detector's inner-lip gap).
+double darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
+  const int x0 = std::max(0, mid - half), x1 = std::min(grey.cols - 1, mid + half);
+  std::vector<double> profile(grey.rows, 0.0);
+  for (int y = 0; y < grey.rows; ++y) {
+    for (int x = x0; x <= x1; ++x) profile[y] += grey.at<float>(y, x);
+    profile[y] /= x1 - x0 + 1;
+  }
+  int at = row;
+  for (int y = std::max(0, row - k); y <= std::min(grey.rows - 1, row + k); ++y)
+    if (profile[y] < profile[at]) at = y;
+  double bright = profile[at];
+  for (int y = std::max(0, at - 3 * k); y <= std::min(grey.rows - 1, at + 3 * k); ++y)
+    bright = std::max(bright, profile[y]);
+  const double halfway = 0.5 * (profile[at] + bright);
+  int up = at, down = at;
+  while (up > 0 && profile[up - 1] < halfway) --up;
+  while (down < grey.rows - 1 && profile[down + 1] < halfway) ++down;
+  return down - up + 1;
+}
+
 }  // namespace
 
 std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
-  if (frame.empty() || frame.depth() != CV_8U || face.width <= 0 || face.height <= 0) return {};
+  if (frame.empty() || (frame.depth() != CV_8U && !(frame.depth() == CV_32F && frame.channels() == 1)) ||
+      face.width <= 0 || face.height <= 0)
+    return {};
   const cv::Rect search = cv::Rect(static_cast<int>(face.x + kSearchLeft * face.width),
                                    static_cast<int>(face.y + kSearchTop * face.height),
                                    static_cast<int>((kSearchRight - kSearchLeft) * face.width),
@@ -89,6 +118,7 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
   const double width = right - left;
   if (width < kMinWidth * face.width || width > kMaxWidth * face.width) return {};
   LipBox out;
+  out.darkRows = darkBand(grey, row, mid, half, k);
   out.left = search.x + left;
   out.right = search.x + right;
   out.cornerY = search.y + 0.5 * (leftY + rightY);
@@ -98,15 +128,28 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
   return out;
 }
 
+std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad) {
+  if (image.channels != 1 || image.data.empty()) return {};
+  const FaceBox b = faceBoxOf(faceQuad);
+  if (!(b.width > 0.0 && b.height > 0.0)) return {};
+  // A header on the image's floats: findLips copies what it reads.
+  const cv::Mat frame(image.height, image.width, CV_32F, const_cast<float*>(image.data.data()));
+  return findLips(frame, cv::Rect(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
+                                  static_cast<int>(std::lround(b.width)), static_cast<int>(std::lround(b.height))));
+}
+
 std::vector<Point> lipOutline(const LipBox& lips) {
   const double cx = 0.5 * (lips.left + lips.right), quarter = 0.25 * (lips.right - lips.left);
+  // The lower lip's curve: under the bow's peaks a little above its middle.
+  const double belowPeaks = lips.cornerY + 0.85 * (lips.bottom - lips.cornerY);
   return {{lips.left, lips.cornerY},
           {cx - quarter, lips.top},
           {cx, lips.top + 0.2 * (lips.cornerY - lips.top)},
           {cx + quarter, lips.top},
           {lips.right, lips.cornerY},
-          {cx + quarter, lips.bottom},
-          {cx - quarter, lips.bottom}};
+          {cx + quarter, belowPeaks},
+          {cx, lips.bottom},
+          {cx - quarter, belowPeaks}};
 }
 
 }  // namespace facsimile::motion

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/image.h"
 #include "motion/region_pixels.h"
 
 namespace facsimile::motion {
@@ -26,11 +27,16 @@ struct LipBox {
   double left = 0, right = 0;  // the corners' x
   double cornerY = 0;          // their mean y
   double top = 0, bottom = 0;  // the lips' outer edges, by the mouth's proportions round the line
+  double darkRows = 0;         // the dark band's height over the middle columns (px): the line, or the gap of parted lips
 };
 
-// The lips in `frame` (8-bit grey, BGR or BGRA) for the face in `face` (a cascade's
-// box: brow to chin, cheek to cheek); none where no line of a mouth's width stands out.
+// The lips in `frame` (8-bit grey, BGR or BGRA, or a float grey image on 0-255)
+// for the face in `face` (a cascade's box: brow to chin, cheek to cheek); none where
+// no line of a mouth's width stands out.
 std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face);
+// The same in a tracked frame: `image` a working image (grey, 0-255), the face's box
+// from its tracked quad (anthropometric.h's faceBoxOf).
+std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad);
 
 // The mouth outline on those lips, in anthropometric.h's mouthOutline order: the
 // corners, the upper lip's bow (its middle a little under its peaks), the lower lip.

@@ -23,6 +23,14 @@ brow heights over the eyes for AU01/02/04, the eyes' opening for AU05, the lip
 corners' height under the eyes for AU12/15, the mouth's width for AU18/20,
 the lips' thickness for AU24, the lips' gap for AU25/26/27.
 
+A jaw that drops lowers the lip corners, narrows the mouth and stretches the lips
+thinner: on a talking face each of those measures follows the lips' gap (on
+cap13_edit2 the corners' height has r -0.79 with it), and an AU that reads the
+opening as AU26, not as AU15 or AU18, would score low against them. So the
+mouth's shape measures (AU12/15/18/20/24) are taken with the gap's share out: less
+their least-squares line on the gap over the video. --raw-mouth keeps them as
+they are.
+
 Printed per AU, over the frames that both tracked:
   r        Pearson correlation of the AU with its measure (signed so that the
            AU's direction is positive; 0 for an AU that never moved while its
@@ -272,14 +280,37 @@ def runs(frames, active, gap=2):
     return out
 
 
-def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None):
+# The mouth's shape measures that a dropping jaw moves as well (module docstring).
+JAW_PARTIALLED = ("AU12", "AU15", "AU18", "AU20", "AU24")
+
+
+def partial_out_gap(measures, frames):
+    """Each JAW_PARTIALLED measure less its least-squares line on the lips' gap."""
+    gap = [measures[f]["AU25"] for f in frames]
+    mean_gap = statistics.fmean(gap)
+    spread = sum((g - mean_gap) ** 2 for g in gap)
+    if spread <= 0.0:
+        return {}
+    slopes = {}
+    for au in JAW_PARTIALLED:
+        values = [measures[f][au] for f in frames]
+        mean = statistics.fmean(values)
+        slope = sum((g - mean_gap) * (v - mean) for g, v in zip(gap, values)) / spread
+        for f, g in zip(frames, gap):
+            measures[f][au] -= slope * (g - mean_gap)
+        slopes[au] = slope
+    return slopes
+
+
+def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, raw_mouth=False):
     names, aus = read_aus(aus_path)
     landmarks = read_landmarks(landmarks_path)
     measures = {f: m for f, p in landmarks.items() if (m := face_measures(p)) is not None}
     frames = sorted(set(aus) & set(measures))
     if len(frames) < 10:
         fail(f"only {len(frames)} frames tracked by both '{aus_path}' and '{landmarks_path}'")
-    report = {"frames": len(frames), "aus": {}}
+    jaw_slopes = {} if raw_mouth else partial_out_gap(measures, frames)
+    report = {"frames": len(frames), "aus": {}, "jaw_slopes": jaw_slopes}
     third = len(frames) // 3
     for au in names:
         if au not in measures[frames[0]]:
@@ -339,6 +370,11 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None):
 
 def print_report(report):
     print(f"{report['frames']} frames tracked by both")
+    if report["jaw_slopes"]:
+        print("the mouth's shape measures with the lips' gap's share out (slope per IOD of gap): "
+              + ", ".join(f"{au} {k:+.2f}" for au, k in report["jaw_slopes"].items()))
+    else:
+        print("the mouth's shape measures as they are (--raw-mouth)")
     print(f"{'AU':6} {'r':>7} {'moves':>6} {'false':>7} {'AU climb':>9} {'lm climb':>9}  drift")
     for au, v in report["aus"].items():
         r = "-" if math.isnan(v["r"]) else f"{v['r']:.2f}"
@@ -393,10 +429,12 @@ def main():
     parser.add_argument("--regions", help="regions.json written by facsimile track, for the features' placement")
     parser.add_argument("--fps", type=float, default=25.0, help="the video's frame rate (default 25)")
     parser.add_argument("--json", help="also write the figures to this file")
+    parser.add_argument("--raw-mouth", action="store_true",
+                        help="the mouth's shape measures as they are, the jaw's share left in")
     args = parser.parse_args()
     if not args.fps > 0:
         fail(f"--fps {args.fps}: expected a positive frame rate")
-    report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions)
+    report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions, args.raw_mouth)
     print_report(report)
     print_targets(report)
     if args.json:

@@ -40,8 +40,9 @@ ImageF drawFace(EyeDrawing left, EyeDrawing right, double shiftX = 0.0, double s
   const FaceRegions regions = anthropometricRegions(kBox);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
-      const uint32_t h = static_cast<uint32_t>((x - static_cast<int>(shiftX)) * 73856093) ^
-                         static_cast<uint32_t>((y - static_cast<int>(shiftY)) * 19349663);
+      // Unsigned arithmetic: the products overflow, which for int is undefined.
+      const uint32_t h = static_cast<uint32_t>(x - static_cast<int>(shiftX)) * 73856093u ^
+                         static_cast<uint32_t>(y - static_cast<int>(shiftY)) * 19349663u;
       img.at(x, y) = 150.0f + static_cast<float>(h % 7) - 3.0f;
     }
   auto eye = [&](RegionId id, const EyeDrawing& d) {

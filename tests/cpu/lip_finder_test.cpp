@@ -1,12 +1,14 @@
 // The lips found on the image (motion/lip_finder.h) on drawn faces: skin with a
 // mouth's dark line between two lips, straight or curved up at the ends as in a
 // smile, in grey and in colour; its corners are found within a pixel or two, and a
-// face with no mouth line gives none.
+// face with no mouth line gives none. Parted lips widen the dark band between them;
+// the tracked face's quad finds the same lips in a float working image.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "motion/anthropometric.h"
 #include "motion/lip_finder.h"
 
 using namespace facsimile::motion;
@@ -73,4 +75,67 @@ TEST(LipFinder, NoMouthLineNoLips) {
   // A face box off the frame's edge, and an empty frame: none, no crash.
   EXPECT_FALSE(findLips(drawFace(true), cv::Rect(270, 270, 160, 180)).has_value());
   EXPECT_FALSE(findLips(cv::Mat(), kFace).has_value());
+}
+
+namespace {
+
+// drawFace's lips parted: a dark gap `gap` rows tall round the line.
+cv::Mat drawParted(double gap) {
+  cv::Mat img = drawFace(true);
+  for (int x = kLeft + 4; x <= kRight - 4; ++x)
+    for (int y = static_cast<int>(kLineY - gap / 2); y <= static_cast<int>(kLineY + gap / 2); ++y)
+      img.at<cv::Vec3b>(y, x) = cv::Vec3b(25, 20, 30);
+  return img;
+}
+
+}  // namespace
+
+TEST(LipFinder, TheDarkBandGrowsAsTheLipsPart) {
+  const auto closed = findLips(drawFace(true), kFace);
+  const auto parted = findLips(drawParted(6.0), kFace);
+  const auto wide = findLips(drawParted(10.0), kFace);
+  ASSERT_TRUE(closed.has_value());
+  ASSERT_TRUE(parted.has_value());
+  ASSERT_TRUE(wide.has_value());
+  EXPECT_LE(closed->darkRows, 6.0);  // the line, three rows dark, blurred
+  EXPECT_NEAR(parted->darkRows - closed->darkRows, 4.0, 2.0);
+  EXPECT_NEAR(wide->darkRows - parted->darkRows, 4.0, 2.0);
+  // Parted, the corners are still where the lips meet.
+  EXPECT_NEAR(parted->left, kLeft, 2.0);
+  EXPECT_NEAR(parted->right, kRight, 2.0);
+}
+
+TEST(LipFinder, FindsTheSameLipsInAWorkingImage) {
+  cv::Mat grey;
+  cv::cvtColor(drawFace(true), grey, cv::COLOR_BGR2GRAY);
+  facsimile::ImageF image(grey.cols, grey.rows);
+  for (int y = 0; y < grey.rows; ++y)
+    for (int x = 0; x < grey.cols; ++x) image.at(x, y) = grey.at<uchar>(y, x);
+  // The face's quad that anthropometric.h places in kFace, its box found again.
+  const FaceRegions regions = anthropometricRegions({double(kFace.x), double(kFace.y), double(kFace.width), double(kFace.height)});
+  const FaceBox box = faceBoxOf(regions[RegionId::Face]);
+  EXPECT_NEAR(box.x, kFace.x, 0.5);
+  EXPECT_NEAR(box.width, kFace.width, 0.5);
+  EXPECT_NEAR(box.height, kFace.height, 0.5);
+  const auto fromQuad = findLips(image, regions[RegionId::Face]);
+  const auto fromBox = findLips(grey, kFace);
+  ASSERT_TRUE(fromQuad && fromBox);
+  EXPECT_NEAR(fromQuad->left, fromBox->left, 1.0);
+  EXPECT_NEAR(fromQuad->right, fromBox->right, 1.0);
+  EXPECT_NEAR(fromQuad->darkRows, fromBox->darkRows, 1.0);
+}
+
+TEST(LipFinder, TheOutlineHasAPointInEachLipsMiddle) {
+  // The AUs measure the corners against both lips' middles and the opening as the
+  // lower lip's middle against the upper's (action_units.h): each lip needs one.
+  for (const auto& outline : {lipOutline({100, 160, 180, 170, 192}), mouthOutline(130, 180, 60, 20)}) {
+    double left = outline[0].x, right = left;
+    for (const Point& p : outline) left = std::min(left, p.x), right = std::max(right, p.x);
+    int upper = 0, lower = 0;
+    const double cx = 0.5 * (left + right), cy = outline[0].y;
+    for (const Point& p : outline)
+      if (std::abs(p.x - cx) <= (right - left) / 6.0) (p.y < cy ? upper : lower) += 1;
+    EXPECT_EQ(upper, 1);
+    EXPECT_EQ(lower, 1);
+  }
 }

@@ -1,0 +1,104 @@
+#include "motion/feature_window.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/image_sample.h"
+
+namespace facsimile::motion {
+
+void normaliseSamples(std::vector<float>& v) {
+  double mean = 0.0;
+  for (float x : v) mean += x;
+  mean /= static_cast<double>(v.size());
+  double norm = 0.0;
+  for (float& x : v) {
+    x = static_cast<float>(x - mean);
+    norm += static_cast<double>(x) * x;
+  }
+  norm = std::sqrt(norm);
+  for (float& x : v) x = norm > 1e-9 ? static_cast<float>(x / norm) : 0.0f;
+}
+
+double dotSamples(const std::vector<float>& a, const std::vector<float>& b) {
+  double s = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) s += static_cast<double>(a[i]) * b[i];
+  return s;
+}
+
+FeatureWindow::FeatureWindow(Point origin, int columns, int rows) : origin_(origin), columns_(columns), rows_(rows) {
+  if (columns < 1 || rows < 1) throw Error("FeatureWindow: an empty window");
+}
+
+std::vector<float> FeatureWindow::samples(const ImageF& image, const AffineMap& toNow) const {
+  const int w = columns_ + 2 * kSearch, h = rows_ + 2 * kSearch;
+  std::vector<float> out(static_cast<size_t>(w) * h);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const Point p = toNow({origin_.x + offset_.x + c - kSearch, origin_.y + offset_.y + r - kSearch});
+      out[static_cast<size_t>(r) * w + c] = sampleBilinear(image, static_cast<float>(p.x), static_cast<float>(p.y));
+    }
+  return out;
+}
+
+Point FeatureWindow::centre() const {
+  return {origin_.x + offset_.x + 0.5 * (columns_ - 1), origin_.y + offset_.y + 0.5 * (rows_ - 1)};
+}
+
+std::vector<float> FeatureWindow::part(const std::vector<float>& samples, int dx, int dy) const {
+  const int w = columns_ + 2 * kSearch;
+  std::vector<float> out(static_cast<size_t>(columns_) * rows_);
+  for (int r = 0; r < rows_; ++r)
+    for (int c = 0; c < columns_; ++c)
+      out[static_cast<size_t>(r) * columns_ + c] = samples[static_cast<size_t>(r + kSearch + dy) * w + c + kSearch + dx];
+  normaliseSamples(out);
+  return out;
+}
+
+void FeatureWindow::learn(const ImageF& image, const AffineMap& toNow) {
+  neutralWindows_.push_back(part(samples(image, toNow), 0, 0));
+}
+
+void FeatureWindow::finishLearning() {
+  if (neutralWindows_.empty()) throw Error("FeatureWindow: no neutral frame to learn the feature's picture from");
+  const size_t n = neutralWindows_.size(), size = neutralWindows_[0].size();
+  std::vector<float> sum(size, 0.0f);
+  for (const auto& w : neutralWindows_)
+    for (size_t i = 0; i < size; ++i) sum[i] += w[i];
+  double s = 0.0, ss = 0.0;
+  for (const auto& w : neutralWindows_) {
+    std::vector<float> others(size);
+    for (size_t i = 0; i < size; ++i) others[i] = n > 1 ? sum[i] - w[i] : sum[i];
+    normaliseSamples(others);
+    const double v = dotSamples(others, w);
+    s += v, ss += v * v;
+  }
+  neutralSimilarity_ = s / n;
+  similaritySpread_ = std::sqrt(std::max(0.0, ss / n - neutralSimilarity_ * neutralSimilarity_));
+  template_ = sum;
+  normaliseSamples(template_);
+  neutralWindows_.clear();
+}
+
+double FeatureWindow::similarity(const std::vector<float>& part) const { return dotSamples(template_, part); }
+
+FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples) const {
+  // The unshifted window wins a tie: the offset moves only for a better match.
+  Match best{similarity(part(samples, 0, 0)), 0, 0};
+  for (int dy = -kSearch; dy <= kSearch; ++dy)
+    for (int dx = -kSearch; dx <= kSearch; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const double v = similarity(part(samples, dx, dy));
+      if (v > best.similarity) best = {v, dx, dy};
+    }
+  return best;
+}
+
+void FeatureWindow::follow(const Match& best) {
+  if (best.similarity >= neutralSimilarity_ - kFollowMargin) {
+    offset_.x += kFollowRate * best.dx;
+    offset_.y += kFollowRate * best.dy;
+  }
+}
+
+}  // namespace facsimile::motion
