@@ -59,6 +59,7 @@ add_library(facsimile_motion STATIC
   motion/affine_map.cpp
   motion/eye_appearance.cpp
   motion/feature_window.cpp
+  motion/brow_finder.cpp
   motion/lip_finder.cpp
   motion/aus_csv.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

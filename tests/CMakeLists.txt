@@ -54,6 +54,7 @@ facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
 facsimile_test(eye_appearance_test LABEL cpu SOURCES cpu/eye_appearance_test.cpp)
 facsimile_test(lip_finder_test LABEL cpu SOURCES cpu/lip_finder_test.cpp)
 facsimile_test(mouth_picture_test LABEL cpu SOURCES cpu/mouth_picture_test.cpp)
+facsimile_test(brow_finder_test LABEL cpu SOURCES cpu/brow_finder_test.cpp)
 facsimile_test(action_units_flow_test LABEL gpu SOURCES gpu/action_units_flow_test.cpp)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu

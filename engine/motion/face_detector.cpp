@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "io/image_reduce.h"
 #include "motion/anthropometric.h"
+#include "motion/brow_finder.h"
 #include "motion/lip_finder.h"
 
 namespace facsimile::motion {
@@ -98,6 +100,11 @@ bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
       out.regions[browId] = browOutline(cx, box.y + box.height * 0.12, box.width * 1.1, box.height * 0.28);
     }
   }
+  // The brows on their dark bands over the eyes (brow_finder.h), wherever the eyes
+  // were placed from.
+  for (const auto& [browId, eyeId] : {std::pair{RegionId::BrowLeft, RegionId::EyeLeft}, std::pair{RegionId::BrowRight, RegionId::EyeRight}})
+    if (const auto row = findBrowRow(gray, out.regions[browId], out.regions[eyeId], f.height))
+      out.regions[browId] = browOnRow(out.regions[browId], *row);
   // The mouth on the line where the lips meet (lip_finder.h): its corners and the
   // lips' edges, not a cascade's box. Where no such line stands out, the smile
   // cascade in the lower third.
