@@ -349,8 +349,12 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // And only where the eyes look unlike their usual selves: a real face's eye quads
   // drift taller with the flow of the lids' and brows' skin (cap13_edit2: AU05 at 1
   // or more in half the frames while the landmarks' eyes stayed as they were), but
-  // an eye opened wider shows more sclera, and its picture changes with it.
-  const double widened = image ? std::clamp(0.5 * (patternGone(0) + patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
+  // an eye opened wider shows more sclera, and its picture changes with it. Both
+  // eyes' pictures: the lids raise together, and one eye's picture alone moves with a
+  // look aside or a glint (cap13_edit2: AU05 at 1 or more in 16% of its resting
+  // frames as far as their mean moved, 11% as far as both did; the demo's surprise
+  // moves them alike).
+  const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
   const double au12 = scale05(lift, 0.03);
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have

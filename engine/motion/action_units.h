@@ -28,15 +28,18 @@
 //    rest — or of the tracker's hold on it — is not read as an expression.
 //
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
-//   eyes:   opened wider → AU5 (only as far as their pictures have changed from their
-//           usual ones, never while the pictures see them closing); closed →
+//   eyes:   opened wider → AU5 (only as far as both their pictures have changed from
+//           their usual ones, never while the pictures see them closing); closed →
 //           AU45 for the first `blinkSeconds` of a closure (a blink), AU43 after
 //           that (eyes closed); each eye's closure either way → AU45_L, AU45_R
 //   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
 //           AU20; narrowed with the lips together → AU18; pressed (thinner) → AU24;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
 //           count as up or down only against both lips' middles alike (an opening
-//           jaw drops them below the upper lip but not the lower).
+//           jaw drops them below the upper lip but not the lower). Given the frame,
+//           the lips count as parted only as far as their picture shows them parted
+//           (lip_finder.h's dark band), as pressed only where it shows them together;
+//           the width is against the eye windows' distance.
 #pragma once
 
 #include <array>

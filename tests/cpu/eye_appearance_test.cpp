@@ -214,3 +214,13 @@ TEST(EyeAppearance, AU05OnlyWhereThePictureSeesTheLidsRaised) {
   EXPECT_GE(peak(raised.at("AU05"), 20, 60), 2.0);
   EXPECT_LT(peak(raised.at("AU45")), 0.5);  // wider is not closing
 }
+
+TEST(EyeAppearance, AU05NeedsBothEyesPicturesChanged) {
+  // The quads 20% taller on both eyes, the picture of the left one only changed (its
+  // lids drawn raised; a look aside, a glint): both eyes are widened or neither —
+  // on cap13_edit2 one eye's picture alone moved in a third of AU05's false frames.
+  auto taller = [](int f) { return f >= 20 && f < 60 ? 0.2 : 0.0; };
+  const auto one = estimate(
+      80, [](int f) { return std::pair{EyeDrawing{f >= 20 && f < 60 ? 1.3 : 1.0}, EyeDrawing{}}; }, taller);
+  EXPECT_LT(peak(one.at("AU05")), 0.5);
+}
