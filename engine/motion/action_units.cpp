@@ -144,7 +144,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     left = std::min(left, p.x), right = std::max(right, p.x);
     top = std::min(top, p.y), bottom = std::max(bottom, p.y);
   }
-  double cornerRise = 0.0, middleRise = 0.0, nowLeft = 0.0, nowRight = 0.0;
+  double cornerRise = 0.0, middleRise = 0.0;
   double upperRise = 0.0, lowerRise = 0.0;
   int corners = 0, middles = 0, lefts = 0, rights = 0, uppers = 0, lowers = 0;
   double nowTop = now[0].y, nowBottom = now[0].y;
@@ -152,8 +152,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     const double dy = now[i].y - first[i].y;
     if (first[i].x <= left + 2.0 || first[i].x >= right - 2.0) {
       cornerRise += dy, ++corners;
-      if (first[i].x <= left + 2.0) nowLeft += now[i].x, ++lefts;
-      else nowRight += now[i].x, ++rights;
+      ++(first[i].x <= left + 2.0 ? lefts : rights);
     } else if (std::abs(first[i].x - 0.5 * (left + right)) <= (right - left) / 6.0) {
       middleRise += dy, ++middles;
       if (first[i].y < 0.5 * (top + bottom)) upperRise += dy, ++uppers;
@@ -177,17 +176,18 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     // An outline with no lower-lip point in its middle third (anthropometric.h's).
     m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
   }
-  // The width against the eyes' distance where their windows are, in this frame's
-  // pixels: the face's quad, which the jaw drags, shrinks and shears on a talking
-  // face (cap13_edit2: by 9% against the eyes' distance, read as the lips stretched).
+  // The width: the corners' distance in this frame's pixels against the eyes'
+  // distance where their windows are, not against the face's quad, which the jaw
+  // drags, shrinks and shears on a talking face (cap13_edit2: by 9% against the
+  // eyes' distance; the width's r with the landmarks' 0.42 against the quad, 0.50).
   if (lefts > 0 && rights > 0 && right > left) {
-    double nowL = 0.0, nowR = 0.0;
+    Point nowL{}, nowR{};
     for (size_t i = 0; i < first.size(); ++i) {
-      if (first[i].x <= left + 2.0) nowL += regions[RegionId::Mouth][i].x;
-      else if (first[i].x >= right - 2.0) nowR += regions[RegionId::Mouth][i].x;
+      const Point& p = regions[RegionId::Mouth][i];
+      if (first[i].x <= left + 2.0) nowL.x += p.x / lefts, nowL.y += p.y / lefts;
+      else if (first[i].x >= right - 2.0) nowR.x += p.x / rights, nowR.y += p.y / rights;
     }
-    const double span = nowR / rights - nowL / lefts;
-    m.mouthWidth = span / eyeScale(regions) / (right - left) - 1.0;
+    m.mouthWidth = std::hypot(nowR.x - nowL.x, nowR.y - nowL.y) / eyeScale(regions) / (right - left) - 1.0;
   }
   // The opening: the lower lip's middle against the upper one's, as SY (DESIGN §4)
   // is L2 against L1. Not the outline's bounding height: a smile's rising corners

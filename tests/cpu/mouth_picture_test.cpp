@@ -2,8 +2,8 @@
 // lips parted while the picture shows them together reads no AU25 — what a mouth
 // outline that keeps some of a word's opening does on a real face — and lips that
 // part on the picture as in the outline read it; the mouth's width is measured
-// against the eyes' distance, so a face quad that shrinks under the features is no
-// stretch.
+// as the corners' distance against the eyes' distance, so a face quad that shrinks
+// under the features is no stretch and a rolled head no pucker.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -123,4 +123,19 @@ TEST(MouthPicture, AFaceQuadThatShrinksIsNoStretch) {
   const auto aus = estimate(shrunk, drawFace(0.0), 40);
   EXPECT_LT(last(aus.at("AU20")), 0.5);
   EXPECT_LT(last(aus.at("AU18")), 0.5);
+}
+
+TEST(MouthPicture, AHeadRolledIsNoPucker) {
+  // Every region turned 25° about the face's centre (a head rolled): the corners'
+  // distance is as it was, though their horizontal span is 9% shorter.
+  const FaceRegions start = anthropometricRegions(kBox);
+  FaceRegions rolled = start;
+  const double cx = kBox.x + kBox.width / 2, cy = kBox.y + kBox.height / 2, c = std::cos(0.436), s = std::sin(0.436);
+  for (auto& outline : rolled.outlines)
+    for (Point& p : outline) p = {cx + c * (p.x - cx) - s * (p.y - cy), cy + s * (p.x - cx) + c * (p.y - cy)};
+  ActionUnitEstimator estimator(start);
+  for (int f = 0; f < 10; ++f) estimator.addFrame(RegionFits{}, start);
+  estimator.addFrame(RegionFits{}, rolled);
+  EXPECT_LT(estimator.intensity("AU18"), 0.5);
+  EXPECT_LT(estimator.intensity("AU20"), 0.5);
 }
