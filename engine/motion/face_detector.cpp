@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <tuple>
+#include <utility>
 #include <utility>
 #include <opencv2/imgproc.hpp>
 
@@ -62,6 +64,22 @@ bool FaceDetector::detect(const cv::Mat& frame, Detection& out) {
   return true;
 }
 
+std::optional<std::pair<cv::Rect, cv::Rect>> FaceDetector::findEyes(const cv::Mat& gray, const cv::Rect& face,
+                                                                     const cv::Rect& band) {
+  std::vector<cv::Rect> eyes;
+  const int minEye = std::max(8, face.width / 10);
+  eye_.detectMultiScale(gray(band), eyes, 1.1, 3, 0, cv::Size(minEye, minEye), cv::Size(face.width / 2, face.width / 2));
+  const double mid = face.x + face.width / 2.0;
+  int left = -1, right = -1;  // the subject's left eye is on the image's right
+  for (int i = 0; i < static_cast<int>(eyes.size()); ++i) {
+    eyes[i] += band.tl();
+    int& side = eyes[i].x + eyes[i].width / 2.0 > mid ? left : right;
+    if (side < 0 || eyes[i].area() > eyes[side].area()) side = i;
+  }
+  if (left < 0 || right < 0) return {};
+  return std::pair{eyes[left], eyes[right]};
+}
+
 bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
   cv::Mat gray;  // a copy: equalising must not touch the caller's frame
   if (frame.channels() == 4) cv::cvtColor(frame, gray, cv::COLOR_BGRA2GRAY);
@@ -72,29 +90,30 @@ bool FaceDetector::detectAtSize(const cv::Mat& frame, Detection& out) {
   const int minFace = std::max(24, std::min(gray.cols, gray.rows) / 8);
   face_.detectMultiScale(gray, faces, 1.1, 6, 0, cv::Size(minFace, minFace));
   if (faces.empty()) return false;
-  const cv::Rect f = largest(faces);
+  cv::Rect f = largest(faces);
+  // Eyes in the upper half of the face box, one each side of its midline.
+  auto eyes = findEyes(gray, f, cv::Rect(f.x, f.y + f.height / 5, f.width, f.height * 7 / 20));
+  if (!eyes) {
+    // None there, but a pair level with each other further down, to half a box under
+    // it: the cascade has put the box on hair and forehead with the eyes at its chin
+    // (Megamind.avi: a man's second track started a face too high). The box goes
+    // down onto them, their middles where the upper band's would be.
+    const cv::Rect lower(f.x, f.y + f.height * 11 / 20, f.width, std::min(f.height, gray.rows - (f.y + f.height * 11 / 20)));
+    if (lower.height > 0)
+      if (const auto low = findEyes(gray, f, lower); low && std::abs(low->first.y - low->second.y) < f.height / 10) {
+        const double eyesY = 0.25 * (low->first.y * 2 + low->first.height + low->second.y * 2 + low->second.height);
+        f.y = static_cast<int>(std::lround(eyesY - f.height * (0.2 + 0.35 / 2)));
+        eyes = low;
+      }
+  }
   out = {};
   out.face = f;
   out.regions = anthropometricRegions({double(f.x), double(f.y), double(f.width), double(f.height)});
-
-  // Eyes in the upper half of the face box, one each side of its midline.
-  const cv::Rect upper(f.x, f.y + f.height / 5, f.width, f.height * 7 / 20);
-  std::vector<cv::Rect> eyes;
-  const int minEye = std::max(8, f.width / 10);
-  eye_.detectMultiScale(gray(upper), eyes, 1.1, 3, 0, cv::Size(minEye, minEye), cv::Size(f.width / 2, f.width / 2));
-  const double mid = f.x + f.width / 2.0;
-  int left = -1, right = -1;  // the subject's left eye is on the image's right
-  for (int i = 0; i < static_cast<int>(eyes.size()); ++i) {
-    eyes[i] += upper.tl();
-    int& side = eyes[i].x + eyes[i].width / 2.0 > mid ? left : right;
-    if (side < 0 || eyes[i].area() > eyes[side].area()) side = i;
-  }
-  if (left >= 0 && right >= 0) {
+  if (eyes) {
     out.eyesFound = true;
-    for (const auto& [id, browId, index] :
-         {std::tuple{RegionId::EyeLeft, RegionId::BrowLeft, left}, std::tuple{RegionId::EyeRight, RegionId::BrowRight, right}}) {
+    for (const auto& [id, browId, box] : {std::tuple{RegionId::EyeLeft, RegionId::BrowLeft, eyes->first},
+                                          std::tuple{RegionId::EyeRight, RegionId::BrowRight, eyes->second}}) {
       // A cascade's eye box is square, lids to brow: the eye is its middle band.
-      const cv::Rect& box = eyes[index];
       const double cx = box.x + box.width / 2.0, cy = box.y + box.height * 0.55;
       out.regions[id] = eyeQuad(cx, cy, box.width * 0.95, box.height * 0.45);
       out.regions[browId] = browOutline(cx, box.y + box.height * 0.12, box.width * 1.1, box.height * 0.28);

@@ -8,7 +8,9 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "motion/face_regions.h"
 
@@ -34,6 +36,9 @@ class FaceDetector {
 
  private:
   bool detectAtSize(const cv::Mat& frame, Detection& out);
+  // The eye cascade's largest eye each side of `face`'s midline within `band` of the
+  // equalised `gray`: the subject's left and right, or none unless both are found.
+  std::optional<std::pair<cv::Rect, cv::Rect>> findEyes(const cv::Mat& gray, const cv::Rect& face, const cv::Rect& band);
   cv::Mat reduced_, scratch_;
   cv::CascadeClassifier face_, eye_, mouth_;
 };
