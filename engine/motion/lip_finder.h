@@ -12,6 +12,12 @@
 // on that video within 0.02 IOD of the landmarks' (scripts/eval/evaluate.py). Lip
 // colour was tried first and found the philtrum's shading and a cheek with the
 // lips: a webcam's skin is nearly as red as its lips.
+//
+// In each tracked frame the same search says whether the lips are parted: the dark
+// band round the line — the line's shadow with the lips together, the gap between
+// them parted — grows as they part (action_units.h). Lips parted by more than twice
+// the valley's reach (a lip's thickness) leave no valley in the middle, and no lips
+// are found; the estimator then keeps the last band it saw.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -39,7 +45,8 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face);
 std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad);
 
 // The mouth outline on those lips, in anthropometric.h's mouthOutline order: the
-// corners, the upper lip's bow (its middle a little under its peaks), the lower lip.
+// corners, the upper lip's bow (its middle a little under its peaks), the lower lip
+// (its middle point lowest).
 std::vector<Point> lipOutline(const LipBox& lips);
 
 }  // namespace facsimile::motion
