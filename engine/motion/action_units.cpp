@@ -74,12 +74,8 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   if (face.size() != 4) throw Error("ActionUnitEstimator: the face needs 4 corners");
   // Corners in order around the quad: the two sides joining top and bottom edges.
   faceHeight_ = std::max(1.0, quadHeight(face));
-  const auto& mouth = initial[RegionId::Mouth];
-  if (!mouth.empty()) {
-    double top = mouth[0].y, bottom = top;
-    for (const Point& p : mouth) top = std::min(top, p.y), bottom = std::max(bottom, p.y);
-    mouthHeight_ = std::max(1.0, bottom - top);
-  }
+  firstMouth_ = boundsOf(initial[RegionId::Mouth]);
+  mouthHeight_ = std::max(1.0, firstMouth_.height());
   const Point l = eyes_[0].centreAtStart(), r = eyes_[1].centreAtStart();
   eyeDistance_ = std::max(1.0, std::hypot(l.x - r.x, l.y - r.y));
 }
@@ -89,18 +85,17 @@ double ActionUnitEstimator::eyeScale(const FaceRegions& regions) const {
   return std::max(1e-6, std::hypot(l.x - r.x, l.y - r.y)) / eyeDistance_;
 }
 
-bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regions) {
+bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regions, double scale) {
   const auto lips = findLips(image, regions[RegionId::Face]);
   if (!lips) return false;
-  // Lengths in the start frame's pixels by the eyes' distance, where their windows
-  // are: the face's quad, which the jaw drags, shears and shrinks on a talking face
-  // (cap13_edit2: by 9% against the eyes' distance).
-  const double scale = eyeScale(regions);
+  // Lengths in the start frame's pixels by the eyes' distance (eyeScale), where
+  // their windows are: the face's quad, which the jaw drags, shears and shrinks on a
+  // talking face (cap13_edit2: by 9% against the eyes' distance).
   lipsGap_ = lips->darkRows / scale / mouthHeight_;
   return true;
 }
 
-ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions) const {
+ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions, double scale) const {
   // The head's motion out: every point mapped back by the face's corners.
   const AffineMap back = fitAffineMap(regions[RegionId::Face], initial_[RegionId::Face]);
   auto neutral = [&](RegionId id) {
@@ -139,11 +134,9 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   // against its middle (the points in the middle third of its width).
   const auto& first = initial_[RegionId::Mouth];
   const auto now = neutral(RegionId::Mouth);
-  double left = first[0].x, right = first[0].x, top = first[0].y, bottom = first[0].y;
-  for (const Point& p : first) {
-    left = std::min(left, p.x), right = std::max(right, p.x);
-    top = std::min(top, p.y), bottom = std::max(bottom, p.y);
-  }
+  const double left = firstMouth_.minX, right = firstMouth_.maxX, top = firstMouth_.minY, bottom = firstMouth_.maxY;
+  // The corners where they are in this frame, for the width (below).
+  Point nowL{}, nowR{};
   double cornerRise = 0.0, middleRise = 0.0;
   double upperRise = 0.0, lowerRise = 0.0;
   int corners = 0, middles = 0, lefts = 0, rights = 0, uppers = 0, lowers = 0;
@@ -152,7 +145,9 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     const double dy = now[i].y - first[i].y;
     if (first[i].x <= left + 2.0 || first[i].x >= right - 2.0) {
       cornerRise += dy, ++corners;
-      ++(first[i].x <= left + 2.0 ? lefts : rights);
+      const Point& p = regions[RegionId::Mouth][i];
+      if (first[i].x <= left + 2.0) nowL.x += p.x, nowL.y += p.y, ++lefts;
+      else nowR.x += p.x, nowR.y += p.y, ++rights;
     } else if (std::abs(first[i].x - 0.5 * (left + right)) <= (right - left) / 6.0) {
       middleRise += dy, ++middles;
       if (first[i].y < 0.5 * (top + bottom)) upperRise += dy, ++uppers;
@@ -173,22 +168,15 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
                                                                     : againstLower;
     m.cornerLift /= faceHeight_;
   } else if (corners > 0 && middles > 0) {
-    // An outline with no lower-lip point in its middle third (anthropometric.h's).
+    // An outline with no lower-lip point in its middle third (one given by hand).
     m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
   }
   // The width: the corners' distance in this frame's pixels against the eyes'
   // distance where their windows are, not against the face's quad, which the jaw
   // drags, shrinks and shears on a talking face (cap13_edit2: by 9% against the
   // eyes' distance; the width's r with the landmarks' 0.42 against the quad, 0.50).
-  if (lefts > 0 && rights > 0 && right > left) {
-    Point nowL{}, nowR{};
-    for (size_t i = 0; i < first.size(); ++i) {
-      const Point& p = regions[RegionId::Mouth][i];
-      if (first[i].x <= left + 2.0) nowL.x += p.x / lefts, nowL.y += p.y / lefts;
-      else if (first[i].x >= right - 2.0) nowR.x += p.x / rights, nowR.y += p.y / rights;
-    }
-    m.mouthWidth = std::hypot(nowR.x - nowL.x, nowR.y - nowL.y) / eyeScale(regions) / (right - left) - 1.0;
-  }
+  if (lefts > 0 && rights > 0 && right > left)
+    m.mouthWidth = std::hypot(nowR.x / rights - nowL.x / lefts, nowR.y / rights - nowL.y / lefts) / scale / (right - left) - 1.0;
   // The opening: the lower lip's middle against the upper one's, as SY (DESIGN §4)
   // is L2 against L1. Not the outline's bounding height: a smile's rising corners
   // bend the outline and lift its top (closed loop of issue 5: AU25 1.4 in a smile).
@@ -269,8 +257,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       }
     }
   }
-  Measures now = measure(regions);
-  const bool lipsNow = image && readLips(*image, regions);
+  // This frame's lengths against the start frame's, once the eye windows have
+  // followed the eyes.
+  const double scale = eyeScale(regions);
+  Measures now = measure(regions, scale);
+  const bool lipsNow = image && readLips(*image, regions, scale);
   if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
   if (frames_ <= options_.neutralFrames) {

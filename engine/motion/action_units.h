@@ -82,7 +82,8 @@ class ActionUnitEstimator {
 
   // One tracked frame: its frame-to-frame fits and the regions in it.
   // `image`: the frame the regions lie in, for what is read from the picture (the
-  // eyes' openness); null: from the regions alone.
+  // eyes' closure and widening, the lips parted or together); null: from the
+  // regions alone.
   void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr);
   // Each eye's look in the last frame (eye_appearance.h), left then right; as at rest
   // until the neutral frames are in, or without an image.
@@ -112,7 +113,8 @@ class ActionUnitEstimator {
   static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
                                                   &Measures::mouthHeight, &Measures::lipsGap};
-  Measures measure(const FaceRegions& regions) const;
+  // `scale`: this frame's lengths over the start frame's (eyeScale).
+  Measures measure(const FaceRegions& regions, double scale) const;
   // A measure's neutral now: the running median over the last `seconds`
   // (ActionUnitOptions::neutralSeconds).
   [[nodiscard]] double runningNeutral(double Measures::*field, double seconds) const;
@@ -146,10 +148,11 @@ class ActionUnitEstimator {
   double lipsGap_ = 0.0;
   int lipsInNeutral_ = 0;
   bool fromLips_ = false;
-  double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // the first outline's height, the eye windows' distance
-  // The lips in `image` where the regions are `regions`, into lipsGap_; false where
-  // none are found.
-  bool readLips(const ImageF& image, const FaceRegions& regions);
+  Bounds firstMouth_;  // the first mouth outline's extent
+  double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance
+  // The lips in `image` where the regions are `regions` (lengths scaled by
+  // `scale`), into lipsGap_; false where none are found.
+  bool readLips(const ImageF& image, const FaceRegions& regions, double scale);
   // This frame's lengths over the start frame's, by the eye windows' distance.
   [[nodiscard]] double eyeScale(const FaceRegions& regions) const;
 };

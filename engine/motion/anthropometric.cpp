@@ -1,7 +1,5 @@
 #include "motion/anthropometric.h"
 
-#include <algorithm>
-
 namespace facsimile::motion {
 
 std::vector<Point> eyeQuad(double cx, double cy, double w, double h) {
@@ -33,13 +31,9 @@ constexpr double kQuadSide = 0.06, kQuadFoot = 0.10, kQuadTop = 0.06, kQuadBotto
 
 FaceBox faceBoxOf(const std::vector<Point>& quad) {
   if (quad.empty()) return {};
-  double minX = quad[0].x, maxX = minX, minY = quad[0].y, maxY = minY;
-  for (const Point& p : quad) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  const double w = (maxX - minX) / (1.0 - 2.0 * kQuadSide), h = (maxY - minY) / (kQuadBottom - kQuadTop);
-  return {minX - kQuadSide * w, minY - kQuadTop * h, w, h};
+  const Bounds b = boundsOf(quad);
+  const double w = b.width() / (1.0 - 2.0 * kQuadSide), h = b.height() / (kQuadBottom - kQuadTop);
+  return {b.minX - kQuadSide * w, b.minY - kQuadTop * h, w, h};
 }
 
 FaceRegions anthropometricRegions(const FaceBox& b) {

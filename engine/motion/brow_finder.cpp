@@ -15,25 +15,12 @@ constexpr double kReach = 0.2, kClearance = 0.01, kThickness = 0.03;
 constexpr double kMiddle = 0.6;
 constexpr double kMinDepth = 3.0;
 
-struct Span {
-  double minX, maxX, minY, maxY;
-};
-
-Span spanOf(const std::vector<Point>& points) {
-  Span s{points[0].x, points[0].x, points[0].y, points[0].y};
-  for (const Point& p : points) {
-    s.minX = std::min(s.minX, p.x), s.maxX = std::max(s.maxX, p.x);
-    s.minY = std::min(s.minY, p.y), s.maxY = std::max(s.maxY, p.y);
-  }
-  return s;
-}
-
 }  // namespace
 
 std::optional<double> findBrowRow(const cv::Mat& grey, const std::vector<Point>& brow, const std::vector<Point>& eye,
                                   double faceHeight) {
   if (grey.empty() || grey.type() != CV_8UC1 || brow.empty() || eye.empty() || !(faceHeight > 0.0)) return {};
-  const Span b = spanOf(brow), e = spanOf(eye);
+  const Bounds b = boundsOf(brow), e = boundsOf(eye);
   const double centre = 0.5 * (b.minX + b.maxX), half = 0.5 * kMiddle * (b.maxX - b.minX);
   const int x0 = std::max(0, static_cast<int>(std::lround(centre - half)));
   const int x1 = std::min(grey.cols - 1, static_cast<int>(std::lround(centre + half)));
@@ -61,7 +48,7 @@ std::optional<double> findBrowRow(const cv::Mat& grey, const std::vector<Point>&
 }
 
 std::vector<Point> browOnRow(const std::vector<Point>& brow, double row) {
-  const Span b = spanOf(brow);
+  const Bounds b = boundsOf(brow);
   const double dy = row - 0.5 * (b.minY + b.maxY);
   std::vector<Point> out = brow;
   for (Point& p : out) p.y += dy;

@@ -23,13 +23,9 @@ constexpr double kPivot = 0.7;
 
 FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart) {
   if (faceAtStart.size() != 4 || eyeAtStart.size() != 4) throw Error("EyeAppearance: the face and the eye need 4 corners");
-  double minX = eyeAtStart[0].x, maxX = minX, minY = eyeAtStart[0].y, maxY = minY;
-  for (const Point& p : eyeAtStart) {
-    minX = std::min(minX, p.x), maxX = std::max(maxX, p.x);
-    minY = std::min(minY, p.y), maxY = std::max(maxY, p.y);
-  }
-  const double height = maxY - minY, centre = 0.5 * (minY + maxY);
-  return FeatureWindow({minX, centre - kAbove * height}, std::max(6, static_cast<int>(std::lround(maxX - minX))),
+  const Bounds eye = boundsOf(eyeAtStart);
+  const double height = eye.height(), centre = 0.5 * (eye.minY + eye.maxY);
+  return FeatureWindow({eye.minX, centre - kAbove * height}, std::max(6, static_cast<int>(std::lround(eye.width()))),
                        std::max(6, static_cast<int>(std::lround((kAbove + kBelow) * height))));
 }
 
@@ -92,7 +88,7 @@ EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face)
   EyeLook out = scaleMatch(now);
   out.similarity = window_.similarity(now);
   // Follow the eye where it matches best nearby, as well as at rest.
-  window_.follow(window_.bestMatch(samples));
+  window_.follow(window_.bestMatch(samples, out.similarity));
   return out;
 }
 

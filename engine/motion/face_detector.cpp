@@ -5,7 +5,6 @@
 #include <optional>
 #include <tuple>
 #include <utility>
-#include <utility>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"

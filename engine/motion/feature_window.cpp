@@ -82,9 +82,9 @@ void FeatureWindow::finishLearning() {
 
 double FeatureWindow::similarity(const std::vector<float>& part) const { return dotSamples(template_, part); }
 
-FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples) const {
+FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples, double atOffset) const {
   // The unshifted window wins a tie: the offset moves only for a better match.
-  Match best{similarity(part(samples, 0, 0)), 0, 0};
+  Match best{atOffset, 0, 0};
   for (int dy = -kSearch; dy <= kSearch; ++dy)
     for (int dx = -kSearch; dx <= kSearch; ++dx) {
       if (dx == 0 && dy == 0) continue;

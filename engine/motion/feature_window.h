@@ -47,12 +47,13 @@ class FeatureWindow {
 
   // NCC of the template with a normalised part.
   [[nodiscard]] double similarity(const std::vector<float>& part) const;
-  // The best match within kSearch of the window's offset: its NCC and shift.
+  // The best match within kSearch of the window's offset: its NCC and shift, given
+  // the NCC at the offset itself (the caller's already).
   struct Match {
     double similarity = -2.0;
     int dx = 0, dy = 0;
   };
-  [[nodiscard]] Match bestMatch(const std::vector<float>& samples) const;
+  [[nodiscard]] Match bestMatch(const std::vector<float>& samples, double atOffset) const;
   // Moves the offset towards `best` where it matches about as well as at rest.
   void follow(const Match& best);
 

@@ -44,6 +44,16 @@ void rasterize(const std::vector<Point>& polygon, int width, int height, RegionP
   region.centre = centroid(region.pixels);
 }
 
+Bounds boundsOf(const std::vector<Point>& points) {
+  if (points.empty()) return {};
+  Bounds b{points[0].x, points[0].y, points[0].x, points[0].y};
+  for (const Point& p : points) {
+    b.minX = std::min(b.minX, p.x), b.maxX = std::max(b.maxX, p.x);
+    b.minY = std::min(b.minY, p.y), b.maxY = std::max(b.maxY, p.y);
+  }
+  return b;
+}
+
 Point centroid(const std::vector<Pixel>& pixels) {
   if (pixels.empty()) return {};
   double sx = 0.0, sy = 0.0;

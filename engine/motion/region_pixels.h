@@ -29,4 +29,12 @@ void rasterize(const std::vector<Point>& polygon, int width, int height, RegionP
 
 Point centroid(const std::vector<Pixel>& pixels);
 
+// A point list's extent (all zeros for an empty one).
+struct Bounds {
+  double minX = 0.0, minY = 0.0, maxX = 0.0, maxY = 0.0;
+  [[nodiscard]] double width() const { return maxX - minX; }
+  [[nodiscard]] double height() const { return maxY - minY; }
+};
+Bounds boundsOf(const std::vector<Point>& points);
+
 }  // namespace facsimile::motion

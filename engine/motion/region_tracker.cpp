@@ -148,12 +148,8 @@ void RegionTracker::anchoredStep(const ImageF& flow, const ImageF* covariance, c
   for (RegionId id : kRegions) {
     if (id == RegionId::Face) continue;
     const int i = static_cast<int>(id);
-    double left = anchor_[id][0].x, right = left, top = anchor_[id][0].y, bottom = top;
-    for (const Point& p : anchor_[id]) {
-      left = std::min(left, p.x), right = std::max(right, p.x);
-      top = std::min(top, p.y), bottom = std::max(bottom, p.y);
-    }
-    const double halfWidth = 0.5 * (right - left), halfHeight = 0.5 * (bottom - top);
+    const Bounds bounds = boundsOf(anchor_[id]);
+    const double halfWidth = 0.5 * bounds.width(), halfHeight = 0.5 * bounds.height();
     const MotionParams& p = accumulated_.fits[i].params;
     const bool plausible = std::abs(p.a[1]) <= 0.5 && std::abs(p.a[2]) <= 0.5 && std::abs(p.a[4]) <= 0.5 &&
                            std::abs(p.a[5]) <= 0.5 && std::abs(p.a[0]) <= halfWidth && std::abs(p.a[3]) <= 2.0 * halfHeight &&
