@@ -30,6 +30,7 @@
 #include "synth/au_timeline.h"
 #include "synth/sequence_renderer.h"
 #include "synth/synth_folder.h"
+#include "synth/synth_video.h"
 #include "track/track_run.h"
 
 namespace facsimile::app {
@@ -126,7 +127,7 @@ void run(const TrackBench& c) {
   if (c.keep.empty()) scratch = std::make_unique<ScratchFolder>();
   const fs::path folder = c.keep.empty() ? scratch->path() : fs::path(c.keep);
   const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, frames);
-  std::string device;
+  std::string device, codec;
   {
     const std::unique_ptr<gpu::Context> context = makeContext();
     device = context->info().name;
@@ -137,7 +138,10 @@ void run(const TrackBench& c) {
       framing.width = size.width;
       framing.height = size.height;
       synth::writeSynthFolder(*context, face, timeline, (folder / name / "sequence").string(), framing);
-      size.settings.input = (folder / name / "sequence" / "frames").string();
+      const synth::SynthVideo video = synth::writeSynthVideo((folder / name / "sequence" / "frames").string(),
+                                                             (folder / name / "sequence.mp4").string(), synth::kFrameRate);
+      codec = video.codec;
+      size.settings.input = video.path;
       size.settings.regions = (folder / name / "sequence" / "regions.json").string();
       size.output = folder / name / "track";
     }
@@ -160,9 +164,11 @@ void run(const TrackBench& c) {
       size.peakMiB = std::max(size.peakMiB, memory.peak());
     }
 
-  std::printf("bench track: %s, %d frames, the face at %.0f%% of the frame's height, %s backend, device %s\nflow: %s\n\n",
-              c.sequence.c_str(), frames, 100.0 * synth::kFaceHeightShare, c.backend == Backend::Gpu ? "gpu" : "cpu",
-              device.c_str(), flow::describe(params).c_str());
+  std::printf(
+      "bench track: %s, %d frames as %s video, the face at %.0f%% of the frame's height, %s backend, device %s\nflow: "
+      "%s\n\n",
+      c.sequence.c_str(), frames, codec.c_str(), 100.0 * synth::kFaceHeightShare,
+      c.backend == Backend::Gpu ? "gpu" : "cpu", device.c_str(), flow::describe(params).c_str());
   std::printf("%-10s", "ms/frame");
   for (const SizeRuns& size : sizes) std::printf(" %11s", (std::to_string(size.width) + "x" + std::to_string(size.height)).c_str());
   std::printf("\n");

@@ -144,6 +144,10 @@ target_link_libraries(track_face_test PRIVATE facsimile_track)
 # The face's own frame (issue 18): its map round-trips, its working image and fits.
 facsimile_test(face_frame_test LABEL cpu SOURCES cpu/face_frame_test.cpp)
 target_link_libraries(face_frame_test PRIVATE facsimile_track)
+# What track shows of an HD input at a bounded size (issue 18): overlay.mp4 up to HD,
+# side_by_side's panels, the 3D face's photo.
+facsimile_test(track_pictures_test LABEL cpu SOURCES cpu/track_pictures_test.cpp)
+target_link_libraries(track_pictures_test PRIVATE facsimile_track)
 facsimile_test(track_progress_test LABEL cpu SOURCES cpu/track_progress_test.cpp ${PROJECT_SOURCE_DIR}/app/progress.cpp)
 target_include_directories(track_progress_test PRIVATE ${PROJECT_SOURCE_DIR})
 facsimile_test(track_face_cli_test LABEL gpu SOURCES cli/track_face_cli_test.cpp cli/cli_support.cpp)

@@ -50,7 +50,10 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
 }
 
 bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
-  cv::Mat frame;
+  // A video's frames are decoded straight into `colour`'s pixels (OpenCV reuses a
+  // buffer of the frame's size), not into a fresh 6 MB at 1080p that the kernel maps
+  // anew each frame; an image file always comes in a buffer of its own.
+  cv::Mat& frame = colour;
   if (!files_.empty()) {
     if (read_ >= static_cast<int>(files_.size())) return false;
     const std::string& file = files_[read_];
@@ -77,7 +80,6 @@ bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
                      std::to_string(frame.cols) + "x" + std::to_string(frame.rows) + ", the first was " +
                      std::to_string(size_.width) + "x" + std::to_string(size_.height));
   }
-  colour = frame;
   toGrayF(frame, gray);
   ++read_;
   return true;

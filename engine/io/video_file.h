@@ -52,6 +52,7 @@ class VideoFile {
 
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] int frames() const { return frames_; }
+  [[nodiscard]] cv::Size size() const { return size_; }
 
  private:
   std::string path_;

@@ -6,6 +6,7 @@
 #include <glm/vec4.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "track/face_photo.h"
 #include "track/fit_points_from_regions.h"
 #include "track/head_pose_from_face.h"
 #include "track/stage_times.h"
@@ -69,8 +70,9 @@ std::string FaceAnimator::fitToFrame(const cv::Mat& colour, const motion::FaceRe
   const std::string name = "frame " + std::to_string(frame);
   try {
     const face::FaceMesh& generic = face::genericFace();
-    const fit::FittingPoints points = fittingPointsFromRegions(regions, generic);
-    fit::PhotoFit fitted = fit::fitToPhoto(generic, points, io::fromMat(colour), name);
+    fit::FittingPoints points = fittingPointsFromRegions(regions, generic);
+    const cv::Mat photo = facePhoto(colour, points);
+    fit::PhotoFit fitted = fit::fitToPhoto(generic, points, io::fromMat(photo), name);
     fit::FaceAssets face;
     face.basis = face::buildAuBasis(fitted.mesh);
     face.mesh = std::move(fitted.mesh);

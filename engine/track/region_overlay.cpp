@@ -1,10 +1,29 @@
 #include "track/region_overlay.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.h"
+#include "io/image_reduce.h"
+
 namespace facsimile::track {
+
+namespace {
+
+void drawRegions(const motion::FaceRegions* regions, int frame, cv::Mat& out) {
+  if (regions)
+    for (motion::RegionId id : motion::kRegions) {
+      std::vector<cv::Point> points;
+      for (const motion::Point& p : (*regions)[id]) points.emplace_back(cvRound(p.x), cvRound(p.y));
+      cv::polylines(out, points, true, regionColour(id), 1, cv::LINE_AA);
+    }
+  cv::putText(out, std::to_string(frame), {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
+}
+
+}  // namespace
 
 cv::Scalar regionColour(motion::RegionId id) {
   using motion::RegionId;
@@ -14,15 +33,40 @@ cv::Scalar regionColour(motion::RegionId id) {
   return {60, 60, 240};
 }
 
+cv::Size reducedSize(cv::Size frame, int maxHeight) {
+  if (frame.height <= maxHeight) return frame;
+  const long width = std::lround(static_cast<double>(frame.width) * maxHeight / frame.height);
+  return {std::max(2, static_cast<int>(width) & ~1), maxHeight};
+}
+
+motion::FaceRegions regionsAt(const motion::FaceRegions& regions, cv::Size from, cv::Size to) {
+  const double sx = static_cast<double>(to.width) / from.width, sy = static_cast<double>(to.height) / from.height;
+  motion::FaceRegions scaled = regions;
+  for (auto& outline : scaled.outlines)
+    for (motion::Point& p : outline) p = {(p.x + 0.5) * sx - 0.5, (p.y + 0.5) * sy - 0.5};
+  return scaled;
+}
+
 void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out) {
   colour.copyTo(out);
-  if (regions)
-    for (motion::RegionId id : motion::kRegions) {
-      std::vector<cv::Point> points;
-      for (const motion::Point& p : (*regions)[id]) points.emplace_back(cvRound(p.x), cvRound(p.y));
-      cv::polylines(out, points, true, regionColour(id), 1, cv::LINE_AA);
-    }
-  cv::putText(out, std::to_string(frame), {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
+  drawRegions(regions, frame, out);
+}
+
+void drawReducedOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out,
+                        cv::Mat& scratch) {
+  if (out.size() == colour.size()) {
+    drawRegionOverlay(colour, regions, frame, out);
+    return;
+  }
+  if (out.empty() || out.type() != CV_8UC3 || out.cols > colour.cols || out.rows > colour.rows)
+    throw Error("drawReducedOverlay: expected an 8-bit BGR picture no larger than the input");
+  io::reduceImage(colour, out, out.size(), scratch);
+  if (!regions) {
+    drawRegions(nullptr, frame, out);
+    return;
+  }
+  const motion::FaceRegions scaled = regionsAt(*regions, colour.size(), out.size());
+  drawRegions(&scaled, frame, out);
 }
 
 }  // namespace facsimile::track

@@ -8,12 +8,33 @@
 
 namespace facsimile::track {
 
+// overlay.mp4 is at most this tall: an HD picture. A larger input is shown reduced,
+// its regions drawn where they lie on it at that size (regions.json keeps the input's
+// pixels), so that composing and encoding the overlay of a 1080p or 4K frame costs
+// what a 720p one does (issue 18: a 1080p overlay took 6 ms of CPU a frame to
+// encode, more than the rest of the video outputs together).
+inline constexpr int kMaxOverlayHeight = 720;
+
 // The colour (BGR) a region is drawn in.
 cv::Scalar regionColour(motion::RegionId id);
+
+// `frame` reduced to at most `maxHeight` rows, its aspect kept and its width even
+// (what video encoders want); `frame` itself when it is no taller.
+cv::Size reducedSize(cv::Size frame, int maxHeight);
+
+// `regions` (pixels of a `from`-sized picture) where they lie on the same picture
+// resized to `to` (pixel centres onto pixel centres, cv::resize's convention).
+motion::FaceRegions regionsAt(const motion::FaceRegions& regions, cv::Size from, cv::Size to);
 
 // `colour` (8-bit BGR) with `regions` (none: null) outlined and the frame's number
 // in its corner, into `out` (reused when its size fits: a view into a larger picture
 // is drawn in place).
 void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out);
+
+// The same at `out`'s size (smaller than `colour`'s, or equal): `colour` reduced
+// into `out` (io/image_reduce.h; `scratch` holds its intermediate step between
+// calls) and the regions drawn at the reduced size.
+void drawReducedOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out,
+                        cv::Mat& scratch);
 
 }  // namespace facsimile::track

@@ -1,5 +1,6 @@
 #include "track/side_by_side.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -11,22 +12,13 @@ namespace facsimile::track {
 
 namespace {
 
-cv::Size panelSize(cv::Size frame) {
-  const int height = sideBySidePanelHeight(frame);
-  if (height == frame.height) return frame;
-  return {std::max(1, static_cast<int>(std::lround(static_cast<double>(frame.width) * height / frame.height))) & ~1,
-          height};
-}
+cv::Size panelSize(cv::Size frame) { return reducedSize(frame, kMaxPanelHeight); }
 
 int faceWidthAt(int height, cv::Size face) {
   return std::max(1, static_cast<int>(std::lround(static_cast<double>(face.width) * height / face.height)));
 }
 
 }  // namespace
-
-int sideBySidePanelHeight(cv::Size frame) {
-  return frame.height <= kMaxPanelHeight ? frame.height : kMaxPanelHeight;
-}
 
 cv::Size sideBySideSize(cv::Size frame, cv::Size face) {
   const cv::Size panel = panelSize(frame);
@@ -47,14 +39,12 @@ void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions,
   } else {
     // Reduced once; the regions drawn on it where they lie at that size.
     io::reduceImage(input, left, panel, scratch);
-    const double scale = static_cast<double>(panel.height) / input.rows;
-    motion::FaceRegions scaled;
     if (regions) {
-      scaled = *regions;
-      for (auto& outline : scaled.outlines)
-        for (motion::Point& p : outline) p = {(p.x + 0.5) * scale - 0.5, (p.y + 0.5) * scale - 0.5};
+      const motion::FaceRegions scaled = regionsAt(*regions, input.size(), panel);
+      drawRegionOverlay(left, &scaled, frame, middle);
+    } else {
+      drawRegionOverlay(left, nullptr, frame, middle);
     }
-    drawRegionOverlay(left, regions ? &scaled : nullptr, frame, middle);
   }
   const cv::Rect right(2 * panel.width, 0, out.cols - 2 * panel.width, panel.height);
   if (face.size() == right.size()) {

@@ -13,8 +13,6 @@ namespace facsimile::track {
 
 inline constexpr int kMaxPanelHeight = 480;
 
-// The row's panels' height for frames of `frame`'s size.
-int sideBySidePanelHeight(cv::Size frame);
 // The width and height of that row for a frame `size` and a `face` picture.
 cv::Size sideBySideSize(cv::Size frame, cv::Size face);
 // The row of `input` (frame number `frame`, its `regions` drawn in the middle panel by

@@ -1,5 +1,6 @@
 #include "track/sinks/video_sink.h"
 
+
 #include "core/error.h"
 #include "track/region_overlay.h"
 #include "track/side_by_side.h"
@@ -10,7 +11,7 @@ namespace {
 
 cv::Size pictureSize(const TrackStream& stream, VideoSink::Picture picture) {
   switch (picture) {
-    case VideoSink::Picture::Overlay: return stream.frameSize;
+    case VideoSink::Picture::Overlay: return reducedSize(stream.frameSize, kMaxOverlayHeight);
     case VideoSink::Picture::Face: return stream.faceSize;
     case VideoSink::Picture::SideBySide: return sideBySideSize(stream.frameSize, stream.faceSize);
   }
@@ -31,7 +32,8 @@ void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
       StageClock clock(all);
       video_.writeDrawn([&](cv::Mat& buffer) {
         StageClock draw(drawing);
-        drawRegionOverlay(*frame.colour, frame.regions, frame.index, buffer);
+        buffer.create(video_.size(), CV_8UC3);
+        drawReducedOverlay(*frame.colour, frame.regions, frame.index, buffer, scratch_);
       });
     }
     times.write += drawing;

@@ -1,7 +1,8 @@
 // One of a track's videos (io/video_file.h: .mp4, or .avi where OpenCV has no mp4
 // encoder), a frame per tracked frame:
 //   overlay.mp4       the input with the regions drawn (track/region_overlay.h), drawn
-//                     straight into the buffer the encoder takes
+//                     straight into the buffer the encoder takes; at most
+//                     kMaxOverlayHeight tall (a larger input reduced)
 //   face.mp4          the textured 3D face driven by each frame (TrackedFrame::face)
 //   side_by_side.mp4  input | overlay | 3D face, one row per frame (paper Fig. 12-14)
 // The encoders run on threads of their own; a video that did not fully reach the
@@ -28,7 +29,7 @@ class VideoSink final : public TrackSink {
  private:
   Picture picture_;
   io::VideoFile video_;
-  cv::Mat row_, scratch_;  // side_by_side's composition
+  cv::Mat row_, scratch_;  // side_by_side's composition; a reduction's intermediate step
 };
 
 }  // namespace facsimile::track
