@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 #include "core/error.h"
 #include "motion/affine_map.h"
@@ -95,6 +96,31 @@ bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regio
   return true;
 }
 
+namespace {
+
+// A brow's inner and outer parts, as a share of its length (measure()).
+constexpr double kBrowPart = 0.35;
+
+// The similarity (rotation, scale, shift) that takes two points onto two others:
+// this frame's eye centres onto their first places.
+class EyeLine {
+ public:
+  EyeLine(Point fromA, Point fromB, Point toA, Point toB) {
+    const std::complex<double> pa(fromA.x, fromA.y), pb(fromB.x, fromB.y), qa(toA.x, toA.y), qb(toB.x, toB.y);
+    scale_ = std::abs(pb - pa) > 1e-9 ? (qb - qa) / (pb - pa) : std::complex<double>(1.0, 0.0);
+    shift_ = qa - scale_ * pa;
+  }
+  Point operator()(const Point& p) const {
+    const std::complex<double> q = scale_ * std::complex<double>(p.x, p.y) + shift_;
+    return {q.real(), q.imag()};
+  }
+
+ private:
+  std::complex<double> scale_, shift_;
+};
+
+}  // namespace
+
 ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions, double scale) const {
   // The head's motion out: every point mapped back by the face's corners.
   const AffineMap back = fitAffineMap(regions[RegionId::Face], initial_[RegionId::Face]);
@@ -106,25 +132,44 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   Measures m;
   double midline = 0.0;
   for (const Point& p : initial_[RegionId::Face]) midline += p.x / 4.0;
+  // The brows against the eyes, where their pictures are (EyeAppearance's windows,
+  // which follow the eyes where the face's corners carry them imperfectly): mapped
+  // back by the similarity that takes this frame's eye windows onto their first
+  // places, so a brow's rise is its height over the eye line — not over a face quad
+  // that slides on the face (cap13_edit2: ~0.09 inter-ocular distances down over
+  // 30 s, read as brows raised) and that the jaw shears and stretches on a talking
+  // face (the landmarks' inner brow height has r 0.60 with the brows' inner parts
+  // mapped back by the quad less their eyes' offsets, 0.84 by the eye line; AU01's
+  // r 0.66 → 0.77, AU02's 0.82 → 0.86). On a head turned far aside the eyes' distance
+  // shrinks and the similarity enlarges the brows' heights with it (Megamind: AU04
+  // at 1 or more in 20% of its resting frames, 7% by the quad).
+  const EyeLine toStart(eyes_[0].centre(regions[RegionId::Face]), eyes_[1].centre(regions[RegionId::Face]),
+                        eyes_[0].centreAtStart(), eyes_[1].centreAtStart());
   for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) {
-    // The outline's points nearest to and farthest from the face's midline.
     const auto& first = initial_[id];
-    auto now = neutral(id);
-    // Against the eye under it, where its picture is (EyeAppearance's window, which
-    // follows the eye where the face's corners carry it imperfectly): the brow's
-    // height over the eye, not over a face quad that slides on the face (cap13_edit2:
-    // ~0.09 inter-ocular distances down over 30 s, read as brows raised).
-    const Point eye = eyes_[id == RegionId::BrowLeft ? 0 : 1].offset();
-    for (Point& p : now) p.y -= eye.y;
-    size_t inner = 0, outer = 0;
-    double rise = 0.0;
-    for (size_t i = 0; i < first.size(); ++i) {
-      if (std::abs(first[i].x - midline) < std::abs(first[inner].x - midline)) inner = i;
-      if (std::abs(first[i].x - midline) > std::abs(first[outer].x - midline)) outer = i;
-      rise += (now[i].y - first[i].y) / static_cast<double>(first.size());
+    std::vector<Point> now;
+    for (const Point& p : regions[id]) now.push_back(toStart(p));
+    // The inner and the outer part: the points within kBrowPart of the brow's length
+    // of its end nearer to and farther from the midline — not the single end point,
+    // which on a real brow's faint end wanders with the flow (cap13_edit2: the
+    // landmarks' inner brow height has r 0.63 with the tracked brow's inner point,
+    // 0.89 with its inner part; the outer 0.57 and 0.74).
+    double nearest = std::abs(first[0].x - midline), farthest = nearest;
+    for (const Point& p : first) {
+      nearest = std::min(nearest, std::abs(p.x - midline));
+      farthest = std::max(farthest, std::abs(p.x - midline));
     }
-    m.innerRaise += -(now[inner].y - first[inner].y) / faceHeight_ / 2.0;
-    m.outerRaise += -(now[outer].y - first[outer].y) / faceHeight_ / 2.0;
+    const double reach = kBrowPart * (farthest - nearest);
+    double rise = 0.0, innerRise = 0.0, outerRise = 0.0;
+    int inners = 0, outers = 0;
+    for (size_t i = 0; i < first.size(); ++i) {
+      const double dy = now[i].y - first[i].y, away = std::abs(first[i].x - midline);
+      if (away <= nearest + reach) innerRise += dy, ++inners;
+      if (away >= farthest - reach) outerRise += dy, ++outers;
+      rise += dy / static_cast<double>(first.size());
+    }
+    m.innerRaise += -innerRise / std::max(1, inners) / faceHeight_ / 2.0;
+    m.outerRaise += -outerRise / std::max(1, outers) / faceHeight_ / 2.0;
     m.browLower += rise / faceHeight_ / 2.0;
   }
   for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight})

@@ -6,7 +6,7 @@ rendered; on a real person there is no truth, so this tool compares what `track`
 wrote with what another detector saw, frame by frame:
 
   python3 scripts/eval/evaluate.py TRACK_DIR/aus.csv VIDEO.landmarks.csv \
-      [--closures VIDEO.closures.txt] [--json OUT.json]
+      [--closures VIDEO.closures.txt] [--widenings VIDEO.widenings.txt] [--json OUT.json]
 
 Inputs
   aus.csv        what `facsimile track` wrote (OpenFace's layout).
@@ -15,6 +15,13 @@ Inputs
                  scripts/eval/face_api_landmarks.mjs or from OpenFace itself.
   closures       eye closures counted by eye: one "first last" line each,
                  1-based frames as in aus.csv, '#' starts a comment.
+  widenings      stretches where the eyes are opened wider than the person's
+                 neutral (upper lids raised, AU05), counted by eye, in the same
+                 format. The 68-point outlines do not follow the lids (face-api's
+                 keeps an open eye's shape over shut lids), so the landmarks'
+                 eye opening cannot tell a widening from rest: with this file,
+                 AU05's resting frames leave out those stretches (and 2 frames
+                 either side), and their recall is printed.
 
 For every AU the landmarks have a matching measure, taken in the face's own
 frame (origin between the eyes, x along the eye line, lengths in inter-ocular
@@ -302,7 +309,7 @@ def partial_out_gap(measures, frames):
     return slopes
 
 
-def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, raw_mouth=False):
+def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, raw_mouth=False, widenings_path=None):
     names, aus = read_aus(aus_path)
     landmarks = read_landmarks(landmarks_path)
     measures = {f: m for f, p in landmarks.items() if (m := face_measures(p)) is not None}
@@ -311,6 +318,12 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, ra
         fail(f"only {len(frames)} frames tracked by both '{aus_path}' and '{landmarks_path}'")
     jaw_slopes = {} if raw_mouth else partial_out_gap(measures, frames)
     report = {"frames": len(frames), "aus": {}, "jaw_slopes": jaw_slopes}
+    widenings = read_closures(widenings_path) if widenings_path else []
+    widened = {f for w in widenings for f in range(w[0] - 2, w[1] + 3)}
+    if widenings:
+        found = [w for w in widenings if any(aus.get(f, {}).get("AU05", 0.0) >= 1.0 for f in range(w[0] - 2, w[1] + 3))]
+        report["widenings"] = {"count": len(widenings), "found": len(found),
+                               "missed": [list(w) for w in widenings if w not in found]}
     third = len(frames) // 3
     for au in names:
         if au not in measures[frames[0]]:
@@ -323,6 +336,8 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, ra
         noise = max(1e-4, 1.4826 * statistics.median(steps) / math.sqrt(2))
         rest_band = max(noise, 0.01)
         resting = [i for i in range(len(m)) if m[i] - median <= rest_band]
+        if au == "AU05" and widened:
+            resting = [i for i in resting if frames[i] not in widened]
         moves = quantile(m, 0.95) - median >= max(4 * noise, 0.02)
         false = sum(1 for i in resting if a[i] >= 1.0) / len(resting) if resting else float("nan")
         au_climb = statistics.fmean(a[-third:]) - statistics.fmean(a[:third]) if third else 0.0
@@ -390,6 +405,10 @@ def print_report(report):
         print("placement, distance from the landmarks' in IOD: first frames of tracks / median / 90th percentile")
         for name, v in report["placement"].items():
             print(f"  {name:14} {v['first_frames']:.2f} / {v['median']:.2f} / {v['p90']:.2f}")
+    if "widenings" in report:
+        w = report["widenings"]
+        print(f"eye widenings counted by eye found (AU05 >= 1): {w['found']} of {w['count']}"
+              + (f" (missed {w['missed']})" if w["missed"] else "") + "; AU05's resting frames leave them out")
     if "eyes" in report:
         e = report["eyes"]
         print(f"eye closures found: {e['found']} of {e['closures']}"
@@ -426,6 +445,7 @@ def main():
     parser.add_argument("aus", help="aus.csv written by facsimile track")
     parser.add_argument("landmarks", help="68-point landmarks per frame, OpenFace's CSV layout")
     parser.add_argument("--closures", help="eye closures counted by eye: 'first last' per line")
+    parser.add_argument("--widenings", help="eye widenings (AU05) counted by eye: 'first last' per line")
     parser.add_argument("--regions", help="regions.json written by facsimile track, for the features' placement")
     parser.add_argument("--fps", type=float, default=25.0, help="the video's frame rate (default 25)")
     parser.add_argument("--json", help="also write the figures to this file")
@@ -434,7 +454,8 @@ def main():
     args = parser.parse_args()
     if not args.fps > 0:
         fail(f"--fps {args.fps}: expected a positive frame rate")
-    report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions, args.raw_mouth)
+    report = evaluate(args.aus, args.landmarks, args.closures, args.fps, args.regions, args.raw_mouth,
+                      args.widenings)
     print_report(report)
     print_targets(report)
     if args.json:
