@@ -149,3 +149,30 @@ TEST(ActionUnits, TheNeutralFollowsSlowChangesNotExpressions) {
   EXPECT_GE(first, 1.0);
   EXPECT_NEAR(brief.intensity("AU01"), first, 1e-9);
 }
+
+// The brows are measured on the eye line, not by the face quad: a quad stretched
+// up and down about the eyes (a talking face's jaw and forehead drag it so; on
+// cap13_edit2 it stretched and sheared every few words) is no movement of the
+// brows, which stay where they are over the eyes. Mapped back by the quad, the
+// brows' height over the eyes shrank with it and read as lowered (AU04).
+TEST(ActionUnits, AStretchedFaceQuadIsNoBrowMovement) {
+  const FaceRegions start = facsimile::testing::megamindRegions();
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  ActionUnitEstimator estimator(start, options);
+  const RegionFits still{};
+  for (int f = 0; f < 10; ++f) estimator.addFrame(still, start);
+  double eyes = 0.0;
+  for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight})
+    for (const Point& p : start[id]) eyes += p.y / 8.0;
+  FaceRegions stretched = start;
+  for (Point& p : stretched[RegionId::Face]) p.y = eyes + 1.15 * (p.y - eyes);
+  for (int f = 0; f < 5; ++f) estimator.addFrame(still, stretched);
+  EXPECT_LT(estimator.intensity("AU01"), 0.5);
+  EXPECT_LT(estimator.intensity("AU02"), 0.5);
+  EXPECT_LT(estimator.intensity("AU04"), 0.5);
+  // And a raise over the eyes still reads through the stretched quad.
+  for (int f = 0; f < 5; ++f) estimator.addFrame(still, browsRaised(stretched, 6.0));
+  EXPECT_GE(estimator.intensity("AU01"), 1.0);
+  EXPECT_GE(estimator.intensity("AU02"), 1.0);
+}
