@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "core/error.h"
 #include "motion/affine_map.h"
@@ -87,7 +88,21 @@ double ActionUnitEstimator::eyeScale(const FaceRegions& regions) const {
 }
 
 bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regions, double scale) {
-  const auto lips = findLips(image, regions[RegionId::Face]);
+  // The line looked for near the tracked outline's middle (between its lips'
+  // middles), not anywhere in the lower face: with the mouth open on its teeth the
+  // gap is no valley, and the strongest one was the lower lip's edge over the chin,
+  // 20 rows under the line (cap13_edit2: the lips read as together in 106 of the 310
+  // frames where the landmarks' are apart; 43 with the line looked for here and an
+  // unfound one read as parted, below).
+  double nearY = std::numeric_limits<double>::quiet_NaN();
+  const auto& first = initial_[RegionId::Mouth];
+  const double cx = 0.5 * (firstMouth_.minX + firstMouth_.maxX), third = firstMouth_.width() / 6.0;
+  double sum = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < first.size(); ++i)
+    if (std::abs(first[i].x - cx) <= third) sum += regions[RegionId::Mouth][i].y, ++n;
+  if (n > 0) nearY = sum / n;
+  const auto lips = findLips(image, regions[RegionId::Face], nearY);
   if (!lips) return false;
   // Lengths in the start frame's pixels by the eyes' distance (eyeScale), where
   // their windows are: the face's quad, which the jaw drags, shears and shrinks on a
@@ -360,7 +375,12 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // (AU25 at 1 or more in 60% of the frames where the landmarks' lips are together,
   // 1% with the picture's say; r with their gap 0.38 → 0.76).
   const double gapFloor = 2.0 / mouthHeight_;
-  const double parted = fromLips_ ? std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0) : 1.0;
+  // Lips not found near the outline in a frame with a picture are parted: as wide
+  // open as to leave no valley between them, or open on their teeth (holding the
+  // last band they showed read those frames as together).
+  const double parted = !fromLips_           ? 1.0
+                        : image && !lipsNow ? 1.0
+                                            : std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0);
   const double lift = d.cornerLift, width = d.mouthWidth;
   // Opened as far as the outline says and the picture allows; pressed thinner only
   // where the picture sees the lips together.

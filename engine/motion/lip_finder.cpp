@@ -53,7 +53,7 @@ double darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
 
 }  // namespace
 
-std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
+std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face, double nearY) {
   if (frame.empty() || (frame.depth() != CV_8U && !(frame.depth() == CV_32F && frame.channels() == 1)) ||
       face.width <= 0 || face.height <= 0)
     return {};
@@ -84,7 +84,9 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
   const int half = std::max(2, static_cast<int>(kMiddleShare * face.width / 2.0));
   int row = -1;
   double strongest = 0.0;
+  const bool near = std::isfinite(nearY);
   for (int y = k; y < grey.rows - k; ++y) {
+    if (near && std::abs(search.y + y - nearY) > 2 * k) continue;
     double sum = 0.0;
     for (int x = std::max(0, mid - half); x <= std::min(grey.cols - 1, mid + half); ++x) sum += valley.at<float>(y, x);
     if (sum > strongest) strongest = sum, row = y;
@@ -128,14 +130,15 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face) {
   return out;
 }
 
-std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad) {
+std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad, double nearY) {
   if (image.channels != 1 || image.data.empty()) return {};
   const FaceBox b = faceBoxOf(faceQuad);
   if (!(b.width > 0.0 && b.height > 0.0)) return {};
   // A header on the image's floats: findLips copies what it reads.
   const cv::Mat frame(image.height, image.width, CV_32F, const_cast<float*>(image.data.data()));
   return findLips(frame, cv::Rect(static_cast<int>(std::lround(b.x)), static_cast<int>(std::lround(b.y)),
-                                  static_cast<int>(std::lround(b.width)), static_cast<int>(std::lround(b.height))));
+                                  static_cast<int>(std::lround(b.width)), static_cast<int>(std::lround(b.height))),
+                  nearY);
 }
 
 std::vector<Point> lipOutline(const LipBox& lips) {

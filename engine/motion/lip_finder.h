@@ -15,12 +15,15 @@
 //
 // In each tracked frame the same search says whether the lips are parted: the dark
 // band round the line — the line's shadow with the lips together, the gap between
-// them parted — grows as they part (action_units.h). Lips parted by more than twice
-// the valley's reach (a lip's thickness) leave no valley in the middle, and no lips
-// are found; the estimator then keeps the last band it saw.
+// them parted — grows as they part (action_units.h), looked for near the tracked
+// outline's middle. Lips parted by more than twice the valley's reach (a lip's
+// thickness), or parted on their teeth (brighter than the lips: no valley between
+// them), leave no valley there, and no lips are found; the estimator then reads
+// them as parted.
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -39,10 +42,13 @@ struct LipBox {
 // The lips in `frame` (8-bit grey, BGR or BGRA, or a float grey image on 0-255)
 // for the face in `face` (a cascade's box: brow to chin, cheek to cheek); none where
 // no line of a mouth's width stands out.
-std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face);
+// With `nearY` (image rows), the line is looked for within two lips' thickness of it.
+std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face,
+                               double nearY = std::numeric_limits<double>::quiet_NaN());
 // The same in a tracked frame: `image` a working image (grey, 0-255), the face's box
 // from its tracked quad (anthropometric.h's faceBoxOf).
-std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad);
+std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad,
+                               double nearY = std::numeric_limits<double>::quiet_NaN());
 
 // The mouth outline on those lips, in anthropometric.h's mouthOutline order: the
 // corners, the upper lip's bow (its middle a little under its peaks), the lower lip

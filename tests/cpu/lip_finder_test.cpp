@@ -139,3 +139,25 @@ TEST(LipFinder, TheOutlineHasAPointInEachLipsMiddle) {
     EXPECT_EQ(lower, 1);
   }
 }
+
+// With the mouth open on its teeth the gap is no valley, and a darker line lower
+// down (the lower lip's edge over the chin, here a drawn crease) is the strongest
+// in the lower face: looked for near where the tracked outline says the lips are,
+// the line found is the lips', not the crease.
+TEST(LipFinder, LooksForTheLineNearWhereItIsSaidToBe) {
+  cv::Mat img = drawFace(true);
+  const int crease = kLineY + 22;
+  for (int x = kLeft - 5; x <= kRight + 5; ++x)
+    for (int y = crease - 1; y <= crease + 1; ++y) {
+      cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<uchar>(std::max(0, p[c] - 110));
+    }
+  const auto anywhere = findLips(img, kFace);
+  ASSERT_TRUE(anywhere.has_value());
+  EXPECT_NEAR(anywhere->cornerY, crease, 2.0) << "the strongest line in the lower face";
+  const auto near = findLips(img, kFace, kLineY + 2.0);
+  ASSERT_TRUE(near.has_value());
+  EXPECT_NEAR(near->cornerY, kLineY, 1.5) << "the lips' line, near where they were said to be";
+  EXPECT_NEAR(near->left, kLeft, 2.0);
+  EXPECT_NEAR(near->right, kRight, 2.0);
+}

@@ -139,3 +139,21 @@ TEST(MouthPicture, AHeadRolledIsNoPucker) {
   EXPECT_LT(estimator.intensity("AU18"), 0.5);
   EXPECT_LT(estimator.intensity("AU20"), 0.5);
 }
+
+// Lips the picture does not find near the outline — open on their teeth (brighter
+// than the lips: no valley between them), or wider than a valley's reach — are
+// parted: the outline says how far. (Holding the last band the picture saw read a
+// mouth open on its teeth as closed: cap13_edit2's AU25 missed 106 of the 310
+// frames where the landmarks' lips are apart.)
+TEST(MouthPicture, LipsThePictureCannotFindAreReadFromTheOutline) {
+  ImageF open = drawFace(0.0);
+  const FaceRegions start = anthropometricRegions(kBox);
+  const auto& mouth = start[RegionId::Mouth];
+  for (int x = static_cast<int>(mouth[0].x) - 2; x <= static_cast<int>(mouth[4].x) + 2; ++x)
+    for (int y = static_cast<int>(mouth[0].y) - 10; y <= static_cast<int>(mouth[0].y) + 10; ++y)
+      open.at(x, y) = 150.0f;  // no line, no lips: the teeth's brightness, flat
+  const auto read = estimate(lowered(12.0), open);
+  EXPECT_GE(last(read.at("AU25")), 4.0);
+  EXPECT_GE(last(read.at("AU26")), 1.0);
+  EXPECT_LT(last(read.at("AU24")), 0.5);
+}
