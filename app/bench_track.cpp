@@ -1,5 +1,6 @@
 // facsimile bench track: the whole of `facsimile track` on a synthetic sequence (the
-// demo's, rendered first and not timed) at each frame size asked for — 440×330,
+// demo's, rendered first and written as an H.264 video, as a webcam's recording is,
+// neither timed) at each frame size asked for — 440×330,
 // 1280×720 and 1920×1080 by default, the same scene with the face at the same share
 // of the frame — with every output written (the CSVs, aus.png, the three videos,
 // animation.glb), and per size the wall time of each stage per frame

@@ -108,6 +108,7 @@ bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regio
   // their windows are: the face's quad, which the jaw drags, shears and shrinks on a
   // talking face (cap13_edit2: by 9% against the eyes' distance).
   lipsGap_ = lips->darkRows / scale / mouthHeight_;
+  lipsThick_ = lips->lipRows / scale / mouthHeight_;
   return true;
 }
 
@@ -324,6 +325,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const bool lipsNow = image && readLips(*image, regions, scale);
   if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
+  now.lipsThick = lipsThick_;
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)
       for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
@@ -386,6 +388,16 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // where the picture sees the lips together.
   const double opened = parted * std::max(0.0, d.mouthHeight);
   const double height = opened > 0.0 ? opened : (1.0 - parted) * std::min(0.0, d.mouthHeight);
+  // Pressed (AU24) as far as the picture's lips are thinner too: their darkness round
+  // the line narrows as they roll in. The outline's lips drift together over a
+  // talk (cap13_edit2: their middles 10-30% closer than in the neutral frames, the
+  // landmarks' lips as thick as then), and AU24 read 1 or more in 17% of the
+  // frames where the lips rest; as far as the picture agrees, 9%.
+  double pressedHeight = height;
+  if (fromLips_ && opened <= 0.0) {
+    const double thinner = std::min(0.0, d.lipsThick / std::max(1e-9, baseline_.lipsThick));
+    pressedHeight = (1.0 - parted) * std::max(std::min(0.0, d.mouthHeight), thinner);
+  }
   // Each eye's closure: the more closed of what its picture (eye_appearance.h) and
   // its tracked height say. Each misses what the other sees: on a real face the
   // flow cannot follow a lid (cap13_edit2: the quads never shrank through a blink),
@@ -432,7 +444,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
-      scale05(-height, 0.20),                    // AU24 lip pressor
+      scale05(-pressedHeight, 0.20),             // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop
       scale05(height - 0.40, 0.40),              // AU27 mouth stretch

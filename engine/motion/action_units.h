@@ -109,10 +109,11 @@ class ActionUnitEstimator {
     // The dark band between the lips on the picture (lip_finder.h), in the first
     // outline's heights, lengths scaled by the eyes' distance.
     double lipsGap = 0;
+    double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
   };
   static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
-                                                  &Measures::mouthHeight, &Measures::lipsGap};
+                                                  &Measures::mouthHeight, &Measures::lipsGap,   &Measures::lipsThick};
   // `scale`: this frame's lengths over the start frame's (eyeScale).
   Measures measure(const FaceRegions& regions, double scale) const;
   // A measure's neutral now: the running median over the last `seconds`
@@ -145,13 +146,13 @@ class ActionUnitEstimator {
   // (held through frames where they are not), how many neutral frames found them,
   // and whether the picture has a say in the mouth's opening (they were found in
   // every neutral frame).
-  double lipsGap_ = 0.0;
+  double lipsGap_ = 0.0, lipsThick_ = 0.0;
   int lipsInNeutral_ = 0;
   bool fromLips_ = false;
   Bounds firstMouth_;  // the first mouth outline's extent
   double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance
   // The lips in `image` where the regions are `regions` (lengths scaled by
-  // `scale`), into lipsGap_; false where none are found.
+  // `scale`), into lipsGap_ and lipsThick_; false where none are found.
   bool readLips(const ImageF& image, const FaceRegions& regions, double scale);
   // This frame's lengths over the start frame's, by the eye windows' distance.
   [[nodiscard]] double eyeScale(const FaceRegions& regions) const;

@@ -31,7 +31,12 @@ constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
 // line to the brightest within three — the line itself between closed lips, the
 // gap between parted ones (cap13_edit2: 0.12-0.17 inter-ocular distances closed,
 // 0.2-0.38 open; r 0.90 with an independent detector's inner-lip gap).
-double darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
+struct Band {
+  double dark = 0.0;  // the rows darker than halfway (darkRows)
+  double lips = 0.0;  // the rows darker than three quarters of the way (lipRows), to a fraction of a row
+};
+
+Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   const int x0 = std::max(0, mid - half), x1 = std::min(grey.cols - 1, mid + half);
   std::vector<double> profile(grey.rows, 0.0);
   for (int y = 0; y < grey.rows; ++y) {
@@ -48,7 +53,29 @@ double darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   int up = at, down = at;
   while (up > 0 && profile[up - 1] < halfway) --up;
   while (down < grey.rows - 1 && profile[down + 1] < halfway) ++down;
-  return down - up + 1;
+  // The lips' own darkness round the line: each side out to where the grey has come
+  // three quarters of the way back to the skin's on that side, interpolated between
+  // rows (pressed lips roll in and show less of themselves; the line's shadow
+  // alone, darkRows, moves by whole rows).
+  auto reach = [&](int step) {
+    double skin = profile[at];
+    for (int d = 1; d <= 3 * k; ++d) {
+      const int y = at + step * d;
+      if (y < 0 || y >= grey.rows) break;
+      skin = std::max(skin, profile[y]);
+    }
+    const double level = profile[at] + 0.75 * (skin - profile[at]);
+    for (int d = 1; d <= 3 * k; ++d) {
+      const int y = at + step * d;
+      if (y < 0 || y >= grey.rows) break;
+      if (profile[y] >= level) {
+        const double before = profile[y - step];
+        return d - 1 + (level - before) / std::max(1e-6, profile[y] - before);
+      }
+    }
+    return static_cast<double>(3 * k);
+  };
+  return {static_cast<double>(down - up + 1), reach(-1) + reach(+1)};
 }
 
 }  // namespace
@@ -120,7 +147,9 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face, doubl
   const double width = right - left;
   if (width < kMinWidth * face.width || width > kMaxWidth * face.width) return {};
   LipBox out;
-  out.darkRows = darkBand(grey, row, mid, half, k);
+  const Band band = darkBand(grey, row, mid, half, k);
+  out.darkRows = band.dark;
+  out.lipRows = band.lips;
   out.left = search.x + left;
   out.right = search.x + right;
   out.cornerY = search.y + 0.5 * (leftY + rightY);

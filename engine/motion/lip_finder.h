@@ -37,6 +37,7 @@ struct LipBox {
   double cornerY = 0;          // their mean y
   double top = 0, bottom = 0;  // the lips' outer edges, by the mouth's proportions round the line
   double darkRows = 0;         // the dark band's height over the middle columns (px): the line, or the gap of parted lips
+  double lipRows = 0;          // the lips' darkness round the line there (px, to a fraction): thinner when pressed
 };
 
 // The lips in `frame` (8-bit grey, BGR or BGRA, or a float grey image on 0-255)

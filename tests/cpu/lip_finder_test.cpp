@@ -161,3 +161,18 @@ TEST(LipFinder, LooksForTheLineNearWhereItIsSaidToBe) {
   EXPECT_NEAR(near->left, kLeft, 2.0);
   EXPECT_NEAR(near->right, kRight, 2.0);
 }
+
+// Lips pressed together roll in and show less of themselves: the lips' darkness
+// round the line (lipRows) narrows with them, while the line's own shadow
+// (darkRows) stays as it was.
+TEST(LipFinder, ThinnerLipsShowFewerLipRows) {
+  const cv::Mat full = drawFace(true), skin = drawFace(false);
+  cv::Mat thin = full.clone();
+  for (int x = kLeft; x <= kRight; ++x)
+    for (int y = kLineY - 7; y <= kLineY + 8; ++y)
+      if (std::abs(y - kLineY) >= 4) thin.at<cv::Vec3b>(y, x) = skin.at<cv::Vec3b>(y, x);
+  const auto a = findLips(full, kFace), b = findLips(thin, kFace);
+  ASSERT_TRUE(a && b);
+  EXPECT_GE(a->lipRows - b->lipRows, 2.0) << a->lipRows << " rows of lips, pressed " << b->lipRows;
+  EXPECT_NEAR(a->darkRows, b->darkRows, 1.0);
+}

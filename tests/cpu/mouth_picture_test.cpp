@@ -23,8 +23,9 @@ constexpr int kSize = 220;
 const FaceBox kBox{45, 30, 130, 150};
 
 // Skin with a fixed texture and the lips where anthropometric.h puts the mouth in
-// kBox: a dark line between them, or a gap `gap` rows tall.
-ImageF drawFace(double gap) {
+// kBox: a dark line between them, or a gap `gap` rows tall; each lip `lips` rows
+// from the line.
+ImageF drawFace(double gap, double lips = 8.0) {
   ImageF img(kSize, kSize, 1, 0.0f);
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
@@ -50,7 +51,7 @@ ImageF drawFace(double gap) {
       const double d = std::abs(y - line);
       float& p = img.at(x, y);
       if (d <= std::max(1.5, gap / 2.0)) p = gap > 0.0 ? 30.0f : 90.0f;  // the line or the gap
-      else if (d < 8.0) p -= 25.0f;                                  // the lips
+      else if (d < lips) p -= 25.0f;                                 // the lips
     }
   return img;
 }
@@ -106,10 +107,15 @@ TEST(MouthPicture, LipsPartedOnThePictureAndTheOutlineReadAU25AndAU26) {
 }
 
 TEST(MouthPicture, LipsPressedThinnerWhileTogetherReadAU24) {
-  // The outline's lips thinner (the lower one raised), the picture's lips together.
-  const auto pressed = estimate(lowered(-4.0), drawFace(0.0));
+  // The outline's lips thinner (the lower one raised), the picture's lips together
+  // and thinner too.
+  const auto pressed = estimate(lowered(-4.0), drawFace(0.0, 5.0));
   EXPECT_GE(last(pressed.at("AU24")), 2.0);
   EXPECT_LT(last(pressed.at("AU25")), 0.5);
+  // The outline's alone, over lips the picture shows as thick as at rest: what an
+  // outline whose lips drift together does over a talk. No press.
+  const auto drifted = estimate(lowered(-4.0), drawFace(0.0));
+  EXPECT_LT(last(drifted.at("AU24")), 0.5);
 }
 
 TEST(MouthPicture, AFaceQuadThatShrinksIsNoStretch) {
