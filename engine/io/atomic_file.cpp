@@ -58,8 +58,12 @@ void writeFileAtomically(const std::string& path, std::span<const char> bytes) {
   fs::path temporary;
   int fd = -1;
   for (int attempt = 0; fd < 0; ++attempt) {
-    temporary = target.parent_path() / ("." + name.substr(0, kMaxNameInTemporary) + ".tmp-" +
-                                        std::to_string(::getpid()) + "-" + std::to_string(temporaryCounter++));
+    // Appended piece by piece: GCC 12 reads `"." + std::string` as an overlapping
+    // memcpy (a known false -Wrestrict) on every build.
+    std::string temporaryName = ".";
+    temporaryName += name.substr(0, kMaxNameInTemporary);
+    temporaryName += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temporaryCounter++);
+    temporary = target.parent_path() / temporaryName;
     fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && !(errno == EEXIST && attempt < kMaxCollisions)) fail(path, reasonOf(errno));
   }

@@ -30,7 +30,8 @@ constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
 // darker than halfway from the darkest grey within a lip's thickness (k) of the
 // line to the brightest within three — the line itself between closed lips, the
 // gap between parted ones (cap13_edit2: 0.12-0.17 inter-ocular distances closed,
-// 0.2-0.38 open; r 0.90 with an independent detector's inner-lip gap).
+// 0.2-0.38 open; r 0.90 with an independent detector's inner-lip gap); and the
+// lips' own darkness round it, for how thick they are.
 struct Band {
   double dark = 0.0;  // the rows darker than halfway (darkRows)
   double lips = 0.0;  // the rows darker than three quarters of the way (lipRows), to a fraction of a row
