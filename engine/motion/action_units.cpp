@@ -82,9 +82,16 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
   eyeDistance_ = std::max(1.0, std::hypot(l.x - r.x, l.y - r.y));
 }
 
-double ActionUnitEstimator::eyeScale(const FaceRegions& regions) const {
-  const Point l = eyes_[0].centre(regions[RegionId::Face]), r = eyes_[1].centre(regions[RegionId::Face]);
-  return std::max(1e-6, std::hypot(l.x - r.x, l.y - r.y)) / eyeDistance_;
+ActionUnitEstimator::EyesNow ActionUnitEstimator::eyesNow(const FaceRegions& regions) const {
+  EyesNow out;
+  out.centres = {eyes_[0].centre(regions[RegionId::Face]), eyes_[1].centre(regions[RegionId::Face])};
+  const Point &l = out.centres[0], &r = out.centres[1];
+  out.scale = std::max(1e-6, std::hypot(l.x - r.x, l.y - r.y)) / eyeDistance_;
+  return out;
+}
+
+bool ActionUnitEstimator::inMouthMiddle(const Point& first) const {
+  return std::abs(first.x - 0.5 * (firstMouth_.minX + firstMouth_.maxX)) <= firstMouth_.width() / 6.0;
 }
 
 bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regions, double scale) {
@@ -96,15 +103,14 @@ bool ActionUnitEstimator::readLips(const ImageF& image, const FaceRegions& regio
   // unfound one read as parted, below).
   double nearY = std::numeric_limits<double>::quiet_NaN();
   const auto& first = initial_[RegionId::Mouth];
-  const double cx = 0.5 * (firstMouth_.minX + firstMouth_.maxX), third = firstMouth_.width() / 6.0;
   double sum = 0.0;
   int n = 0;
   for (size_t i = 0; i < first.size(); ++i)
-    if (std::abs(first[i].x - cx) <= third) sum += regions[RegionId::Mouth][i].y, ++n;
+    if (inMouthMiddle(first[i])) sum += regions[RegionId::Mouth][i].y, ++n;
   if (n > 0) nearY = sum / n;
   const auto lips = findLips(image, regions[RegionId::Face], nearY);
   if (!lips) return false;
-  // Lengths in the start frame's pixels by the eyes' distance (eyeScale), where
+  // Lengths in the start frame's pixels by the eyes' distance (EyesNow::scale), where
   // their windows are: the face's quad, which the jaw drags, shears and shrinks on a
   // talking face (cap13_edit2: by 9% against the eyes' distance).
   lipsGap_ = lips->darkRows / scale / mouthHeight_;
@@ -137,7 +143,7 @@ class EyeLine {
 
 }  // namespace
 
-ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions, double scale) const {
+ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& regions, const EyesNow& eyes) const {
   // The head's motion out: every point mapped back by the face's corners.
   const AffineMap back = fitAffineMap(regions[RegionId::Face], initial_[RegionId::Face]);
   auto neutral = [&](RegionId id) {
@@ -159,8 +165,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   // r 0.66 → 0.77, AU02's 0.82 → 0.86). On a head turned far aside the eyes' distance
   // shrinks and the similarity enlarges the brows' heights with it (Megamind: AU04
   // at 1 or more in 20% of its resting frames, 7% by the quad).
-  const EyeLine toStart(eyes_[0].centre(regions[RegionId::Face]), eyes_[1].centre(regions[RegionId::Face]),
-                        eyes_[0].centreAtStart(), eyes_[1].centreAtStart());
+  const EyeLine toStart(eyes.centres[0], eyes.centres[1], eyes_[0].centreAtStart(), eyes_[1].centreAtStart());
   for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight}) {
     const auto& first = initial_[id];
     std::vector<Point> now;
@@ -209,7 +214,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
       const Point& p = regions[RegionId::Mouth][i];
       if (first[i].x <= left + 2.0) nowL.x += p.x, nowL.y += p.y, ++lefts;
       else nowR.x += p.x, nowR.y += p.y, ++rights;
-    } else if (std::abs(first[i].x - 0.5 * (left + right)) <= (right - left) / 6.0) {
+    } else if (inMouthMiddle(first[i])) {
       middleRise += dy, ++middles;
       if (first[i].y < 0.5 * (top + bottom)) upperRise += dy, ++uppers;
       else lowerRise += dy, ++lowers;
@@ -237,7 +242,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   // drags, shrinks and shears on a talking face (cap13_edit2: by 9% against the
   // eyes' distance; the width's r with the landmarks' 0.42 against the quad, 0.50).
   if (lefts > 0 && rights > 0 && right > left)
-    m.mouthWidth = std::hypot(nowR.x / rights - nowL.x / lefts, nowR.y / rights - nowL.y / lefts) / scale / (right - left) - 1.0;
+    m.mouthWidth = std::hypot(nowR.x / rights - nowL.x / lefts, nowR.y / rights - nowL.y / lefts) / eyes.scale / (right - left) - 1.0;
   // The opening: the lower lip's middle against the upper one's, as SY (DESIGN §4)
   // is L2 against L1. Not the outline's bounding height: a smile's rising corners
   // bend the outline and lift its top (closed loop of issue 5: AU25 1.4 in a smile).
@@ -320,9 +325,9 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   }
   // This frame's lengths against the start frame's, once the eye windows have
   // followed the eyes.
-  const double scale = eyeScale(regions);
-  Measures now = measure(regions, scale);
-  const bool lipsNow = image && readLips(*image, regions, scale);
+  const EyesNow eyes = eyesNow(regions);
+  Measures now = measure(regions, eyes);
+  const bool lipsNow = image && readLips(*image, regions, eyes.scale);
   if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
   now.lipsThick = lipsThick_;
@@ -385,19 +390,16 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
                                             : std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0);
   const double lift = d.cornerLift, width = d.mouthWidth;
   // Opened as far as the outline says and the picture allows; pressed thinner only
-  // where the picture sees the lips together.
+  // where the picture sees the lips together, and only as far as the picture's lips
+  // are thinner too: their darkness round the line narrows as they roll in. The outline's lips drift
+  // together over a talk (cap13_edit2: their middles 10-30% closer than in the
+  // neutral frames, the landmarks' lips as thick as then), and AU24 read 1 or more
+  // in 17% of the frames where the lips rest; as far as the picture agrees, 9%.
   const double opened = parted * std::max(0.0, d.mouthHeight);
-  const double height = opened > 0.0 ? opened : (1.0 - parted) * std::min(0.0, d.mouthHeight);
-  // Pressed (AU24) as far as the picture's lips are thinner too: their darkness round
-  // the line narrows as they roll in. The outline's lips drift together over a
-  // talk (cap13_edit2: their middles 10-30% closer than in the neutral frames, the
-  // landmarks' lips as thick as then), and AU24 read 1 or more in 17% of the
-  // frames where the lips rest; as far as the picture agrees, 9%.
-  double pressedHeight = height;
-  if (fromLips_ && opened <= 0.0) {
-    const double thinner = std::min(0.0, d.lipsThick / std::max(1e-9, baseline_.lipsThick));
-    pressedHeight = (1.0 - parted) * std::max(std::min(0.0, d.mouthHeight), thinner);
-  }
+  const double thinned = std::min(0.0, d.mouthHeight);
+  const double pressed =
+      fromLips_ ? std::max(thinned, std::min(0.0, d.lipsThick / std::max(1e-9, baseline_.lipsThick))) : thinned;
+  const double height = opened > 0.0 ? opened : (1.0 - parted) * pressed;
   // Each eye's closure: the more closed of what its picture (eye_appearance.h) and
   // its tracked height say. Each misses what the other sees: on a real face the
   // flow cannot follow a lid (cap13_edit2: the quads never shrank through a blink),
@@ -444,7 +446,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       scale05(-lift, 0.02),                      // AU15 lip corner depressor
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
-      scale05(-pressedHeight, 0.20),             // AU24 lip pressor
+      scale05(-height, 0.20),                    // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop
       scale05(height - 0.40, 0.40),              // AU27 mouth stretch

@@ -38,7 +38,8 @@
 //           count as up or down only against both lips' middles alike (an opening
 //           jaw drops them below the upper lip but not the lower). Given the frame,
 //           the lips count as parted only as far as their picture shows them parted
-//           (lip_finder.h's dark band), as pressed only where it shows them together;
+//           (lip_finder.h's dark band), as pressed only where it shows them together
+//           and thinner;
 //           the width is against the eye windows' distance.
 #pragma once
 
@@ -114,8 +115,14 @@ class ActionUnitEstimator {
   static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
                                                   &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
                                                   &Measures::mouthHeight, &Measures::lipsGap,   &Measures::lipsThick};
-  // `scale`: this frame's lengths over the start frame's (eyeScale).
-  Measures measure(const FaceRegions& regions, double scale) const;
+  // Where the eye windows are in a frame, and that frame's lengths over the start
+  // frame's by their distance: found once a frame, for every measure against the eyes.
+  struct EyesNow {
+    std::array<Point, 2> centres;  // left, right
+    double scale = 1.0;
+  };
+  [[nodiscard]] EyesNow eyesNow(const FaceRegions& regions) const;
+  Measures measure(const FaceRegions& regions, const EyesNow& eyes) const;
   // A measure's neutral now: the running median over the last `seconds`
   // (ActionUnitOptions::neutralSeconds).
   [[nodiscard]] double runningNeutral(double Measures::*field, double seconds) const;
@@ -154,8 +161,9 @@ class ActionUnitEstimator {
   // The lips in `image` where the regions are `regions` (lengths scaled by
   // `scale`), into lipsGap_ and lipsThick_; false where none are found.
   bool readLips(const ImageF& image, const FaceRegions& regions, double scale);
-  // This frame's lengths over the start frame's, by the eye windows' distance.
-  [[nodiscard]] double eyeScale(const FaceRegions& regions) const;
+  // Whether a point of the first mouth outline is in its middle third across: a
+  // lip's middle.
+  [[nodiscard]] bool inMouthMiddle(const Point& first) const;
 };
 
 }  // namespace facsimile::motion

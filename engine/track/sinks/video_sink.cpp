@@ -1,6 +1,5 @@
 #include "track/sinks/video_sink.h"
 
-
 #include "core/error.h"
 #include "track/region_overlay.h"
 #include "track/side_by_side.h"
