@@ -20,13 +20,19 @@ constexpr double kAbove = 0.65, kBelow = 0.75;
 constexpr double kMinScale = 0.3, kMaxScale = 1.6, kScaleStep = 0.05;
 constexpr int kScaleShift = 2;
 constexpr double kPivot = 0.7;
+// How far from where the face carries it an eye that does not look as at rest is
+// looked for, in the window's rows (0.4 of the eye's width): a face quad that
+// mis-tracks a head turn leaves the window that far off an open eye (Megamind's
+// animated heads: 5-14 px of 24-33 rows), which then reads as a closure.
+constexpr double kReach = 0.6;
 
 FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart) {
   if (faceAtStart.size() != 4 || eyeAtStart.size() != 4) throw Error("EyeAppearance: the face and the eye need 4 corners");
   const Bounds eye = boundsOf(eyeAtStart);
   const double height = eye.height(), centre = 0.5 * (eye.minY + eye.maxY);
+  const int rows = std::max(6, static_cast<int>(std::lround((kAbove + kBelow) * height)));
   return FeatureWindow({eye.minX, centre - kAbove * height}, std::max(6, static_cast<int>(std::lround(eye.width()))),
-                       std::max(6, static_cast<int>(std::lround((kAbove + kBelow) * height))));
+                       rows, std::max(FeatureWindow::kSearch, static_cast<int>(std::lround(kReach * rows))));
 }
 
 }  // namespace
@@ -85,10 +91,22 @@ EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face)
   if (!learnt()) return {};
   const std::vector<float> samples = window_.samples(image, fitAffineMap(faceAtStart_, face));
   const std::vector<float> now = window_.part(samples, 0, 0);
-  EyeLook out = scaleMatch(now);
-  out.similarity = window_.similarity(now);
+  const double similarity = window_.similarity(now);
+  // An eye unlike its open self where the window is may be an open eye a little
+  // further off: if one within reach looks as at rest, that is the eye this frame.
+  // The window itself follows only what it finds near (below): a far match is also
+  // where a gaze has taken the iris, and the brows are measured against the window
+  // (moving it there, tried: Megamind's AU01/AU02/AU04 at 1 or more in 22/27/30% of
+  // their resting frames, against 7/7/20%).
+  FeatureWindow::Match found{similarity, 0, 0};
+  if (!window_.asAtRest(found)) {
+    const FeatureWindow::Match far = window_.bestMatch(samples, similarity, window_.reach());
+    if (window_.asAtRest(far)) found = far;
+  }
+  EyeLook out = scaleMatch(found.dx == 0 && found.dy == 0 ? now : window_.part(samples, found.dx, found.dy));
+  out.similarity = found.similarity;
   // Follow the eye where it matches best nearby, as well as at rest.
-  window_.follow(window_.bestMatch(samples, out.similarity));
+  window_.follow(window_.bestMatch(samples, similarity));
   return out;
 }
 

@@ -16,7 +16,10 @@
 //    (the template squashed or stretched about the eye's middle line, shifted up
 //    or down a little), ~1 open, ~0.5 shut, above 1 opened wider — it tells a
 //    closing eye from one opened wider, which both lower the similarity.
-// The window follows the eye slowly (feature_window.h), not while it is closing.
+// The window follows the eye slowly (feature_window.h), not while it is closing. An
+// eye that does not look as at rest where the window is, but does a little further
+// off (a face quad that mis-tracks a head turn leaves the window behind an open
+// eye), is read there: an open eye, not a closure.
 #pragma once
 
 #include <utility>

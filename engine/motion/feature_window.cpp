@@ -1,6 +1,8 @@
 #include "motion/feature_window.h"
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "core/image_sample.h"
@@ -26,16 +28,18 @@ double dotSamples(const std::vector<float>& a, const std::vector<float>& b) {
   return s;
 }
 
-FeatureWindow::FeatureWindow(Point origin, int columns, int rows) : origin_(origin), columns_(columns), rows_(rows) {
+FeatureWindow::FeatureWindow(Point origin, int columns, int rows, int reach)
+    : origin_(origin), columns_(columns), rows_(rows), reach_(reach) {
   if (columns < 1 || rows < 1) throw Error("FeatureWindow: an empty window");
+  if (reach < kSearch) throw Error("FeatureWindow: a reach under the frame-to-frame search");
 }
 
 std::vector<float> FeatureWindow::samples(const ImageF& image, const AffineMap& toNow) const {
-  const int w = columns_ + 2 * kSearch, h = rows_ + 2 * kSearch;
+  const int w = columns_ + 2 * reach_, h = rows_ + 2 * reach_;
   std::vector<float> out(static_cast<size_t>(w) * h);
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c) {
-      const Point p = toNow({origin_.x + offset_.x + c - kSearch, origin_.y + offset_.y + r - kSearch});
+      const Point p = toNow({origin_.x + offset_.x + c - reach_, origin_.y + offset_.y + r - reach_});
       out[static_cast<size_t>(r) * w + c] = sampleBilinear(image, static_cast<float>(p.x), static_cast<float>(p.y));
     }
   return out;
@@ -46,11 +50,11 @@ Point FeatureWindow::centre() const {
 }
 
 std::vector<float> FeatureWindow::part(const std::vector<float>& samples, int dx, int dy) const {
-  const int w = columns_ + 2 * kSearch;
+  const int w = columns_ + 2 * reach_;
   std::vector<float> out(static_cast<size_t>(columns_) * rows_);
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < columns_; ++c)
-      out[static_cast<size_t>(r) * columns_ + c] = samples[static_cast<size_t>(r + kSearch + dy) * w + c + kSearch + dx];
+      out[static_cast<size_t>(r) * columns_ + c] = samples[static_cast<size_t>(r + reach_ + dy) * w + c + reach_ + dx];
   normaliseSamples(out);
   return out;
 }
@@ -82,20 +86,30 @@ void FeatureWindow::finishLearning() {
 
 double FeatureWindow::similarity(const std::vector<float>& part) const { return dotSamples(template_, part); }
 
-FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples, double atOffset) const {
+FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples, double atOffset, int within) const {
+  within = std::clamp(within, 0, reach_);
+  // Every shift's NCC at once: OpenCV's normalised correlation coefficient is the
+  // dot product of the zero-mean, unit-norm part with the template (similarity()),
+  // at a small fraction of the cost of normalising each part apart.
+  const int w = columns_ + 2 * reach_, h = rows_ + 2 * reach_;
+  const cv::Mat all(h, w, CV_32F, const_cast<float*>(samples.data()));
+  const cv::Mat area = all(cv::Rect(reach_ - within, reach_ - within, columns_ + 2 * within, rows_ + 2 * within));
+  const cv::Mat pattern(rows_, columns_, CV_32F, const_cast<float*>(template_.data()));
+  cv::Mat scores;
+  cv::matchTemplate(area, pattern, scores, cv::TM_CCOEFF_NORMED);
   // The unshifted window wins a tie: the offset moves only for a better match.
   Match best{atOffset, 0, 0};
-  for (int dy = -kSearch; dy <= kSearch; ++dy)
-    for (int dx = -kSearch; dx <= kSearch; ++dx) {
+  for (int dy = -within; dy <= within; ++dy)
+    for (int dx = -within; dx <= within; ++dx) {
       if (dx == 0 && dy == 0) continue;
-      const double v = similarity(part(samples, dx, dy));
+      const double v = scores.at<float>(dy + within, dx + within);
       if (v > best.similarity) best = {v, dx, dy};
     }
   return best;
 }
 
 void FeatureWindow::follow(const Match& best) {
-  if (best.similarity >= neutralSimilarity_ - kFollowMargin) {
+  if (asAtRest(best)) {
     offset_.x += kFollowRate * best.dx;
     offset_.y += kFollowRate * best.dy;
   }

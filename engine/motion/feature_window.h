@@ -29,13 +29,14 @@ namespace facsimile::motion {
 class FeatureWindow {
  public:
   // The window's top-left `origin` and size in the start frame (the estimator's
-  // initial regions' frame).
-  FeatureWindow(Point origin, int columns, int rows);
+  // initial regions' frame). `reach`: how far from its offset it is looked for
+  // (samples() takes that much more on every side), at least kSearch.
+  FeatureWindow(Point origin, int columns, int rows, int reach = kSearch);
 
-  // The window's samples (rows() × columns(), row-major) at its offset, with kSearch
+  // The window's samples (rows() × columns(), row-major) at its offset, with reach()
   // more on every side, where `toNow` carries the start frame into `image`.
   [[nodiscard]] std::vector<float> samples(const ImageF& image, const AffineMap& toNow) const;
-  // The columns() × rows() part of `samples` shifted by (dx, dy) (|d| ≤ kSearch),
+  // The columns() × rows() part of `samples` shifted by (dx, dy) (|d| ≤ reach()),
   // zero-mean and unit-norm.
   [[nodiscard]] std::vector<float> part(const std::vector<float>& samples, int dx, int dy) const;
 
@@ -47,13 +48,16 @@ class FeatureWindow {
 
   // NCC of the template with a normalised part.
   [[nodiscard]] double similarity(const std::vector<float>& part) const;
-  // The best match within kSearch of the window's offset: its NCC and shift, given
-  // the NCC at the offset itself (the caller's already).
+  // The best match within `within` (≤ reach()) of the window's offset: its NCC and
+  // shift, given the NCC at the offset itself (the caller's already).
   struct Match {
     double similarity = -2.0;
     int dx = 0, dy = 0;
   };
-  [[nodiscard]] Match bestMatch(const std::vector<float>& samples, double atOffset) const;
+  [[nodiscard]] Match bestMatch(const std::vector<float>& samples, double atOffset, int within = kSearch) const;
+  // Whether `m` matches about as well as at rest (within kFollowMargin of the
+  // neutral similarity).
+  [[nodiscard]] bool asAtRest(const Match& m) const { return m.similarity >= neutralSimilarity_ - kFollowMargin; }
   // Moves the offset towards `best` where it matches about as well as at rest.
   void follow(const Match& best);
 
@@ -68,6 +72,8 @@ class FeatureWindow {
   [[nodiscard]] Point centre(const AffineMap& toNow) const { return toNow(centre()); }
   [[nodiscard]] int columns() const { return columns_; }
   [[nodiscard]] int rows() const { return rows_; }
+  [[nodiscard]] int reach() const { return reach_; }
+  // How far the window follows its feature from a frame to the next.
   static constexpr int kSearch = 2;
   // The window follows (a third of the way a frame) only where the best shifted
   // match is within this much of the neutral similarity.
@@ -76,7 +82,7 @@ class FeatureWindow {
 
  private:
   Point origin_{};
-  int columns_ = 0, rows_ = 0;
+  int columns_ = 0, rows_ = 0, reach_ = kSearch;
   Point offset_{};
   std::vector<std::vector<float>> neutralWindows_;
   std::vector<float> template_;

@@ -51,8 +51,9 @@ Printed per AU, over the frames that both tracked:
            the measure's, in noise levels: an AU that climbs by 1 or more while
            its measure stays within 2 noise levels has drifted.
 And for the eyes, against the closures: recall (a closure is found when AU45 or
-AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1,
-gaps of up to 2 frames bridged, away from every closure) per 30 s, and closed frames that read AU05 >= 1.
+AU43 reaches 1 within 2 frames of it), false blinks (runs of AU45/AU43 >= 1
+on frames more than 2 from every closure, gaps of up to 2 frames bridged) per 30 s, the
+open frames read shut, and closed frames that read AU05 >= 1.
 Last, issue 19's targets for real video, each met or missed.
 
 With --regions (the regions.json `track` wrote beside aus.csv), the features'
@@ -366,8 +367,11 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, ra
             return f in aus and max(aus[f].get("AU45", 0.0), aus[f].get("AU43", 0.0)) >= 1.0
 
         found = [c for c in closures if any(shut(f) for f in range(c[0] - 2, c[1] + 3))]
-        near = lambda run: any(run[0] <= c[1] + 2 and run[1] >= c[0] - 2 for c in closures)
-        alarms = [r for r in runs(tracked, shut) if not near(r)]
+        # A false closure is read on frames more than two from every closure: a run that
+        # starts on a closure and reads the eyes shut for a second after it is one too.
+        around = {f for c in closures for f in range(c[0] - 2, c[1] + 3)}
+        alarms = runs(tracked, lambda f: shut(f) and f not in around)
+        open_read_shut = sum(1 for f in tracked if shut(f) and f not in around)
         closed_frames = [f for c in closures for f in range(c[0], c[1] + 1) if f in aus]
         seconds = len(tracked) / fps
         report["eyes"] = {
@@ -377,6 +381,8 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, ra
             "false_blinks": len(alarms),
             "false_blinks_per_30s": 30.0 * len(alarms) / seconds if seconds > 0 else float("nan"),
             "false_blink_runs": [list(r) for r in alarms],
+            "open_frames": sum(1 for f in tracked if f not in around),
+            "open_frames_read_shut": open_read_shut,
             "closed_frames": len(closed_frames),
             "closed_frames_au05": sum(1 for f in closed_frames if aus[f].get("AU05", 0.0) >= 1.0),
         }
@@ -414,6 +420,7 @@ def print_report(report):
         print(f"eye closures found: {e['found']} of {e['closures']}"
               + (f" (missed {e['missed']})" if e["missed"] else ""))
         print(f"false blinks: {e['false_blinks']} ({e['false_blinks_per_30s']:.1f} per 30 s) {e['false_blink_runs']}")
+        print(f"open-eye frames read shut (AU45 or AU43 >= 1): {e['open_frames_read_shut']} of {e['open_frames']}")
         print(f"closed-eye frames with AU05 >= 1: {e['closed_frames_au05']} of {e['closed_frames']}")
 
 

@@ -2,7 +2,7 @@
 // almond of sclera with a dark iris under a lash line, on noisy skin, which a lid
 // closes down onto the lower lid. Open reads as at rest, shut as closed, wherever the
 // head carries the eye; the window follows an eye that drifts from where the face
-// carries it; through the AU estimator a short closure is AU45, a long one AU43, both
+// carries it, and an open eye the face has left further behind is found there; through the AU estimator a short closure is AU45, a long one AU43, both
 // eyes apart in AU45_L/AU45_R, and AU05 stays 0 while they are shut.
 #include <gtest/gtest.h>
 
@@ -116,13 +116,26 @@ TEST(EyeAppearance, TheWindowFollowsAnEyeThatDrifts) {
   const auto face = anthropometricRegions(kBox)[RegionId::Face];
   // The eye 2 px lower than the face's corners say (a face quad sliding up).
   const ImageF drifted = drawFace({1.0, 2.0}, {});
-  const double before = eye.look(drifted, face).similarity;
   for (int i = 0; i < 20; ++i) eye.look(drifted, face);
   EXPECT_NEAR(eye.offset().y, 2.0, 0.5);
   EXPECT_NEAR(eye.offset().x, 0.0, 0.5);
-  const double after = eye.look(drifted, face).similarity;
-  EXPECT_GT(after, before);
-  EXPECT_GT(after, 0.95);
+  EXPECT_GT(eye.look(drifted, face).similarity, 0.95);
+}
+
+TEST(EyeAppearance, AnOpenEyeLeftBehindIsFoundFurtherOff) {
+  // The eye 5 px lower than the face's corners say, all at once (a face quad that
+  // mis-tracks a head turn): too far for the window's frame-to-frame search, within
+  // its reach. It reads open, and the window does not jump there.
+  EyeAppearance eye = learnt(RegionId::EyeLeft);
+  const auto face = anthropometricRegions(kBox)[RegionId::Face];
+  const EyeLook look = eye.look(drawFace({1.0, 5.0}, {}), face);
+  EXPECT_GT(look.similarity, 0.95);
+  EXPECT_NEAR(look.openness, 1.0, 0.051);
+  EXPECT_LT(std::hypot(eye.offset().x, eye.offset().y), 1.0);
+  // Shut there, it still reads shut.
+  const EyeLook shut = eye.look(drawFace({0.0, 5.0}, {}), face);
+  EXPECT_LT(shut.similarity, 0.6);
+  EXPECT_LE(shut.openness, 0.75);
 }
 
 TEST(EyeAppearance, AShutEyeDoesNotPullTheWindow) {
@@ -187,6 +200,16 @@ TEST(EyeAppearance, ABlinkIsAU45AndALongClosureAU43) {
   EXPECT_LT(peak(aus.at("AU05")), 0.5);           // never "opened wider" while shut
   EXPECT_LT(peak(aus.at("AU45"), 101), 0.5);      // open again
   EXPECT_LT(peak(aus.at("AU43"), 101), 0.5);
+}
+
+TEST(EyeAppearance, EyesLeftBehindAreNoBlink) {
+  // Frames 20-34 both eyes drawn 5 px under where the face carries them, open.
+  const auto aus = estimate(40, [](int f) {
+    const double dy = f >= 20 && f < 35 ? 5.0 : 0.0;
+    return std::pair{EyeDrawing{1.0, dy}, EyeDrawing{1.0, dy}};
+  });
+  EXPECT_LT(peak(aus.at("AU45")), 0.5);
+  EXPECT_LT(peak(aus.at("AU43")), 0.5);
 }
 
 TEST(EyeAppearance, AWinkIsOneEye) {
