@@ -22,6 +22,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(glm REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(dlib REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLC glslc REQUIRED)
 

@@ -74,10 +74,10 @@ void run(const TrackCommand& c) {
               s.tracks, s.fps(), files.c_str(), c.output.c_str());
   const track::StageTimes& t = s.stages;
   const double n = std::max(1, s.frames);
-  std::printf("per frame (ms): decode %.1f, flow %.1f, fit %.1f, detect %.1f, au %.2f, deform %.2f, render %.1f, "
-              "encode %.1f, write %.1f; once: the 3D face's fit %.0f ms\n",
-              t.decode / n, t.flow / n, t.fit / n, t.detect / n, t.au / n, t.deform / n, t.render / n, t.encode / n,
-              t.write / n, t.faceFit);
+  std::printf("per frame (ms): decode %.1f, flow %.1f, fit %.1f, detect %.1f, landmarks %.1f, au %.2f, deform %.2f, "
+              "render %.1f, encode %.1f, write %.1f; once: the 3D face's fit %.0f ms\n",
+              t.decode / n, t.flow / n, t.fit / n, t.detect / n, t.landmarks / n, t.au / n, t.deform / n, t.render / n,
+              t.encode / n, t.write / n, t.faceFit);
   if (s.withFace == 0)
     throw InputError("input '" + c.input + "': no face found in any of its " + std::to_string(s.frames) +
                      " frames (every row of aus.csv has success 0); give the regions with --regions FILE");

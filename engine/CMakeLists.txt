@@ -61,9 +61,11 @@ add_library(facsimile_motion STATIC
   motion/feature_window.cpp
   motion/brow_finder.cpp
   motion/lip_finder.cpp
+  motion/face_landmarks.cpp
   motion/aus_csv.cpp)
 target_include_directories(facsimile_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads facsimile_io)
+target_link_libraries(facsimile_motion PUBLIC nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads facsimile_io
+                      PRIVATE dlib::dlib)
 
 # The 3D face (paper §3, DESIGN §4): the generic mesh, its Action Units, measurements.
 add_library(facsimile_face STATIC

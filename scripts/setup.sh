@@ -18,6 +18,9 @@ packages=(
   xvfb xauth
   # the Haar cascades of track --init auto
   opencv-data
+  # the 68 facial landmarks of track --init auto: dlib's shape predictor and its model
+  # (the BLAS and LAPACK development links dlib's CMake package names)
+  libdlib-dev libdlib-data libblas-dev liblapack-dev
   # real test data: the Middlebury pairs and Megamind.avi
   opencv-doc
 )

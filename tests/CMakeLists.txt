@@ -56,6 +56,9 @@ facsimile_test(lip_finder_test LABEL cpu SOURCES cpu/lip_finder_test.cpp)
 facsimile_test(mouth_picture_test LABEL cpu SOURCES cpu/mouth_picture_test.cpp)
 facsimile_test(brow_finder_test LABEL cpu SOURCES cpu/brow_finder_test.cpp)
 facsimile_test(action_units_flow_test LABEL gpu SOURCES gpu/action_units_flow_test.cpp)
+# The 68 landmarks of track --init auto (motion/face_landmarks.h) on the generic face's render.
+facsimile_test(face_landmarks_test LABEL gpu SOURCES gpu/face_landmarks_test.cpp)
+target_link_libraries(face_landmarks_test PRIVATE facsimile_synth facsimile_fit)
 
 # The CLI run as a child process: exit codes, messages, files left. Labelled gpu
 # because flow defaults to the GPU backend (and it links gpu_main's context).

@@ -31,6 +31,8 @@ double closureScale(double closure) {
 // reaches its full value only where the eyes' pattern has gone from their usual one
 // by at least kWiderEvidence (patternGone: the demo's surprise, AU05 0.8, reads 0.08).
 constexpr double kNotClosing = 0.2;
+// An eye whose landmarks' aspect ratio is this much of its neutral or more is open.
+constexpr double kOpenAspect = 0.8;
 constexpr double kWiderEvidence = 0.01;
 
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
@@ -310,7 +312,8 @@ double ActionUnitEstimator::appearanceClosure(int e) const {
   return std::min(patternGone(e), squashed);
 }
 
-void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image) {
+void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image,
+                                   const Landmarks* landmarks) {
   for (RegionId id : kRegions) velocity_[static_cast<int>(id)] = quantitiesOf(velocities[id].params);
   ++frames_;
   if (image) {
@@ -331,6 +334,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
   now.lipsThick = lipsThick_;
+  if (landmarks) {
+    now.aspectLeft = eyeAspect(*landmarks, 0);
+    now.aspectRight = eyeAspect(*landmarks, 1);
+    if (frames_ <= options_.neutralFrames) ++landmarksInNeutral_;
+  }
   if (frames_ <= options_.neutralFrames) {
     for (int r = 0; r < kRegionCount; ++r)
       for (int q = 0; q < kQuantityCount; ++q) sumSquares_[r][q] += velocity_[r][q] * velocity_[r][q];
@@ -340,6 +348,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     }
     if (frames_ == options_.neutralFrames) {
       fromLips_ = lipsInNeutral_ == options_.neutralFrames;
+      fromLandmarks_ = landmarksInNeutral_ == options_.neutralFrames;
       const double n = options_.neutralFrames;
       for (int r = 0; r < kRegionCount; ++r)
         for (int q = 0; q < kQuantityCount; ++q)
@@ -409,6 +418,25 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   std::array<double, 2> closures{};
   const double tracked = kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen, 0.30) / 5.0;
   for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
+  // A closure that one eye alone reads counts only where the landmarks' eye has
+  // narrowed as well (its aspect ratio under kOpenAspect of its neutral). An eye's
+  // picture changes for other reasons than its lids — a head turned from
+  // three-quarter to frontal, glints moving on glasses, a window the face left
+  // behind — and on a real face the landmarks' lids close with the lids: through
+  // every closure of cap13_edit2 and Megamind their ratio falls to 0.3-0.6 of its
+  // median, through Megamind's one-eyed false closures it stays above 0.7. Not
+  // where both eyes read closed: a blink closes both, and the landmarks do not
+  // follow the closed loop's rendered lids.
+  if (fromLandmarks_ && landmarks) {
+    const std::array<double, 2> aspects{now.aspectLeft, now.aspectRight};
+    const std::array<double, 2> neutrals{runningNeutral(&Measures::aspectLeft, options_.neutralSeconds),
+                                         runningNeutral(&Measures::aspectRight, options_.neutralSeconds)};
+    const std::array<double, 2> read = closures;
+    for (int e = 0; e < 2; ++e)
+      if (read[e] > kNotClosing && read[1 - e] <= kNotClosing && neutrals[e] > 0.0 &&
+          aspects[e] >= kOpenAspect * neutrals[e])
+        closures[e] = 0.0;
+  }
   const double closure = closureScale(0.5 * (closures[0] + closures[1]));
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));

@@ -51,6 +51,7 @@
 
 #include "core/image.h"
 #include "motion/eye_appearance.h"
+#include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
 
@@ -84,8 +85,11 @@ class ActionUnitEstimator {
   // One tracked frame: its frame-to-frame fits and the regions in it.
   // `image`: the frame the regions lie in, for what is read from the picture (the
   // eyes' closure and widening, the lips parted or together); null: from the
-  // regions alone.
-  void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr);
+  // regions alone. `landmarks`: the face's 68 points in that frame
+  // (face_landmarks.h), which confirm a closure one eye's picture reads alone; given
+  // in every neutral frame or never.
+  void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr,
+                const Landmarks* landmarks = nullptr);
   // Each eye's look in the last frame (eye_appearance.h), left then right; as at rest
   // until the neutral frames are in, or without an image.
   [[nodiscard]] const std::array<EyeLook, 2>& eyeLooks() const { return looks_; }
@@ -111,10 +115,12 @@ class ActionUnitEstimator {
     // outline's heights, lengths scaled by the eyes' distance.
     double lipsGap = 0;
     double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
+    double aspectLeft = 0, aspectRight = 0;  // the landmarks' eye aspect ratios (0 without them)
   };
-  static constexpr double Measures::*kFields[] = {&Measures::innerRaise, &Measures::outerRaise, &Measures::browLower,
-                                                  &Measures::eyeOpen,    &Measures::cornerLift, &Measures::mouthWidth,
-                                                  &Measures::mouthHeight, &Measures::lipsGap,   &Measures::lipsThick};
+  static constexpr double Measures::*kFields[] = {
+      &Measures::innerRaise,  &Measures::outerRaise, &Measures::browLower, &Measures::eyeOpen,
+      &Measures::cornerLift,  &Measures::mouthWidth, &Measures::mouthHeight, &Measures::lipsGap,
+      &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight};
   // Where the eye windows are in a frame, and that frame's lengths over the start
   // frame's by their distance: found once a frame, for every measure against the eyes.
   struct EyesNow {
@@ -154,8 +160,9 @@ class ActionUnitEstimator {
   // and whether the picture has a say in the mouth's opening (they were found in
   // every neutral frame).
   double lipsGap_ = 0.0, lipsThick_ = 0.0;
-  int lipsInNeutral_ = 0;
+  int lipsInNeutral_ = 0, landmarksInNeutral_ = 0;
   bool fromLips_ = false;
+  bool fromLandmarks_ = false;  // every neutral frame had the landmarks
   Bounds firstMouth_;  // the first mouth outline's extent
   double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance
   // The lips in `image` where the regions are `regions` (lengths scaled by

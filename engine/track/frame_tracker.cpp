@@ -24,6 +24,10 @@ struct FrameTracker::Track {
   motion::ActionUnitEstimator actions;
   FaceFrame frame;
   int framesBefore = 0;  // frames tracked under the face frames placed before this one
+  // The last tracked frame's landmarks in input pixels (the face frame may be placed
+  // again between frames), and in its working image.
+  std::optional<motion::Landmarks> points;
+  motion::Landmarks pointsInFrame{};
 };
 
 FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int height, StageTimes* times)
@@ -47,7 +51,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
   if (settings.regions)
     motion::validateRegions(*settings.regions, width, height, "the first frame's regions");
   else
-    detector_.emplace();
+    detector_.emplace(), landmarks_.emplace();
   // The flows' buffers before the first frame; with given regions the first
   // region of interest is known, with the cascades it is not yet.
   const flow::Roi roi = settings.regions
@@ -135,6 +139,35 @@ void FrameTracker::followFace() {
     withdrawAhead();  // computed on the old region
     flows_.setRoi(roiOf(track_->tracker.regions()));
   }
+}
+
+const motion::Landmarks& FrameTracker::locateLandmarks(const ImageF& work) {
+  Track& t = *track_;
+  const motion::FaceSquare quad = motion::squareOfQuad(t.tracker.regions()[motion::RegionId::Face]);
+  // Landmarks that have left the tracked face (a face lost to them, not to the flow)
+  // start again from its quad.
+  const auto onFace = [&](const motion::FaceSquare& s) {
+    return s.side > 0.5 * quad.side && s.side < 2.0 * quad.side &&
+           std::hypot(s.centre.x - quad.centre.x, s.centre.y - quad.centre.y) < 0.5 * quad.side;
+  };
+  motion::Landmarks found;
+  bool placed = false;
+  if (t.points) {
+    motion::Landmarks last;
+    for (size_t i = 0; i < last.size(); ++i) last[i] = t.frame.toFace((*t.points)[i]);
+    const motion::FaceSquare square = motion::squareAround(last);
+    if (onFace(square)) found = landmarks_->locate(work, square), placed = true;
+  }
+  if (!placed) {
+    // The face cascade's box is not the one the predictor learnt from: a second pass
+    // from the square round the first's points.
+    found = landmarks_->locate(work, quad);
+    found = landmarks_->locate(work, motion::squareAround(found));
+  }
+  if (!t.points) t.points.emplace();
+  for (size_t i = 0; i < found.size(); ++i) (*t.points)[i] = t.frame.toInput(found[i]);
+  t.pointsInFrame = found;
+  return t.pointsInFrame;
 }
 
 void FrameTracker::withdrawAhead() {
@@ -305,9 +338,14 @@ void FrameTracker::finishFrame() {
           followFace();
         }
       }
+      const motion::Landmarks* points = nullptr;
+      if (landmarks_) {
+        StageClock clock(times_->landmarks);
+        points = &locateLandmarks(work);
+      }
       {
         StageClock clock(times_->au);
-        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions(), &work);
+        track_->actions.addFrame(track_->tracker.velocities(), track_->tracker.regions(), &work, points);
       }
       regionsInput_ = track_->frame.toInput(track_->tracker.regions());
       velocitiesInput_ = track_->frame.toInput(track_->tracker.velocities());

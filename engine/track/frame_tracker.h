@@ -31,6 +31,7 @@
 #include "flow/flow_runner.h"
 #include "flow/params.h"
 #include "flow/types.h"
+#include "motion/face_landmarks.h"
 #include "motion/action_units.h"
 #include "motion/face_detector.h"
 #include "motion/face_regions.h"
@@ -169,6 +170,10 @@ class FrameTracker {
   void finishFrame();
   // Takes back the next frame's flows submitted ahead by finish(upcoming), if any.
   void withdrawAhead();
+  // This frame's 68 landmarks in the working image `work`, from the last frame's
+  // square round them, or from the face quad's where there are none or they have
+  // left it; kept in the track (input pixels) for the next frame.
+  const motion::Landmarks& locateLandmarks(const ImageF& work);
 
   FrameTrackerSettings settings_;
   int width_, height_;           // the input's
@@ -178,6 +183,7 @@ class FrameTracker {
   flow::FlowRunner flow_;
   TrackFlows flows_;
   std::optional<motion::FaceDetector> detector_;
+  std::optional<motion::LandmarkDetector> landmarks_;  // with the detector (--init auto)
   std::unique_ptr<Track> track_;
   std::optional<motion::Detection> detection_;
   ImageF previous_;  // the frame before, whole: only for flowWithoutFace

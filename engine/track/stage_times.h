@@ -10,14 +10,16 @@ namespace facsimile::track {
 // Wall milliseconds spent in each stage of the loop, summed over the run (divide by
 // frames for a per-frame figure). decode: reading frames; flow: both flows a frame;
 // fit: the region tracking (the hierarchy's fits, re-anchoring, cut test); detect:
-// the cascades' search for a face (--init auto); faceFit: the 3D face's one fit to the first tracked frame; au:
+// the cascades' search for a face (--init auto); landmarks: the 68 points a tracked
+// frame (--init auto, motion/face_landmarks.h); faceFit: the 3D face's one fit to the first tracked frame; au:
 // Table 2 and the AUs; deform and render: the 3D face (render includes the
 // readback); encode: the three video encoders; write: the CSVs, the overlay's
 // drawing, side_by_side's composition, regions.json, aus.png, animation.glb.
 struct StageTimes {
-  double decode = 0, flow = 0, fit = 0, detect = 0, faceFit = 0, au = 0, deform = 0, render = 0, encode = 0, write = 0;
+  double decode = 0, flow = 0, fit = 0, detect = 0, landmarks = 0, faceFit = 0, au = 0, deform = 0, render = 0,
+         encode = 0, write = 0;
   [[nodiscard]] double total() const {
-    return decode + flow + fit + detect + faceFit + au + deform + render + encode + write;
+    return decode + flow + fit + detect + landmarks + faceFit + au + deform + render + encode + write;
   }
 };
 

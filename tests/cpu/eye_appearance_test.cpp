@@ -3,7 +3,8 @@
 // closes down onto the lower lid. Open reads as at rest, shut as closed, wherever the
 // head carries the eye; the window follows an eye that drifts from where the face
 // carries it, and an open eye the face has left further behind is found there; through the AU estimator a short closure is AU45, a long one AU43, both
-// eyes apart in AU45_L/AU45_R, and AU05 stays 0 while they are shut.
+// eyes apart in AU45_L/AU45_R, and AU05 stays 0 while they are shut; one eye's closure
+// counts only where the landmarks' eye narrows too, a blink of both without them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,10 +14,12 @@
 #include <utility>
 #include <vector>
 #include <string>
+#include <tuple>
 
 #include "motion/action_units.h"
 #include "motion/anthropometric.h"
 #include "motion/eye_appearance.h"
+#include "motion/face_landmarks.h"
 
 using namespace facsimile;
 using namespace facsimile::motion;
@@ -152,7 +155,8 @@ namespace {
 // per AU, its value in every frame.
 template <typename Drawing>
 std::map<std::string, std::vector<double>> estimate(int frames, Drawing drawing,
-                                                    double (*taller)(int frame) = nullptr) {
+                                                    double (*taller)(int frame) = nullptr,
+                                                    Landmarks (*landmarks)(int frame) = nullptr) {
   const FaceRegions start = anthropometricRegions(kBox);
   ActionUnitOptions options;
   options.neutralFrames = 10;
@@ -171,7 +175,9 @@ std::map<std::string, std::vector<double>> estimate(int frames, Drawing drawing,
         regions[id][0].y -= rise;
         regions[id][1].y -= rise;
       }
-    estimator.addFrame(RegionFits{}, regions, &image);
+    Landmarks points{};
+    if (landmarks) points = landmarks(f);
+    estimator.addFrame(RegionFits{}, regions, &image, landmarks ? &points : nullptr);
     for (size_t i = 0; i < actionUnitNames().size(); ++i) out[actionUnitNames()[i]].push_back(estimator.intensities()[i]);
   }
   return out;
@@ -210,6 +216,56 @@ TEST(EyeAppearance, EyesLeftBehindAreNoBlink) {
   });
   EXPECT_LT(peak(aus.at("AU45")), 0.5);
   EXPECT_LT(peak(aus.at("AU43")), 0.5);
+}
+
+namespace {
+
+// Landmarks whose eyes have these aspect ratios (the subject's left, then right);
+// the other points at the origin.
+Landmarks eyesWithAspects(double left, double right) {
+  Landmarks p{};
+  for (const auto& [o, aspect, cx] : {std::tuple{42, left, 120.0}, std::tuple{36, right, 80.0}}) {
+    const double cy = 70.0, h = 10.0 * aspect;  // corners 20 apart: the ratio is h / 10
+    p[o] = {cx - 10.0, cy};
+    p[o + 3] = {cx + 10.0, cy};
+    p[o + 1] = {cx - 3.0, cy - h};
+    p[o + 2] = {cx + 3.0, cy - h};
+    p[o + 4] = {cx + 3.0, cy + h};
+    p[o + 5] = {cx - 3.0, cy + h};
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST(EyeAppearance, OneEyesClosureCountsWhereTheLandmarksEyeNarrowsToo) {
+  // The left eye's picture shut for frames 20-24, the right one open throughout.
+  auto wink = [](int f) { return std::pair{EyeDrawing{f >= 20 && f <= 24 ? 0.0 : 1.0}, EyeDrawing{1.0}}; };
+  EXPECT_NEAR(eyeAspect(eyesWithAspects(0.3, 0.2), 0), 0.3, 1e-9);
+  EXPECT_NEAR(eyeAspect(eyesWithAspects(0.3, 0.2), 1), 0.2, 1e-9);
+  // The landmarks' eyes open throughout (a picture changed by a turn or a glint):
+  // no closure.
+  const auto vetoed = estimate(40, wink, nullptr, [](int) { return eyesWithAspects(0.3, 0.3); });
+  EXPECT_LT(peak(vetoed.at("AU45_L")), 0.5);
+  EXPECT_LT(peak(vetoed.at("AU45")), 0.5);
+  // The landmarks' left eye narrowed with it: the wink.
+  const auto confirmed = estimate(40, wink, nullptr, [](int f) {
+    return eyesWithAspects(f >= 20 && f <= 24 ? 0.12 : 0.3, 0.3);
+  });
+  EXPECT_GE(peak(confirmed.at("AU45_L"), 20, 25), 4.0);
+  EXPECT_LT(peak(confirmed.at("AU45_R")), 0.5);
+}
+
+TEST(EyeAppearance, ABlinkOfBothEyesNeedsNoLandmarks) {
+  // Both pictures shut for frames 20-22, the landmarks' eyes open (as on the closed
+  // loop's renders, whose lids they do not follow): a blink all the same.
+  const auto aus = estimate(
+      40, [](int f) {
+        const double opening = f >= 20 && f <= 22 ? 0.0 : 1.0;
+        return std::pair{EyeDrawing{opening}, EyeDrawing{opening}};
+      },
+      nullptr, [](int) { return eyesWithAspects(0.3, 0.3); });
+  EXPECT_GE(peak(aus.at("AU45"), 20, 23), 4.0);
 }
 
 TEST(EyeAppearance, AWinkIsOneEye) {

@@ -1,0 +1,71 @@
+// The face's 68 landmarks (the iBUG 300-W layout OpenFace's users know) in a frame,
+// by dlib's shape predictor (Kazemi & Sullivan, "One millisecond face alignment with
+// an ensemble of regression trees", 2014) with the model Debian's libdlib-data ships.
+//
+// The regions are the paper's and are tracked by the flow; the landmarks are a second,
+// independent look at the same face, for what a template of one pose cannot tell. On
+// real faces their eyes close with the lids: the eye aspect ratio (Soukupová & Čech
+// 2016) falls to 0.3-0.6 of its median through every closure of cap13_edit2 and
+// Megamind, and stays above 0.7 where an eye's picture has changed for another reason
+// (a head turned from three-quarter to frontal, glints on glasses) — see
+// docs/real_faces.md. On the closed loop's renders they do not follow the lids.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "motion/region_pixels.h"
+
+namespace dlib {
+class shape_predictor;
+}
+
+namespace facsimile::motion {
+
+using Landmarks = std::array<Point, 68>;
+
+// A square round a face as dlib's face detector draws it, the box the predictor was
+// trained from.
+struct FaceSquare {
+  Point centre;
+  double side = 0.0;
+};
+
+class LandmarkDetector {
+ public:
+  static constexpr const char* kDefaultModel = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+  // Loads the model (about a second); InputError naming the file and the package if
+  // it cannot.
+  explicit LandmarkDetector(const std::string& modelPath = kDefaultModel);
+  ~LandmarkDetector();
+  LandmarkDetector(LandmarkDetector&&) noexcept;
+  LandmarkDetector& operator=(LandmarkDetector&&) noexcept;
+
+  // The landmarks of the face in `image` (one channel, grey levels 0-255) inside
+  // `square`. The predictor returns whole pixels of the image it runs on; a square
+  // under kDetailSide px is enlarged to it first, so that small faces are located to
+  // a fraction of a pixel.
+  [[nodiscard]] Landmarks locate(const ImageF& image, const FaceSquare& square) const;
+  static constexpr double kDetailSide = 240.0;
+
+ private:
+  std::unique_ptr<dlib::shape_predictor> predictor_;
+};
+
+// The square dlib's detector draws round a face with these landmarks: 2.3 times the
+// eyes' distance from the mouth wide, on the inner points' centre (measured on
+// cap13_edit2 and Megamind: 2.0-2.6, the centre within 0.2 of that distance).
+FaceSquare squareAround(const Landmarks& points);
+// The square round a face quad (top-left, top-right, bottom-right, bottom-left) from
+// the face cascade's box: its box, as wide as tall. For the first frame; the
+// landmarks found in it give a better one (squareAround).
+FaceSquare squareOfQuad(const std::vector<Point>& quad);
+
+// Eye `e`'s aspect ratio (0 the subject's left: points 42-47, 1 the right: 36-41): the
+// lids' two distances over twice the corners' — about 0.3 open, half that shut.
+double eyeAspect(const Landmarks& points, int e);
+
+}  // namespace facsimile::motion
