@@ -337,6 +337,15 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   if (landmarks) {
     now.aspectLeft = eyeAspect(*landmarks, 0);
     now.aspectRight = eyeAspect(*landmarks, 1);
+    // The mouth's width from the landmarks' corners where there are landmarks: the
+    // outline's corners, tracked by the flow where the lips fade into the cheeks,
+    // wander (cap13_edit2: 0.2 IOD wider over the video than the landmarks'). Against
+    // the width in the first frame with landmarks. Megamind: AU18 and AU20 at 1 or
+    // more in 14% and 12% of their resting frames from the outline, 1% and 1% from
+    // the landmarks; cap13_edit2: their r 0.07 / 0.32 -> 0.15 / 0.36.
+    const double width = mouthOverEyes(*landmarks);
+    if (firstLandmarkWidth_ <= 0.0) firstLandmarkWidth_ = width;
+    if (firstLandmarkWidth_ > 0.0) now.mouthWidth = width / firstLandmarkWidth_ - 1.0;
     if (frames_ <= options_.neutralFrames) ++landmarksInNeutral_;
   }
   if (frames_ <= options_.neutralFrames) {

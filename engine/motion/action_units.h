@@ -86,8 +86,8 @@ class ActionUnitEstimator {
   // `image`: the frame the regions lie in, for what is read from the picture (the
   // eyes' closure and widening, the lips parted or together); null: from the
   // regions alone. `landmarks`: the face's 68 points in that frame
-  // (face_landmarks.h), which confirm a closure one eye's picture reads alone; given
-  // in every neutral frame or never.
+  // (face_landmarks.h), which confirm a closure one eye's picture reads alone and
+  // give the mouth's width; given in every frame or never.
   void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr,
                 const Landmarks* landmarks = nullptr);
   // Each eye's look in the last frame (eye_appearance.h), left then right; as at rest
@@ -162,7 +162,8 @@ class ActionUnitEstimator {
   double lipsGap_ = 0.0, lipsThick_ = 0.0;
   int lipsInNeutral_ = 0, landmarksInNeutral_ = 0;
   bool fromLips_ = false;
-  bool fromLandmarks_ = false;  // every neutral frame had the landmarks
+  bool fromLandmarks_ = false;
+  double firstLandmarkWidth_ = 0.0;  // mouthOverEyes in the first frame with landmarks  // every neutral frame had the landmarks
   Bounds firstMouth_;  // the first mouth outline's extent
   double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance
   // The lips in `image` where the regions are `regions` (lengths scaled by

@@ -98,4 +98,9 @@ double eyeAspect(const Landmarks& p, int e) {
   return (distance(p[o + 1], p[o + 5]) + distance(p[o + 2], p[o + 4])) / (2.0 * corners);
 }
 
+double mouthOverEyes(const Landmarks& p) {
+  const double eyes = distance(meanOf(p, 36, 42), meanOf(p, 42, 48));
+  return eyes > 1e-9 ? distance(p[48], p[54]) / eyes : 0.0;
+}
+
 }  // namespace facsimile::motion

@@ -67,5 +67,8 @@ FaceSquare squareOfQuad(const std::vector<Point>& quad);
 // Eye `e`'s aspect ratio (0 the subject's left: points 42-47, 1 the right: 36-41): the
 // lids' two distances over twice the corners' — about 0.3 open, half that shut.
 double eyeAspect(const Landmarks& points, int e);
+// The mouth's corners' distance (points 48, 54) over the eyes' centres' (0 for eyes
+// on each other).
+double mouthOverEyes(const Landmarks& points);
 
 }  // namespace facsimile::motion

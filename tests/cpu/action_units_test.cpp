@@ -176,3 +176,43 @@ TEST(ActionUnits, AStretchedFaceQuadIsNoBrowMovement) {
   EXPECT_GE(estimator.intensity("AU01"), 1.0);
   EXPECT_GE(estimator.intensity("AU02"), 1.0);
 }
+
+// With landmarks, the mouth's width is theirs (face_landmarks.h): their corners 20%
+// further apart than in the first frame read as AU20 with the outline still, and an
+// outline whose corners drift apart is no AU20 while the landmarks' stay.
+TEST(ActionUnits, WithLandmarksTheMouthsWidthIsTheirs) {
+  const FaceRegions start = facsimile::testing::megamindRegions();
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  options.fps = 25.0;
+  // Eyes 40 apart, the mouth's corners 30 apart under them, `widen` times that.
+  auto points = [](double widen) {
+    Landmarks p{};
+    for (int i = 36; i < 42; ++i) p[i] = {80.0, 70.0};
+    for (int i = 42; i < 48; ++i) p[i] = {120.0, 70.0};
+    p[48] = {100.0 - 15.0 * widen, 120.0};
+    p[54] = {100.0 + 15.0 * widen, 120.0};
+    return p;
+  };
+  const RegionFits still{};
+  ActionUnitEstimator estimator(start, options);
+  const Landmarks rest = points(1.0), wide = points(1.2);
+  for (int f = 0; f < 10; ++f) estimator.addFrame(still, start, nullptr, &rest);
+  estimator.addFrame(still, start, nullptr, &wide);
+  EXPECT_GE(estimator.intensity("AU20"), 3.0);
+  EXPECT_LT(estimator.intensity("AU18"), 0.5);
+
+  // The outline's corners 10% further apart, the landmarks' where they were.
+  FaceRegions drifted = start;
+  const Bounds mouth = boundsOf(start[RegionId::Mouth]);
+  const double middle = 0.5 * (mouth.minX + mouth.maxX);
+  for (Point& p : drifted[RegionId::Mouth]) p.x = middle + 1.1 * (p.x - middle);
+  ActionUnitEstimator held(start, options);
+  for (int f = 0; f < 10; ++f) held.addFrame(still, start, nullptr, &rest);
+  held.addFrame(still, drifted, nullptr, &rest);
+  EXPECT_LT(held.intensity("AU20"), 0.5);
+  ActionUnitEstimator alone(start, options);  // without landmarks the outline says
+  for (int f = 0; f < 10; ++f) alone.addFrame(still, start);
+  alone.addFrame(still, drifted);
+  EXPECT_GE(alone.intensity("AU20"), 1.0);
+}
