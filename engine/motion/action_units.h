@@ -44,6 +44,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <deque>
 #include <string>
 #include <string_view>
@@ -87,7 +88,7 @@ class ActionUnitEstimator {
   // eyes' closure and widening, the lips parted or together); null: from the
   // regions alone. `landmarks`: the face's 68 points in that frame
   // (face_landmarks.h), which confirm a closure one eye's picture reads alone and
-  // give the mouth's width; given in every frame or never.
+  // give the brows' heights and the mouth's width; given in every frame or never.
   void addFrame(const RegionFits& velocities, const FaceRegions& regions, const ImageF* image = nullptr,
                 const Landmarks* landmarks = nullptr);
   // Each eye's look in the last frame (eye_appearance.h), left then right; as at rest
@@ -163,6 +164,12 @@ class ActionUnitEstimator {
   int lipsInNeutral_ = 0, landmarksInNeutral_ = 0;
   bool fromLips_ = false;
   bool fromLandmarks_ = false;
+  // The brows' heights and the eyes' distance in the first frame with landmarks.
+  struct FirstLandmarks {
+    BrowHeights brows;
+    double eyes = 0.0;
+  };
+  std::optional<FirstLandmarks> firstLandmarks_;
   double firstLandmarkWidth_ = 0.0;  // mouthOverEyes in the first frame with landmarks  // every neutral frame had the landmarks
   Bounds firstMouth_;  // the first mouth outline's extent
   double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance

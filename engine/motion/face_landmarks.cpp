@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -96,6 +97,23 @@ double eyeAspect(const Landmarks& p, int e) {
   const double corners = distance(p[o], p[o + 3]);
   if (corners <= 1e-9) return 0.0;
   return (distance(p[o + 1], p[o + 5]) + distance(p[o + 2], p[o + 4])) / (2.0 * corners);
+}
+
+double eyesDistance(const Landmarks& p) { return distance(meanOf(p, 36, 42), meanOf(p, 42, 48)); }
+
+BrowHeights browHeights(const Landmarks& p) {
+  const Point right = meanOf(p, 36, 42), left = meanOf(p, 42, 48);
+  const double eyes = distance(left, right);
+  if (eyes <= 1e-9) return {};
+  const Point along{(left.x - right.x) / eyes, (left.y - right.y) / eyes};
+  const Point middle{0.5 * (left.x + right.x), 0.5 * (left.y + right.y)};
+  // Up from the eye line (image y grows downwards), in eyes' distances.
+  const auto height = [&](std::initializer_list<int> ids) {
+    double sum = 0.0;
+    for (int i : ids) sum += -(-(p[i].x - middle.x) * along.y + (p[i].y - middle.y) * along.x);
+    return sum / static_cast<double>(ids.size()) / eyes;
+  };
+  return {height({20, 21, 22, 23}), height({17, 18, 25, 26}), height({17, 18, 19, 20, 21, 22, 23, 24, 25, 26})};
 }
 
 double mouthOverEyes(const Landmarks& p) {

@@ -70,5 +70,14 @@ double eyeAspect(const Landmarks& points, int e);
 // The mouth's corners' distance (points 48, 54) over the eyes' centres' (0 for eyes
 // on each other).
 double mouthOverEyes(const Landmarks& points);
+// The distance of the eyes' centres (the means of each eye's six points).
+double eyesDistance(const Landmarks& points);
+// The brows' mean heights over the eye line (the line through the eyes' centres), in
+// the eyes' distances: their inner parts (points 20-23), outer ends (17, 18, 25,
+// 26) and whole (17-26) — what docs/real_faces.md's evaluation measures.
+struct BrowHeights {
+  double inner = 0.0, outer = 0.0, whole = 0.0;
+};
+BrowHeights browHeights(const Landmarks& points);
 
 }  // namespace facsimile::motion

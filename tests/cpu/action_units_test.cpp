@@ -177,6 +177,22 @@ TEST(ActionUnits, AStretchedFaceQuadIsNoBrowMovement) {
   EXPECT_GE(estimator.intensity("AU02"), 1.0);
 }
 
+namespace {
+
+// Landmarks of a level face: eyes 40 apart, the brows 20 over them (each 5 points,
+// raised by `browRise`), the mouth's corners 30 apart under them, `widen` times that.
+Landmarks levelFace(double widen = 1.0, double browRise = 0.0) {
+  Landmarks p{};
+  for (int i = 36; i < 42; ++i) p[i] = {80.0, 70.0};
+  for (int i = 42; i < 48; ++i) p[i] = {120.0, 70.0};
+  for (int i = 17; i < 27; ++i) p[i] = {i < 22 ? 64.0 + 8.0 * (i - 17) : 104.0 + 8.0 * (i - 22), 50.0 - browRise};
+  p[48] = {100.0 - 15.0 * widen, 120.0};
+  p[54] = {100.0 + 15.0 * widen, 120.0};
+  return p;
+}
+
+}  // namespace
+
 // With landmarks, the mouth's width is theirs (face_landmarks.h): their corners 20%
 // further apart than in the first frame read as AU20 with the outline still, and an
 // outline whose corners drift apart is no AU20 while the landmarks' stay.
@@ -185,18 +201,9 @@ TEST(ActionUnits, WithLandmarksTheMouthsWidthIsTheirs) {
   ActionUnitOptions options;
   options.neutralFrames = 10;
   options.fps = 25.0;
-  // Eyes 40 apart, the mouth's corners 30 apart under them, `widen` times that.
-  auto points = [](double widen) {
-    Landmarks p{};
-    for (int i = 36; i < 42; ++i) p[i] = {80.0, 70.0};
-    for (int i = 42; i < 48; ++i) p[i] = {120.0, 70.0};
-    p[48] = {100.0 - 15.0 * widen, 120.0};
-    p[54] = {100.0 + 15.0 * widen, 120.0};
-    return p;
-  };
   const RegionFits still{};
   ActionUnitEstimator estimator(start, options);
-  const Landmarks rest = points(1.0), wide = points(1.2);
+  const Landmarks rest = levelFace(), wide = levelFace(1.2);
   for (int f = 0; f < 10; ++f) estimator.addFrame(still, start, nullptr, &rest);
   estimator.addFrame(still, start, nullptr, &wide);
   EXPECT_GE(estimator.intensity("AU20"), 3.0);
@@ -215,4 +222,27 @@ TEST(ActionUnits, WithLandmarksTheMouthsWidthIsTheirs) {
   for (int f = 0; f < 10; ++f) alone.addFrame(still, start);
   alone.addFrame(still, drifted);
   EXPECT_GE(alone.intensity("AU20"), 1.0);
+}
+
+// With landmarks, the brows' heights are theirs over their eye line: landmark brows
+// raised by a tenth of the eyes' distance read as AU01 and AU02 with the outlines
+// still, and outlines raised with the landmarks' brows still read nothing.
+TEST(ActionUnits, WithLandmarksTheBrowsAreTheirs) {
+  const FaceRegions start = facsimile::testing::megamindRegions();
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  options.fps = 25.0;
+  const RegionFits still{};
+  const Landmarks rest = levelFace(), raised = levelFace(1.0, 4.0);
+  ActionUnitEstimator estimator(start, options);
+  for (int f = 0; f < 10; ++f) estimator.addFrame(still, start, nullptr, &rest);
+  estimator.addFrame(still, start, nullptr, &raised);
+  EXPECT_GE(estimator.intensity("AU01"), 1.0);
+  EXPECT_GE(estimator.intensity("AU02"), 1.0);
+  EXPECT_LT(estimator.intensity("AU04"), 0.5);
+  ActionUnitEstimator held(start, options);
+  for (int f = 0; f < 10; ++f) held.addFrame(still, start, nullptr, &rest);
+  held.addFrame(still, browsRaised(start, 6.0), nullptr, &rest);
+  EXPECT_LT(held.intensity("AU01"), 0.5);
+  EXPECT_LT(held.intensity("AU02"), 0.5);
 }
