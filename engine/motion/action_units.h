@@ -26,6 +26,10 @@
 //    minute, the neutral frames counting as 2.5 seconds of it (OpenFace normalises
 //    each person by the median of their descriptors), so a slow change of the face's
 //    rest — or of the tracker's hold on it — is not read as an expression.
+// And where the face's 68 landmarks are given (face_landmarks.h; `track --init
+// auto`), the brows' heights and the mouth's width are theirs, found afresh each
+// frame rather than carried by the flow, and a closure one eye's picture reads alone
+// counts only where the landmarks' eye has narrowed too.
 //
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
 //   eyes:   opened wider → AU5 (only as far as both their pictures have changed from
@@ -40,7 +44,8 @@
 //           the lips count as parted only as far as their picture shows them parted
 //           (lip_finder.h's dark band), as pressed only where it shows them together
 //           and thinner;
-//           the width is against the eye windows' distance.
+//           the width is against the eye windows' distance (the landmarks' corners
+//           against their eyes' where they are given).
 #pragma once
 
 #include <array>
