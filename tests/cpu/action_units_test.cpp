@@ -108,6 +108,14 @@ TEST(ActionUnits, Table2Labels) {
 
 namespace {
 
+// Ten neutral frames at 25 fps, as the tests below learn from.
+ActionUnitOptions tenNeutralFrames() {
+  ActionUnitOptions options;
+  options.neutralFrames = 10;
+  options.fps = 25.0;
+  return options;
+}
+
 // The brows of `regions` raised by `rise` px (head still, the rest of the face too).
 FaceRegions browsRaised(FaceRegions regions, double rise) {
   for (RegionId id : {RegionId::BrowLeft, RegionId::BrowRight})
@@ -124,9 +132,7 @@ FaceRegions browsRaised(FaceRegions regions, double rise) {
 // the prior keeps the neutral frames' own.
 TEST(ActionUnits, TheNeutralFollowsSlowChangesNotExpressions) {
   const FaceRegions start = facsimile::testing::megamindRegions();
-  ActionUnitOptions options;
-  options.neutralFrames = 10;
-  options.fps = 25.0;
+  const ActionUnitOptions options = tenNeutralFrames();
   ActionUnitEstimator estimator(start, options);
   const RegionFits still{};
   for (int f = 0; f < 10; ++f) estimator.addFrame(still, start);
@@ -157,8 +163,7 @@ TEST(ActionUnits, TheNeutralFollowsSlowChangesNotExpressions) {
 // brows' height over the eyes shrank with it and read as lowered (AU04).
 TEST(ActionUnits, AStretchedFaceQuadIsNoBrowMovement) {
   const FaceRegions start = facsimile::testing::megamindRegions();
-  ActionUnitOptions options;
-  options.neutralFrames = 10;
+  const ActionUnitOptions options = tenNeutralFrames();
   ActionUnitEstimator estimator(start, options);
   const RegionFits still{};
   for (int f = 0; f < 10; ++f) estimator.addFrame(still, start);
@@ -198,9 +203,7 @@ Landmarks levelFace(double widen = 1.0, double browRise = 0.0) {
 // outline whose corners drift apart is no AU20 while the landmarks' stay.
 TEST(ActionUnits, WithLandmarksTheMouthsWidthIsTheirs) {
   const FaceRegions start = facsimile::testing::megamindRegions();
-  ActionUnitOptions options;
-  options.neutralFrames = 10;
-  options.fps = 25.0;
+  const ActionUnitOptions options = tenNeutralFrames();
   const RegionFits still{};
   ActionUnitEstimator estimator(start, options);
   const Landmarks rest = levelFace(), wide = levelFace(1.2);
@@ -229,9 +232,7 @@ TEST(ActionUnits, WithLandmarksTheMouthsWidthIsTheirs) {
 // still, and outlines raised with the landmarks' brows still read nothing.
 TEST(ActionUnits, WithLandmarksTheBrowsAreTheirs) {
   const FaceRegions start = facsimile::testing::megamindRegions();
-  ActionUnitOptions options;
-  options.neutralFrames = 10;
-  options.fps = 25.0;
+  const ActionUnitOptions options = tenNeutralFrames();
   const RegionFits still{};
   const Landmarks rest = levelFace(), raised = levelFace(1.0, 4.0);
   ActionUnitEstimator estimator(start, options);
