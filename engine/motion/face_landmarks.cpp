@@ -92,6 +92,11 @@ FaceSquare squareOfQuad(const std::vector<Point>& quad) {
   return {{0.5 * (b.minX + b.maxX), 0.5 * (b.minY + b.maxY)}, std::max(b.width(), b.height())};
 }
 
+bool onFace(const FaceSquare& s, const FaceSquare& face) {
+  return s.side > 0.5 * face.side && s.side < 2.0 * face.side &&
+         distance(s.centre, face.centre) < 0.5 * face.side;
+}
+
 double eyeAspect(const Landmarks& p, int e) {
   const int o = e == 0 ? 42 : 36;  // the corners at o and o + 3, the upper lid o + 1, o + 2, the lower o + 5, o + 4
   const double corners = distance(p[o], p[o + 3]);

@@ -64,6 +64,11 @@ FaceSquare squareAround(const Landmarks& points);
 // landmarks found in it give a better one (squareAround).
 FaceSquare squareOfQuad(const std::vector<Point>& quad);
 
+// Whether `square` (round a face's landmarks) is the face `face` is the square of:
+// more than half and less than twice its side, its centre within half a side of it.
+// Landmarks whose square is not have left that face.
+bool onFace(const FaceSquare& square, const FaceSquare& face);
+
 // Eye `e`'s aspect ratio (0 the subject's left: points 42-47, 1 the right: 36-41): the
 // lids' two distances over twice the corners' — about 0.3 open, half that shut.
 double eyeAspect(const Landmarks& points, int e);

@@ -146,17 +146,13 @@ const motion::Landmarks& FrameTracker::locateLandmarks(const ImageF& work) {
   const motion::FaceSquare quad = motion::squareOfQuad(t.tracker.regions()[motion::RegionId::Face]);
   // Landmarks that have left the tracked face (a face lost to them, not to the flow)
   // start again from its quad.
-  const auto onFace = [&](const motion::FaceSquare& s) {
-    return s.side > 0.5 * quad.side && s.side < 2.0 * quad.side &&
-           std::hypot(s.centre.x - quad.centre.x, s.centre.y - quad.centre.y) < 0.5 * quad.side;
-  };
   motion::Landmarks found;
   bool placed = false;
   if (t.points) {
     motion::Landmarks last;
     for (size_t i = 0; i < last.size(); ++i) last[i] = t.frame.toFace((*t.points)[i]);
     const motion::FaceSquare square = motion::squareAround(last);
-    if (onFace(square)) found = landmarks_->locate(work, square), placed = true;
+    if (motion::onFace(square, quad)) found = landmarks_->locate(work, square), placed = true;
   }
   if (!placed) {
     // The face cascade's box is not the one the predictor learnt from: a second pass
