@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "export/gltf_export.h"
 #include "face/generic_face.h"
+#include "fit/landmark_map.h"
 #include "fit/photo_fit.h"
 #include "io/color_image.h"
 #include "motion/action_units.h"
@@ -65,19 +66,33 @@ void FaceAnimator::show(fit::FaceAssets face) {
   for (size_t c = 0; c < columns.size(); ++c) targetOf_[c] = face_.basis.index(columns[c]);
 }
 
-std::string FaceAnimator::fitToFrame(const cv::Mat& colour, const motion::FaceRegions& regions, int frame) {
+std::string FaceAnimator::fitToFrame(const cv::Mat& colour, const motion::FaceRegions& regions, int frame,
+                                     const motion::Landmarks* landmarks) {
   personal_ = true;  // one try: a refused fit is not retried on every later frame
   const std::string name = "frame " + std::to_string(frame);
   try {
     const face::FaceMesh& generic = face::genericFace();
-    fit::FittingPoints points = fittingPointsFromRegions(regions, generic);
+    // The landmarks outline the person's own eyes, brows, nose, mouth and jaw; the
+    // regions are padded boxes round the features, which place the generic face's
+    // points by its own proportions (an animated face's large eyes then lie partly
+    // outside the mesh's lids, and a closing lid carries the iris down with it).
+    fit::FittingPoints points;
+    if (landmarks) {
+      fit::IbugPoints ibug;
+      for (size_t i = 0; i < ibug.size(); ++i)
+        ibug[i] = {static_cast<float>((*landmarks)[i].x), static_cast<float>((*landmarks)[i].y)};
+      points = fit::fittingPointsFromIbug(ibug);
+    } else {
+      points = fittingPointsFromRegions(regions, generic);
+    }
     const cv::Mat photo = facePhoto(colour, points);
     fit::PhotoFit fitted = fit::fitToPhoto(generic, points, io::fromMat(photo), name);
     fit::FaceAssets face;
     face.basis = face::buildAuBasis(fitted.mesh);
     face.mesh = std::move(fitted.mesh);
     face.texture = std::move(fitted.texture);
-    face.description = "the generic face fitted to " + name + " (points placed from its tracked regions)";
+    face.description = "the generic face fitted to " + name +
+                       (landmarks ? " (points from its 68 landmarks)" : " (points placed from its tracked regions)");
     show(std::move(face));
     return face_.description;
   } catch (const std::exception& e) {

@@ -35,6 +35,7 @@
 
 #include "fit/face_source.h"
 #include "face/action_units.h"
+#include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 #include "render/renderer.h"
 
@@ -53,9 +54,12 @@ class FaceAnimator {
 
   // Whether the face still waits for a fit to the video's first tracked frame.
   [[nodiscard]] bool waitingForFit() const { return !personal_; }
-  // Fits the generic face to this frame (8-bit BGR) from its regions and shows it
-  // from now on; returns the line that says what was done.
-  std::string fitToFrame(const cv::Mat& colour, const motion::FaceRegions& regions, int frame);
+  // Fits the generic face to this frame (8-bit BGR) and shows it from now on: from
+  // the face's 68 landmarks where they are given (the 39 fitting points of the
+  // iBUG markup, as `fit --points`), else from its regions; returns the line that
+  // says what was done.
+  std::string fitToFrame(const cv::Mat& colour, const motion::FaceRegions& regions, int frame,
+                         const motion::Landmarks* landmarks = nullptr);
 
   // A track starts on this frame: its face quad is the frontal reference.
   void startTrack(const std::vector<motion::Point>& faceQuad);

@@ -1,6 +1,8 @@
 // The 39 fitting points of a video frame (paper §3.1) placed from the six tracked
 // regions of that frame (paper §4.3), for fitting the generic face to the first
-// tracked frame of `facsimile track` when no photo is given.
+// tracked frame of `facsimile track` when no photo is given and the frame has no
+// landmarks (regions given with --regions; with --init auto the face's 68
+// landmarks give the points, fit/landmark_map.h).
 //
 // Why the regions and not the cascades (fit/detect_points.h) on the frame: the
 // regions are what the tracker follows, so the textured 3D face and the overlay agree

@@ -67,6 +67,10 @@ const motion::FaceRegions* FrameTracker::regions() const {
   return tracked_ && track_ ? &regionsInput_ : nullptr;
 }
 
+const motion::Landmarks* FrameTracker::landmarks() const {
+  return tracked_ && track_ && track_->points ? &*track_->points : nullptr;
+}
+
 const motion::RegionFits* FrameTracker::velocities() const {
   return tracked_ && track_ && !started_ ? &velocitiesInput_ : nullptr;
 }
@@ -213,6 +217,14 @@ bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
     return false;  // a face too small or cut by the border: keep looking
   }
   startTrack(detection.regions, gray);
+  // The first frame's landmarks, on the input: for the 3D face's fit to this frame
+  // (track_run.h) and as the next frame's square.
+  if (landmarks_) {
+    const motion::FaceSquare face = motion::squareOfQuad(detection.regions[motion::RegionId::Face]);
+    motion::Landmarks found = landmarks_->locate(gray, face);
+    found = landmarks_->locate(gray, motion::squareAround(found));
+    if (motion::onFace(motion::squareAround(found), face)) track_->points = found;
+  }
   detection_ = detection;
   return true;
 }

@@ -126,6 +126,9 @@ class FrameTracker {
   [[nodiscard]] const motion::FaceRegions* regions() const;
   [[nodiscard]] const motion::RegionFits* velocities() const;
   [[nodiscard]] const motion::ActionUnitEstimator* actions() const;
+  // The last frame's 68 landmarks in the input's pixels (automatic mode, a tracked
+  // frame; a track's first frame too); null otherwise.
+  [[nodiscard]] const motion::Landmarks* landmarks() const;
   // The face the cascades found on the last frame, when startedTrack() in automatic mode.
   [[nodiscard]] const std::optional<motion::Detection>& detection() const { return detection_; }
   // The flow from the frame before to the last one (null where none was computed:

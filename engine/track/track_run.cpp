@@ -119,11 +119,12 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
   // One frame into every sink: the 3D face first (fitted on the first tracked frame
   // unless the user gave one; a track's first frame is its head pose's reference).
   auto emit = [&](int frame, const cv::Mat& image, const motion::FaceRegions* regions,
-                  const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions) {
+                  const motion::RegionFits* velocities, const motion::ActionUnitEstimator* actions,
+                  const motion::Landmarks* landmarks) {
     const bool success = regions && actions;
     if (success && animator.waitingForFit()) {
       StageClock clock(times.faceFit);
-      animator.fitToFrame(image, *regions, frame);
+      animator.fitToFrame(image, *regions, frame, landmarks);
     }
     if (success && !velocities) animator.startTrack((*regions)[motion::RegionId::Face]);
     const cv::Mat& face = animator.frame(success ? &actions->intensities() : nullptr,
@@ -186,7 +187,7 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
         nextFailure = std::current_exception();
         more = false;
       }
-      emit(frame, *thisColour, tracker.regions(), tracker.velocities(), tracker.actions());
+      emit(frame, *thisColour, tracker.regions(), tracker.velocities(), tracker.actions(), tracker.landmarks());
       if (tracker.tracked()) ++withFace;
       if (observer) observer->written(frame, elapsed());
       if (nextFailure) {

@@ -550,7 +550,8 @@ TEST(CliTrackPartWay, FrameOfAnotherSizeStopsAfterTheFramesBeforeIt) {
 
 // --- --init auto -------------------------------------------------------------------------
 
-// Megamind.avi opens on a frame without a face; the cascades find one a few frames on.
+// Megamind.avi opens on a frame without a face; the cascades find one a few frames on,
+// and the landmarks with it.
 TEST(CliTrackAuto, FindsTheFaceInMegamind) {
   Scratch scratch(kScratchPrefix);
   const std::string video = opencvData("Megamind.avi");
@@ -558,6 +559,10 @@ TEST(CliTrackAuto, FindsTheFaceInMegamind) {
   ASSERT_TRUE(trackSucceeded(r));
   EXPECT_NE(r.out.find("12 frames, "), std::string::npos) << r;
   EXPECT_NE(r.out.find(": face "), std::string::npos) << "no 'frame N: face WxH at ...' line\n" << r;
+  // The 3D face is fitted to the first tracked frame from the face's 68 landmarks.
+  EXPECT_NE(r.out.find("(points from its 68 landmarks)"), std::string::npos) << r;
+  // The landmarks have their own line in the per-frame times.
+  EXPECT_NE(r.out.find(", landmarks "), std::string::npos) << r;
   const fs::path out = scratch.path("out");
   expectOutputFiles(out);
   const std::vector<int> success = checkAus(out, 12);
