@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 
 namespace facsimile::track {
@@ -23,18 +24,24 @@ cv::Scalar regionColour(motion::RegionId id);
 cv::Size reducedSize(cv::Size frame, int maxHeight);
 
 // `regions` (pixels of a `from`-sized picture) where they lie on the same picture
-// resized to `to` (pixel centres onto pixel centres, cv::resize's convention).
+// resized to `to` (pixel centres onto pixel centres, cv::resize's convention); the
+// same for landmarks.
 motion::FaceRegions regionsAt(const motion::FaceRegions& regions, cv::Size from, cv::Size to);
+motion::Landmarks landmarksAt(const motion::Landmarks& points, cv::Size from, cv::Size to);
 
-// `colour` (8-bit BGR) with `regions` (none: null) outlined and the frame's number
-// in its corner, into `out` (reused when its size fits: a view into a larger picture
-// is drawn in place).
-void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out);
+// The colour (BGR) the landmarks are dotted in.
+inline const cv::Scalar kLandmarkColour{255, 255, 255};
+
+// `colour` (8-bit BGR) with `regions` (none: null) outlined, the face's landmarks
+// (none: null) dotted, and the frame's number in its corner, into `out` (reused when
+// its size fits: a view into a larger picture is drawn in place).
+void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out,
+                       const motion::Landmarks* landmarks = nullptr);
 
 // The same at `out`'s size (smaller than `colour`'s, or equal): `colour` reduced
 // into `out` (io/image_reduce.h; `scratch` holds its intermediate step between
-// calls) and the regions drawn at the reduced size.
+// calls) and the regions and landmarks drawn at the reduced size.
 void drawReducedOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out,
-                        cv::Mat& scratch);
+                        cv::Mat& scratch, const motion::Landmarks* landmarks = nullptr);
 
 }  // namespace facsimile::track

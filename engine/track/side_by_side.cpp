@@ -1,5 +1,7 @@
 #include "track/side_by_side.h"
 
+#include <optional>
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -26,7 +28,7 @@ cv::Size sideBySideSize(cv::Size frame, cv::Size face) {
 }
 
 void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions, int frame, const cv::Mat& face,
-                       cv::Mat& out, cv::Mat& scratch) {
+                       cv::Mat& out, cv::Mat& scratch, const motion::Landmarks* landmarks) {
   if (input.type() != CV_8UC3 || face.type() != CV_8UC3)
     throw Error("composeSideBySide: expected 8-bit BGR pictures");
   const cv::Size panel = panelSize(input.size());
@@ -35,16 +37,15 @@ void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions,
   cv::Mat middle = out(cv::Rect(panel.width, 0, panel.width, panel.height));
   if (panel == input.size()) {
     input.copyTo(left);
-    drawRegionOverlay(input, regions, frame, middle);
+    drawRegionOverlay(input, regions, frame, middle, landmarks);
   } else {
-    // Reduced once; the regions drawn on it where they lie at that size.
+    // Reduced once; the regions and landmarks drawn on it where they lie at that size.
     io::reduceImage(input, left, panel, scratch);
-    if (regions) {
-      const motion::FaceRegions scaled = regionsAt(*regions, input.size(), panel);
-      drawRegionOverlay(left, &scaled, frame, middle);
-    } else {
-      drawRegionOverlay(left, nullptr, frame, middle);
-    }
+    std::optional<motion::FaceRegions> scaled;
+    std::optional<motion::Landmarks> dots;
+    if (regions) scaled = regionsAt(*regions, input.size(), panel);
+    if (landmarks) dots = landmarksAt(*landmarks, input.size(), panel);
+    drawRegionOverlay(left, scaled ? &*scaled : nullptr, frame, middle, dots ? &*dots : nullptr);
   }
   const cv::Rect right(2 * panel.width, 0, out.cols - 2 * panel.width, panel.height);
   if (face.size() == right.size()) {

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 
 namespace facsimile::track {
@@ -15,11 +16,11 @@ inline constexpr int kMaxPanelHeight = 480;
 
 // The width and height of that row for a frame `size` and a `face` picture.
 cv::Size sideBySideSize(cv::Size frame, cv::Size face);
-// The row of `input` (frame number `frame`, its `regions` drawn in the middle panel by
-// track/region_overlay.h; none: null) and `face`, any size (scaled to the row's
-// height, aspect kept); both 8-bit BGR. `out` is reused when its size fits, and
-// `scratch` holds a reduction's intermediate step between calls.
+// The row of `input` (frame number `frame`, its `regions` and `landmarks` drawn in the
+// middle panel by track/region_overlay.h; none: null) and `face`, any size (scaled to
+// the row's height, aspect kept); both 8-bit BGR. `out` is reused when its size fits,
+// and `scratch` holds a reduction's intermediate step between calls.
 void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions, int frame, const cv::Mat& face,
-                       cv::Mat& out, cv::Mat& scratch);
+                       cv::Mat& out, cv::Mat& scratch, const motion::Landmarks* landmarks = nullptr);
 
 }  // namespace facsimile::track

@@ -137,6 +137,7 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
       tracked.regions = regions;
       tracked.velocities = velocities;
       tracked.actions = actions;
+      tracked.landmarks = landmarks;
     }
     tracked.confidence = confidenceOf(regions, velocities, actions);
     try {

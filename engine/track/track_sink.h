@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "motion/action_units.h"
+#include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
 #include "track/stage_times.h"
@@ -31,6 +32,7 @@ struct TrackedFrame {
   const motion::FaceRegions* regions = nullptr;          // null: no tracked face
   const motion::RegionFits* velocities = nullptr;        // null also on a track's first frame (no motion yet)
   const motion::ActionUnitEstimator* actions = nullptr;  // null: no tracked face
+  const motion::Landmarks* landmarks = nullptr;  // the face's 68 points (--init auto), input pixels
   // How well the face's planar model explains the flow: 1 at a perfect fit, 0 at
   // the residual at which the face counts as lost (and without a face); 1 on a
   // track's first frame, its regions just placed.

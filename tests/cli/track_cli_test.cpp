@@ -571,9 +571,22 @@ TEST(CliTrackAuto, FindsTheFaceInMegamind) {
   EXPECT_NE(std::count(success.begin() + 1, success.end(), 1), 0) << "no later frame has a face";
   const nlohmann::json list = checkRegionsJson(out, 12);
   ASSERT_EQ(list.size(), 12u);
-  for (size_t i = 0; i < 12; ++i)
+  for (size_t i = 0; i < 12; ++i) {
     EXPECT_EQ(list[i].at("regions").is_null(), success[i] == 0) << "regions.json and aus.csv disagree on frame "
                                                                    << i + 1;
+    // Each tracked frame has the face's 68 landmarks, in the frame.
+    EXPECT_EQ(list[i].contains("landmarks"), success[i] == 1) << "frame " << i + 1;
+    if (list[i].contains("landmarks")) {
+      const nlohmann::json& points = list[i].at("landmarks");
+      ASSERT_EQ(points.size(), 68u) << "frame " << i + 1;
+      for (const auto& p : points) {
+        EXPECT_GE(p.at(0).get<double>(), 0.0);
+        EXPECT_LT(p.at(0).get<double>(), 720.0);
+        EXPECT_GE(p.at(1).get<double>(), 0.0);
+        EXPECT_LT(p.at(1).get<double>(), 528.0);
+      }
+    }
+  }
 }
 
 // A texture without a face: every frame is written with success 0, and the command

@@ -66,6 +66,27 @@ TEST(TrackPictures, ReducedOverlayDrawsTheRegionsWhereTheyLieAtItsSize) {
   EXPECT_EQ(cv::norm(same, plain, cv::NORM_INF), 0.0);
 }
 
+TEST(TrackPictures, TheLandmarksAreDottedWhereTheyLieAtEachSize) {
+  cv::Mat input(1080, 1920, CV_8UC3, cv::Scalar(40, 40, 40));
+  motion::Landmarks points{};
+  for (size_t i = 0; i < points.size(); ++i) points[i] = {600.5 + 9.0 * static_cast<double>(i), 450.5};
+  cv::Mat plain;
+  drawRegionOverlay(input, nullptr, 1, plain, &points);
+  EXPECT_GT(plain.at<cv::Vec3b>(450, 600 + 9 * 30)[0], 200) << "landmark 30 at its pixel";
+  EXPECT_LT(plain.at<cv::Vec3b>(450, 604 + 9 * 30)[0], 80) << "between two landmarks";
+  // Reduced to 720 rows: at 2/3 of their places.
+  cv::Mat out(reducedSize(input.size(), kMaxOverlayHeight), CV_8UC3), scratch;
+  drawReducedOverlay(input, nullptr, 1, out, scratch, &points);
+  const int x = static_cast<int>(std::lround((600.5 + 9.0 * 30 + 0.5) * 2.0 / 3.0 - 0.5));
+  EXPECT_GT(out.at<cv::Vec3b>(300, x)[0], 150) << "landmark 30 at the reduced size";
+  // And side_by_side's middle panel has them too.
+  const cv::Mat face(480, 480, CV_8UC3, cv::Scalar(10, 10, 200));
+  cv::Mat row, without;
+  composeSideBySide(input, nullptr, 1, face, row, scratch, &points);
+  composeSideBySide(input, nullptr, 1, face, without, scratch);
+  EXPECT_GT(cv::norm(row, without, cv::NORM_INF), 100.0);
+}
+
 TEST(TrackPictures, SideBySideOfHdInputHasPanelsAtTheirHeight) {
   cv::Mat input(1080, 1920, CV_8UC3, cv::Scalar(40, 40, 40));
   const cv::Mat face(480, 480, CV_8UC3, cv::Scalar(10, 10, 200));

@@ -7,8 +7,15 @@ namespace facsimile::track {
 
 void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
   StageClock clock(times.write);
-  frames_.push_back(
-      {{"frame", frame.index}, {"regions", frame.success() ? motion::regionsToJson(*frame.regions) : nlohmann::json()}});
+  nlohmann::json entry{{"frame", frame.index},
+                       {"regions", frame.success() ? motion::regionsToJson(*frame.regions) : nlohmann::json()}};
+  // The face's 68 landmarks (iBUG 300-W order), where the frame has them.
+  if (frame.success() && frame.landmarks) {
+    nlohmann::json points = nlohmann::json::array();
+    for (const motion::Point& p : *frame.landmarks) points.push_back({p.x, p.y});
+    entry["landmarks"] = std::move(points);
+  }
+  frames_.push_back(std::move(entry));
 }
 
 void RegionsJsonSink::finish(StageTimes& times) {

@@ -32,7 +32,7 @@ void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
       video_.writeDrawn([&](cv::Mat& buffer) {
         StageClock draw(drawing);
         buffer.create(video_.size(), CV_8UC3);
-        drawReducedOverlay(*frame.colour, frame.regions, frame.index, buffer, scratch_);
+        drawReducedOverlay(*frame.colour, frame.regions, frame.index, buffer, scratch_, frame.landmarks);
       });
     }
     times.write += drawing;
@@ -42,7 +42,7 @@ void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
   const cv::Mat* picture = frame.face;
   if (picture_ == Picture::SideBySide) {
     StageClock clock(times.write);
-    composeSideBySide(*frame.colour, frame.regions, frame.index, *frame.face, row_, scratch_);
+    composeSideBySide(*frame.colour, frame.regions, frame.index, *frame.face, row_, scratch_, frame.landmarks);
     picture = &row_;
   }
   StageClock clock(times.encode);
