@@ -59,8 +59,10 @@ Last, issue 19's targets for real video, each met or missed.
 With --regions (the regions.json `track` wrote beside aus.csv), the features'
 placement too: per region, how far the tracked region's centre lies from the
 landmarks' (eye quads against each eye's six points, brow outlines against the
-brow's five, the mouth outline's two ends against the lip corners 48 and 54), in
-IOD, on the first frame of each track and over all frames.
+brow's five, the mouth outline's two ends against the lip corners 48 and 54, and
+where regions.json has them the tracker's own landmarks against these, the mean over
+the inner 51 points, brows to lips), in IOD, on the first frame of each track and
+over all frames.
 
 Standard library only: it runs wherever Python 3 does, outside the build and CI.
 """
@@ -209,7 +211,9 @@ def read_regions(path):
     frames = {}
     for entry in data.get("frames", []):
         if entry.get("regions"):
-            frames[int(entry["frame"])] = entry["regions"]
+            frames[int(entry["frame"])] = dict(entry["regions"])
+            if entry.get("landmarks"):  # the tracker's own 68 points (track --init auto)
+                frames[int(entry["frame"])]["landmarks"] = entry["landmarks"]
     return frames
 
 
@@ -242,6 +246,10 @@ def placement(regions, landmarks, aus):
         mouth = r["mouth"]
         leftmost, rightmost = min(mouth, key=lambda q: q[0]), max(mouth, key=lambda q: q[0])
         errors["mouth_corners"] = (dist(leftmost, p[48]) + dist(rightmost, p[54])) / 2
+        if "landmarks" in r:  # the tracker's landmarks against these, the inner 51 (brows to lips)
+            ours = r["landmarks"]
+            errors["landmarks"] = statistics.fmean(dist(ours[i], p[i]) for i in range(17, 68))
+            out.setdefault("landmarks", {"first": [], "all": []})
         for name, e in errors.items():
             out[name]["all"].append(e / iod)
             if first:
