@@ -447,12 +447,16 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // every closure of cap13_edit2 and Megamind their ratio falls to 0.3-0.6 of its
   // median, through Megamind's one-eyed false closures it stays above 0.7. Not
   // where both eyes read closed: a blink closes both, and the landmarks do not
-  // follow the closed loop's rendered lids.
+  // follow the closed loop's rendered lids. This frame's ratio alone: a landmark's
+  // lid jitters by a fifth of an open eye's ratio from a frame to the next (Megamind
+  // 228-230: 0.56, 0.83, 0.49 of the neutral through a closure, whose middle frame
+  // is then vetoed), but the narrowest of the last three frames, tried, confirmed
+  // the one-eyed false closure at 37-38 again.
+  const std::array<double, 2> read = closures;
   if (fromLandmarks_ && landmarks) {
     const std::array<double, 2> aspects{now.aspectLeft, now.aspectRight};
     const std::array<double, 2> neutrals{runningNeutral(&Measures::aspectLeft, options_.neutralSeconds),
                                          runningNeutral(&Measures::aspectRight, options_.neutralSeconds)};
-    const std::array<double, 2> read = closures;
     for (int e = 0; e < 2; ++e)
       if (read[e] > kNotClosing && read[1 - e] <= kNotClosing && neutrals[e] > 0.0 &&
           aspects[e] >= kOpenAspect * neutrals[e])
@@ -463,8 +467,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
   // The lids raised only where the picture does not see them closing: a closing
   // lid hides the eye's texture, and its flow can read as an eye opened wider
-  // (a two-second closure read AU05 4.7 from the eye quads alone).
-  const bool closing = image && std::max(closures[0], closures[1]) > kNotClosing;
+  // (a two-second closure read AU05 4.7 from the eye quads alone). Either eye's
+  // picture, before the landmarks have a say: an eye they veto as a closure is not
+  // therefore opened wider.
+  const bool closing = image && std::max(read[0], read[1]) > kNotClosing;
   // And only where the eyes look unlike their usual selves: a real face's eye quads
   // drift taller with the flow of the lids' and brows' skin (cap13_edit2: AU05 at 1
   // or more in half the frames while the landmarks' eyes stayed as they were), but
