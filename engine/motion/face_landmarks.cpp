@@ -57,16 +57,19 @@ Landmarks LandmarkDetector::locate(const ImageF& image, const FaceSquare& square
   const int x1 = std::clamp(static_cast<int>(std::ceil(square.centre.x + half)), x0 + 1, image.width);
   const int y1 = std::clamp(static_cast<int>(std::ceil(square.centre.y + half)), y0 + 1, image.height);
   const cv::Mat whole(image.height, image.width, CV_32F, const_cast<float*>(image.data.data()));
-  const double scale = std::max(1.0, kDetailSide / square.side);
+  const double enlarge = std::max(1.0, kDetailSide / square.side);
+  const cv::Rect part(x0, y0, x1 - x0, y1 - y0);
   cv::Mat crop;
-  if (scale > 1.0)
-    cv::resize(whole(cv::Rect(x0, y0, x1 - x0, y1 - y0)), crop, cv::Size(), scale, scale, cv::INTER_LINEAR);
+  if (enlarge > 1.0)
+    cv::resize(whole(part), crop, cv::Size(), enlarge, enlarge, cv::INTER_LINEAR);
   else
-    crop = whole(cv::Rect(x0, y0, x1 - x0, y1 - y0)).clone();
-  // dlib's pixel (i, j) is the area round i + 0.5 in OpenCV's resize; its landmarks
-  // are whole pixels of the crop.
+    crop = whole(part).clone();
+  // The crop's pixel centres onto the image's, per axis as cv::resize rounded the
+  // crop's size: its pixel c shows the image at x0 + (c + 0.5) / sx - 0.5. The
+  // predictor's landmarks are whole pixels of the crop.
+  const double sx = static_cast<double>(crop.cols) / part.width, sy = static_cast<double>(crop.rows) / part.height;
   const auto toCrop = [&](double x, double y) {
-    return dlib::point(static_cast<long>(std::lround((x - x0) * scale)), static_cast<long>(std::lround((y - y0) * scale)));
+    return dlib::point(std::lround((x - x0 + 0.5) * sx - 0.5), std::lround((y - y0 + 0.5) * sy - 0.5));
   };
   const double h = 0.5 * square.side;
   const dlib::rectangle box(toCrop(square.centre.x - h, square.centre.y - h),
@@ -76,7 +79,7 @@ Landmarks LandmarkDetector::locate(const ImageF& image, const FaceSquare& square
   Landmarks out;
   for (size_t i = 0; i < out.size(); ++i) {
     const dlib::point p = shape.part(static_cast<unsigned long>(i));
-    out[i] = {x0 + (static_cast<double>(p.x()) + 0.5) / scale - 0.5, y0 + (static_cast<double>(p.y()) + 0.5) / scale - 0.5};
+    out[i] = {x0 + (static_cast<double>(p.x()) + 0.5) / sx - 0.5, y0 + (static_cast<double>(p.y()) + 0.5) / sy - 0.5};
   }
   return out;
 }
