@@ -84,6 +84,10 @@ Landmarks LandmarkDetector::locate(const ImageF& image, const FaceSquare& square
   return out;
 }
 
+Landmarks LandmarkDetector::locateFromRough(const ImageF& image, const FaceSquare& rough) const {
+  return locate(image, squareAround(locate(image, rough)));
+}
+
 FaceSquare squareAround(const Landmarks& points) {
   const Point inner = meanOf(points, 17, 68);
   const double eyesToMouth = distance(meanOf(points, 36, 48), meanOf(points, 48, 68));

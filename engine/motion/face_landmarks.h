@@ -50,6 +50,9 @@ class LandmarkDetector {
   // a fraction of a pixel.
   [[nodiscard]] Landmarks locate(const ImageF& image, const FaceSquare& square) const;
   static constexpr double kDetailSide = 240.0;
+  // From a square that is not the detector's (the face cascade's box): located, then
+  // located again in the square round those points (squareAround).
+  [[nodiscard]] Landmarks locateFromRough(const ImageF& image, const FaceSquare& rough) const;
 
  private:
   std::unique_ptr<dlib::shape_predictor> predictor_;

@@ -158,12 +158,8 @@ const motion::Landmarks& FrameTracker::locateLandmarks(const ImageF& work) {
     const motion::FaceSquare square = motion::squareAround(last);
     if (motion::onFace(square, quad)) found = landmarks_->locate(work, square), placed = true;
   }
-  if (!placed) {
-    // The face cascade's box is not the one the predictor learnt from: a second pass
-    // from the square round the first's points.
-    found = landmarks_->locate(work, quad);
-    found = landmarks_->locate(work, motion::squareAround(found));
-  }
+  // The face cascade's box is not the one the predictor learnt from.
+  if (!placed) found = landmarks_->locateFromRough(work, quad);
   if (!t.points) t.points.emplace();
   for (size_t i = 0; i < found.size(); ++i) (*t.points)[i] = t.frame.toInput(found[i]);
   t.pointsInFrame = found;
@@ -221,8 +217,7 @@ bool FrameTracker::search(const cv::Mat& colour, const ImageF& gray) {
   // (track_run.h) and as the next frame's square.
   if (landmarks_) {
     const motion::FaceSquare face = motion::squareOfQuad(detection.regions[motion::RegionId::Face]);
-    motion::Landmarks found = landmarks_->locate(gray, face);
-    found = landmarks_->locate(gray, motion::squareAround(found));
+    const motion::Landmarks found = landmarks_->locateFromRough(gray, face);
     if (motion::onFace(motion::squareAround(found), face)) track_->points = found;
   }
   detection_ = detection;

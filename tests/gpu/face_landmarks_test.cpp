@@ -40,8 +40,7 @@ TEST_F(FaceLandmarks, FallOnTheRenderedFacesFeatures) {
   const ImageF image = renderer.render({});
   const motion::FaceRegions regions = renderer.neutralRegions();
   const motion::LandmarkDetector detector;
-  motion::Landmarks points = detector.locate(image, motion::squareOfQuad(regions[RegionId::Face]));
-  points = detector.locate(image, motion::squareAround(points));
+  const motion::Landmarks points = detector.locateFromRough(image, motion::squareOfQuad(regions[RegionId::Face]));
   EXPECT_TRUE(near(centreOf(points, 42, 48), regions[RegionId::EyeLeft], 0.5));
   EXPECT_TRUE(near(centreOf(points, 36, 42), regions[RegionId::EyeRight], 0.5));
   EXPECT_TRUE(near(centreOf(points, 48, 68), regions[RegionId::Mouth], 0.25));
