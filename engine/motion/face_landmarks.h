@@ -3,12 +3,15 @@
 // an ensemble of regression trees", 2014) with the model Debian's libdlib-data ships.
 //
 // The regions are the paper's and are tracked by the flow; the landmarks are a second,
-// independent look at the same face, for what a template of one pose cannot tell. On
-// real faces their eyes close with the lids: the eye aspect ratio (Soukupová & Čech
-// 2016) falls to 0.3-0.6 of its median through every closure of cap13_edit2 and
-// Megamind, and stays above 0.7 where an eye's picture has changed for another reason
-// (a head turned from three-quarter to frontal, glints on glasses) — see
-// docs/real_faces.md. On the closed loop's renders they do not follow the lids.
+// independent look at the same face, found afresh each frame (`track --init auto`):
+// they confirm a closure one eye's picture reads alone, and give the brows' heights
+// and the mouth's width (motion/action_units.h), the 3D face's fitting points
+// (track/face_animator.h) and regions.json's landmarks. On real faces their eyes
+// close with the lids: the eye aspect ratio (Soukupová & Čech 2016) falls to 0.3-0.6
+// of its median through every closure of cap13_edit2 and Megamind, and stays above
+// 0.7 where an eye's picture has changed for another reason (a head turned from
+// three-quarter to frontal, glints on glasses) — see docs/real_faces.md. On the
+// closed loop's renders they do not follow the lids.
 #pragma once
 
 #include <array>
