@@ -344,16 +344,15 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     // more in 14% and 12% of their resting frames from the outline, 1% and 1% from
     // the landmarks; cap13_edit2: their r 0.07 / 0.32 -> 0.15 / 0.36.
     const double width = mouthOverEyes(*landmarks);
-    if (firstLandmarkWidth_ <= 0.0) firstLandmarkWidth_ = width;
-    if (firstLandmarkWidth_ > 0.0) now.mouthWidth = width / firstLandmarkWidth_ - 1.0;
+    const BrowHeights brows = browHeights(*landmarks);
+    if (!firstLandmarks_) firstLandmarks_ = FirstLandmarks{brows, eyesDistance(*landmarks), width};
+    if (firstLandmarks_->mouth > 0.0) now.mouthWidth = width / firstLandmarks_->mouth - 1.0;
     // The brows from the landmarks' too, over their eye line: the outlines' heights
     // are the paper's flow through brows whose ends fade into the skin, and a
     // landmark's brow is found afresh each frame. cap13_edit2: AU01 r 0.77 -> 0.87,
     // AU02 0.86 -> 0.88, their false activity 5 / 6% -> 3 / 0%; Megamind: AU04 at 1 or
     // more in 20% of its resting frames -> 8%. In face heights of the first frame
     // with landmarks, against it.
-    const BrowHeights brows = browHeights(*landmarks);
-    if (!firstLandmarks_) firstLandmarks_ = FirstLandmarks{brows, eyesDistance(*landmarks)};
     const double toFace = firstLandmarks_->eyes / faceHeight_;
     now.innerRaise = (brows.inner - firstLandmarks_->brows.inner) * toFace;
     now.outerRaise = (brows.outer - firstLandmarks_->brows.outer) * toFace;

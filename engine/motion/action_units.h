@@ -168,14 +168,14 @@ class ActionUnitEstimator {
   double lipsGap_ = 0.0, lipsThick_ = 0.0;
   int lipsInNeutral_ = 0, landmarksInNeutral_ = 0;
   bool fromLips_ = false;
-  bool fromLandmarks_ = false;
-  // The brows' heights and the eyes' distance in the first frame with landmarks.
+  bool fromLandmarks_ = false;  // every neutral frame had the landmarks
+  // The brows' heights, the eyes' distance and the mouth's width over it
+  // (mouthOverEyes) in the first frame with landmarks.
   struct FirstLandmarks {
     BrowHeights brows;
-    double eyes = 0.0;
+    double eyes = 0.0, mouth = 0.0;
   };
   std::optional<FirstLandmarks> firstLandmarks_;
-  double firstLandmarkWidth_ = 0.0;  // mouthOverEyes in the first frame with landmarks  // every neutral frame had the landmarks
   Bounds firstMouth_;  // the first mouth outline's extent
   double mouthHeight_ = 1.0, eyeDistance_ = 1.0;  // its height (at least 1 px), the eye windows' first distance
   // The lips in `image` where the regions are `regions` (lengths scaled by

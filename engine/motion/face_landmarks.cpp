@@ -129,7 +129,7 @@ BrowHeights browHeights(const Landmarks& p) {
 }
 
 double mouthOverEyes(const Landmarks& p) {
-  const double eyes = distance(meanOf(p, 36, 42), meanOf(p, 42, 48));
+  const double eyes = eyesDistance(p);
   return eyes > 1e-9 ? distance(p[48], p[54]) / eyes : 0.0;
 }
 

@@ -72,10 +72,19 @@ void drawReducedOverlay(const cv::Mat& colour, const motion::FaceRegions* region
   if (out.empty() || out.type() != CV_8UC3 || out.cols > colour.cols || out.rows > colour.rows)
     throw Error("drawReducedOverlay: expected an 8-bit BGR picture no larger than the input");
   io::reduceImage(colour, out, out.size(), scratch);
+  drawOverlayShapes(regions, landmarks, colour.size(), frame, out);
+}
+
+void drawOverlayShapes(const motion::FaceRegions* regions, const motion::Landmarks* landmarks, cv::Size from,
+                       int frame, cv::Mat& out) {
+  if (from == out.size()) {
+    drawRegions(regions, landmarks, frame, out);
+    return;
+  }
   std::optional<motion::FaceRegions> scaled;
   std::optional<motion::Landmarks> dots;
-  if (regions) scaled = regionsAt(*regions, colour.size(), out.size());
-  if (landmarks) dots = landmarksAt(*landmarks, colour.size(), out.size());
+  if (regions) scaled = regionsAt(*regions, from, out.size());
+  if (landmarks) dots = landmarksAt(*landmarks, from, out.size());
   drawRegions(scaled ? &*scaled : nullptr, dots ? &*dots : nullptr, frame, out);
 }
 

@@ -38,6 +38,12 @@ inline const cv::Scalar kLandmarkColour{255, 255, 255};
 void drawRegionOverlay(const cv::Mat& colour, const motion::FaceRegions* regions, int frame, cv::Mat& out,
                        const motion::Landmarks* landmarks = nullptr);
 
+// `regions` and `landmarks` (pixels of a `from`-sized frame; none: null) and the
+// frame's number drawn onto `out`, a picture of that frame at out's size, where they
+// lie at that size.
+void drawOverlayShapes(const motion::FaceRegions* regions, const motion::Landmarks* landmarks, cv::Size from,
+                       int frame, cv::Mat& out);
+
 // The same at `out`'s size (smaller than `colour`'s, or equal): `colour` reduced
 // into `out` (io/image_reduce.h; `scratch` holds its intermediate step between
 // calls) and the regions and landmarks drawn at the reduced size.

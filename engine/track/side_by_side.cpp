@@ -1,7 +1,5 @@
 #include "track/side_by_side.h"
 
-#include <optional>
-
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -41,11 +39,8 @@ void composeSideBySide(const cv::Mat& input, const motion::FaceRegions* regions,
   } else {
     // Reduced once; the regions and landmarks drawn on it where they lie at that size.
     io::reduceImage(input, left, panel, scratch);
-    std::optional<motion::FaceRegions> scaled;
-    std::optional<motion::Landmarks> dots;
-    if (regions) scaled = regionsAt(*regions, input.size(), panel);
-    if (landmarks) dots = landmarksAt(*landmarks, input.size(), panel);
-    drawRegionOverlay(left, scaled ? &*scaled : nullptr, frame, middle, dots ? &*dots : nullptr);
+    left.copyTo(middle);
+    drawOverlayShapes(regions, landmarks, input.size(), frame, middle);
   }
   const cv::Rect right(2 * panel.width, 0, out.cols - 2 * panel.width, panel.height);
   if (face.size() == right.size()) {
