@@ -147,6 +147,8 @@ target_link_libraries(track_face_test PRIVATE facsimile_track)
 # The face's own frame (issue 18): its map round-trips, its working image and fits.
 facsimile_test(face_frame_test LABEL cpu SOURCES cpu/face_frame_test.cpp)
 target_link_libraries(face_frame_test PRIVATE facsimile_track)
+facsimile_test(face_identity_test LABEL cpu SOURCES cpu/face_identity_test.cpp)
+target_link_libraries(face_identity_test PRIVATE facsimile_track)
 # What track shows of an HD input at a bounded size (issue 18): overlay.mp4 up to HD,
 # side_by_side's panels, the 3D face's photo.
 facsimile_test(track_pictures_test LABEL cpu SOURCES cpu/track_pictures_test.cpp)

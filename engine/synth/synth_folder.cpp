@@ -53,7 +53,10 @@ SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets&
   const std::string regions = motion::regionsToJson(renderer.neutralRegions()).dump(1) + "\n";
   io::writeFileAtomically((fs::path(folder) / "regions.json").string(), {regions.data(), regions.size()});
 
-  const auto& columns = motion::actionUnitNames();
+  // The truth of every column aus.csv has, whether or not the tracker reads it.
+  std::vector<std::string> columns = motion::ausIntensityColumns();
+  for (const std::string& au : motion::ausPresenceColumns())
+    if (std::find(columns.begin(), columns.end(), au) == columns.end()) columns.push_back(au);
   std::ostringstream truth;
   motion::writeAusHeader(truth);
   for (int i = 0; i < timeline.frames; ++i) {
@@ -61,9 +64,9 @@ SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets&
     char name[32];
     std::snprintf(name, sizeof name, "%04d.png", i + 1);
     io::saveImage((frames / name).string(), renderer.render(intensities));
-    std::vector<double> row(columns.size(), 0.0);
-    for (size_t c = 0; c < columns.size(); ++c) row[c] = 5.0 * truthOf(intensities, columns[c]);  // OpenFace's 0-5
-    motion::writeAusRow(truth, i + 1, kFrameRate, 1.0, true, row);
+    motion::AuReadings row;
+    for (const std::string& au : columns) row[au] = 5.0 * truthOf(intensities, au);  // OpenFace's 0-5
+    motion::writeAusRow(truth, i + 1, 0, kFrameRate, 1.0, true, row);
   }
   // A folder written before by a longer run keeps no frames beyond this one's, so
   // that `track frames/` reads this sequence alone.

@@ -5,6 +5,7 @@
 add_library(facsimile_track STATIC
   track_flows.cpp
   face_frame.cpp
+  face_identity.cpp
   frame_tracker.cpp
   head_pose_from_face.cpp
   fit_points_from_regions.cpp

@@ -67,11 +67,24 @@ void writeAuPlot(const std::string& path, const motion::AusTable& table, double 
 
   int legend = 0;
   for (const auto& [name, curve] : table.intensities) {
-    if (curve.empty() || *std::max_element(curve.begin(), curve.end()) < kActive) continue;
+    // Empty cells (NaN: not read) are left out, and the line is broken there.
+    double peak = -1.0;
+    for (double v : curve)
+      if (std::isfinite(v)) peak = std::max(peak, v);
+    if (peak < kActive) continue;
     const cv::Scalar colour = kPalette[legend % std::size(kPalette)];
     std::vector<cv::Point> line;
-    for (int f = 0; f < frames && f < static_cast<int>(curve.size()); ++f) line.emplace_back(xAt(f), yAt(curve[f]));
-    cv::polylines(image, line, false, colour, 2, cv::LINE_AA);
+    auto draw = [&] {
+      if (line.size() > 1) cv::polylines(image, line, false, colour, 2, cv::LINE_AA);
+      line.clear();
+    };
+    for (int f = 0; f < frames && f < static_cast<int>(curve.size()); ++f) {
+      if (std::isfinite(curve[f]))
+        line.emplace_back(xAt(f), yAt(curve[f]));
+      else
+        draw();
+    }
+    draw();
     const int y = plot.y + 12 + 22 * legend;
     cv::line(image, {plot.x + plot.width + 16, y - 4}, {plot.x + plot.width + 40, y - 4}, colour, 3, cv::LINE_AA);
     text(image, name, {plot.x + plot.width + 46, y}, 0.5, cv::Scalar(20, 20, 20));

@@ -39,6 +39,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
       times_(times ? times : &scratchTimes_),
       flow_(settings.backend, settings.flow, settings.flowContext, settings.device),
       flows_(flow_),
+      identities_(settings.fps),
       intensities_(motion::actionUnitNames().size(), 0.0),
       curves_(motion::actionUnitNames().size()) {
   checkNeutralFrames(settings.neutralFrames);
@@ -183,6 +184,8 @@ void FrameTracker::startTrack(const motion::FaceRegions& regions, const ImageF& 
                                          motion::ActionUnitEstimator(inFrame, options), frame});
   regionsInput_ = frame.toInput(track_->tracker.regions());
   ++tracks_;
+  identities_.startTrack(regionsInput_[motion::RegionId::Face], frames_, cutSinceTracked_);
+  cutSinceTracked_ = false;
 }
 
 motion::FaceRegions FrameTracker::placeFrame(const motion::FaceRegions& regions, const ImageF& gray,
@@ -288,6 +291,7 @@ void FrameTracker::finishFrame() {
   const bool cut = frame.cut;
   const ImageF& work = work_;  // this frame in the track's face frame (begin())
   ++frames_;
+  cutSinceTracked_ = cutSinceTracked_ || cut;
   tracked_ = started_ = haveFlow_ = flowInFace_ = flowInputMade_ = false;
   detection_.reset();
   if (track_) {
@@ -353,6 +357,10 @@ void FrameTracker::finishFrame() {
       regionsInput_ = track_->frame.toInput(track_->tracker.regions());
       velocitiesInput_ = track_->frame.toInput(track_->tracker.velocities());
       tracked_ = faceHolds(track_->tracker.velocities()[motion::RegionId::Face]);
+      if (tracked_) {
+        identities_.follow(regionsInput_[motion::RegionId::Face], frames_);
+        cutSinceTracked_ = false;
+      }
       // A face that leaves its frame's margin, or grows or shrinks past the
       // tolerance, gets a new frame from the next frame on.
       if (tracked_ && !track_->frame.holds(track_->tracker.regions())) {

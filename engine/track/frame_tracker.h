@@ -37,6 +37,7 @@
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
 #include "track/face_frame.h"
+#include "track/face_identity.h"
 #include "track/stage_times.h"
 #include "track/track_flows.h"
 
@@ -145,6 +146,9 @@ class FrameTracker {
   // "searching for a face", "face lost; tracking on from here".
   [[nodiscard]] const std::string& state() const { return state_; }
   [[nodiscard]] int tracks() const { return tracks_; }        // stretches of tracking so far
+  // The last tracked frame's face (aus.csv's face_id; track/face_identity.h): 0, 1, ...
+  // by first appearance; -1 before any.
+  [[nodiscard]] int faceId() const { return identities_.current(); }
   [[nodiscard]] int reanchors() const { return reanchors_; }  // stale anchors moved to a later frame
   [[nodiscard]] int reframes() const { return reframes_; }    // face frames placed again within a track
   // Flows that finish(upcoming) started ahead and then withdrew: each cost a frame's
@@ -188,6 +192,8 @@ class FrameTracker {
   std::optional<motion::FaceDetector> detector_;
   std::optional<motion::LandmarkDetector> landmarks_;  // with the detector (--init auto)
   std::unique_ptr<Track> track_;
+  FaceIdentities identities_;
+  bool cutSinceTracked_ = false;  // a scene cut since the last tracked frame
   std::optional<motion::Detection> detection_;
   ImageF previous_;  // the frame before, whole: only for flowWithoutFace
   // The cut test's samples (kCutWidth) of the frame before, the frame begun and the

@@ -140,6 +140,7 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
       tracked.landmarks = landmarks;
     }
     tracked.confidence = confidenceOf(regions, velocities, actions);
+    tracked.faceId = std::max(0, tracker.faceId());
     try {
       for (const auto& sink : sinks) sink->write(tracked, times);
     } catch (...) {

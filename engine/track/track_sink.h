@@ -37,6 +37,8 @@ struct TrackedFrame {
   // the residual at which the face counts as lost (and without a face); 1 on a
   // track's first frame, its regions just placed.
   double confidence = 0.0;
+  // Which face the track is (aus.csv's face_id; track/face_identity.h).
+  int faceId = 0;
   [[nodiscard]] bool success() const { return regions && actions; }
 };
 

@@ -105,9 +105,12 @@ def read_aus(path):
             frame = int(r[index["frame"]])
             if int(float(r[index["success"]])) != 1:
                 continue
-            frames[frame] = {au: float(r[index[au + "_r"]]) for au in names}
+            # An empty cell: an AU the tracker does not read (aus.csv leaves it empty).
+            cells = {au: r[index[au + "_r"]].strip() for au in names}
+            frames[frame] = {au: float(v) for au, v in cells.items() if v}
         except (ValueError, IndexError):
             fail(f"'{path}': row {n} is malformed")
+    names = [au for au in names if frames and all(au in f for f in frames.values())]
     return names, frames
 
 

@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -175,63 +176,92 @@ double toNumber(const std::string& text) {
   return end && *end == '\0' && end != text.c_str() ? v : std::nan("");
 }
 
-// aus.csv: OpenFace's layout, frames 1..`frames`, and each row's success flag.
+// aus.csv read as OpenFace's users read it: fields split on ',' with the spaces
+// after each skipped (pandas.read_csv(path, skipinitialspace=True), OpenFace's own
+// readers), its header OpenFace 2.0's column names in OpenFace's order, then the
+// project's extras; and the number format: integers where OpenFace writes them,
+// fixed decimals (three for the timestamp, two for the confidence and the
+// intensities) with no sign on a zero and no exponent, presences 0 or 1. A cell the
+// tracker did not read is empty, never a number: every AU cell of a frame without
+// a face, and every frame's cells of an AU the tracker does not measure.
+// Returns each row's success flag.
+const std::vector<std::string> kOpenFaceIntensities{"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
+                                                    "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
+                                                    "AU20", "AU23", "AU25", "AU26", "AU45"};
+const std::vector<std::string> kOpenFacePresences{"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
+                                                  "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
+                                                  "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
+const std::vector<std::string> kExtras{"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"};
+// The AUs the tracker measures (an AU added to the estimator is added here).
+const std::set<std::string> kMeasured{"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU20", "AU25",
+                                      "AU26", "AU45", "AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"};
+
+std::vector<std::string> openFaceFields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) {
+    field.erase(0, field.find_first_not_of(' '));  // skipinitialspace
+    fields.push_back(field);
+  }
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+bool matches(const std::string& text, const char* pattern) { return std::regex_match(text, std::regex(pattern)); }
+
 std::vector<int> checkAus(const fs::path& folder, int frames) {
   SCOPED_TRACE("aus.csv");
-  const Csv aus = readCsv(folder / "aus.csv");
-  EXPECT_TRUE(aus.error.empty()) << aus.error;
-  if (!aus.error.empty()) return {};
-  const std::vector<std::string> fixed{"frame", "face_id", "timestamp", "confidence", "success"};
-  EXPECT_GE(aus.header.size(), fixed.size() + 2);
-  if (aus.header.size() < fixed.size() + 2) return {};
-  EXPECT_EQ(std::vector<std::string>(aus.header.begin(), aus.header.begin() + 5), fixed);
-  // Then AUxx_r for each AU, sorted, then AUxx_c for the same AUs, sorted; a
-  // one-sided AU is AUxx_L or AUxx_R, after its two-sided one.
-  const std::vector<std::string> rest(aus.header.begin() + 5, aus.header.end());
-  EXPECT_EQ(rest.size() % 2, 0u);
-  const size_t half = rest.size() / 2;
-  std::vector<std::string> rNames, cNames;
-  for (size_t i = 0; i < rest.size(); ++i) {
-    const std::string& name = rest[i];
-    const std::string suffix = i < half ? "_r" : "_c";
-    const bool side = name.size() == 8 && (name.substr(4, 2) == "_L" || name.substr(4, 2) == "_R");
-    const bool shaped = (name.size() == 6 || side) && name.starts_with("AU") && std::isdigit(name[2]) &&
-                        std::isdigit(name[3]) && name.ends_with(suffix);
-    EXPECT_TRUE(shaped) << "column " << i + 5 << " is '" << name << "', expected AUxx" << suffix << " or AUxx_L"
-                        << suffix;
-    (i < half ? rNames : cNames).push_back(name.substr(0, name.size() - 2));
-  }
-  EXPECT_TRUE(std::is_sorted(rNames.begin(), rNames.end()));
-  EXPECT_TRUE(std::adjacent_find(rNames.begin(), rNames.end()) == rNames.end()) << "an AU appears twice";
-  EXPECT_EQ(rNames, cNames) << "the _c columns are not the _r columns' AUs";
+  const fs::path path = folder / "aus.csv";
+  EXPECT_TRUE(fs::is_regular_file(path));
+  const std::string text = fs::is_regular_file(path) ? readAll(path) : std::string();
+  EXPECT_TRUE(!text.empty() && text.back() == '\n') << "its last line is not complete";
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> expected{"frame", "face_id", "timestamp", "confidence", "success"};
+  for (const auto& au : kOpenFaceIntensities) expected.push_back(au + "_r");
+  for (const auto& au : kOpenFacePresences) expected.push_back(au + "_c");
+  for (const auto& au : kExtras) expected.push_back(au + "_r");
+  for (const auto& au : kExtras) expected.push_back(au + "_c");
+  const std::vector<std::string> header = openFaceFields(line);
+  EXPECT_EQ(header, expected);
+  if (header != expected) return {};
 
   std::vector<int> success;
-  EXPECT_EQ(aus.rows.size(), static_cast<size_t>(frames)) << "one row per frame";
-  for (size_t i = 0; i < aus.rows.size(); ++i) {
-    const auto& row = aus.rows[i];
-    SCOPED_TRACE("aus.csv row " + std::to_string(i + 1));
-    EXPECT_EQ(row[0], std::to_string(i + 1)) << "frames are numbered from 1";
-    EXPECT_EQ(row[1], "0");
-    EXPECT_GE(toNumber(row[2]), 0.0);
-    if (i > 0) {
-      EXPECT_GT(toNumber(row[2]), toNumber(aus.rows[i - 1][2])) << "timestamps rise";
-    }
-    const double confidence = toNumber(row[3]);
-    EXPECT_GE(confidence, 0.0);
-    EXPECT_LE(confidence, 1.0);
+  int number = 1;
+  std::vector<double> timestamps;
+  while (std::getline(in, line)) {
+    ++number;
+    SCOPED_TRACE("aus.csv line " + std::to_string(number));
+    const std::vector<std::string> row = openFaceFields(line);
+    EXPECT_EQ(row.size(), header.size());
+    if (row.size() != header.size()) return {};
+    EXPECT_EQ(row[0], std::to_string(number - 1)) << "frames are numbered from 1";
+    EXPECT_TRUE(matches(row[1], "[0-9]+")) << "face_id '" << row[1] << "'";
+    EXPECT_TRUE(matches(row[2], "[0-9]+\\.[0-9]{3}")) << "timestamp '" << row[2] << "'";
+    timestamps.push_back(toNumber(row[2]));
+    EXPECT_TRUE(matches(row[3], "[01]\\.[0-9]{2}")) << "confidence '" << row[3] << "'";
+    EXPECT_LE(toNumber(row[3]), 1.0);
     EXPECT_TRUE(row[4] == "0" || row[4] == "1") << "success is '" << row[4] << "'";
-    success.push_back(row[4] == "1" ? 1 : 0);
-    for (size_t c = 5; c < 5 + half; ++c) {
-      const double v = toNumber(row[c]);
-      EXPECT_GE(v, 0.0) << aus.header[c];  // NaN fails
-      EXPECT_LE(v, 5.0) << aus.header[c];
-      if (row[4] == "0") {
-        EXPECT_EQ(v, 0.0) << aus.header[c] << " without a face";
+    const bool face = row[4] == "1";
+    success.push_back(face ? 1 : 0);
+    for (size_t c = 5; c < row.size(); ++c) {
+      const std::string& column = header[c];
+      const std::string au = column.substr(0, column.size() - 2);
+      const bool presence = column.ends_with("_c");
+      if (!face || !kMeasured.contains(au)) {
+        EXPECT_EQ(row[c], "") << column << (face ? " is not measured" : " without a face");
+      } else if (presence) {
+        EXPECT_TRUE(row[c] == "0" || row[c] == "1") << column << " is '" << row[c] << "'";
+      } else {
+        EXPECT_TRUE(matches(row[c], "[0-5]\\.[0-9]{2}")) << column << " is '" << row[c] << "'";
+        EXPECT_LE(toNumber(row[c]), 5.0) << column;
       }
     }
-    for (size_t c = 5 + half; c < row.size(); ++c)
-      EXPECT_TRUE(row[c] == "0" || row[c] == "1") << aus.header[c] << " is '" << row[c] << "'";
   }
+  EXPECT_EQ(success.size(), static_cast<size_t>(frames)) << "one row per frame";
+  for (size_t i = 1; i < timestamps.size(); ++i) EXPECT_GT(timestamps[i], timestamps[i - 1]) << "timestamps rise";
   return success;
 }
 
@@ -587,6 +617,26 @@ TEST(CliTrackAuto, FindsTheFaceInMegamind) {
       }
     }
   }
+}
+
+// Megamind.avi cuts from the woman to the man at frame 100: a new track, a new
+// face_id; every row of a track has its track's id.
+TEST(CliTrackAuto, ADifferentFaceAfterACutHasItsOwnFaceId) {
+  Scratch scratch(kScratchPrefix);
+  const Result r = scratch.run({"track", opencvData("Megamind.avi"), "-o", "out", "--init", "auto", "--frames", "110"});
+  ASSERT_TRUE(trackSucceeded(r));
+  const fs::path out = scratch.path("out");
+  const std::vector<int> success = checkAus(out, 110);
+  ASSERT_EQ(success.size(), 110u);
+  std::istringstream in(readAll(out / "aus.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> ids;
+  while (std::getline(in, line)) ids.push_back(openFaceFields(line).at(1));
+  ASSERT_EQ(ids.size(), 110u);
+  for (int frame = 2; frame <= 99; ++frame) EXPECT_EQ(ids[frame - 1], "0") << "frame " << frame << ", the woman";
+  for (int frame = 100; frame <= 110; ++frame) EXPECT_EQ(ids[frame - 1], "1") << "frame " << frame << ", the man";
+  EXPECT_EQ(success[99], 1) << "the man is tracked from the cut on";
 }
 
 // A texture without a face: every frame is written with success 0, and the command

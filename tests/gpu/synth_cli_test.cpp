@@ -108,11 +108,19 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   // (the scripted blink, ×5) and with it each eye's closure, every other AU at 0.
   const auto truth = lines(readAll(out / "truth_aus.csv"));
   ASSERT_EQ(truth.size(), kFrames + 1u);
+  // OpenFace's intensities and presences in its order, then the extras'.
   std::string expectedHeader = "frame, face_id, timestamp, confidence, success";
-  for (const char* suffix : {"_r", "_c"})
-    for (const char* au : {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18", "AU20", "AU24", "AU25", "AU26",
-                           "AU27", "AU43", "AU45", "AU45_L", "AU45_R"})
-      expectedHeader += std::string(", ") + au + suffix;
+  const auto add = [&](std::initializer_list<const char*> aus, const char* suffix) {
+    for (const char* au : aus) expectedHeader += std::string(", ") + au + suffix;
+  };
+  add({"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15", "AU17", "AU20", "AU23",
+       "AU25", "AU26", "AU45"},
+      "_r");
+  add({"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15", "AU17", "AU20", "AU23",
+       "AU25", "AU26", "AU28", "AU45"},
+      "_c");
+  add({"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"}, "_r");
+  add({"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"}, "_c");
   EXPECT_EQ(truth[0], expectedHeader);
   const auto header = cells(truth[0]);
   const int au45 = column(header, "AU45_r"), au01 = column(header, "AU01_r");

@@ -86,9 +86,8 @@ void CsvSink::write(const TrackedFrame& frame, StageTimes& times) {
       actions_ << "\n";
     }
   }
-  static const std::vector<double> none(actionUnitNames().size(), 0.0);
-  writeAusRow(aus_, frame.index, fps_, frame.confidence, frame.success(),
-              frame.success() ? frame.actions->intensities() : none);
+  writeAusRow(aus_, frame.index, frame.faceId, fps_, frame.confidence, frame.success(),
+              frame.success() ? readingsOf(actionUnitNames(), frame.actions->intensities()) : AuReadings{});
   commitRows();
 }
 
