@@ -1,8 +1,11 @@
-// facsimile demo [-o DIR] [--sizes S,...] [--length-scale S] [flow options]: the
-// closed loop of issue 5. Each of the paper's three sequences (surprise, smile, blink;
+// facsimile demo [-o DIR] [--sizes S,...] [--sequences Q,... | --all-aus]
+// [--length-scale S] [face and flow options]: the closed loop of issue 5. Each
+// sequence (by default the paper's three, surprise, smile, blink; with --all-aus
+// every AU aus.csv has a column for, alone, and FACS' usual combinations —
 // engine/synth/au_timeline.h) is rendered on the 3D face (synth/synth_folder.h) at
 // each face size (issue 18: a small face, the paper's 440×330 close-up, a large
-// face in a 1080p frame) into DIR/<size>/<sequence>/, tracked in-process from its
+// face in a 1080p frame; --all-aus: the close-up unless --sizes says) into
+// DIR/<size>/<sequence>/, tracked in-process from its
 // known first-frame regions into DIR/<size>/<sequence>/track/ (the files of
 // `facsimile track`), and what the tracker read is scored against the truth
 // (engine/synth/loop_metrics.h). One table for all goes to stdout and, with the
@@ -46,6 +49,9 @@ constexpr DemoSize kSizes[] = {{"small", 440, 330, 120.0}, {"default", 440, 330,
 struct DemoCommand {
   std::string output = "demo";
   std::vector<std::string> sizes{"small", "default", "large"};
+  bool sizesGiven = false;
+  std::vector<std::string> sequences = synth::sequenceNames();
+  bool sequencesGiven = false, allAus = false;
   fit::FaceSource source;
   double lengthScale = 1.0;
   FlowOptions flow;
@@ -67,22 +73,25 @@ std::string numberOrNa(double v, const char* format) {
 }
 
 void printTable(const std::vector<SequenceRun>& runs) {
-  std::printf("\n%-8s %-9s %-5s %7s %6s %6s %6s  %s\n", "size", "sequence", "AU", "r", "MAE", "truth", "read",
+  size_t width = 9;
+  for (const SequenceRun& run : runs) width = std::max(width, run.name.size());
+  const int w = static_cast<int>(width);
+  std::printf("\n%-8s %-*s %-6s %7s %6s %6s %6s  %s\n", "size", w, "sequence", "AU", "r", "MAE", "truth", "read",
               "target r >= 0.9");
-  std::printf("%-8s %-9s %-5s %7s %6s %6s %6s\n", "", "", "", "", "(0-5)", "peak", "peak");
+  std::printf("%-8s %-*s %-6s %7s %6s %6s %6s\n", "", w, "", "", "", "(0-5)", "peak", "peak");
   for (const SequenceRun& run : runs) {
     const std::string who = [&] {
-      char text[64];
-      std::snprintf(text, sizeof text, "%-8s %-9s", run.size.c_str(), run.name.c_str());
+      char text[128];
+      std::snprintf(text, sizeof text, "%-8s %-*s", run.size.c_str(), w, run.name.c_str());
       return std::string(text);
     }();
     for (const synth::DrivenScore& s : run.score.driven) {
       if (!s.read) {
-        std::printf("%s %-5s %7s %6s %6.2f %6s  not read: the tracker has no %s column (no target)\n", who.c_str(),
+        std::printf("%s %-6s %7s %6s %6.2f %6s  MISSED: not read (aus.csv's %s cells are empty)\n", who.c_str(),
                     s.au.c_str(), "-", "-", s.truthPeak, "-", s.au.c_str());
         continue;
       }
-      std::printf("%s %-5s %7s %6.2f %6.2f %6.2f  %s\n", who.c_str(), s.au.c_str(),
+      std::printf("%s %-6s %7s %6.2f %6.2f %6.2f  %s\n", who.c_str(), s.au.c_str(),
                   numberOrNa(s.correlation, "%.3f").c_str(), s.meanAbsError, s.truthPeak, s.recoveredPeak,
                   std::isfinite(s.correlation) ? (s.met() ? "met" : "MISSED")
                                                : "MISSED (a flat curve has no correlation)");
@@ -102,7 +111,14 @@ void run(const DemoCommand& c) {
   if (!(c.lengthScale >= 0.1 && c.lengthScale <= 10.0))
     throw InputError("--length-scale " + std::to_string(c.lengthScale) + ": expected 0.1..10");
   std::vector<DemoSize> sizes;
-  for (const std::string& name : c.sizes) {
+  if (c.allAus && c.sequencesGiven) throw InputError("--all-aus: not with --sequences (it names its own)");
+  const std::vector<std::string> sizeNames =
+      c.allAus && !c.sizesGiven ? std::vector<std::string>{"default"} : c.sizes;
+  const std::vector<std::string> sequenceNames = c.allAus ? synth::allAuSequenceNames() : c.sequences;
+  std::vector<synth::Sequence> sequences;
+  for (const std::string& name : sequenceNames) sequences.push_back(synth::parseSequence(name));
+  if (sequences.empty()) throw InputError("--sequences: expected one or more sequences");
+  for (const std::string& name : sizeNames) {
     const DemoSize* found = nullptr;
     for (const DemoSize& s : kSizes)
       if (name == s.name) found = &s;
@@ -121,8 +137,8 @@ void run(const DemoCommand& c) {
   // One device for the three tracks' flows: stage 1 is compiled once, not three times.
   const std::unique_ptr<gpu::Context> flowContext = c.backend == Backend::Gpu ? makeContext() : nullptr;
   for (const DemoSize& size : sizes) {
-    for (const std::string& name : synth::sequenceNames()) {
-      const synth::Sequence sequence = synth::parseSequence(name);
+    for (const synth::Sequence& sequence : sequences) {
+      const std::string& name = sequence.name();
       const int frames = std::max(2, static_cast<int>(std::lround(synth::defaultFrames(sequence) * c.lengthScale)));
       const synth::AuTimeline timeline = synth::scriptedTimeline(sequence, frames);
       const fs::path folder = fs::path(c.output) / size.name / name;
@@ -203,7 +219,7 @@ void run(const DemoCommand& c) {
   const std::string text = report.dump(1) + "\n";
   io::writeFileAtomically((fs::path(c.output) / "demo.json").string(), {text.data(), text.size()});
   printTable(runs);
-  std::printf("\ntargets (r >= %.1f for every driven AU read, no AU not driven above %.1f, every frame tracked): %s\n",
+  std::printf("\ntargets (every driven AU read, r >= %.1f, no AU not driven above %.1f, every frame tracked): %s\n",
               synth::kTargetCorrelation, synth::kTargetLeakage, allMet ? "all met" : "NOT all met (see MISSED above)");
   std::printf("wrote %s/<size>/<sequence>/{frames,truth_aus.csv,regions.json,track/} and %s/demo.json\n",
               c.output.c_str(), c.output.c_str());
@@ -222,11 +238,22 @@ void registerDemo(CLI::App& app) {
                       "1920x1080)")
       ->delimiter(',')
       ->capture_default_str();
+  command->add_option("--sequences", c->sequences,
+                      "the sequences: surprise, smile, blink, or AUs joined by '+' (AU06, AU06+AU12)")
+      ->delimiter(',')
+      ->capture_default_str();
+  command->add_flag("--all-aus", c->allAus,
+                    "every AU aus.csv has a column for, alone, and FACS' combinations (AU06+AU12, AU01+AU02+AU05+AU26, "
+                    "AU04+AU07, AU09+AU10, AU17+AU24, AU23+AU24); at the default size unless --sizes says");
   command->add_option("--length-scale", c->lengthScale, "stretch (>1) or shorten (<1) every sequence")
       ->capture_default_str();
   addFlowOptions(*command, c->flow);
   addBackendOption(*command, c->backend);
-  command->callback([c] { run(*c); });
+  command->callback([c, command] {
+    c->sizesGiven = command->count("--sizes") > 0;
+    c->sequencesGiven = command->count("--sequences") > 0;
+    run(*c);
+  });
 }
 
 }  // namespace facsimile::app

@@ -59,7 +59,9 @@ void run(const SynthCommand& c) {
 void registerSynth(CLI::App& app) {
   auto c = std::make_shared<SynthCommand>();
   auto* command = app.add_subcommand("synth", "render a scripted AU sequence on the 3D face: frames, truth, regions");
-  command->add_option("--sequence", c->sequence, "surprise (60 frames), smile (30) or blink (42)")->required();
+  command->add_option("--sequence", c->sequence,
+                      "surprise (60 frames), smile (30), blink (42), or AUs joined by '+' (AU06, AU06+AU12: 50 frames)")
+      ->required();
   addFaceSourceOptions(*command, c->source);
   command->add_option("--frames", c->frames, "frames (the sequence's shape stretched to fit; 0: its own length)")
       ->capture_default_str();

@@ -95,7 +95,7 @@ class CameraInput final : public ViewInput {
 
 class SyntheticInput final : public ViewInput {
  public:
-  SyntheticInput(const gpu::Context& context, const fit::FaceAssets& face, synth::Sequence sequence)
+  SyntheticInput(const gpu::Context& context, const fit::FaceAssets& face, const synth::Sequence& sequence)
       : timeline_(synth::scriptedTimeline(sequence)),
         renderer_(context, face.mesh, face.basis, face.texture, synth::kFrameWidth, synth::kFrameHeight),
         description_("synthetic '" + std::string(synth::sequenceName(sequence)) + "' (" + face.description + ")") {}
@@ -130,7 +130,7 @@ std::unique_ptr<ViewInput> openCamera(int index) {
 }
 
 std::unique_ptr<ViewInput> openSynthetic(const gpu::Context& context, const fit::FaceAssets& face,
-                                         synth::Sequence sequence) {
+                                         const synth::Sequence& sequence) {
   return std::make_unique<SyntheticInput>(context, face, sequence);
 }
 

@@ -17,7 +17,7 @@ namespace facsimile::gpu {
 class Context;
 }
 namespace facsimile::synth {
-enum class Sequence;
+class Sequence;
 }
 
 namespace facsimile::fit {
@@ -52,6 +52,6 @@ std::unique_ptr<ViewInput> openVideo(const std::string& path);
 std::unique_ptr<ViewInput> openCamera(int index);
 // The scripted sequence rendered with `face` at the paper's 440x330. `context` and
 // `face` must outlive it.
-std::unique_ptr<ViewInput> openSynthetic(const gpu::Context& context, const fit::FaceAssets& face, synth::Sequence sequence);
+std::unique_ptr<ViewInput> openSynthetic(const gpu::Context& context, const fit::FaceAssets& face, const synth::Sequence& sequence);
 
 }  // namespace facsimile::app::view

@@ -32,39 +32,80 @@ struct Script {
   std::vector<std::pair<std::string, std::vector<Pulse>>> aus;
 };
 
-Script scriptOf(Sequence sequence) {
-  switch (sequence) {
-    case Sequence::Surprise: {
-      const auto rise = [](double peak) { return std::vector<Pulse>{{8, 12, 20, 12, peak}}; };
-      return {60, {{"AU01", rise(1.0)}, {"AU02", rise(1.0)}, {"AU05", rise(0.8)}, {"AU26", rise(0.7)}}};
-    }
-    case Sequence::Smile: {
-      const auto rise = [](double peak) { return std::vector<Pulse>{{6, 8, 8, 6, peak}}; };
-      return {30, {{"AU12", rise(1.0)}, {"AU06", rise(0.6)}}};
-    }
-    case Sequence::Blink:
-      return {42, {{"AU45", {{8, 3, 1, 3, 1.0}, {19, 3, 1, 3, 1.0}, {30, 3, 1, 3, 1.0}}}}};
+// The blink sequence's three blinks.
+const std::vector<Pulse> kBlinks = {{8, 3, 1, 3, 1.0}, {19, 3, 1, 3, 1.0}, {30, 3, 1, 3, 1.0}};
+
+Script scriptOf(const Sequence& sequence) {
+  if (sequence == Sequence::Surprise) {
+    const auto rise = [](double peak) { return std::vector<Pulse>{{8, 12, 20, 12, peak}}; };
+    return {60, {{"AU01", rise(1.0)}, {"AU02", rise(1.0)}, {"AU05", rise(0.8)}, {"AU26", rise(0.7)}}};
   }
-  throw Error("scriptOf: unknown sequence");
+  if (sequence == Sequence::Smile) {
+    const auto rise = [](double peak) { return std::vector<Pulse>{{6, 8, 8, 6, peak}}; };
+    return {30, {{"AU12", rise(1.0)}, {"AU06", rise(0.6)}}};
+  }
+  if (sequence == Sequence::Blink) return {42, {{"AU45", kBlinks}}};
+  Script script{50, {}};
+  for (const std::string& au : sequence.aus()) {
+    if (au == "AU45") {
+      script.aus.push_back({au, kBlinks});
+    } else if (au == "AU43") {
+      script.frames = 64;
+      script.aus.push_back({au, {{8, 3, 42, 3, 1.0}}});
+    } else {
+      script.aus.push_back({au, {{8, 12, 10, 12, 1.0}}});
+    }
+  }
+  return script;
 }
 
 }  // namespace
+
+const Sequence Sequence::Surprise{"surprise", {}};
+const Sequence Sequence::Smile{"smile", {}};
+const Sequence Sequence::Blink{"blink", {}};
 
 const std::vector<std::string>& sequenceNames() {
   static const std::vector<std::string> names = {"surprise", "smile", "blink"};
   return names;
 }
 
-std::string_view sequenceName(Sequence sequence) { return sequenceNames()[static_cast<int>(sequence)]; }
+std::string_view sequenceName(const Sequence& sequence) { return sequence.name(); }
 
 Sequence parseSequence(std::string_view name) {
-  const auto& names = sequenceNames();
-  for (size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return static_cast<Sequence>(i);
-  throw InputError("--sequence '" + std::string(name) + "': expected surprise, smile or blink");
+  if (name == "surprise") return Sequence::Surprise;
+  if (name == "smile") return Sequence::Smile;
+  if (name == "blink") return Sequence::Blink;
+  const std::string text(name);
+  auto refuse = [&](const std::string& why) {
+    return InputError("--sequence '" + text + "': " + why +
+                      "; expected surprise, smile, blink, or AUs of the 3D face joined by '+' (AU06, AU06+AU12)");
+  };
+  if (!text.starts_with("AU")) throw refuse("not a sequence");
+  std::vector<std::string> aus;
+  size_t start = 0;
+  for (;;) {
+    const size_t plus = text.find('+', start);
+    const std::string au = text.substr(start, plus == std::string::npos ? std::string::npos : plus - start);
+    const auto& known = face::auNames();
+    if (std::find(known.begin(), known.end(), au) == known.end()) throw refuse("'" + au + "' is not an AU of the 3D face");
+    if (std::find(aus.begin(), aus.end(), au) != aus.end()) throw refuse(au + " is named twice");
+    aus.push_back(au);
+    if (plus == std::string::npos) break;
+    start = plus + 1;
+  }
+  return Sequence(text, aus);
 }
 
-int defaultFrames(Sequence sequence) { return scriptOf(sequence).frames; }
+int defaultFrames(const Sequence& sequence) { return scriptOf(sequence).frames; }
+
+const std::vector<std::string>& allAuSequenceNames() {
+  static const std::vector<std::string> names = {
+      "AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15",
+      "AU17", "AU20", "AU23", "AU25", "AU26", "AU28", "AU45", "AU18", "AU24", "AU27", "AU43",
+      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24", "AU23+AU24"};
+  return names;
+}
 
 face::AuIntensities AuTimeline::at(int index) const {
   face::AuIntensities out;
@@ -85,7 +126,7 @@ int AuTimeline::neutralLeadIn() const {
   return frames;
 }
 
-AuTimeline scriptedTimeline(Sequence sequence, int frames) {
+AuTimeline scriptedTimeline(const Sequence& sequence, int frames) {
   const Script script = scriptOf(sequence);
   if (frames == 0) frames = script.frames;
   if (frames < 2 || frames > 100000)

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <map>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,15 +33,41 @@ inline constexpr int kFrameWidth = 440;
 inline constexpr int kFrameHeight = 330;
 inline constexpr double kFrameRate = 30.0;
 
-enum class Sequence { Surprise, Smile, Blink };
+// A scripted sequence: one of the paper's three, or the AUs named, alone or together
+// ("AU06", "AU06+AU12"): each rising to its full intensity (1.0) over 8-20, holding
+// 20-30 and falling over 30-42 of 50 frames (neutral 0-7 and 42-49); a blink (AU45)
+// closes and opens as the blink sequence's do, three times; AU43 (eyes closed) holds
+// for 1.5 s (frames 8-56 of 64), beyond the tracker's half second of a blink.
+class Sequence {
+ public:
+  static const Sequence Surprise, Smile, Blink;
+  // "surprise", "smile", "blink", or the AUs joined by '+'.
+  [[nodiscard]] const std::string& name() const { return name_; }
+  // The AUs of an AU sequence, in the order named (empty for the paper's three).
+  [[nodiscard]] const std::vector<std::string>& aus() const { return aus_; }
+  bool operator==(const Sequence& other) const { return name_ == other.name_; }
+
+ private:
+  friend Sequence parseSequence(std::string_view name);
+  Sequence(std::string name, std::vector<std::string> aus) : name_(std::move(name)), aus_(std::move(aus)) {}
+  std::string name_;
+  std::vector<std::string> aus_;
+};
 
 // "surprise", "smile", "blink", in that order.
 const std::vector<std::string>& sequenceNames();
-std::string_view sequenceName(Sequence sequence);
-// The sequence of that name; InputError listing the names otherwise.
+std::string_view sequenceName(const Sequence& sequence);
+// The sequence of that name: one of the paper's three, or AUs of the 3D face
+// (face::auNames()) joined by '+', each once; InputError saying what is allowed
+// otherwise.
 Sequence parseSequence(std::string_view name);
-// 60, 30, 42: the paper's lengths.
-int defaultFrames(Sequence sequence);
+// 60, 30, 42: the paper's lengths; 50 for an AU sequence (64 with AU43).
+int defaultFrames(const Sequence& sequence);
+
+// The AU sequences `demo --all-aus` runs: each AU aus.csv has a column for that the
+// 3D face performs, alone (OpenFace's, then the extras), then the combinations FACS
+// uses: AU06+AU12, AU01+AU02+AU05+AU26, AU04+AU07, AU09+AU10, AU17+AU24, AU23+AU24.
+const std::vector<std::string>& allAuSequenceNames();
 
 struct AuTimeline {
   Sequence sequence = Sequence::Surprise;
@@ -58,6 +85,6 @@ struct AuTimeline {
 
 // The scripted timeline of `sequence` over `frames` frames (0: its default length).
 // InputError for fewer than 2 frames or more than 100000.
-AuTimeline scriptedTimeline(Sequence sequence, int frames = 0);
+AuTimeline scriptedTimeline(const Sequence& sequence, int frames = 0);
 
 }  // namespace facsimile::synth

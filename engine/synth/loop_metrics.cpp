@@ -64,7 +64,16 @@ SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, co
       if (use.empty() || use[i]) out.push_back(curve[i]);
     return out;
   };
-  auto peak = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+  // NaN (an empty cell: not read in that frame) counts for nothing.
+  auto peak = [](const std::vector<double>& v) {
+    double p = 0.0;
+    for (double x : v)
+      if (std::isfinite(x)) p = std::max(p, x);
+    return p;
+  };
+  auto anyRead = [](const std::vector<double>& v) {
+    return std::any_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+  };
 
   SequenceScore score;
   score.frames = static_cast<int>(kept(std::vector<double>(frames)).size());
@@ -78,11 +87,16 @@ SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, co
     const std::vector<double> t = kept(curve);
     s.truthPeak = peak(t);
     const auto found = recovered.find(name);
-    s.read = found != recovered.end();
+    // A column of empty cells is an AU the tracker does not read; within a column,
+    // the frames it read.
+    s.read = found != recovered.end() && anyRead(kept(found->second));
     if (s.read) {
-      const std::vector<double> r = kept(found->second);
-      s.correlation = pearson(t, r);
-      s.meanAbsError = meanAbsError(t, r);
+      const std::vector<double> all = kept(found->second);
+      std::vector<double> tr, r;
+      for (size_t i = 0; i < all.size(); ++i)
+        if (std::isfinite(all[i])) tr.push_back(t[i]), r.push_back(all[i]);
+      s.correlation = pearson(tr, r);
+      s.meanAbsError = meanAbsError(tr, r);
       s.recoveredPeak = peak(r);
     }
     score.driven.push_back(s);
@@ -91,7 +105,7 @@ SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, co
     return std::find(list.begin(), list.end(), name) != list.end();
   };
   for (const auto& [name, curve] : recovered) {
-    if (in(driven, name)) continue;
+    if (in(driven, name) || !anyRead(kept(curve))) continue;
     const double p = peak(kept(curve));
     if (in(coupled, name)) {
       if (score.coupledAu.empty() || p > score.coupled) score.coupledAu = name, score.coupled = p;

@@ -9,8 +9,8 @@
 // closure gives AU45 for a blink's first half second, AU43 after. An AU read off
 // the same measurement as a driven one is "coupled" to it: its reading is reported,
 // but it is not counted as leakage (the jaw drop of AU26 parts the lips, AU25, in
-// FACS as on our face). A driven AU with no column of its own (AU06 has none) is
-// listed as not read, and takes no part in the targets.
+// FACS as on our face). A driven AU whose column is empty (aus.csv leaves the AUs
+// the tracker does not read empty) is listed as not read, and misses its target.
 #pragma once
 
 #include <map>
@@ -34,11 +34,12 @@ std::vector<std::string> coupledAus(const std::string& au);
 
 struct DrivenScore {
   std::string au;
-  bool read = false;          // the tracker has a column for it
+  bool read = false;          // the tracker has a column with readings for it
   double correlation = 0.0;   // NaN when a curve is flat
   double meanAbsError = 0.0;  // 0-5 scale
   double truthPeak = 0.0, recoveredPeak = 0.0;
-  [[nodiscard]] bool met() const { return !read || correlation >= kTargetCorrelation; }
+  // Read, and r at the target: an AU the tracker does not read misses it.
+  [[nodiscard]] bool met() const { return read && correlation >= kTargetCorrelation; }
 };
 
 struct SequenceScore {

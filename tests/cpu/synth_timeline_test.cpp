@@ -94,7 +94,8 @@ TEST(SynthMetrics, LeakageLeavesCoupledAusOut) {
   ASSERT_EQ(s.driven.size(), 2u);
   EXPECT_EQ(s.driven[0].au, "AU06");
   EXPECT_FALSE(s.driven[0].read);
-  EXPECT_TRUE(s.driven[0].met()) << "an AU the tracker cannot read takes no part in the targets";
+  EXPECT_FALSE(s.driven[0].met()) << "an AU the tracker cannot read misses its target";
+  EXPECT_FALSE(s.correlationMet());
   EXPECT_TRUE(s.driven[1].read);
   EXPECT_NEAR(s.driven[1].correlation, 1.0, 1e-9);
   EXPECT_EQ(s.leakAu, "AU04");
@@ -105,6 +106,52 @@ TEST(SynthMetrics, LeakageLeavesCoupledAusOut) {
   const SequenceScore masked = scoreSequence(truth, read, {true, true, false, true, true});
   EXPECT_EQ(masked.frames, 4);
   EXPECT_NEAR(masked.leak, 0.0, 1e-12);
+}
+
+// An empty cell (NaN) is a frame the tracker did not read: a column of them is an
+// AU not read; within a column the frames read are scored, and NaN leaks nothing.
+TEST(SynthMetrics, EmptyCellsAreNotRead) {
+  const double nan = std::nan("");
+  AuCurves truth = {{"AU12", {0, 2, 4, 2, 0}}, {"AU09", {0, 1, 2, 1, 0}}};
+  AuCurves read = {{"AU12", {0, 1, nan, 1, 0}}, {"AU09", {nan, nan, nan, nan, nan}}, {"AU17", {nan, 0.2, nan, 0, 0}}};
+  const SequenceScore s = scoreSequence(truth, read);
+  ASSERT_EQ(s.driven.size(), 2u);
+  EXPECT_EQ(s.driven[0].au, "AU09");
+  EXPECT_FALSE(s.driven[0].read);
+  EXPECT_TRUE(s.driven[1].read);
+  EXPECT_NEAR(s.driven[1].correlation, 1.0, 1e-9);
+  EXPECT_NEAR(s.driven[1].recoveredPeak, 1.0, 1e-12);
+  EXPECT_EQ(s.leakAu, "AU17");
+  EXPECT_NEAR(s.leak, 0.2, 1e-12);
+}
+
+// The AU sequences: each AU alone rises to 1 and back over 50 frames; AU43 holds
+// beyond a blink; combinations drive each of theirs; a bad name says what is allowed.
+TEST(SynthTimeline, AuSequences) {
+  const AuTimeline one = scriptedTimeline(parseSequence("AU06"));
+  EXPECT_EQ(one.frames, 50);
+  EXPECT_EQ(one.driven(), (std::vector<std::string>{"AU06"}));
+  EXPECT_FLOAT_EQ(peakOf(one.curves.at("AU06")), 1.0f);
+  EXPECT_EQ(one.neutralLeadIn(), 9);
+  EXPECT_EQ(one.curves.at("AU06").back(), 0.0f);
+  const AuTimeline both = scriptedTimeline(parseSequence("AU17+AU24"));
+  EXPECT_EQ(both.driven(), (std::vector<std::string>{"AU17", "AU24"}));
+  const AuTimeline closed = scriptedTimeline(parseSequence("AU43"));
+  EXPECT_EQ(closed.frames, 64);
+  int shut = 0;
+  for (float v : closed.curves.at("AU43")) shut += v >= 1.0f;
+  EXPECT_GE(shut, 40) << "AU43 holds longer than a blink's half second";
+  EXPECT_EQ(risingEdges(scriptedTimeline(parseSequence("AU45")).curves.at("AU45"), 0.5f), 3);
+  for (const std::string& name : allAuSequenceNames()) EXPECT_NO_THROW(parseSequence(name)) << name;
+  EXPECT_THROW(parseSequence("AU99"), InputError);
+  EXPECT_THROW(parseSequence("AU06+AU06"), InputError);
+  EXPECT_THROW(parseSequence("AU06+"), InputError);
+  try {
+    parseSequence("AU6");
+    FAIL() << "AU6 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'AU6' is not an AU of the 3D face"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
