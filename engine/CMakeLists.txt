@@ -59,6 +59,7 @@ add_library(facsimile_motion STATIC
   motion/affine_map.cpp
   motion/eye_appearance.cpp
   motion/feature_window.cpp
+  motion/skin_patches.cpp
   motion/brow_finder.cpp
   motion/lip_finder.cpp
   motion/face_landmarks.cpp

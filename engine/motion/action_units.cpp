@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <complex>
 #include <limits>
 
@@ -31,12 +33,36 @@ double closureScale(double closure) {
 // reaches its full value only where the eyes' pattern has gone from their usual one
 // by at least kWiderEvidence (patternGone: the demo's surprise, AU05 0.8, reads 0.08).
 constexpr double kNotClosing = 0.2;
+// An eye's whole quad found where it matches its open picture this well is where the
+// eye is (skin_patches.h's eye anchors).
+constexpr double kAnchorSimilarity = 0.7;
 // An eye whose landmarks' aspect ratio is this much of its neutral or more is open.
 constexpr double kOpenAspect = 0.8;
 constexpr double kWiderEvidence = 0.01;
 
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
+
+// The non-negative a, b that make a·A + b·B nearest to the measures m (least
+// squares, two columns): both where the plain solution has both >= 0, else the
+// better of each column alone. Two AUs that move the same parts in different
+// proportions are told apart so (AU09 and AU10: the nose's wings and the upper lip).
+std::pair<double, double> twoNonNegative(const std::array<double, 2>& m, const std::array<double, 2>& A,
+                                         const std::array<double, 2>& B) {
+  const double aa = A[0] * A[0] + A[1] * A[1], bb = B[0] * B[0] + B[1] * B[1], ab = A[0] * B[0] + A[1] * B[1];
+  const double am = A[0] * m[0] + A[1] * m[1], bm = B[0] * m[0] + B[1] * m[1];
+  const double det = aa * bb - ab * ab;
+  if (det > 1e-18) {
+    const double a = (bb * am - ab * bm) / det, b = (aa * bm - ab * am) / det;
+    if (a >= 0.0 && b >= 0.0) return {a, b};
+  }
+  const double a = std::max(0.0, am / std::max(aa, 1e-18)), b = std::max(0.0, bm / std::max(bb, 1e-18));
+  const auto residual = [&](double x, double y) {
+    const double r0 = m[0] - x * A[0] - y * B[0], r1 = m[1] - x * A[1] - y * B[1];
+    return r0 * r0 + r1 * r1;
+  };
+  return residual(a, 0.0) <= residual(0.0, b) ? std::pair{a, 0.0} : std::pair{0.0, b};
+}
 
 std::array<double, kQuantityCount> quantitiesOf(const MotionParams& p) {
   const MotionInfo m = motionInfo(p);
@@ -61,8 +87,9 @@ std::string_view actionLabel(Quantity q, double value, double threshold) {
 }
 
 const std::vector<std::string>& actionUnitNames() {
-  static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU12", "AU15", "AU18", "AU20",
-                                                 "AU24", "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R"};
+  static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09",
+                                                 "AU10", "AU12", "AU15", "AU17", "AU18", "AU20", "AU24",
+                                                 "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R"};
   return names;
 }
 
@@ -71,7 +98,8 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
       initial_(initial),
       intensities_(actionUnitNames().size(), 0.0),
       eyes_{EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeLeft]),
-            EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeRight])} {
+            EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeRight])},
+      patches_(initial) {
   if (options.neutralFrames < 1) throw InputError("neutral frames must be 1 or more");
   if (!(options.fps > 0.0)) throw InputError("frame rate must be positive");
   const auto& face = initial[RegionId::Face];
@@ -129,10 +157,13 @@ constexpr double kBrowPart = 0.35;
 // this frame's eye centres onto their first places.
 class EyeLine {
  public:
-  EyeLine(Point fromA, Point fromB, Point toA, Point toB) {
+  // `rigid`: a turn and a shift only, the eyes' midpoint onto theirs — for points far
+  // from the eye line, whose place a change of the eyes' distance would scale.
+  EyeLine(Point fromA, Point fromB, Point toA, Point toB, bool rigid = false) {
     const std::complex<double> pa(fromA.x, fromA.y), pb(fromB.x, fromB.y), qa(toA.x, toA.y), qb(toB.x, toB.y);
     scale_ = std::abs(pb - pa) > 1e-9 ? (qb - qa) / (pb - pa) : std::complex<double>(1.0, 0.0);
-    shift_ = qa - scale_ * pa;
+    if (rigid && std::abs(scale_) > 1e-12) scale_ /= std::abs(scale_);
+    shift_ = rigid ? 0.5 * (qa + qb) - scale_ * 0.5 * (pa + pb) : qa - scale_ * pa;
   }
   Point operator()(const Point& p) const {
     const std::complex<double> q = scale_ * std::complex<double>(p.x, p.y) + shift_;
@@ -325,11 +356,61 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
         looks_[e] = eyes_[e].look(*image, regions[RegionId::Face]);
       }
     }
+    if (frames_ <= options_.neutralFrames) {
+      patches_.learn(*image, regions[RegionId::Face]);
+      if (frames_ == options_.neutralFrames) patches_.finishLearning();
+    }
   }
   // This frame's lengths against the start frame's, once the eye windows have
   // followed the eyes.
   const EyesNow eyes = eyesNow(regions);
   Measures now = measure(regions, eyes);
+  // What the skin patches and the lips' middles are measured against: the eyes,
+  // turned and shifted back onto their first places (not scaled: a point far under
+  // the eye line would move with a change of the eyes' distance).
+  EyeLine line(eyes.centres[0], eyes.centres[1], eyes_[0].centreAtStart(), eyes_[1].centreAtStart(), true);
+  if (image && patches_.learnt()) {
+    // Against the eyes, as the brows are (measure()): the face's quad, which the jaw
+    // drags down as it drops, carried every patch up with it (the closed loop's AU26:
+    // the cheeks 0.018 face heights, as much as AU06 raises them).
+    const auto looks = patches_.look(*image, regions[RegionId::Face]);
+    // The eyes where they are found this frame (their whole quads' picture, as at
+    // rest), else where the face carries them (a closing eye's picture is not its
+    // open one's).
+    const auto anchor = [&](SkinPatch p) {
+      const SkinPatches::Look& look = looks[static_cast<int>(p)];
+      return patches_.found(p, look.similarity >= kAnchorSimilarity ? look : SkinPatches::Look{}, regions[RegionId::Face]);
+    };
+    const EyeLine toStart(anchor(SkinPatch::EyeLeft), anchor(SkinPatch::EyeRight),
+                          patches_.centreAtStart(SkinPatch::EyeLeft), patches_.centreAtStart(SkinPatch::EyeRight), true);
+    line = toStart;
+    const auto rise = [&](SkinPatch p) {
+      const Point at = toStart(patches_.found(p, looks[static_cast<int>(p)], regions[RegionId::Face]));
+      return (patches_.centreAtStart(p).y - at.y) / faceHeight_;
+    };
+    now.cheekRise = 0.5 * (rise(SkinPatch::CheekLeft) + rise(SkinPatch::CheekRight));
+    now.wingRise = 0.5 * (rise(SkinPatch::WingLeft) + rise(SkinPatch::WingRight));
+    now.chinRise = rise(SkinPatch::Chin);
+    now.lidRise = 0.5 * (rise(SkinPatch::LidLeft) + rise(SkinPatch::LidRight));
+    now.upperLidRise = 0.5 * (rise(SkinPatch::UpperLidLeft) + rise(SkinPatch::UpperLidRight));
+  }
+  // Each lip's middle against the eyes, as the patches are: the face's quad, dragged
+  // by the jaw, lifts them with it.
+  {
+    const auto& first = initial_[RegionId::Mouth];
+    const double middle = 0.5 * (firstMouth_.minY + firstMouth_.maxY);
+    double up = 0.0, low = 0.0;
+    int ups = 0, lows = 0;
+    for (size_t i = 0; i < first.size(); ++i) {
+      if (!inMouthMiddle(first[i]) || first[i].x <= firstMouth_.minX + 2.0 || first[i].x >= firstMouth_.maxX - 2.0)
+        continue;
+      const double dy = line(regions[RegionId::Mouth][i]).y - first[i].y;
+      if (first[i].y < middle) up += dy, ++ups;
+      else low += dy, ++lows;
+    }
+    if (ups > 0) now.upperLipRise = -up / ups / faceHeight_;
+    if (lows > 0) now.lowerLipRise = -low / lows / faceHeight_;
+  }
   const bool lipsNow = image && readLips(*image, regions, eyes.scale);
   if (lipsNow && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
@@ -401,6 +482,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen;
+  if (std::getenv("FACSIMILE_DEBUG_MEASURES"))
+    std::fprintf(stderr, "MEAS %d ulid %.4f cheek %.4f wing %.4f chin %.4f lid %.4f up %.4f lo %.4f lift %.4f width %.4f height %.4f thick %.4f eyeOpen %.4f\n",
+                 frames_, d.upperLidRise, d.cheekRise, d.wingRise, d.chinRise, d.lidRise, d.upperLipRise, d.lowerLipRise, d.cornerLift,
+                 d.mouthWidth, d.mouthHeight, d.lipsThick, d.eyeOpen);
   // Whether the lips are parted, from their picture: the dark band between them
   // grows as they part (lip_finder.h). It moves by whole rows at each edge, so within
   // two rows of its neutral height (a tenth of a mouth's height at the working size)
@@ -424,8 +509,40 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // together over a talk (cap13_edit2: their middles 10-30% closer than in the
   // neutral frames, the landmarks' lips as thick as then), and AU24 read 1 or more
   // in 17% of the frames where the lips rest; as far as the picture agrees, 9%.
+  // The skin the six regions do not cover (skin_patches.h), each against the eyes,
+  // and what else moves it taken out. Sizes at full intensity on the 3D face (the
+  // closed loop's AU sequences), in face heights:
+  //  - the cheeks rise 0.022 with AU06; AU12 lifts them 0.48 of its corners' lift,
+  //    AU09 and AU10 0.6 of the nose's wings' rise;
+  //  - the nose's wings rise 0.018 with AU09, 0.011 with AU10 (and 0.1 of a dropping
+  //    chin's fall with AU27's stretch, whose jaw pulls the face's skin); the upper lip's middle
+  //    0.011 with AU09, 0.031 with AU10 — less what the lips' parting (0.3 of the
+  //    lower lip's drop: AU25 lifts the upper lip too) and a chin pushing both lips
+  //    up (AU17: the lower lip's rise) explain;
+  //  - the chin rises 0.016 with AU17;
+  //  - the lower lids rise 0.014 with AU07, 0.007 with AU06 (the cheeks push them:
+  //    0.3 of the cheeks' rise) and with every closure (AU43: 0.0066, while the
+  //    picture reads the eye closed, 5) — and an AU07 narrows the eye's picture to
+  //    what a closure of 1.9 reads. So a lid raised as far as a closure raises it is a
+  //    closure, and a closure read where the lower lid has risen alone is AU07's.
+  const bool patched = image && patches_.learnt();
+  const double wing = std::max(0.0, d.wingRise - 0.1 * std::max(0.0, -d.chinRise));
+  const double cornersUp = std::max(0.0, d.cornerLift);
+  const double au06 = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
+  const double upperLip =
+      d.upperLipRise - 0.3 * std::max(0.0, -d.lowerLipRise) - std::max(0.0, d.lowerLipRise);
+  const auto [nose09, lip10] = twoNonNegative({wing, std::max(0.0, upperLip)}, {0.0184, 0.0114}, {0.0107, 0.031});
+  const double au09 = 5.0 * std::min(1.0, nose09), au10 = 5.0 * std::min(1.0, lip10);
+  // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
+  // windows down with the lids' folds, and everything under them reads as risen
+  // alike (0.003 face heights).
+  const double au17 = scale05(d.chinRise - wing, 0.015);
+  // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
+  const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
   const double opened = parted * std::max(0.0, d.mouthHeight);
-  const double thinned = std::min(0.0, d.mouthHeight);
+  // Thinner as far as a stretch (AU20) has not flattened it: the lips' borders come
+  // together as the corners pull aside (the closed loop's AU20 read AU24 1.5).
+  const double thinned = std::min(0.0, d.mouthHeight + 1.15 * std::max(0.0, d.mouthWidth));
   const double pressed =
       fromLips_ ? std::max(thinned, std::min(0.0, d.lipsThick / std::max(1e-9, baseline_.lipsThick))) : thinned;
   const double height = opened > 0.0 ? opened : (1.0 - parted) * pressed;
@@ -461,7 +578,17 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
           aspects[e] >= kOpenAspect * neutrals[e])
         closures[e] = 0.0;
   }
-  const double closure = closureScale(0.5 * (closures[0] + closures[1]));
+  const double readClosure = closureScale(0.5 * (closures[0] + closures[1]));
+  if (std::getenv("FACSIMILE_DEBUG_MEASURES") && image)
+    std::fprintf(stderr, "PIC %d app %.3f %.3f closures %.3f %.3f\n", frames_, appearanceClosure(0), appearanceClosure(1), closures[0], closures[1]);
+  const double lidUp = scale05(d.lidRise - 0.3 * std::max(0.0, d.cheekRise), 0.0139);
+  const double tightened = twoNonNegative({readClosure, lidUp}, {5.0, 2.4}, {1.88, 5.0}).second;
+  // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
+  // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
+  // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
+  const double narrowed = image ? std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.05, 0.0, 1.0) : 1.0;
+  const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
+  const double closure = std::clamp(readClosure - 1.88 * tightened, 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
   // The lids raised only where the picture does not see them closing: a closing
@@ -480,6 +607,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // moves them alike).
   const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
   const double au12 = scale05(lift, 0.03);
+  // The upper lids' margins (skin_patches.h), where the picture is: they rise 0.02
+  // face heights with AU05 and not with the brows — the eye quads' height, which
+  // the brows' flow stretches, read AU01 as AU05 2.6 in the closed loop.
+  const double lidsRaised = patched ? scale05(d.upperLidRise, 0.019) : scale05(eyeOpen, 0.15);
+  const double lidsRaisedGated = patched ? lidsRaised : widened * lidsRaised;
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
   // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
@@ -489,25 +621,36 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // surprise widened its tracked mouth by 10%, AU20 2.1, with the corners still.
   // That is the outline's own artefact, so it is the outline's own opening that
   // holds AU20 back, whatever the picture says of the lips.
-  const double au25 = scale05(height, 0.10), au26 = scale05(height - 0.10, 0.30);
+  // AU26 is the jaw's: with the patches, only as far as the chin has dropped too (an
+  // upper lip raised, AU10, opens the outline as far with the jaw still), and AU27
+  // the chin's drop beyond AU26's — the outline, tracked through a mouth stretched
+  // wide open, opened less at AU27 than at AU26.
+  const double au25 = scale05(height, 0.10);
+  const double au26 = scale05(height - 0.10, 0.30) * (patched ? std::clamp(jaw / 0.01, 0.0, 1.0) : 1.0);
+  const double au27 = patched ? scale05(jaw - 0.085, 0.07) : scale05(height - 0.40, 0.40);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
       scale05(browLower, 0.03),                  // AU04 brow lowerer
-      closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
+      closing ? 0.0 : lidsRaisedGated,           // AU05 upper lid raiser
+      au06,                                      // AU06 cheek raiser
+      au07,                                      // AU07 lid tightener
+      au09,                                      // AU09 nose wrinkler
+      au10,                                      // AU10 upper lip raiser
       au12,                                      // AU12 lip corner puller
-      scale05(-lift, 0.02),                      // AU15 lip corner depressor
+      scale05(-lift - 0.3 * std::max(0.0, d.chinRise), 0.02),  // AU15 lip corner depressor, less a chin raiser's
+      au17,                                      // AU17 chin raiser
       scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
       scale05(-height, 0.20),                    // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop
-      scale05(height - 0.40, 0.40),              // AU27 mouth stretch
-      blink ? 0.0 : closure,                     // AU43 eyes closed
+      au27,                                      // AU27 mouth stretch
+      closure,                                   // AU43 eyes closed, whether or not it is a blink yet
       blink ? closure : 0.0,                     // AU45 blink
-      closureScale(closures[0]),                 // AU45_L the left eye's closure
-      closureScale(closures[1]),                 // AU45_R the right eye's
+      std::max(0.0, closureScale(closures[0]) - 1.88 * tightened),  // AU45_L the left eye's closure
+      std::max(0.0, closureScale(closures[1]) - 1.88 * tightened),  // AU45_R the right eye's
   };
 }
 

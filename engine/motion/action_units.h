@@ -60,6 +60,7 @@
 #include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
 #include "motion/region_tracker.h"
+#include "motion/skin_patches.h"
 
 namespace facsimile::motion {
 
@@ -122,11 +123,18 @@ class ActionUnitEstimator {
     double lipsGap = 0;
     double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
     double aspectLeft = 0, aspectRight = 0;  // the landmarks' eye aspect ratios (0 without them)
+    // The skin patches' rise (skin_patches.h), face heights, up positive: both
+    // cheeks', both nose wings', the chin's, both lower lids', both upper lids'.
+    double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0, upperLidRise = 0;
+    // The mouth outline's upper and lower lip middles' rise against the face, face heights.
+    double upperLipRise = 0, lowerLipRise = 0;
   };
   static constexpr double Measures::*kFields[] = {
       &Measures::innerRaise,  &Measures::outerRaise, &Measures::browLower, &Measures::eyeOpen,
       &Measures::cornerLift,  &Measures::mouthWidth, &Measures::mouthHeight, &Measures::lipsGap,
-      &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight};
+      &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight, &Measures::cheekRise,
+      &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLidRise, &Measures::upperLipRise,
+      &Measures::lowerLipRise};
   // Where the eye windows are in a frame, and that frame's lengths over the start
   // frame's by their distance: found once a frame, for every measure against the eyes.
   struct EyesNow {
@@ -160,6 +168,7 @@ class ActionUnitEstimator {
   std::vector<double> intensities_;
   std::array<EyeAppearance, 2> eyes_;  // left, right
   std::array<EyeLook, 2> looks_{};
+  SkinPatches patches_;
   std::array<double, 2> restSimilarity_{};  // above it each eye looks as usual, this frame
   // The lips on the picture: their band's height the last time they were found
   // (held through frames where they are not), how many neutral frames found them,

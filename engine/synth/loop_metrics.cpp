@@ -35,6 +35,9 @@ double meanAbsError(const std::vector<double>& a, const std::vector<double>& b) 
 std::vector<std::string> coupledAus(const std::string& au) {
   // engine/motion/action_units.cpp: AU25/26/27 are stages of the mouth's opening,
   // AU43/45 one closure split by its duration, AU45_L/_R each eye's closure either way.
+  // AU10's raised upper lip parts the lips (FACS scores 10+25 at its strong
+  // intensities; our face shows the mouth's inside between them).
+  if (au == "AU10") return {"AU25"};
   if (au == "AU25") return {"AU26", "AU27"};
   if (au == "AU26") return {"AU25", "AU27"};
   if (au == "AU27") return {"AU25", "AU26"};
