@@ -60,6 +60,7 @@ add_library(facsimile_motion STATIC
   motion/eye_appearance.cpp
   motion/feature_window.cpp
   motion/skin_patches.cpp
+  motion/non_negative_fit.cpp
   motion/brow_finder.cpp
   motion/lip_finder.cpp
   motion/face_landmarks.cpp

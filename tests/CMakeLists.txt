@@ -52,6 +52,8 @@ facsimile_test(frame_tracker_lookahead_test LABEL gpu SOURCES gpu/frame_tracker_
 target_link_libraries(frame_tracker_lookahead_test PRIVATE facsimile_track)
 facsimile_test(action_units_test LABEL cpu SOURCES cpu/action_units_test.cpp)
 facsimile_test(eye_appearance_test LABEL cpu SOURCES cpu/eye_appearance_test.cpp)
+# The skin patches and the non-negative fit of issue 20 (AU06, AU07, AU09, AU10, AU17).
+facsimile_test(skin_patches_test LABEL cpu SOURCES cpu/skin_patches_test.cpp)
 facsimile_test(lip_finder_test LABEL cpu SOURCES cpu/lip_finder_test.cpp)
 facsimile_test(mouth_picture_test LABEL cpu SOURCES cpu/mouth_picture_test.cpp)
 facsimile_test(brow_finder_test LABEL cpu SOURCES cpu/brow_finder_test.cpp)

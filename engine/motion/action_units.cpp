@@ -1,9 +1,8 @@
 #include "motion/action_units.h"
+#include "motion/non_negative_fit.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <complex>
 #include <limits>
 
@@ -35,7 +34,7 @@ double closureScale(double closure) {
 constexpr double kNotClosing = 0.2;
 // An eye's whole quad found where it matches its open picture this well is where the
 // eye is (skin_patches.h's eye anchors).
-constexpr double kAnchorSimilarity = 0.7;
+constexpr double kAnchorSimilarity = 0.9;
 // An eye whose landmarks' aspect ratio is this much of its neutral or more is open.
 constexpr double kOpenAspect = 0.8;
 constexpr double kWiderEvidence = 0.01;
@@ -43,26 +42,7 @@ constexpr double kWiderEvidence = 0.01;
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
 
-// The non-negative a, b that make a·A + b·B nearest to the measures m (least
-// squares, two columns): both where the plain solution has both >= 0, else the
-// better of each column alone. Two AUs that move the same parts in different
-// proportions are told apart so (AU09 and AU10: the nose's wings and the upper lip).
-std::pair<double, double> twoNonNegative(const std::array<double, 2>& m, const std::array<double, 2>& A,
-                                         const std::array<double, 2>& B) {
-  const double aa = A[0] * A[0] + A[1] * A[1], bb = B[0] * B[0] + B[1] * B[1], ab = A[0] * B[0] + A[1] * B[1];
-  const double am = A[0] * m[0] + A[1] * m[1], bm = B[0] * m[0] + B[1] * m[1];
-  const double det = aa * bb - ab * ab;
-  if (det > 1e-18) {
-    const double a = (bb * am - ab * bm) / det, b = (aa * bm - ab * am) / det;
-    if (a >= 0.0 && b >= 0.0) return {a, b};
-  }
-  const double a = std::max(0.0, am / std::max(aa, 1e-18)), b = std::max(0.0, bm / std::max(bb, 1e-18));
-  const auto residual = [&](double x, double y) {
-    const double r0 = m[0] - x * A[0] - y * B[0], r1 = m[1] - x * A[1] - y * B[1];
-    return r0 * r0 + r1 * r1;
-  };
-  return residual(a, 0.0) <= residual(0.0, b) ? std::pair{a, 0.0} : std::pair{0.0, b};
-}
+
 
 std::array<double, kQuantityCount> quantitiesOf(const MotionParams& p) {
   const MotionInfo m = motionInfo(p);
@@ -392,7 +372,6 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     now.wingRise = 0.5 * (rise(SkinPatch::WingLeft) + rise(SkinPatch::WingRight));
     now.chinRise = rise(SkinPatch::Chin);
     now.lidRise = 0.5 * (rise(SkinPatch::LidLeft) + rise(SkinPatch::LidRight));
-    now.upperLidRise = 0.5 * (rise(SkinPatch::UpperLidLeft) + rise(SkinPatch::UpperLidRight));
   }
   // Each lip's middle against the eyes, as the patches are: the face's quad, dragged
   // by the jaw, lifts them with it.
@@ -482,10 +461,6 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     d.*field = v > zone ? v - zone : v < -zone ? v + zone : 0.0;
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen;
-  if (std::getenv("FACSIMILE_DEBUG_MEASURES"))
-    std::fprintf(stderr, "MEAS %d ulid %.4f cheek %.4f wing %.4f chin %.4f lid %.4f up %.4f lo %.4f lift %.4f width %.4f height %.4f thick %.4f eyeOpen %.4f\n",
-                 frames_, d.upperLidRise, d.cheekRise, d.wingRise, d.chinRise, d.lidRise, d.upperLipRise, d.lowerLipRise, d.cornerLift,
-                 d.mouthWidth, d.mouthHeight, d.lipsThick, d.eyeOpen);
   // Whether the lips are parted, from their picture: the dark band between them
   // grows as they part (lip_finder.h). It moves by whole rows at each edge, so within
   // two rows of its neutral height (a tenth of a mouth's height at the working size)
@@ -531,7 +506,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const double au06 = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
   const double upperLip =
       d.upperLipRise - 0.3 * std::max(0.0, -d.lowerLipRise) - std::max(0.0, d.lowerLipRise);
-  const auto [nose09, lip10] = twoNonNegative({wing, std::max(0.0, upperLip)}, {0.0184, 0.0114}, {0.0107, 0.031});
+  const std::vector<double> nose = nonNegativeFit({wing, std::max(0.0, upperLip)}, {{0.0184, 0.0114}, {0.0107, 0.031}});
+  const double nose09 = nose[0], lip10 = nose[1];
   const double au09 = 5.0 * std::min(1.0, nose09), au10 = 5.0 * std::min(1.0, lip10);
   // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
   // windows down with the lids' folds, and everything under them reads as risen
@@ -579,10 +555,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
         closures[e] = 0.0;
   }
   const double readClosure = closureScale(0.5 * (closures[0] + closures[1]));
-  if (std::getenv("FACSIMILE_DEBUG_MEASURES") && image)
-    std::fprintf(stderr, "PIC %d app %.3f %.3f closures %.3f %.3f\n", frames_, appearanceClosure(0), appearanceClosure(1), closures[0], closures[1]);
   const double lidUp = scale05(d.lidRise - 0.3 * std::max(0.0, d.cheekRise), 0.0139);
-  const double tightened = twoNonNegative({readClosure, lidUp}, {5.0, 2.4}, {1.88, 5.0}).second;
+  const double tightened = nonNegativeFit({readClosure, lidUp}, {{5.0, 2.4}, {1.88, 5.0}})[1];
   // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
   // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
   // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
@@ -607,11 +581,6 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // moves them alike).
   const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
   const double au12 = scale05(lift, 0.03);
-  // The upper lids' margins (skin_patches.h), where the picture is: they rise 0.02
-  // face heights with AU05 and not with the brows — the eye quads' height, which
-  // the brows' flow stretches, read AU01 as AU05 2.6 in the closed loop.
-  const double lidsRaised = patched ? scale05(d.upperLidRise, 0.019) : scale05(eyeOpen, 0.15);
-  const double lidsRaisedGated = patched ? lidsRaised : widened * lidsRaised;
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
   // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
@@ -623,17 +592,19 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // holds AU20 back, whatever the picture says of the lips.
   // AU26 is the jaw's: with the patches, only as far as the chin has dropped too (an
   // upper lip raised, AU10, opens the outline as far with the jaw still), and AU27
-  // the chin's drop beyond AU26's — the outline, tracked through a mouth stretched
-  // wide open, opened less at AU27 than at AU26.
+  // the outline's opening beyond AU26's or the chin's drop beyond AU26's, the more:
+  // the outline, tracked through a mouth stretched wide open, opened less at AU27
+  // than at AU26 on the 3D face (cap13_edit2: AU27's r 0.71 from the outline, 0.69
+  // from the chin).
   const double au25 = scale05(height, 0.10);
   const double au26 = scale05(height - 0.10, 0.30) * (patched ? std::clamp(jaw / 0.01, 0.0, 1.0) : 1.0);
-  const double au27 = patched ? scale05(jaw - 0.085, 0.07) : scale05(height - 0.40, 0.40);
+  const double au27 = std::max(scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
       scale05(browLower, 0.03),                  // AU04 brow lowerer
-      closing ? 0.0 : lidsRaisedGated,           // AU05 upper lid raiser
+      closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
       au06,                                      // AU06 cheek raiser
       au07,                                      // AU07 lid tightener
       au09,                                      // AU09 nose wrinkler

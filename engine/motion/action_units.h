@@ -34,8 +34,10 @@
 //   brows:  inner / outer end raised → AU1 / AU2; lowered → AU4
 //   eyes:   opened wider → AU5 (only as far as both their pictures have changed from
 //           their usual ones, never while the pictures see them closing); closed →
-//           AU45 for the first `blinkSeconds` of a closure (a blink), AU43 after
-//           that (eyes closed); each eye's closure either way → AU45_L, AU45_R
+//           AU43 (eyes closed) throughout, AU45 for the first `blinkSeconds` of a
+//           closure (a blink); each eye's closure either way → AU45_L, AU45_R; the
+//           lower lids raised, the eyes' pictures narrowed as far and the cheeks not
+//           the cause → AU7 (and that narrowing is no closure)
 //   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
 //           AU20; narrowed with the lips together → AU18; pressed (thinner) → AU24;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
@@ -46,6 +48,12 @@
 //           and thinner;
 //           the width is against the eye windows' distance (the landmarks' corners
 //           against their eyes' where they are given).
+//   skin (given the frame; skin_patches.h, each against the eyes found this frame):
+//           cheeks up, beyond what a smile's corners and a wrinkled nose lift them →
+//           AU6; the nose's wings and the upper lip's middle up, told apart by their
+//           proportions (non_negative_fit.h) → AU9, AU10; the chin up → AU17; the
+//           chin down → AU26 only as far as it has dropped, AU27 beyond AU26's drop.
+//   Not read (their aus.csv cells are empty): AU14, AU23, AU28.
 #pragma once
 
 #include <array>
@@ -124,8 +132,8 @@ class ActionUnitEstimator {
     double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
     double aspectLeft = 0, aspectRight = 0;  // the landmarks' eye aspect ratios (0 without them)
     // The skin patches' rise (skin_patches.h), face heights, up positive: both
-    // cheeks', both nose wings', the chin's, both lower lids', both upper lids'.
-    double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0, upperLidRise = 0;
+    // cheeks', both nose wings', the chin's, both lower lids'.
+    double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0;
     // The mouth outline's upper and lower lip middles' rise against the face, face heights.
     double upperLipRise = 0, lowerLipRise = 0;
   };
@@ -133,7 +141,7 @@ class ActionUnitEstimator {
       &Measures::innerRaise,  &Measures::outerRaise, &Measures::browLower, &Measures::eyeOpen,
       &Measures::cornerLift,  &Measures::mouthWidth, &Measures::mouthHeight, &Measures::lipsGap,
       &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight, &Measures::cheekRise,
-      &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLidRise, &Measures::upperLipRise,
+      &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
       &Measures::lowerLipRise};
   // Where the eye windows are in a frame, and that frame's lengths over the start
   // frame's by their distance: found once a frame, for every measure against the eyes.

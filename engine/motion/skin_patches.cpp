@@ -50,12 +50,11 @@ SkinPatches::SkinPatches(const FaceRegions& initial) : faceAtStart_(initial[Regi
   // The chin drops with the jaw, by up to 0.15 of the face's height (AU27).
   const int jawReach = static_cast<int>(std::ceil(kChinReachShare * face.height()));
   windows_.push_back(windowAt({eyes.x, mouth.maxY + 0.65 * (face.maxY - mouth.maxY)}, 0.3 * d, 0.2 * d, jawReach));
-  for (double down : {0.8, 0.22})
-    for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) {
-      const Bounds eye = boundsOf(initial[id]);
-      windows_.push_back(windowAt({0.5 * (eye.minX + eye.maxX), eye.minY + down * eye.height()}, 0.5 * eye.width(),
-                                  0.3 * eye.height(), reach));
-    }
+  for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) {
+    const Bounds eye = boundsOf(initial[id]);
+    windows_.push_back(
+        windowAt({0.5 * (eye.minX + eye.maxX), eye.minY + 0.8 * eye.height()}, 0.5 * eye.width(), 0.3 * eye.height(), reach));
+  }
   for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) {
     const Bounds eye = boundsOf(initial[id]);
     windows_.push_back(windowAt({0.5 * (eye.minX + eye.maxX), 0.5 * (eye.minY + eye.maxY)}, eye.width(), eye.height(),

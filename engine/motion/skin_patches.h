@@ -1,9 +1,10 @@
 // Patches of skin the six regions do not cover (issue 20): the cheeks (AU06), the
-// nose's wings (AU09, AU10), the chin (AU17) and each eye's lids' margins (AU07, AU05). Each is looked at in a window placed by the face's proportions round
-// the first frame's regions and carried by the face's corners (feature_window.h), as
-// the eyes' are; its neutral picture is the mean of its windows over the neutral
+// nose's wings (AU09, AU10), the chin (AU17, and the jaw's drop: AU26, AU27) and each
+// eye's lower lid (AU07). Each is looked at in a window placed by the face's
+// proportions round the first frame's regions and carried by the face's corners
+// (feature_window.h), as the eyes' are; its neutral picture is the mean of its windows over the neutral
 // frames, and in each later frame it is found where that picture matches best —
-// within kReachShare of the face's height, to a tenth of a pixel (a parabola through
+// within kReachShare of the face's height, to about a tenth of a pixel (a parabola through
 // the normalised cross-correlations round the best whole shift). What a patch
 // reports is its displacement from where the face's corners carry it: the skin's own
 // motion, against a picture that does not drift (no window follows its match).
@@ -13,10 +14,13 @@
 //   cheek   under its eye, 0.1 D outward and 0.45 V down, 0.30 D × 0.22 D;
 //   wing    0.1 D either side of the midline, 0.62 V down (the nostril and its
 //           ala), 0.2 D square;
-//   chin    on the midline, half-way from the mouth's lowest point to the face's
-//           bottom edge, 0.36 D × 0.2 D;
-//   lid     under its eye quad's lower edge, its height below, the eye's width ×
-//           0.16 D: the lower lid's margin and its fold.
+//   chin    on the midline, 0.65 of the way from the mouth's lowest point to the
+//           face's bottom edge, 0.3 D × 0.2 D, looked for within kChinReachShare;
+//   lid     the lower lid's margin: the middle half of its eye quad's width, 0.65-0.95
+//           of its height down;
+//   eye     the eye quad itself: the eyes found this frame, to measure the others
+//           against (the eye windows of eye_appearance.h follow their eyes a third
+//           of the way a frame, and lag a face quad the jaw drags).
 #pragma once
 
 #include <array>
@@ -29,10 +33,10 @@
 namespace facsimile::motion {
 
 enum class SkinPatch {
-  CheekLeft, CheekRight, WingLeft, WingRight, Chin, LidLeft, LidRight, UpperLidLeft, UpperLidRight,
+  CheekLeft, CheekRight, WingLeft, WingRight, Chin, LidLeft, LidRight,
   EyeLeft, EyeRight  // the eyes themselves: where they are this frame, what the others are measured against
 };
-constexpr int kSkinPatchCount = 11;
+constexpr int kSkinPatchCount = 9;
 
 // How far a patch is looked for, as a share of the face's height: a cheek rises by
 // 2% of it at the most (the 3D face's AU06), a chin by 2%.

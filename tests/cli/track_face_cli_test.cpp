@@ -69,7 +69,8 @@ double meanAbsDifference(const cv::Mat& a, const cv::Mat& b) {
   return (m[0] + m[1] + m[2]) / 3.0;
 }
 
-// aus.csv's AU columns: per frame, name → intensity (0-5).
+// aus.csv's AU columns: per frame, name → intensity (0-5); an empty cell (an AU the
+// tracker does not read) has no entry.
 std::vector<std::map<std::string, double>> readAus(const fs::path& path) {
   std::vector<std::map<std::string, double>> rows;
   const std::vector<std::string> lines = linesOf(readAll(path));
@@ -78,7 +79,10 @@ std::vector<std::map<std::string, double>> readAus(const fs::path& path) {
     std::vector<std::string> cells;
     std::string cell;
     std::istringstream in(line);
-    while (std::getline(in, cell, ',')) cells.push_back(cell.substr(cell.find_first_not_of(' ')));
+    while (std::getline(in, cell, ',')) {
+      const size_t start = cell.find_first_not_of(' ');
+      cells.push_back(start == std::string::npos ? std::string() : cell.substr(start));
+    }
     return cells;
   };
   const std::vector<std::string> header = split(lines[0]);
@@ -86,7 +90,8 @@ std::vector<std::map<std::string, double>> readAus(const fs::path& path) {
     const std::vector<std::string> cells = split(lines[i]);
     std::map<std::string, double> row;
     for (size_t c = 0; c < header.size() && c < cells.size(); ++c)
-      if (header[c].size() == 6 && header[c].ends_with("_r")) row[header[c].substr(0, 4)] = std::stod(cells[c]);
+      if (header[c].size() == 6 && header[c].ends_with("_r") && !cells[c].empty())
+        row[header[c].substr(0, 4)] = std::stod(cells[c]);
     rows.push_back(row);
   }
   return rows;
@@ -176,7 +181,8 @@ TEST_F(TrackFace, DrivesTheFaceWithTheTrackedAus) {
   EXPECT_NEAR(times.back(), (kFrames - 1) / 25.0, 1e-4) << "at the video's frame rate (the folder's 25 fps)";
   ASSERT_EQ(weights.size(), kFrames * targets);
   ASSERT_EQ(rotations.size(), 4u * kFrames) << "a head rotation channel, one rotation per frame";
-  // The weights are the tracker's AUs on the face's scale: aus.csv's r / 5.
+  // The weights are the tracker's AUs on the face's scale: aus.csv's r / 5, to the
+  // CSV's two decimals (0.005 of 5: 0.001 of a weight).
   const auto aus = readAus(out / "aus.csv");
   ASSERT_EQ(aus.size(), static_cast<size_t>(kFrames));
   const tinygltf::Value& names = mesh.extras.Get("targetNames");
@@ -187,7 +193,7 @@ TEST_F(TrackFace, DrivesTheFaceWithTheTrackedAus) {
     for (int f = 0; f < kFrames; ++f) {
       const auto it = aus[f].find(name);
       const double expected = it == aus[f].end() ? 0.0 : std::clamp(it->second / 5.0, 0.0, 1.0);
-      ASSERT_NEAR(weights[f * targets + t], expected, 1e-5) << name << " frame " << f + 1;
+      ASSERT_NEAR(weights[f * targets + t], expected, 0.001 + 1e-6) << name << " frame " << f + 1;
       if (name == "AU12") peak = std::max(peak, expected);
     }
   }

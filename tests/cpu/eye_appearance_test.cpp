@@ -2,7 +2,7 @@
 // almond of sclera with a dark iris under a lash line, on noisy skin, which a lid
 // closes down onto the lower lid. Open reads as at rest, shut as closed, wherever the
 // head carries the eye; the window follows an eye that drifts from where the face
-// carries it, and an open eye the face has left further behind is found there; through the AU estimator a short closure is AU45, a long one AU43, both
+// carries it, and an open eye the face has left further behind is found there; through the AU estimator a closure is AU43, its first half second AU45 too, both
 // eyes apart in AU45_L/AU45_R, and AU05 stays 0 while they are shut; one eye's closure
 // counts only where the landmarks' eye narrows too, a blink of both without them.
 #include <gtest/gtest.h>
@@ -191,6 +191,8 @@ double peak(const std::vector<double>& v, int from = 0, int to = 1 << 30) {
 
 }  // namespace
 
+// AU43 (eyes closed) is the closure whenever the eyes are shut; AU45 (a blink) only
+// for a closure's first half second, which a blink's is.
 TEST(EyeAppearance, ABlinkIsAU45AndALongClosureAU43) {
   // Frames 20-22 a blink, 40-99 shut (2.4 s), open otherwise.
   const auto aus = estimate(120, [](int f) {
@@ -198,7 +200,7 @@ TEST(EyeAppearance, ABlinkIsAU45AndALongClosureAU43) {
     return std::pair{EyeDrawing{shut ? 0.0 : 1.0}, EyeDrawing{shut ? 0.0 : 1.0}};
   });
   EXPECT_GE(peak(aus.at("AU45"), 20, 23), 4.0);
-  EXPECT_LT(peak(aus.at("AU43"), 20, 23), 0.5);
+  EXPECT_GE(peak(aus.at("AU43"), 20, 23), 4.0);  // shut, as a blink shuts them
   EXPECT_LT(peak(aus.at("AU45"), 11, 20), 0.5);  // open: nothing
   EXPECT_LT(peak(aus.at("AU45"), 24, 40), 0.5);
   EXPECT_GE(peak(aus.at("AU43"), 60, 100), 4.0);  // past half a second: closed, not a blink

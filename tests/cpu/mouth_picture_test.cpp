@@ -24,15 +24,18 @@ const FaceBox kBox{45, 30, 130, 150};
 
 // Skin with a fixed texture and the lips where anthropometric.h puts the mouth in
 // kBox: a dark line between them, or a gap `gap` rows tall; each lip `lips` rows
-// from the line.
-ImageF drawFace(double gap, double lips = 8.0) {
+// from the line; the skin under the lips (the chin) `jaw` rows lower, as a jaw's
+// drop takes it (AU26 counts only as far as the chin has dropped).
+ImageF drawFace(double gap, double lips = 8.0, int jaw = 0) {
   ImageF img(kSize, kSize, 1, 0.0f);
+  const FaceRegions regions = anthropometricRegions(kBox);
+  const double lipLine = regions[RegionId::Mouth][0].y;
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
-      const uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u;
+      const int from = y > lipLine + 9.0 ? y - jaw : y;
+      const uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(from) * 19349663u;
       img.at(x, y) = 150.0f + static_cast<float>(h % 7) - 3.0f;
     }
-  const FaceRegions regions = anthropometricRegions(kBox);
   // The eyes: a dark iris in a bright eye, for their windows to follow.
   for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight}) {
     const auto& quad = regions[id];
@@ -101,7 +104,11 @@ TEST(MouthPicture, AnOutlineReadingPartedLipsThePictureSeesTogetherReadsNoAU25) 
 }
 
 TEST(MouthPicture, LipsPartedOnThePictureAndTheOutlineReadAU25AndAU26) {
-  const auto parted = estimate(lowered(12.0), drawFace(10.0));
+  // Without the chin's drop, the same opening is the lips' alone: AU25, no AU26.
+  const auto lipsOnly = estimate(lowered(12.0), drawFace(10.0));
+  EXPECT_GE(last(lipsOnly.at("AU25")), 4.0);
+  EXPECT_LT(last(lipsOnly.at("AU26")), 0.5);
+  const auto parted = estimate(lowered(12.0), drawFace(10.0, 8.0, 10));
   EXPECT_GE(last(parted.at("AU25")), 4.0);
   EXPECT_GE(last(parted.at("AU26")), 1.0);
 }
@@ -152,7 +159,7 @@ TEST(MouthPicture, AHeadRolledIsNoPucker) {
 // mouth open on its teeth as closed: cap13_edit2's AU25 missed 106 of the 310
 // frames where the landmarks' lips are apart.)
 TEST(MouthPicture, LipsThePictureCannotFindAreReadFromTheOutline) {
-  ImageF open = drawFace(0.0);
+  ImageF open = drawFace(0.0, 8.0, 10);
   const FaceRegions start = anthropometricRegions(kBox);
   const auto& mouth = start[RegionId::Mouth];
   for (int x = static_cast<int>(mouth[0].x) - 2; x <= static_cast<int>(mouth[4].x) + 2; ++x)

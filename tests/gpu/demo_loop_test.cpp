@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli/cli_support.h"
 
@@ -52,6 +53,38 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
                   kTargetLeakage);
       EXPECT_LE(leak, kTargetLeakage) << s["leak_au"].get<std::string>();
     }
+  }
+}
+
+// Issue 20: the AU sequences (`demo --sequences`, the face of each AU alone and of
+// FACS' combinations) that the tracker meets at the close-up size, each AU the
+// sequence drives read at r >= 0.9 and no other above 1.0 — the new AUs read from
+// the skin patches (AU06, AU07, AU09, AU10, AU17) among them. `demo --all-aus` runs
+// every AU aus.csv has a column for; those not listed here miss a target (docs/all_aus.md).
+TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
+  const std::vector<std::string> met{"AU04", "AU06", "AU07", "AU09", "AU10", "AU12", "AU15", "AU17", "AU18",
+                                     "AU20", "AU26", "AU43", "AU45", "AU06+AU12", "AU01+AU02+AU05+AU26", "AU09+AU10"};
+  std::string list;
+  for (const std::string& name : met) list += (list.empty() ? "" : ",") + name;
+  Scratch scratch("facsimile-demo-aus");
+  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--sequences", list});
+  ASSERT_TRUE(succeeded(r)) << r;
+  const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
+  for (const std::string& name : met) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(report["sizes"]["default"]["sequences"].contains(name));
+    const auto& s = report["sizes"]["default"]["sequences"][name];
+    EXPECT_EQ(s["tracked_frames"].get<int>(), s["frames"].get<int>());
+    for (const auto& d : s["driven"]) {
+      const std::string au = d["au"];
+      ASSERT_TRUE(d["read"].get<bool>()) << au << " is not read";
+      ASSERT_FALSE(d["correlation"].is_null()) << au << ": a flat recovered curve";
+      const double rho = d["correlation"];
+      std::printf("%-20s %-5s r = %.3f\n", name.c_str(), au.c_str(), rho);
+      EXPECT_GE(rho, kTargetCorrelation) << au;
+    }
+    EXPECT_LE(s["leak"].get<double>(), kTargetLeakage) << s["leak_au"].get<std::string>();
+    EXPECT_TRUE(s["met"].get<bool>());
   }
 }
 
