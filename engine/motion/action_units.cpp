@@ -397,6 +397,17 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   if (landmarks) {
     now.aspectLeft = eyeAspect(*landmarks, 0);
     now.aspectRight = eyeAspect(*landmarks, 1);
+    {
+      // iBUG 300-W: eyes 36-41 and 42-47 (corners 36/39, 42/45; lower lids 40, 41,
+      // 46, 47), the nose's wings 31 and 35, its base 33, the upper lip's top 51, the
+      // chin 8. Heights against the eye corners' mean height, in their distance.
+      const Landmarks& q = *landmarks;
+      const double eyesY = 0.25 * (q[36].y + q[39].y + q[42].y + q[45].y), span = std::max(1e-9, eyesDistance(q));
+      now.lidsUpL = (eyesY - 0.25 * (q[40].y + q[41].y + q[46].y + q[47].y)) / span;
+      now.wingsUpL = (eyesY - 0.5 * (q[31].y + q[35].y)) / span;
+      now.lipToNoseL = -(q[51].y - q[33].y) / span;
+      now.chinUpL = (eyesY - q[8].y) / span;
+    }
     // The mouth's width from the landmarks' corners where there are landmarks: the
     // outline's corners, tracked by the flow where the lips fade into the cheeks,
     // wander (cap13_edit2: 0.2 IOD wider over the video than the landmarks'). Against
@@ -503,16 +514,32 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const bool patched = image && patches_.learnt();
   const double wing = std::max(0.0, d.wingRise - 0.1 * std::max(0.0, -d.chinRise));
   const double cornersUp = std::max(0.0, d.cornerLift);
-  const double au06 = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
+  const double au06Patch = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
   const double upperLip =
       d.upperLipRise - 0.3 * std::max(0.0, -d.lowerLipRise) - std::max(0.0, d.lowerLipRise);
   const std::vector<double> nose = nonNegativeFit({wing, std::max(0.0, upperLip)}, {{0.0184, 0.0114}, {0.0107, 0.031}});
   const double nose09 = nose[0], lip10 = nose[1];
-  const double au09 = 5.0 * std::min(1.0, nose09), au10 = 5.0 * std::min(1.0, lip10);
+  // Where there are landmarks (a real face, `--init auto`), each of these counts only
+  // as far as the landmarks' matching measure has moved the same way beyond its own
+  // neutral's noise: a talking face moves its chin, lips and cheeks by more than its
+  // neutral frames did, and the patches, matched on a real face's faint skin, read it
+  // (cap13_edit2, a man talking, hardly any expression: AU09 at 1 or more in 48% of
+  // its frames, AU17 43%, AU10 25%, AU06 15% from the patches alone).
+  // At most what the landmarks' move reads on the same scale: the AU at its full
+  // intensity moves them by about `full` eyes' distances (AU06's lower lids 0.03,
+  // AU09's wings 0.04, AU10's upper lip 0.05, AU17's chin 0.05: a few millimetres
+  // of a 63-mm eye span, as FACS describes them at E).
+  const bool byLandmarks = fromLandmarks_ && landmarks;
+  const auto upTo = [&](double au, double landmarkMove, double full) {
+    return byLandmarks ? std::min(au, scale05(landmarkMove, full)) : au;
+  };
+  const double au09 = upTo(5.0 * std::min(1.0, nose09), d.wingsUpL, 0.04),
+               au10 = upTo(5.0 * std::min(1.0, lip10), d.lipToNoseL, 0.05);
+  const double au06 = upTo(au06Patch, d.lidsUpL, 0.03);
   // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
   // windows down with the lids' folds, and everything under them reads as risen
   // alike (0.003 face heights).
-  const double au17 = scale05(d.chinRise - wing, 0.015);
+  const double au17 = upTo(scale05(d.chinRise - wing, 0.015), d.chinUpL, 0.05);
   // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
   const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
   const double opened = parted * std::max(0.0, d.mouthHeight);
@@ -555,14 +582,20 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
         closures[e] = 0.0;
   }
   const double readClosure = closureScale(0.5 * (closures[0] + closures[1]));
-  const double lidUp = scale05(d.lidRise - 0.3 * std::max(0.0, d.cheekRise), 0.0139);
-  const double tightened = nonNegativeFit({readClosure, lidUp}, {{5.0, 2.4}, {1.88, 5.0}})[1];
+  // Three things narrow an eye's picture and raise its lower lid, in their own
+  // proportions (closure read, lower lid, cheeks; 0-5 at full intensity): a closure
+  // (5, 2.4, 0), AU07 (1.9, 5, 0) and the cheeks' push, AU06 (1, 2.5, 5). The first
+  // is the closure, the second AU07; the narrowing the others explain is no closure
+  // (a photo-fitted face's AU06 read AU43 1.2 from it).
+  const std::vector<double> eyeMix = nonNegativeFit(
+      {readClosure, scale05(d.lidRise, 0.0139), au06}, {{5.0, 2.4, 0.0}, {1.88, 5.0, 0.0}, {1.0, 2.5, 5.0}});
+  const double tightened = eyeMix[1];
   // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
   // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
   // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
   const double narrowed = image ? std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.05, 0.0, 1.0) : 1.0;
   const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
-  const double closure = std::clamp(readClosure - 1.88 * tightened, 0.0, 5.0);
+  const double closure = std::clamp(readClosure - 1.88 * tightened - 1.0 * eyeMix[2], 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
   // The lids raised only where the picture does not see them closing: a closing
@@ -620,8 +653,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au27,                                      // AU27 mouth stretch
       closure,                                   // AU43 eyes closed, whether or not it is a blink yet
       blink ? closure : 0.0,                     // AU45 blink
-      std::max(0.0, closureScale(closures[0]) - 1.88 * tightened),  // AU45_L the left eye's closure
-      std::max(0.0, closureScale(closures[1]) - 1.88 * tightened),  // AU45_R the right eye's
+      std::max(0.0, closureScale(closures[0]) - 1.88 * tightened - eyeMix[2]),  // AU45_L the left eye's closure
+      std::max(0.0, closureScale(closures[1]) - 1.88 * tightened - eyeMix[2]),  // AU45_R the right eye's
   };
 }
 

@@ -131,6 +131,11 @@ class ActionUnitEstimator {
     double lipsGap = 0;
     double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
     double aspectLeft = 0, aspectRight = 0;  // the landmarks' eye aspect ratios (0 without them)
+    // The landmarks' own say on the skin patches' AUs, in eyes' distances, up
+    // positive (0 without them): the lower lids against the eyes' corners (AU06),
+    // the nose's wings against the eyes (AU09), the upper lip towards the nose
+    // (AU10), the chin against the eyes (AU17).
+    double lidsUpL = 0, wingsUpL = 0, lipToNoseL = 0, chinUpL = 0;
     // The skin patches' rise (skin_patches.h), face heights, up positive: both
     // cheeks', both nose wings', the chin's, both lower lids'.
     double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0;
@@ -140,7 +145,8 @@ class ActionUnitEstimator {
   static constexpr double Measures::*kFields[] = {
       &Measures::innerRaise,  &Measures::outerRaise, &Measures::browLower, &Measures::eyeOpen,
       &Measures::cornerLift,  &Measures::mouthWidth, &Measures::mouthHeight, &Measures::lipsGap,
-      &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight, &Measures::cheekRise,
+      &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight, &Measures::lidsUpL,
+      &Measures::wingsUpL,    &Measures::lipToNoseL, &Measures::chinUpL,     &Measures::cheekRise,
       &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
       &Measures::lowerLipRise};
   // Where the eye windows are in a frame, and that frame's lengths over the start
