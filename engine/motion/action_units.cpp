@@ -556,7 +556,11 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // onset passes over (the demo's blink: AU45 r 0.96-0.97 from the picture alone,
   // 0.997 from both).
   std::array<double, 2> closures{};
-  const double tracked = kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen, 0.30) / 5.0;
+  // The quads' shrinking less what a lowered brow presses them by (its upper lid's
+  // fold comes down with it: the closed loop's AU04 shrank them by 0.052, 1.7 of its
+  // brows' drop, and read AU43 0.9, on a photo-fitted face 1.3).
+  const double tracked =
+      kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen - 1.7 * std::max(0.0, browLower), 0.30) / 5.0;
   for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
   // A closure that one eye alone reads counts only where the landmarks' eye has
   // narrowed as well (its aspect ratio under kOpenAspect of its neutral). An eye's
