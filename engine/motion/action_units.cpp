@@ -1,5 +1,4 @@
 #include "motion/action_units.h"
-#include "motion/non_negative_fit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include "core/error.h"
 #include "motion/affine_map.h"
 #include "motion/lip_finder.h"
+#include "motion/non_negative_fit.h"
 
 namespace facsimile::motion {
 
@@ -41,8 +41,6 @@ constexpr double kWiderEvidence = 0.01;
 
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
-
-
 
 std::array<double, kQuantityCount> quantitiesOf(const MotionParams& p) {
   const MotionInfo m = motionInfo(p);
@@ -354,18 +352,19 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     // drags down as it drops, carried every patch up with it (the closed loop's AU26:
     // the cheeks 0.018 face heights, as much as AU06 raises them).
     const auto looks = patches_.look(*image, regions[RegionId::Face]);
+    const AffineMap toNow = fitAffineMap(initial_[RegionId::Face], regions[RegionId::Face]);
     // The eyes where they are found this frame (their whole quads' picture, as at
     // rest), else where the face carries them (a closing eye's picture is not its
     // open one's).
     const auto anchor = [&](SkinPatch p) {
       const SkinPatches::Look& look = looks[static_cast<int>(p)];
-      return patches_.found(p, look.similarity >= kAnchorSimilarity ? look : SkinPatches::Look{}, regions[RegionId::Face]);
+      return patches_.found(p, look.similarity >= kAnchorSimilarity ? look : SkinPatches::Look{}, toNow);
     };
     const EyeLine toStart(anchor(SkinPatch::EyeLeft), anchor(SkinPatch::EyeRight),
                           patches_.centreAtStart(SkinPatch::EyeLeft), patches_.centreAtStart(SkinPatch::EyeRight), true);
     line = toStart;
     const auto rise = [&](SkinPatch p) {
-      const Point at = toStart(patches_.found(p, looks[static_cast<int>(p)], regions[RegionId::Face]));
+      const Point at = toStart(patches_.found(p, looks[static_cast<int>(p)], toNow));
       return (patches_.centreAtStart(p).y - at.y) / faceHeight_;
     };
     now.cheekRise = 0.5 * (rise(SkinPatch::CheekLeft) + rise(SkinPatch::CheekRight));
@@ -489,12 +488,6 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
                         : image && !lipsNow ? 1.0
                                             : std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0);
   const double lift = d.cornerLift, width = d.mouthWidth;
-  // Opened as far as the outline says and the picture allows; pressed thinner only
-  // where the picture sees the lips together, and only as far as the picture's lips
-  // are thinner too: their darkness round the line narrows as they roll in. The outline's lips drift
-  // together over a talk (cap13_edit2: their middles 10-30% closer than in the
-  // neutral frames, the landmarks' lips as thick as then), and AU24 read 1 or more
-  // in 17% of the frames where the lips rest; as far as the picture agrees, 9%.
   // The skin the six regions do not cover (skin_patches.h), each against the eyes,
   // and what else moves it taken out. Sizes at full intensity on the 3D face (the
   // closed loop's AU sequences), in face heights:
@@ -542,6 +535,12 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const double au17 = upTo(scale05(d.chinRise - wing, 0.015), d.chinUpL, 0.05);
   // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
   const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
+  // Opened as far as the outline says and the picture allows; pressed thinner only
+  // where the picture sees the lips together, and only as far as the picture's lips
+  // are thinner too: their darkness round the line narrows as they roll in. The outline's lips drift
+  // together over a talk (cap13_edit2: their middles 10-30% closer than in the
+  // neutral frames, the landmarks' lips as thick as then), and AU24 read 1 or more
+  // in 17% of the frames where the lips rest; as far as the picture agrees, 9%.
   const double opened = parted * std::max(0.0, d.mouthHeight);
   // Thinner as far as a stretch (AU20) has not flattened it: the lips' borders come
   // together as the corners pull aside (the closed loop's AU20 read AU24 1.5).
@@ -591,15 +590,17 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // (5, 2.4, 0), AU07 (1.9, 5, 0) and the cheeks' push, AU06 (1, 2.5, 5). The first
   // is the closure, the second AU07; the narrowing the others explain is no closure
   // (a photo-fitted face's AU06 read AU43 1.2 from it).
-  const std::vector<double> eyeMix = nonNegativeFit(
-      {readClosure, scale05(d.lidRise, 0.0139), au06}, {{5.0, 2.4, 0.0}, {1.88, 5.0, 0.0}, {1.0, 2.5, 5.0}});
+  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {1.88, 5.0, 0.0}, {1.0, 2.5, 5.0}};
+  const std::vector<double> eyeMix = nonNegativeFit({readClosure, scale05(d.lidRise, 0.0139), au06}, kEyeColumns);
   const double tightened = eyeMix[1];
+  // The closure AU07 and AU06 explain, to take off what the pictures read.
+  const double explained = kEyeColumns[1][0] * eyeMix[1] + kEyeColumns[2][0] * eyeMix[2];
   // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
   // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
   // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
   const double narrowed = image ? std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.05, 0.0, 1.0) : 1.0;
   const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
-  const double closure = std::clamp(readClosure - 1.88 * tightened - 1.0 * eyeMix[2], 0.0, 5.0);
+  const double closure = std::clamp(readClosure - explained, 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
   // The lids raised only where the picture does not see them closing: a closing
@@ -657,8 +658,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au27,                                      // AU27 mouth stretch
       closure,                                   // AU43 eyes closed, whether or not it is a blink yet
       blink ? closure : 0.0,                     // AU45 blink
-      std::max(0.0, closureScale(closures[0]) - 1.88 * tightened - eyeMix[2]),  // AU45_L the left eye's closure
-      std::max(0.0, closureScale(closures[1]) - 1.88 * tightened - eyeMix[2]),  // AU45_R the right eye's
+      std::max(0.0, closureScale(closures[0]) - explained),  // AU45_L the left eye's closure
+      std::max(0.0, closureScale(closures[1]) - explained),  // AU45_R the right eye's
   };
 }
 

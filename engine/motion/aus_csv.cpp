@@ -13,12 +13,14 @@ namespace facsimile::motion {
 
 namespace {
 
+// OpenFace 2.0's intensities and presences, in its order, and the project's extras.
+const std::vector<std::string> kOpenFaceIntensities = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
+                                                       "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
+                                                       "AU20", "AU23", "AU25", "AU26", "AU45"};
+const std::vector<std::string> kOpenFacePresences = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
+                                                     "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
+                                                     "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
 const std::vector<std::string> kExtras = {"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"};
-
-std::vector<std::string> withExtras(std::vector<std::string> names) {
-  names.insert(names.end(), kExtras.begin(), kExtras.end());
-  return names;
-}
 
 std::string cell(const AuReadings& readings, const std::string& au, bool presence) {
   const auto found = readings.find(au);
@@ -27,23 +29,6 @@ std::string cell(const AuReadings& readings, const std::string& au, bool presenc
 }
 
 }  // namespace
-
-const std::vector<std::string> kOpenFaceIntensities = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
-                                                       "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
-                                                       "AU20", "AU23", "AU25", "AU26", "AU45"};
-const std::vector<std::string> kOpenFacePresences = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
-                                                     "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
-                                                     "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
-
-const std::vector<std::string>& ausIntensityColumns() {
-  static const std::vector<std::string> names = withExtras(kOpenFaceIntensities);
-  return names;
-}
-
-const std::vector<std::string>& ausPresenceColumns() {
-  static const std::vector<std::string> names = withExtras(kOpenFacePresences);
-  return names;
-}
 
 const std::vector<AusColumn>& ausColumns() {
   static const std::vector<AusColumn> columns = [] {

@@ -24,12 +24,6 @@
 
 namespace facsimile::motion {
 
-// The AUs with an intensity column (AUxx_r), in aus.csv's order: OpenFace's, then
-// the extras.
-const std::vector<std::string>& ausIntensityColumns();
-// The AUs with a presence column (AUxx_c), in aus.csv's order: OpenFace's (with
-// AU28, which OpenFace only classifies), then the extras.
-const std::vector<std::string>& ausPresenceColumns();
 // aus.csv's AU columns after the first five, in order: an AU and whether the column
 // is its presence (_c) or its intensity (_r).
 struct AusColumn {

@@ -72,9 +72,9 @@ void SkinPatches::finishLearning() {
   learnt_ = true;
 }
 
-Point SkinPatches::found(SkinPatch p, const Look& look, const std::vector<Point>& face) const {
+Point SkinPatches::found(SkinPatch p, const Look& look, const AffineMap& toNow) const {
   const Point c = centreAtStart(p);
-  return fitAffineMap(faceAtStart_, face)({c.x + look.shift.x, c.y + look.shift.y});
+  return toNow({c.x + look.shift.x, c.y + look.shift.y});
 }
 
 std::array<SkinPatches::Look, kSkinPatchCount> SkinPatches::look(const ImageF& image,

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "motion/affine_map.h"
 #include "motion/face_regions.h"
 #include "motion/feature_window.h"
 
@@ -62,8 +63,9 @@ class SkinPatches {
 
   // A patch's centre in the start frame (for the overlay and tests).
   [[nodiscard]] Point centreAtStart(SkinPatch p) const { return windows_[static_cast<int>(p)].centre(); }
-  // Where patch `p` is found in `look`, in the image of the face quad `face`.
-  [[nodiscard]] Point found(SkinPatch p, const Look& look, const std::vector<Point>& face) const;
+  // Where patch `p` is found in `look`, in the image `toNow` carries the start frame
+  // into (the affine map of the face's first quad onto this frame's).
+  [[nodiscard]] Point found(SkinPatch p, const Look& look, const AffineMap& toNow) const;
 
  private:
   std::vector<Point> faceAtStart_;

@@ -92,9 +92,9 @@ SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, co
     const auto found = recovered.find(name);
     // A column of empty cells is an AU the tracker does not read; within a column,
     // the frames it read.
-    s.read = found != recovered.end() && anyRead(kept(found->second));
+    const std::vector<double> all = found != recovered.end() ? kept(found->second) : std::vector<double>{};
+    s.read = anyRead(all);
     if (s.read) {
-      const std::vector<double> all = kept(found->second);
       std::vector<double> tr, r;
       for (size_t i = 0; i < all.size(); ++i)
         if (std::isfinite(all[i])) tr.push_back(t[i]), r.push_back(all[i]);
@@ -108,8 +108,10 @@ SequenceScore scoreSequence(const AuCurves& truth, const AuCurves& recovered, co
     return std::find(list.begin(), list.end(), name) != list.end();
   };
   for (const auto& [name, curve] : recovered) {
-    if (in(driven, name) || !anyRead(kept(curve))) continue;
-    const double p = peak(kept(curve));
+    if (in(driven, name)) continue;
+    const std::vector<double> read = kept(curve);
+    if (!anyRead(read)) continue;
+    const double p = peak(read);
     if (in(coupled, name)) {
       if (score.coupledAu.empty() || p > score.coupled) score.coupledAu = name, score.coupled = p;
     } else if (score.leakAu.empty() || p > score.leak) {

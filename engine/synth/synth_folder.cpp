@@ -54,9 +54,6 @@ SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets&
   io::writeFileAtomically((fs::path(folder) / "regions.json").string(), {regions.data(), regions.size()});
 
   // The truth of every column aus.csv has, whether or not the tracker reads it.
-  std::vector<std::string> columns = motion::ausIntensityColumns();
-  for (const std::string& au : motion::ausPresenceColumns())
-    if (std::find(columns.begin(), columns.end(), au) == columns.end()) columns.push_back(au);
   std::ostringstream truth;
   motion::writeAusHeader(truth);
   for (int i = 0; i < timeline.frames; ++i) {
@@ -65,7 +62,7 @@ SynthResult writeSynthFolder(const gpu::Context& context, const fit::FaceAssets&
     std::snprintf(name, sizeof name, "%04d.png", i + 1);
     io::saveImage((frames / name).string(), renderer.render(intensities));
     motion::AuReadings row;
-    for (const std::string& au : columns) row[au] = 5.0 * truthOf(intensities, au);  // OpenFace's 0-5
+    for (const motion::AusColumn& c : motion::ausColumns()) row[c.au] = 5.0 * truthOf(intensities, c.au);  // OpenFace's 0-5
     motion::writeAusRow(truth, i + 1, 0, kFrameRate, 1.0, true, row);
   }
   // A folder written before by a longer run keeps no frames beyond this one's, so

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "motion/affine_map.h"
 #include "motion/anthropometric.h"
 #include "motion/non_negative_fit.h"
 #include "motion/skin_patches.h"
@@ -100,7 +101,8 @@ TEST(SkinPatches, SkinThatMovesAloneIsFoundToAFractionOfAPixel) {
     EXPECT_NEAR(looks[static_cast<int>(p)].shift.y, 0.0, 0.15) << static_cast<int>(p);
   }
   // found(): the patch's place in the image, its shift carried by the quad.
-  const Point at = patches.found(SkinPatch::Chin, looks[static_cast<int>(SkinPatch::Chin)], regions[RegionId::Face]);
+  const Point at = patches.found(SkinPatch::Chin, looks[static_cast<int>(SkinPatch::Chin)],
+                                 fitAffineMap(regions[RegionId::Face], regions[RegionId::Face]));
   EXPECT_NEAR(at.y, chin.y - 2.4, 0.25);
 }
 
