@@ -472,21 +472,27 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   }
   const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen;
   // Whether the lips are parted, from their picture: the dark band between them
-  // grows as they part (lip_finder.h). It moves by whole rows at each edge, so within
-  // two rows of its neutral height (a tenth of a mouth's height at the working size)
-  // the lips are together, and one row more parts them. How far they are parted is
+  // grows as they part (lip_finder.h, to a fraction of a row). Within two rows of its
+  // neutral height (a tenth of a mouth's height at the working size) the lips are
+  // together, and one row more parts them. How far they are parted is
   // the outline's to say — the band is the gap's shadow, and grows with a smile's
   // stretch as well — but not while the picture sees the lips together: on
   // cap13_edit2 the outline, tracked through each word, kept some of its opening
   // (AU25 at 1 or more in 60% of the frames where the landmarks' lips are together,
   // 1% with the picture's say; r with their gap 0.38 → 0.76).
   const double gapFloor = 2.0 / mouthHeight_;
+  // A chin raiser (AU17) pushes the lower lip up and out, and the shadow under its
+  // bulge widens the band with the lips still together (the closed loop's AU17: by
+  // 19 times the chin's rise, as much as a parting of a third): that much of it is
+  // no gap.
+  constexpr double kChinShadow = 19.0;
   // Lips not found near the outline in a frame with a picture are parted: as wide
   // open as to leave no valley between them, or open on their teeth (holding the
   // last band they showed read those frames as together).
+  const double gap = d.lipsGap - kChinShadow * std::max(0.0, d.chinRise);
   const double parted = !fromLips_           ? 1.0
                         : image && !lipsNow ? 1.0
-                                            : std::clamp((d.lipsGap - gapFloor) * mouthHeight_, 0.0, 1.0);
+                                            : std::clamp((gap - gapFloor) * mouthHeight_, 0.0, 1.0);
   const double lift = d.cornerLift, width = d.mouthWidth;
   // The skin the six regions do not cover (skin_patches.h), each against the eyes,
   // and what else moves it taken out. Sizes at full intensity on the 3D face (the
@@ -531,8 +537,12 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const double au06 = upTo(au06Patch, d.lidsUpL, 0.03);
   // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
   // windows down with the lids' folds, and everything under them reads as risen
-  // alike (0.003 face heights).
-  const double au17 = upTo(scale05(d.chinRise - wing, 0.015), d.chinUpL, 0.05);
+  // alike (0.003 face heights). And less half of the lips' pressing together (the
+  // lower lip's middle rising as the upper one's falls): the chin's window reaches up
+  // to the lower lip, whose border a pressor or a tightener lifts (a photo-fitted
+  // face's AU24 read AU17 1.1 from it); a chin raiser lifts both lips.
+  const double pressedTogether = std::max(0.0, std::min(d.lowerLipRise, -d.upperLipRise));
+  const double au17 = upTo(scale05(d.chinRise - wing - 0.5 * pressedTogether, 0.015), d.chinUpL, 0.05);
   // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
   const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
   // Opened as far as the outline says and the picture allows; pressed thinner only
@@ -619,6 +629,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // moves them alike).
   const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
   const double au12 = scale05(lift, 0.03);
+  // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
+  // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
+  // 15%): narrowing counts as AU18 beyond that.
+  constexpr double kPuckerOnset = 0.06;
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
   // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
@@ -650,7 +664,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au12,                                      // AU12 lip corner puller
       scale05(-lift - 0.3 * std::max(0.0, d.chinRise), 0.02),  // AU15 lip corner depressor, less a chin raiser's
       au17,                                      // AU17 chin raiser
-      scale05(-width, 0.20) * (1.0 - au25 / 5.0), // AU18 lip pucker: narrower, lips not parted
+      scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
       scale05(-height, 0.20),                    // AU24 lip pressor
       au25,                                      // AU25 lips part

@@ -33,7 +33,7 @@ constexpr double kUpperLip = 0.17, kLowerLip = 0.2;
 // 0.2-0.38 open; r 0.90 with an independent detector's inner-lip gap); and the
 // lips' own darkness round it, for how thick they are.
 struct Band {
-  double dark = 0.0;  // the rows darker than halfway (darkRows)
+  double dark = 0.0;  // the rows darker than halfway (darkRows), to a fraction of a row
   double lips = 0.0;  // the rows darker than three quarters of the way (lipRows), to a fraction of a row
 };
 
@@ -76,7 +76,15 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
     }
     return static_cast<double>(3 * k);
   };
-  return {static_cast<double>(down - up + 1), reach(-1) + reach(+1)};
+  // The band's height between where the grey crosses halfway above and below it,
+  // interpolated between rows: counted in whole rows it jumps by one as the lips
+  // part, and a parting a row wide read either together or parted.
+  const auto crossing = [&](int inside, int outside) {
+    if (outside < 0 || outside >= grey.rows) return 0.0;
+    return std::clamp((halfway - profile[inside]) / std::max(1e-6, profile[outside] - profile[inside]), 0.0, 1.0);
+  };
+  const double dark = (down - up) + crossing(up, up - 1) + crossing(down, down + 1);
+  return {dark, reach(-1) + reach(+1)};
 }
 
 }  // namespace

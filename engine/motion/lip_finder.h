@@ -36,7 +36,7 @@ struct LipBox {
   double left = 0, right = 0;  // the corners' x
   double cornerY = 0;          // their mean y
   double top = 0, bottom = 0;  // the lips' outer edges, by the mouth's proportions round the line
-  double darkRows = 0;         // the dark band's height over the middle columns (px): the line, or the gap of parted lips
+  double darkRows = 0;         // the dark band's height over the middle columns (px, to a fraction): the line, or the gap of parted lips
   double lipRows = 0;          // the lips' darkness round the line there (px, to a fraction): thinner when pressed
 };
 

@@ -5,6 +5,7 @@
 // the tracked face's quad finds the same lips in a float working image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -103,6 +104,41 @@ TEST(LipFinder, TheDarkBandGrowsAsTheLipsPart) {
   // Parted, the corners are still where the lips meet.
   EXPECT_NEAR(parted->left, kLeft, 2.0);
   EXPECT_NEAR(parted->right, kRight, 2.0);
+}
+
+namespace {
+
+// drawParted with a gap `gap` rows tall to a fraction of a row: the rows it covers
+// in part are as dark as the share it covers, as a camera's pixels average it.
+cv::Mat drawPartedSmoothly(double gap) {
+  cv::Mat img = drawFace(true);
+  const double top = kLineY - gap / 2, bottom = kLineY + gap / 2;
+  for (int x = kLeft + 4; x <= kRight - 4; ++x)
+    for (int y = static_cast<int>(top) - 1; y <= static_cast<int>(bottom) + 1; ++y) {
+      const double covered = std::clamp(std::min(y + 1.0, bottom) - std::max<double>(y, top), 0.0, 1.0);
+      cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+      const cv::Vec3b dark(25, 20, 30);
+      for (int c = 0; c < 3; ++c) p[c] = static_cast<uchar>(std::lround((1.0 - covered) * p[c] + covered * dark[c]));
+    }
+  return img;
+}
+
+}  // namespace
+
+// The band's height is read to a fraction of a row (the estimator's parting gate
+// ramps over a row: counted in whole rows, a parting read either none or full).
+TEST(LipFinder, TheDarkBandGrowsByFractionsOfARow) {
+  double before = 0.0;
+  for (double gap = 6.0; gap <= 8.01; gap += 0.25) {
+    SCOPED_TRACE(gap);
+    const auto lips = findLips(drawPartedSmoothly(gap), kFace);
+    ASSERT_TRUE(lips.has_value());
+    if (gap > 6.0) {
+      EXPECT_GT(lips->darkRows - before, 0.05);
+      EXPECT_LT(lips->darkRows - before, 0.5);
+    }
+    before = lips->darkRows;
+  }
 }
 
 TEST(LipFinder, FindsTheSameLipsInAWorkingImage) {
