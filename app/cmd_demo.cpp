@@ -11,6 +11,7 @@
 // (engine/synth/loop_metrics.h). One table for all goes to stdout and, with the
 // numbers, to DIR/demo.json. Exit 0 whether or not the targets are met: the table
 // says which.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -168,6 +169,10 @@ void run(const DemoCommand& c) {
       const motion::AusTable truth = motion::readAusCsv((folder / "truth_aus.csv").string());
       const motion::AusTable read = motion::readAusCsv((folder / "track" / "aus.csv").string());
       synth::AuCurves truthCurves;
+      // Every column the timeline moves: its AUs, and what they move besides (an AU on
+      // one side moves the AU's own column by half, an AU on both sides each side's).
+      for (const auto& [au, curve] : truth.intensities)
+        if (std::any_of(curve.begin(), curve.end(), [](double v) { return v > 0.0; })) truthCurves[au] = curve;
       for (const std::string& au : timeline.driven()) {
         const auto found = truth.intensities.find(au);
         // A driven AU with no column (AU06) is scored as not read, from the timeline.

@@ -67,7 +67,9 @@ std::string_view actionLabel(Quantity q, double value, double threshold) {
 const std::vector<std::string>& actionUnitNames() {
   static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09",
                                                  "AU10", "AU12", "AU15", "AU17", "AU18", "AU20", "AU24",
-                                                 "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R"};
+                                                 "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R",
+                                                 "AU01_L", "AU01_R", "AU02_L", "AU02_R", "AU04_L", "AU04_R",
+                                                 "AU12_L", "AU12_R", "AU15_L", "AU15_R"};
   return names;
 }
 
@@ -200,9 +202,14 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
       if (away >= farthest - reach) outerRise += dy, ++outers;
       rise += dy / static_cast<double>(first.size());
     }
-    m.innerRaise += -innerRise / std::max(1, inners) / faceHeight_ / 2.0;
-    m.outerRaise += -outerRise / std::max(1, outers) / faceHeight_ / 2.0;
-    m.browLower += rise / faceHeight_ / 2.0;
+    // Each brow alone (the one-sided columns), and both (their mean).
+    const int side = id == RegionId::BrowLeft ? 0 : 1;
+    m.*kInnerRaise[side] = -innerRise / std::max(1, inners) / faceHeight_;
+    m.*kOuterRaise[side] = -outerRise / std::max(1, outers) / faceHeight_;
+    m.*kBrowLower[side] = rise / faceHeight_;
+    m.innerRaise += m.*kInnerRaise[side] / 2.0;
+    m.outerRaise += m.*kOuterRaise[side] / 2.0;
+    m.browLower += m.*kBrowLower[side] / 2.0;
   }
   for (RegionId id : {RegionId::EyeLeft, RegionId::EyeRight})
     m.eyeOpen += (quadHeight(neutral(id)) / std::max(1e-9, quadHeight(initial_[id])) - 1.0) / 2.0;
@@ -217,14 +224,16 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
   double cornerRise = 0.0, middleRise = 0.0;
   double upperRise = 0.0, lowerRise = 0.0;
   int corners = 0, middles = 0, lefts = 0, rights = 0, uppers = 0, lowers = 0;
+  // Each corner's rise alone, the subject's left (the picture's right) first.
+  std::array<double, 2> sideRise{};
   double nowTop = now[0].y, nowBottom = now[0].y;
   for (size_t i = 0; i < first.size(); ++i) {
     const double dy = now[i].y - first[i].y;
     if (first[i].x <= left + 2.0 || first[i].x >= right - 2.0) {
       cornerRise += dy, ++corners;
       const Point& p = regions[RegionId::Mouth][i];
-      if (first[i].x <= left + 2.0) nowL.x += p.x, nowL.y += p.y, ++lefts;
-      else nowR.x += p.x, nowR.y += p.y, ++rights;
+      if (first[i].x <= left + 2.0) nowL.x += p.x, nowL.y += p.y, ++lefts, sideRise[1] += dy;
+      else nowR.x += p.x, nowR.y += p.y, ++rights, sideRise[0] += dy;
     } else if (inMouthMiddle(first[i])) {
       middleRise += dy, ++middles;
       if (first[i].y < 0.5 * (top + bottom)) upperRise += dy, ++uppers;
@@ -238,15 +247,22 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measure(const FaceRegions& re
     // leaves them above the lower one — an opening, not a corner movement (closed
     // loop of issue 5: measured against the middle's mean, the surprise's jaw drop
     // read as AU12 2.5). Only where both agree does the smaller lift count.
-    const double corner = cornerRise / corners;
-    const double againstUpper = -(corner - upperRise / uppers), againstLower = -(corner - lowerRise / lowers);
-    m.cornerLift = againstUpper * againstLower <= 0.0             ? 0.0
-                   : std::abs(againstUpper) < std::abs(againstLower) ? againstUpper
-                                                                    : againstLower;
-    m.cornerLift /= faceHeight_;
+    const auto liftOf = [&](double corner) {
+      const double againstUpper = -(corner - upperRise / uppers), againstLower = -(corner - lowerRise / lowers);
+      const double lift = againstUpper * againstLower <= 0.0                  ? 0.0
+                          : std::abs(againstUpper) < std::abs(againstLower) ? againstUpper
+                                                                              : againstLower;
+      return lift / faceHeight_;
+    };
+    m.cornerLift = liftOf(cornerRise / corners);
+    if (rights > 0) m.cornerLiftL = liftOf(sideRise[0] / rights);
+    if (lefts > 0) m.cornerLiftR = liftOf(sideRise[1] / lefts);
   } else if (corners > 0 && middles > 0) {
     // An outline with no lower-lip point in its middle third (one given by hand).
-    m.cornerLift = -(cornerRise / corners - middleRise / middles) / faceHeight_;
+    const double middle = middleRise / middles;
+    m.cornerLift = -(cornerRise / corners - middle) / faceHeight_;
+    if (rights > 0) m.cornerLiftL = -(sideRise[0] / rights - middle) / faceHeight_;
+    if (lefts > 0) m.cornerLiftR = -(sideRise[1] / lefts - middle) / faceHeight_;
   }
   // The width: the corners' distance in this frame's pixels against the eyes'
   // distance where their windows are, not against the face's quad, which the jaw
@@ -415,7 +431,8 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     // the landmarks; cap13_edit2: their r 0.07 / 0.32 -> 0.15 / 0.36.
     const double width = mouthOverEyes(*landmarks);
     const BrowHeights brows = browHeights(*landmarks);
-    if (!firstLandmarks_) firstLandmarks_ = FirstLandmarks{brows, eyesDistance(*landmarks), width};
+    if (!firstLandmarks_)
+      firstLandmarks_ = FirstLandmarks{brows, browHeightsBySide(*landmarks), eyesDistance(*landmarks), width};
     if (firstLandmarks_->mouth > 0.0) now.mouthWidth = width / firstLandmarks_->mouth - 1.0;
     // The brows from the landmarks' too, over their eye line: the outlines' heights
     // are the paper's flow through brows whose ends fade into the skin, and a
@@ -427,6 +444,12 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     now.innerRaise = (brows.inner - firstLandmarks_->brows.inner) * toFace;
     now.outerRaise = (brows.outer - firstLandmarks_->brows.outer) * toFace;
     now.browLower = -(brows.whole - firstLandmarks_->brows.whole) * toFace;
+    const auto sides = browHeightsBySide(*landmarks);
+    for (int e = 0; e < 2; ++e) {
+      now.*kInnerRaise[e] = (sides[e].inner - firstLandmarks_->sides[e].inner) * toFace;
+      now.*kOuterRaise[e] = (sides[e].outer - firstLandmarks_->sides[e].outer) * toFace;
+      now.*kBrowLower[e] = -(sides[e].whole - firstLandmarks_->sides[e].whole) * toFace;
+    }
     if (frames_ <= options_.neutralFrames) ++landmarksInNeutral_;
   }
   if (frames_ <= options_.neutralFrames) {
@@ -652,6 +675,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   const double au26 = scale05(height - 0.10, 0.30) * (patched ? std::clamp(jaw / 0.01, 0.0, 1.0) : 1.0);
   const double au27 = std::max(scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
+  const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
   intensities_ = {
       scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
       scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
@@ -662,7 +686,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       au09,                                      // AU09 nose wrinkler
       au10,                                      // AU10 upper lip raiser
       au12,                                      // AU12 lip corner puller
-      scale05(-lift - 0.3 * std::max(0.0, d.chinRise), 0.02),  // AU15 lip corner depressor, less a chin raiser's
+      scale05(-lift - chinPush, 0.02),           // AU15 lip corner depressor, less a chin raiser's push
       au17,                                      // AU17 chin raiser
       scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
@@ -675,6 +699,21 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
       std::max(0.0, closureScale(closures[0]) - explained),  // AU45_L the left eye's closure
       std::max(0.0, closureScale(closures[1]) - explained),  // AU45_R the right eye's
   };
+  // One side's brow and mouth corner alone, on the scales of both's (a one-sided AU01
+  // reads AU01_L 5 and AU01 2.5, their mean): AU01_L, AU01_R, AU02_L, ... AU15_R.
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kInnerRaise[e], 0.04));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kOuterRaise[e], 0.04));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kBrowLower[e], 0.03));
+  // A corner pulled up alone lifts the other by 0.22 of its own lift (the lips between
+  // them rise with it: the closed loop's AU12_L read AU12_R 1.0): each side's own pull
+  // is what is left of its lift once the other's share is out, and a smile on both
+  // sides lifts each corner by its own pull and 0.22 of the other's.
+  constexpr double kCornerShare = 0.22;
+  for (int e = 0; e < 2; ++e) {
+    const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
+    intensities_.push_back(scale05(own, 0.03 / (1.0 + kCornerShare)));
+  }
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, 0.02));
 }
 
 std::array<std::string_view, kQuantityCount> ActionUnitEstimator::labels(RegionId id) const {

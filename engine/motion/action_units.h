@@ -53,6 +53,10 @@
 //           AU6; the nose's wings and the upper lip's middle up, told apart by their
 //           proportions (non_negative_fit.h) → AU9, AU10; the chin up → AU17; the
 //           chin down → AU26 only as far as it has dropped, AU27 beyond AU26's drop.
+//   one side alone: each brow's AU1, AU2, AU4 and each mouth corner's AU12, AU15 on the
+//           same scales (AU01_L … AU15_R, the subject's left first; the AU's own value is
+//           both sides' mean), a corner's lift less the share the other corner's pull
+//           gives it.
 //   Not read (their aus.csv cells are empty): AU14, AU23, AU28.
 #pragma once
 
@@ -123,6 +127,9 @@ class ActionUnitEstimator {
   // The accumulated measures the AUs are read from, before the neutral baseline.
   struct Measures {
     double innerRaise = 0, outerRaise = 0, browLower = 0;  // brows, fractions of face height
+    // Each brow's alone and each mouth corner's lift, the subject's left (L) and right (R).
+    double innerRaiseL = 0, innerRaiseR = 0, outerRaiseL = 0, outerRaiseR = 0, browLowerL = 0, browLowerR = 0;
+    double cornerLiftL = 0, cornerLiftR = 0;
     double eyeOpen = 0;                                     // relative change of eye height
     double cornerLift = 0;                                  // mouth corners vs centre, face heights
     double mouthWidth = 0, mouthHeight = 0;                 // relative changes
@@ -148,7 +155,14 @@ class ActionUnitEstimator {
       &Measures::lipsThick,   &Measures::aspectLeft, &Measures::aspectRight, &Measures::lidsUpL,
       &Measures::wingsUpL,    &Measures::lipToNoseL, &Measures::chinUpL,     &Measures::cheekRise,
       &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
-      &Measures::lowerLipRise};
+      &Measures::lowerLipRise, &Measures::innerRaiseL, &Measures::innerRaiseR, &Measures::outerRaiseL,
+      &Measures::outerRaiseR,  &Measures::browLowerL,  &Measures::browLowerR,  &Measures::cornerLiftL,
+      &Measures::cornerLiftR};
+  // The one-sided measures, the subject's left then right.
+  static constexpr double Measures::*kInnerRaise[] = {&Measures::innerRaiseL, &Measures::innerRaiseR};
+  static constexpr double Measures::*kOuterRaise[] = {&Measures::outerRaiseL, &Measures::outerRaiseR};
+  static constexpr double Measures::*kBrowLower[] = {&Measures::browLowerL, &Measures::browLowerR};
+  static constexpr double Measures::*kCornerLift[] = {&Measures::cornerLiftL, &Measures::cornerLiftR};
   // Where the eye windows are in a frame, and that frame's lengths over the start
   // frame's by their distance: found once a frame, for every measure against the eyes.
   struct EyesNow {
@@ -196,6 +210,7 @@ class ActionUnitEstimator {
   // (mouthOverEyes) in the first frame with landmarks.
   struct FirstLandmarks {
     BrowHeights brows;
+    std::array<BrowHeights, 2> sides;  // the subject's left brow, then right
     double eyes = 0.0, mouth = 0.0;
   };
   std::optional<FirstLandmarks> firstLandmarks_;

@@ -113,19 +113,31 @@ double eyeAspect(const Landmarks& p, int e) {
 
 double eyesDistance(const Landmarks& p) { return distance(meanOf(p, 36, 42), meanOf(p, 42, 48)); }
 
-BrowHeights browHeights(const Landmarks& p) {
+namespace {
+
+// The mean height of points `ids` up from the eye line (image y grows downwards), in
+// eyes' distances; 0 where the eyes coincide.
+double heightOverEyes(const Landmarks& p, std::initializer_list<int> ids) {
   const Point right = meanOf(p, 36, 42), left = meanOf(p, 42, 48);
   const double eyes = distance(left, right);
-  if (eyes <= 1e-9) return {};
+  if (eyes <= 1e-9) return 0.0;
   const Point along{(left.x - right.x) / eyes, (left.y - right.y) / eyes};
   const Point middle{0.5 * (left.x + right.x), 0.5 * (left.y + right.y)};
-  // Up from the eye line (image y grows downwards), in eyes' distances.
-  const auto height = [&](std::initializer_list<int> ids) {
-    double sum = 0.0;
-    for (int i : ids) sum += -(-(p[i].x - middle.x) * along.y + (p[i].y - middle.y) * along.x);
-    return sum / static_cast<double>(ids.size()) / eyes;
-  };
-  return {height({20, 21, 22, 23}), height({17, 18, 25, 26}), height({17, 18, 19, 20, 21, 22, 23, 24, 25, 26})};
+  double sum = 0.0;
+  for (int i : ids) sum += -(-(p[i].x - middle.x) * along.y + (p[i].y - middle.y) * along.x);
+  return sum / static_cast<double>(ids.size()) / eyes;
+}
+
+}  // namespace
+
+BrowHeights browHeights(const Landmarks& p) {
+  return {heightOverEyes(p, {20, 21, 22, 23}), heightOverEyes(p, {17, 18, 25, 26}),
+          heightOverEyes(p, {17, 18, 19, 20, 21, 22, 23, 24, 25, 26})};
+}
+
+std::array<BrowHeights, 2> browHeightsBySide(const Landmarks& p) {
+  return {BrowHeights{heightOverEyes(p, {22, 23}), heightOverEyes(p, {25, 26}), heightOverEyes(p, {22, 23, 24, 25, 26})},
+          BrowHeights{heightOverEyes(p, {20, 21}), heightOverEyes(p, {17, 18}), heightOverEyes(p, {17, 18, 19, 20, 21})}};
 }
 
 double mouthOverEyes(const Landmarks& p) {

@@ -90,5 +90,8 @@ struct BrowHeights {
   double inner = 0.0, outer = 0.0, whole = 0.0;
 };
 BrowHeights browHeights(const Landmarks& points);
+// Each brow's alone, over the same eye line: the subject's left (points 22-26: inner
+// 22, 23, outer 25, 26), then right (17-21: inner 20, 21, outer 17, 18).
+std::array<BrowHeights, 2> browHeightsBySide(const Landmarks& points);
 
 }  // namespace facsimile::motion

@@ -103,7 +103,9 @@ const std::vector<std::string>& allAuSequenceNames() {
   static const std::vector<std::string> names = {
       "AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15",
       "AU17", "AU20", "AU23", "AU25", "AU26", "AU28", "AU45", "AU18", "AU24", "AU27", "AU43",
-      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24", "AU23+AU24"};
+      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24", "AU23+AU24",
+      // One side alone, for the one-sided columns.
+      "AU01_L", "AU02_R", "AU04_L", "AU12_L", "AU12_R", "AU15_R"};
   return names;
 }
 

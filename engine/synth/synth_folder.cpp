@@ -33,7 +33,11 @@ double truthOf(const face::AuIntensities& intensities, const std::string& column
     const std::string side = column.substr(4);  // "_L" or "_R"
     return std::min(1.0, of("AU43") + of("AU45") + of("AU43" + side) + of("AU46" + side));
   }
-  return of(column);
+  // One side of an AU (AU12_L): the AU on both sides and on that side alone; an AU on
+  // both sides (AU12) has the mean of its sides, as the tracker reads it.
+  if (column.size() == 6 && (column.ends_with("_L") || column.ends_with("_R")))
+    return std::min(1.0, of(column.substr(0, 4)) + of(column));
+  return std::min(1.0, of(column) + 0.5 * (of(column + "_L") + of(column + "_R")));
 }
 
 }  // namespace

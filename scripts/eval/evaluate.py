@@ -202,6 +202,12 @@ def face_measures(p):
         "AU27": dist(62, 66),                        # stretched open
         "AU43": -eye_open,
         "AU45": -eye_open,
+        # One side alone (the subject's left: points 22-26 and 54; right: 17-21 and 48).
+        "AU01_L": up([22, 23]), "AU01_R": up([20, 21]),
+        "AU02_L": up([25, 26]), "AU02_R": up([17, 18]),
+        "AU04_L": -up(range(22, 27)), "AU04_R": -up(range(17, 22)),
+        "AU12_L": -q[54][1], "AU12_R": -q[48][1],
+        "AU15_L": q[54][1], "AU15_R": q[48][1],
     }
 
 
@@ -300,7 +306,7 @@ def runs(frames, active, gap=2):
 
 
 # The mouth's shape measures that a dropping jaw moves as well (module docstring).
-JAW_PARTIALLED = ("AU12", "AU15", "AU18", "AU20", "AU24")
+JAW_PARTIALLED = ("AU12", "AU15", "AU18", "AU20", "AU24", "AU12_L", "AU12_R", "AU15_L", "AU15_R")
 
 
 def partial_out_gap(measures, frames):
@@ -363,7 +369,9 @@ def evaluate(aus_path, landmarks_path, closures_path, fps, regions_path=None, ra
             "measure_climb_noise": measure_climb,
             "drifted": au_climb >= 1.0 and abs(measure_climb) < 2.0,
         }
-    moving = [v["r"] for v in report["aus"].values() if v["moves"] and not math.isnan(v["r"])]
+    # The headline over the AUs on both sides, as before the one-sided columns: a side
+    # repeats its AU's measure.
+    moving = [v["r"] for au, v in report["aus"].items() if v["moves"] and not math.isnan(v["r"]) and "_" not in au]
     report["median_r_moving"] = statistics.median(moving) if moving else float("nan")
     report["min_r_moving"] = min(moving) if moving else float("nan")
 

@@ -20,6 +20,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,8 +91,8 @@ std::vector<std::map<std::string, double>> readAus(const fs::path& path) {
     const std::vector<std::string> cells = split(lines[i]);
     std::map<std::string, double> row;
     for (size_t c = 0; c < header.size() && c < cells.size(); ++c)
-      if (header[c].size() == 6 && header[c].ends_with("_r") && !cells[c].empty())
-        row[header[c].substr(0, 4)] = std::stod(cells[c]);
+      if (header[c].starts_with("AU") && header[c].ends_with("_r") && !cells[c].empty())
+        row[header[c].substr(0, header[c].size() - 2)] = std::stod(cells[c]);  // AU12, AU12_L, ...
     rows.push_back(row);
   }
   return rows;
@@ -187,17 +188,23 @@ TEST_F(TrackFace, DrivesTheFaceWithTheTrackedAus) {
   ASSERT_EQ(aus.size(), static_cast<size_t>(kFrames));
   const tinygltf::Value& names = mesh.extras.Get("targetNames");
   ASSERT_TRUE(names.IsArray());
+  std::set<std::string> targetNames;
+  for (size_t t = 0; t < targets; ++t) targetNames.insert(names.Get(static_cast<int>(t)).Get<std::string>());
   double peak = 0.0;
   for (size_t t = 0; t < targets; ++t) {
     const std::string name = names.Get(static_cast<int>(t)).Get<std::string>();
+    // An AU read on each side too (AU12_L, AU12_R) moves the face by its sides' targets
+    // alone, which add up to the AU's: its own target stays still.
+    const bool bySides = aus[0].contains(name + "_L") && aus[0].contains(name + "_R") &&
+                         targetNames.contains(name + "_L") && targetNames.contains(name + "_R");
     for (int f = 0; f < kFrames; ++f) {
       const auto it = aus[f].find(name);
-      const double expected = it == aus[f].end() ? 0.0 : std::clamp(it->second / 5.0, 0.0, 1.0);
+      const double expected = bySides || it == aus[f].end() ? 0.0 : std::clamp(it->second / 5.0, 0.0, 1.0);
       ASSERT_NEAR(weights[f * targets + t], expected, 0.001 + 1e-6) << name << " frame " << f + 1;
-      if (name == "AU12") peak = std::max(peak, expected);
+      if (name == "AU12_L" || name == "AU12_R") peak = std::max(peak, expected);
     }
   }
-  EXPECT_GT(peak, 0.3) << "the smile's AU12 drives the face";
+  EXPECT_GT(peak, 0.3) << "the smile's AU12 drives the face, by its sides";
   // The face moved with it: the peak frame differs from the first more than the
   // neutral second frame does.
   int peakFrame = 0;

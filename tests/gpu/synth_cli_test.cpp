@@ -110,8 +110,8 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   ASSERT_EQ(truth.size(), kFrames + 1u);
   // OpenFace's intensities and presences in its order, then the extras'.
   std::string expectedHeader = "frame, face_id, timestamp, confidence, success";
-  const auto add = [&](std::initializer_list<const char*> aus, const char* suffix) {
-    for (const char* au : aus) expectedHeader += std::string(", ") + au + suffix;
+  const auto add = [&](const std::vector<std::string>& aus, const char* suffix) {
+    for (const std::string& au : aus) expectedHeader += ", " + au + suffix;
   };
   add({"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15", "AU17", "AU20", "AU23",
        "AU25", "AU26", "AU45"},
@@ -119,8 +119,11 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   add({"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15", "AU17", "AU20", "AU23",
        "AU25", "AU26", "AU28", "AU45"},
       "_c");
-  add({"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"}, "_r");
-  add({"AU18", "AU24", "AU27", "AU43", "AU45_L", "AU45_R"}, "_c");
+  const std::vector<std::string> extras{"AU18",   "AU24",   "AU27",   "AU43",   "AU01_L", "AU01_R",
+                                        "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L", "AU12_R",
+                                        "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
+  add(extras, "_r");
+  add(extras, "_c");
   EXPECT_EQ(truth[0], expectedHeader);
   const auto header = cells(truth[0]);
   const int au45 = column(header, "AU45_r"), au01 = column(header, "AU01_r");
@@ -164,6 +167,22 @@ TEST(CliSynth, RewritingAFolderLeavesNoStaleFrames) {
   for (const auto& entry : fs::directory_iterator(scratch.path("out") / "frames")) (void)entry, ++count;
   EXPECT_EQ(count, 3);
   EXPECT_EQ(lines(readAll(scratch.path("out") / "truth_aus.csv")).size(), 4u);
+}
+
+// A one-sided AU's truth: its own side's column at its intensity, the other side's at
+// none, and the AU's own column (both sides) at their mean — as the tracker reads it.
+TEST(CliSynth, AOneSidedAuMovesItsSideAndHalfTheAu) {
+  Scratch scratch(kScratchPrefix);
+  ASSERT_TRUE(succeeded(scratch.run({"synth", "--sequence", "AU12_L", "-o", "out"})));
+  const auto truth = lines(readAll(scratch.path("out") / "truth_aus.csv"));
+  ASSERT_EQ(truth.size(), 51u);
+  const auto header = cells(truth[0]);
+  const auto hold = cells(truth[25]);  // frame 25: held at full intensity from 20 to 30
+  EXPECT_EQ(hold[column(header, "AU12_L_r")], "5.00");
+  EXPECT_EQ(hold[column(header, "AU12_R_r")], "0.00");
+  EXPECT_EQ(hold[column(header, "AU12_r")], "2.50");
+  EXPECT_EQ(hold[column(header, "AU12_c")], "1");
+  EXPECT_EQ(hold[column(header, "AU15_L_r")], "0.00");
 }
 
 }  // namespace
