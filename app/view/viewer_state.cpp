@@ -20,8 +20,12 @@ const std::vector<std::string>& ViewerState::sliderNames() {
 face::AuIntensities ViewerState::intensities() const {
   face::AuIntensities out;
   const auto& names = sliderNames();
+  const auto bySides = [&](const std::string& au) { return follow && sides.contains(au + "_L"); };
   for (size_t i = 0; i < names.size(); ++i)
-    if (sliders[i] > 0.0f) out[names[i]] = sliders[i];
+    if (sliders[i] > 0.0f && !bySides(names[i])) out[names[i]] = sliders[i];
+  if (follow)
+    for (const auto& [au, value] : sides)
+      if (value > 0.0f) out[au] = value;
   return out;
 }
 
@@ -40,12 +44,22 @@ void ViewerState::followTracked(const std::vector<double>& tracked) {
   const auto& names = sliderNames();
   const auto& measured = motion::actionUnitNames();
   std::fill(sliders.begin(), sliders.end(), 0.0f);
+  sides.clear();
+  const auto& targets = face::auNames();
+  const auto known = [&](const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+  };
   for (size_t m = 0; m < measured.size() && m < tracked.size(); ++m) {
+    // + 0: a -0 from the tracker would read "-0.00" on the slider.
+    const float value = face::fromOpenFaceScale(static_cast<float>(std::clamp(tracked[m], 0.0, 5.0))) + 0.0f;
     const auto at = std::find(names.begin(), names.end(), measured[m]);
-    if (at != names.end())
-      // + 0: a -0 from the tracker would read "-0.00" on the slider.
-      sliders[at - names.begin()] =
-          face::fromOpenFaceScale(static_cast<float>(std::clamp(tracked[m], 0.0, 5.0))) + 0.0f;
+    if (at != names.end()) sliders[at - names.begin()] = value;
+    // A side of an AU the face has one-sided targets for, its other side read too.
+    const std::string& au = measured[m];
+    if (au.size() == 6 && au[4] == '_' && known(targets, au)) {
+      const std::string other = au.substr(0, 5) + (au[5] == 'L' ? "R" : "L");
+      if (known(measured, other)) sides[au] = value;
+    }
   }
   preset.clear();
 }

@@ -25,11 +25,16 @@ struct ViewerState {
   bool follow = true;     // the face follows the tracked AUs
   std::vector<float> sliders = std::vector<float>(sliderNames().size(), 0.0f);  // by sliderNames()
   std::string preset;  // the expression last chosen ("" when none)
+  // While following: the tracker's one-sided readings (AU12_L, AU12_R, ...) of the
+  // AUs it reads on each side, which move the face in place of their sliders' AU
+  // (the slider shows both sides' mean).
+  face::AuIntensities sides;
 
   // The face's bilateral Action Units and the head movements, in face::auNames()
   // order: one slider each (the one-sided variants stay at 0).
   static const std::vector<std::string>& sliderNames();
-  // The sliders as intensities (the zeros left out).
+  // The sliders as intensities (the zeros left out); while following, an AU read on
+  // each side by its sides.
   [[nodiscard]] face::AuIntensities intensities() const;
   // Sets the sliders to a preset (the other AUs to 0) and stops following.
   void choosePreset(const std::string& name);
