@@ -55,6 +55,8 @@ add_library(facsimile_motion STATIC
   motion/anchor_match.cpp
   motion/anthropometric.cpp
   motion/action_units.cpp
+  motion/action_unit_measures.cpp
+  motion/action_unit_intensities.cpp
   motion/face_detector.cpp
   motion/affine_map.cpp
   motion/eye_appearance.cpp

@@ -171,6 +171,13 @@ class ActionUnitEstimator {
   };
   [[nodiscard]] EyesNow eyesNow(const FaceRegions& regions) const;
   Measures measure(const FaceRegions& regions, const EyesNow& eyes) const;
+  // Everything measured in a frame (action_unit_measures.cpp): measure()'s shapes, the
+  // skin patches and the lips' middles against the eyes, the lips on the picture, the
+  // landmarks' own measures.
+  Measures measureFrame(const FaceRegions& regions, const ImageF* image, const Landmarks* landmarks);
+  // The frame's intensities into intensities_ (action_unit_intensities.cpp) from its
+  // measures `now` and their change `d` from the person's neutral, less dead zones.
+  void readIntensities(const Measures& now, const Measures& d, const ImageF* image, const Landmarks* landmarks);
   // A measure's neutral now: the running median over the last `seconds`
   // (ActionUnitOptions::neutralSeconds).
   [[nodiscard]] double runningNeutral(double Measures::*field, double seconds) const;
@@ -205,6 +212,7 @@ class ActionUnitEstimator {
   double lipsGap_ = 0.0, lipsThick_ = 0.0;
   int lipsInNeutral_ = 0, landmarksInNeutral_ = 0;
   bool fromLips_ = false;
+  bool lipsNow_ = false;  // the lips were found on this frame's picture
   bool fromLandmarks_ = false;  // every neutral frame had the landmarks
   // The brows' heights, the eyes' distance and the mouth's width over it
   // (mouthOverEyes) in the first frame with landmarks.

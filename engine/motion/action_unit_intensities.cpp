@@ -1,0 +1,259 @@
+// From the measures, less the person's neutral, to AU intensities (action_units.h:
+// Table 3, extended as FACS describes the movements).
+#include "motion/action_units.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "motion/non_negative_fit.h"
+
+namespace facsimile::motion {
+
+namespace {
+
+// The closure (0-1) at which AU45/AU43 begin, and at which they reach 5: a blink in
+// 25-fps video is caught part-way as often as fully shut, and a gaze down lowers
+// the upper lid by a little (cap13_edit2: 0.1-0.15 while looking down).
+constexpr double kClosureOnset = 0.1, kFullClosure = 0.6;
+double closureScale(double closure) {
+  return 5.0 * std::clamp((closure - kClosureOnset) / (kFullClosure - kClosureOnset), 0.0, 1.0);
+}
+// An eye closing by more than this (where its AU45 reaches 1) turns AU05 off; AU05
+// reaches its full value only where the eyes' pattern has gone from their usual one
+// by at least kWiderEvidence (patternGone: the demo's surprise, AU05 0.8, reads 0.08).
+constexpr double kNotClosing = 0.2;
+// An eye whose landmarks' aspect ratio is this much of its neutral or more is open.
+constexpr double kOpenAspect = 0.8;
+constexpr double kWiderEvidence = 0.01;
+
+// OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
+double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
+
+}  // namespace
+
+void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d, const ImageF* image,
+                                          const Landmarks* landmarks) {
+  const double innerRaise = d.innerRaise, outerRaise = d.outerRaise, browLower = d.browLower, eyeOpen = d.eyeOpen;
+  // Whether the lips are parted, from their picture: the dark band between them
+  // grows as they part (lip_finder.h, to a fraction of a row). Within two rows of its
+  // neutral height (a tenth of a mouth's height at the working size) the lips are
+  // together, and one row more parts them. How far they are parted is
+  // the outline's to say — the band is the gap's shadow, and grows with a smile's
+  // stretch as well — but not while the picture sees the lips together: on
+  // cap13_edit2 the outline, tracked through each word, kept some of its opening
+  // (AU25 at 1 or more in 60% of the frames where the landmarks' lips are together,
+  // 1% with the picture's say; r with their gap 0.38 → 0.76).
+  const double gapFloor = 2.0 / mouthHeight_;
+  // A chin raiser (AU17) pushes the lower lip up and out, and the shadow under its
+  // bulge widens the band with the lips still together (the closed loop's AU17: by
+  // 19 times the chin's rise, as much as a parting of a third): that much of it is
+  // no gap.
+  constexpr double kChinShadow = 19.0;
+  // Lips not found near the outline in a frame with a picture are parted: as wide
+  // open as to leave no valley between them, or open on their teeth (holding the
+  // last band they showed read those frames as together).
+  const double gap = d.lipsGap - kChinShadow * std::max(0.0, d.chinRise);
+  const double parted = !fromLips_           ? 1.0
+                        : image && !lipsNow_ ? 1.0
+                                            : std::clamp((gap - gapFloor) * mouthHeight_, 0.0, 1.0);
+  const double lift = d.cornerLift, width = d.mouthWidth;
+  // The skin the six regions do not cover (skin_patches.h), each against the eyes,
+  // and what else moves it taken out. Sizes at full intensity on the 3D face (the
+  // closed loop's AU sequences), in face heights:
+  //  - the cheeks rise 0.022 with AU06; AU12 lifts them 0.48 of its corners' lift,
+  //    AU09 and AU10 0.6 of the nose's wings' rise;
+  //  - the nose's wings rise 0.018 with AU09, 0.011 with AU10 (and 0.1 of a dropping
+  //    chin's fall with AU27's stretch, whose jaw pulls the face's skin); the upper lip's middle
+  //    0.011 with AU09, 0.031 with AU10 — less what the lips' parting (0.3 of the
+  //    lower lip's drop: AU25 lifts the upper lip too) and a chin pushing both lips
+  //    up (AU17: the lower lip's rise) explain;
+  //  - the chin rises 0.016 with AU17;
+  //  - the lower lids rise 0.014 with AU07, 0.007 with AU06 (the cheeks push them:
+  //    0.3 of the cheeks' rise) and with every closure (AU43: 0.0066, while the
+  //    picture reads the eye closed, 5) — and an AU07 narrows the eye's picture to
+  //    what a closure of 1.9 reads. So a lid raised as far as a closure raises it is a
+  //    closure, and a closure read where the lower lid has risen alone is AU07's.
+  const bool patched = image && patches_.learnt();
+  const double wing = std::max(0.0, d.wingRise - 0.1 * std::max(0.0, -d.chinRise));
+  const double cornersUp = std::max(0.0, d.cornerLift);
+  const double au06Patch = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
+  const double upperLip =
+      d.upperLipRise - 0.3 * std::max(0.0, -d.lowerLipRise) - std::max(0.0, d.lowerLipRise);
+  const std::vector<double> nose = nonNegativeFit({wing, std::max(0.0, upperLip)}, {{0.0184, 0.0114}, {0.0107, 0.031}});
+  const double nose09 = nose[0], lip10 = nose[1];
+  // Where there are landmarks (a real face, `--init auto`), each of these counts only
+  // as far as the landmarks' matching measure has moved the same way beyond its own
+  // neutral's noise: a talking face moves its chin, lips and cheeks by more than its
+  // neutral frames did, and the patches, matched on a real face's faint skin, read it
+  // (cap13_edit2, a man talking, hardly any expression: AU09 at 1 or more in 48% of
+  // its frames, AU17 43%, AU10 25%, AU06 15% from the patches alone).
+  // At most what the landmarks' move reads on the same scale: the AU at its full
+  // intensity moves them by about `full` eyes' distances (AU06's lower lids 0.03,
+  // AU09's wings 0.04, AU10's upper lip 0.05, AU17's chin 0.05: a few millimetres
+  // of a 63-mm eye span, as FACS describes them at E).
+  const bool byLandmarks = fromLandmarks_ && landmarks;
+  const auto upTo = [&](double au, double landmarkMove, double full) {
+    return byLandmarks ? std::min(au, scale05(landmarkMove, full)) : au;
+  };
+  const double au09 = upTo(5.0 * std::min(1.0, nose09), d.wingsUpL, 0.04),
+               au10 = upTo(5.0 * std::min(1.0, lip10), d.lipToNoseL, 0.05);
+  const double au06 = upTo(au06Patch, d.lidsUpL, 0.03);
+  // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
+  // windows down with the lids' folds, and everything under them reads as risen
+  // alike (0.003 face heights). And less half of the lips' pressing together (the
+  // lower lip's middle rising as the upper one's falls): the chin's window reaches up
+  // to the lower lip, whose border a pressor or a tightener lifts (a photo-fitted
+  // face's AU24 read AU17 1.1 from it); a chin raiser lifts both lips.
+  const double pressedTogether = std::max(0.0, std::min(d.lowerLipRise, -d.upperLipRise));
+  const double au17 = upTo(scale05(d.chinRise - wing - 0.5 * pressedTogether, 0.015), d.chinUpL, 0.05);
+  // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
+  const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
+  // Opened as far as the outline says and the picture allows; pressed thinner only
+  // where the picture sees the lips together, and only as far as the picture's lips
+  // are thinner too: their darkness round the line narrows as they roll in. The outline's lips drift
+  // together over a talk (cap13_edit2: their middles 10-30% closer than in the
+  // neutral frames, the landmarks' lips as thick as then), and AU24 read 1 or more
+  // in 17% of the frames where the lips rest; as far as the picture agrees, 9%.
+  const double opened = parted * std::max(0.0, d.mouthHeight);
+  // Thinner as far as a stretch (AU20) has not flattened it: the lips' borders come
+  // together as the corners pull aside (the closed loop's AU20 read AU24 1.5).
+  const double thinned = std::min(0.0, d.mouthHeight + 1.15 * std::max(0.0, d.mouthWidth));
+  const double pressed =
+      fromLips_ ? std::max(thinned, std::min(0.0, d.lipsThick / std::max(1e-9, baseline_.lipsThick))) : thinned;
+  const double height = opened > 0.0 ? opened : (1.0 - parted) * pressed;
+  // Each eye's closure: the more closed of what its picture (eye_appearance.h) and
+  // its tracked height say. Each misses what the other sees: on a real face the
+  // flow cannot follow a lid (cap13_edit2: the quads never shrank through a blink),
+  // while on a sharp render it follows a lid a quarter closed that the picture's
+  // onset passes over (the demo's blink: AU45 r 0.96-0.97 from the picture alone,
+  // 0.997 from both).
+  std::array<double, 2> closures{};
+  // The quads' shrinking less what a lowered brow presses them by (its upper lid's
+  // fold comes down with it: the closed loop's AU04 shrank them by 0.052, 1.7 of its
+  // brows' drop, and read AU43 0.9, on a photo-fitted face 1.3).
+  const double tracked =
+      kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen - 1.7 * std::max(0.0, browLower), 0.30) / 5.0;
+  for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
+  // A closure that one eye alone reads counts only where the landmarks' eye has
+  // narrowed as well (its aspect ratio under kOpenAspect of its neutral). An eye's
+  // picture changes for other reasons than its lids — a head turned from
+  // three-quarter to frontal, glints moving on glasses, a window the face left
+  // behind — and on a real face the landmarks' lids close with the lids: through
+  // every closure of cap13_edit2 and Megamind their ratio falls to 0.3-0.6 of its
+  // median, through Megamind's one-eyed false closures it stays above 0.7. Not
+  // where both eyes read closed: a blink closes both, and the landmarks do not
+  // follow the closed loop's rendered lids. This frame's ratio alone: a landmark's
+  // lid jitters by a fifth of an open eye's ratio from a frame to the next (Megamind
+  // 228-230: 0.56, 0.83, 0.49 of the neutral through a closure, whose middle frame
+  // is then vetoed), but the narrowest of the last three frames, tried, confirmed
+  // the one-eyed false closure at 37-38 again.
+  const std::array<double, 2> read = closures;
+  if (fromLandmarks_ && landmarks) {
+    const std::array<double, 2> aspects{now.aspectLeft, now.aspectRight};
+    const std::array<double, 2> neutrals{runningNeutral(&Measures::aspectLeft, options_.neutralSeconds),
+                                         runningNeutral(&Measures::aspectRight, options_.neutralSeconds)};
+    for (int e = 0; e < 2; ++e)
+      if (read[e] > kNotClosing && read[1 - e] <= kNotClosing && neutrals[e] > 0.0 &&
+          aspects[e] >= kOpenAspect * neutrals[e])
+        closures[e] = 0.0;
+  }
+  const double readClosure = closureScale(0.5 * (closures[0] + closures[1]));
+  // Three things narrow an eye's picture and raise its lower lid, in their own
+  // proportions (closure read, lower lid, cheeks; 0-5 at full intensity): a closure
+  // (5, 2.4, 0), AU07 (1.9, 5, 0) and the cheeks' push, AU06 (1, 2.5, 5). The first
+  // is the closure, the second AU07; the narrowing the others explain is no closure
+  // (a photo-fitted face's AU06 read AU43 1.2 from it).
+  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {1.88, 5.0, 0.0}, {1.0, 2.5, 5.0}};
+  const std::vector<double> eyeMix = nonNegativeFit({readClosure, scale05(d.lidRise, 0.0139), au06}, kEyeColumns);
+  const double tightened = eyeMix[1];
+  // The closure AU07 and AU06 explain, to take off what the pictures read.
+  const double explained = kEyeColumns[1][0] * eyeMix[1] + kEyeColumns[2][0] * eyeMix[2];
+  // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
+  // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
+  // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
+  const double narrowed = image ? std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.05, 0.0, 1.0) : 1.0;
+  const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
+  const double closure = std::clamp(readClosure - explained, 0.0, 5.0);
+  closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
+  const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
+  // The lids raised only where the picture does not see them closing: a closing
+  // lid hides the eye's texture, and its flow can read as an eye opened wider
+  // (a two-second closure read AU05 4.7 from the eye quads alone). Either eye's
+  // picture, before the landmarks have a say: an eye they veto as a closure is not
+  // therefore opened wider.
+  const bool closing = image && std::max(read[0], read[1]) > kNotClosing;
+  // And only where the eyes look unlike their usual selves: a real face's eye quads
+  // drift taller with the flow of the lids' and brows' skin (cap13_edit2: AU05 at 1
+  // or more in half the frames while the landmarks' eyes stayed as they were), but
+  // an eye opened wider shows more sclera, and its picture changes with it. Both
+  // eyes' pictures: the lids raise together, and one eye's picture alone moves with a
+  // look aside or a glint (cap13_edit2: AU05 at 1 or more in 16% of its resting
+  // frames as far as their mean moved, 11% as far as both did; the demo's surprise
+  // moves them alike).
+  const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
+  const double au12 = scale05(lift, 0.03);
+  // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
+  // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
+  // 15%): narrowing counts as AU18 beyond that.
+  constexpr double kPuckerOnset = 0.06;
+  // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
+  // with the lips together. So narrowing counts as AU18 only as far as the lips have
+  // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
+  // issue 5: surprise read AU18 1.3 from its jaw drop alone) and as far as the jaw
+  // has not dropped: at an opening mouth's corners the lips' edges slope, and their
+  // downward motion reads partly as outward (the aperture problem) — the demo's
+  // surprise widened its tracked mouth by 10%, AU20 2.1, with the corners still.
+  // That is the outline's own artefact, so it is the outline's own opening that
+  // holds AU20 back, whatever the picture says of the lips.
+  // AU26 is the jaw's: with the patches, only as far as the chin has dropped too (an
+  // upper lip raised, AU10, opens the outline as far with the jaw still), and AU27
+  // the outline's opening beyond AU26's or the chin's drop beyond AU26's, the more:
+  // the outline, tracked through a mouth stretched wide open, opened less at AU27
+  // than at AU26 on the 3D face (cap13_edit2: AU27's r 0.71 from the outline, 0.69
+  // from the chin).
+  const double au25 = scale05(height, 0.10);
+  const double au26 = scale05(height - 0.10, 0.30) * (patched ? std::clamp(jaw / 0.01, 0.0, 1.0) : 1.0);
+  const double au27 = std::max(scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0);
+  const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
+  const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
+  intensities_ = {
+      scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
+      scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
+      scale05(browLower, 0.03),                  // AU04 brow lowerer
+      closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
+      au06,                                      // AU06 cheek raiser
+      au07,                                      // AU07 lid tightener
+      au09,                                      // AU09 nose wrinkler
+      au10,                                      // AU10 upper lip raiser
+      au12,                                      // AU12 lip corner puller
+      scale05(-lift - chinPush, 0.02),           // AU15 lip corner depressor, less a chin raiser's push
+      au17,                                      // AU17 chin raiser
+      scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
+      scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
+      scale05(-height, 0.20),                    // AU24 lip pressor
+      au25,                                      // AU25 lips part
+      au26,                                      // AU26 jaw drop
+      au27,                                      // AU27 mouth stretch
+      closure,                                   // AU43 eyes closed, whether or not it is a blink yet
+      blink ? closure : 0.0,                     // AU45 blink
+      std::max(0.0, closureScale(closures[0]) - explained),  // AU45_L the left eye's closure
+      std::max(0.0, closureScale(closures[1]) - explained),  // AU45_R the right eye's
+  };
+  // One side's brow and mouth corner alone, on the scales of both's (a one-sided AU01
+  // reads AU01_L 5 and AU01 2.5, their mean): AU01_L, AU01_R, AU02_L, ... AU15_R.
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kInnerRaise[e], 0.04));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kOuterRaise[e], 0.04));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kBrowLower[e], 0.03));
+  // A corner pulled up alone lifts the other by 0.22 of its own lift (the lips between
+  // them rise with it: the closed loop's AU12_L read AU12_R 1.0): each side's own pull
+  // is what is left of its lift once the other's share is out, and a smile on both
+  // sides lifts each corner by its own pull and 0.22 of the other's.
+  constexpr double kCornerShare = 0.22;
+  for (int e = 0; e < 2; ++e) {
+    const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
+    intensities_.push_back(scale05(own, 0.03 / (1.0 + kCornerShare)));
+  }
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, 0.02));
+}
+
+}  // namespace facsimile::motion
