@@ -244,12 +244,13 @@ void registerDemo(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   command->add_option("--sequences", c->sequences,
-                      "the sequences: surprise, smile, blink, or AUs joined by '+' (AU06, AU06+AU12)")
+                      "the sequences: surprise, smile, blink, or AUs joined by '+' (AU06, AU06+AU12, AU12_L)")
       ->delimiter(',')
       ->capture_default_str();
   command->add_flag("--all-aus", c->allAus,
-                    "every AU aus.csv has a column for, alone, and FACS' combinations (AU06+AU12, AU01+AU02+AU05+AU26, "
-                    "AU04+AU07, AU09+AU10, AU17+AU24, AU23+AU24); at the default size unless --sizes says");
+                    "every AU aus.csv has a column for, alone, FACS' combinations (AU06+AU12, AU01+AU02+AU05+AU26, "
+                    "AU04+AU07, AU09+AU10, AU17+AU24, AU23+AU24) and one side alone (AU01_L, AU02_R, AU04_L, AU12_L, "
+                    "AU12_R, AU15_R); at the default size unless --sizes says");
   command->add_option("--length-scale", c->lengthScale, "stretch (>1) or shorten (<1) every sequence")
       ->capture_default_str();
   addFlowOptions(*command, c->flow);
