@@ -79,8 +79,23 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double au06Patch = scale05(d.cheekRise - 0.48 * cornersUp - 0.6 * wing, 0.022);
   const double upperLip =
       d.upperLipRise - 0.3 * std::max(0.0, -d.lowerLipRise) - std::max(0.0, d.lowerLipRise);
-  const std::vector<double> nose = nonNegativeFit({wing, std::max(0.0, upperLip)}, {{0.0184, 0.0114}, {0.0107, 0.031}});
-  const double nose09 = nose[0], lip10 = nose[1];
+  // The chin less half of the lips' pressing together (the lower lip's middle rising
+  // as the upper one's falls): the chin's window reaches up to the lower lip, whose
+  // border a pressor or a tightener lifts (a photo-fitted face's AU24 read AU17 1.1).
+  const double pressedTogether = std::max(0.0, std::min(d.lowerLipRise, -d.upperLipRise));
+  const double chinUp = std::max(0.0, d.chinRise - 0.5 * pressedTogether), lowerLipUp = std::max(0.0, d.lowerLipRise);
+  // The lower face's four measures — the wings, the upper lip (less what the lower
+  // one explains), the chin, the lower lip — as a non-negative mix of AU09, AU10,
+  // AU17 and the eyes themselves having moved: a lowered brow or a narrowed eye
+  // changes the eyes' picture and draws their found places down, and everything
+  // measured against them reads as risen alike (the closed loop's AU04+AU07: the
+  // wings, the chin and both lips by 0.005 face heights, which read AU09 1.0). The
+  // upper lip's measure is against the lower one's, which such a shift leaves as it
+  // was. AU17 raises the chin by 0.0164 and pushes the lower lip up by 0.0087.
+  const std::vector<double> lower =
+      nonNegativeFit({wing, std::max(0.0, upperLip), chinUp, lowerLipUp},
+                     {{0.0184, 0.0114, 0.0, 0.0}, {0.0107, 0.031, 0.0, 0.0}, {0.0, 0.0, 0.0164, 0.0087}, {0.01, 0.0, 0.01, 0.01}});
+  const double nose09 = lower[0], lip10 = lower[1], chin17 = lower[2];
   // Where there are landmarks (a real face, `--init auto`), each of these counts only
   // as far as the landmarks' matching measure has moved the same way beyond its own
   // neutral's noise: a talking face moves its chin, lips and cheeks by more than its
@@ -98,14 +113,7 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double au09 = upTo(5.0 * std::min(1.0, nose09), d.wingsUpL, 0.04),
                au10 = upTo(5.0 * std::min(1.0, lip10), d.lipToNoseL, 0.05);
   const double au06 = upTo(au06Patch, d.lidsUpL, 0.03);
-  // The chin against the nose's wings as well: a brow lowering (AU04) draws the eye
-  // windows down with the lids' folds, and everything under them reads as risen
-  // alike (0.003 face heights). And less half of the lips' pressing together (the
-  // lower lip's middle rising as the upper one's falls): the chin's window reaches up
-  // to the lower lip, whose border a pressor or a tightener lifts (a photo-fitted
-  // face's AU24 read AU17 1.1 from it); a chin raiser lifts both lips.
-  const double pressedTogether = std::max(0.0, std::min(d.lowerLipRise, -d.upperLipRise));
-  const double au17 = upTo(scale05(d.chinRise - wing - 0.5 * pressedTogether, 0.015), d.chinUpL, 0.05);
+  const double au17 = upTo(5.0 * std::min(1.0, chin17), d.chinUpL, 0.05);
   // The jaw's drop: the chin's fall (0.08 face heights with AU26, 0.16 with AU27).
   const double jaw = patched ? std::max(0.0, -d.chinRise) : 0.0;
   // Opened as far as the outline says and the picture allows; pressed thinner only

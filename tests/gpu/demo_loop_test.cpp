@@ -64,7 +64,7 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
 TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
   const std::vector<std::string> met{"AU04",      "AU06",      "AU07", "AU09", "AU10", "AU12", "AU15",
                                      "AU17",      "AU18",      "AU20", "AU24", "AU25", "AU26", "AU43",
-                                     "AU45",      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU09+AU10", "AU17+AU24",
+                                     "AU45",      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24",
                                      "AU01_L",    "AU02_R",    "AU04_L", "AU12_L", "AU12_R", "AU15_R"};
   std::string list;
   for (const std::string& name : met) list += (list.empty() ? "" : ",") + name;
