@@ -176,10 +176,19 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double tightened = eyeMix[1];
   // The closure AU07 and AU06 explain, to take off what the pictures read.
   const double explained = kEyeColumns[1][0] * eyeMix[1] + kEyeColumns[2][0] * eyeMix[2];
-  // Only as far as both eyes' pictures have narrowed (their open pattern going, 0.11
-  // at a full AU07): a lower lid's window that lags the eyes through a jaw's drop
-  // (AU26: 0.004 face heights for a few frames) or a brow's lowering is no AU07.
-  const double narrowed = image ? std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.05, 0.0, 1.0) : 1.0;
+  // Only as far as the eyes have narrowed: a lower lid's window that lags the eyes
+  // through a jaw's drop (AU26: 0.004 face heights for a few frames) or a brow's
+  // lowering is no AU07. Narrowed as both eyes' pictures say (their open pattern
+  // going, 0.11 at a full AU07, half of it enough), or — without the landmarks — as
+  // the eye quads say, less a lowered brow's press: a photo-fitted face's eyes change
+  // their picture late (its AU07 read 0 until 3.8 of 5, r 0.87; with the quads 0.99).
+  // With a real face's landmarks the quads, which a turning head shrinks, have no
+  // say (Megamind: AU07 at 1 or more in 0.4% of its frames, 6.7% with them).
+  const double quadsNarrowed =
+      byLandmarks ? 0.0 : std::clamp((-eyeOpen - 1.7 * std::max(0.0, browLower)) / 0.03, 0.0, 1.0);
+  const double narrowed =
+      image ? std::max(quadsNarrowed, std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.025, 0.0, 1.0))
+            : 1.0;
   const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
   const double closure = std::clamp(readClosure - explained, 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
