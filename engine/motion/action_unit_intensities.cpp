@@ -25,6 +25,8 @@ constexpr double kNotClosing = 0.2;
 // An eye whose landmarks' aspect ratio is this much of its neutral or more is open.
 constexpr double kOpenAspect = 0.8;
 constexpr double kWiderEvidence = 0.01;
+// How far a lowered brow's drop (face heights) shrinks the eye quads under it.
+constexpr double kBrowPress = 2.5;
 
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
@@ -138,9 +140,11 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   std::array<double, 2> closures{};
   // The quads' shrinking less what a lowered brow presses them by (its upper lid's
   // fold comes down with it: the closed loop's AU04 shrank them by 0.052, 1.7 of its
-  // brows' drop, and read AU43 0.9, on a photo-fitted face 1.3).
-  const double tracked =
-      kClosureOnset + (kFullClosure - kClosureOnset) * scale05(-eyeOpen - 1.7 * std::max(0.0, browLower), 0.30) / 5.0;
+  // brows' drop, on a photo-fitted face by more; with none of it taken off, AU04 read
+  // AU43 0.9, on the photo-fitted face 1.3; with 1.7 of it 0.4 and 0.8; with
+  // kBrowPress 0.15 and 0.6).
+  const double quadsShrunk = -eyeOpen - kBrowPress * std::max(0.0, browLower);
+  const double tracked = kClosureOnset + (kFullClosure - kClosureOnset) * scale05(quadsShrunk, 0.30) / 5.0;
   for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
   // A closure that one eye alone reads counts only where the landmarks' eye has
   // narrowed as well (its aspect ratio under kOpenAspect of its neutral). An eye's
@@ -168,10 +172,12 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double readClosure = closureScale(0.5 * (closures[0] + closures[1]));
   // Three things narrow an eye's picture and raise its lower lid, in their own
   // proportions (closure read, lower lid, cheeks; 0-5 at full intensity): a closure
-  // (5, 2.4, 0), AU07 (1.9, 5, 0) and the cheeks' push, AU06 (1, 2.5, 5). The first
-  // is the closure, the second AU07; the narrowing the others explain is no closure
-  // (a photo-fitted face's AU06 read AU43 1.2 from it).
-  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {1.88, 5.0, 0.0}, {1.0, 2.5, 5.0}};
+  // (5, 2.4, 0), AU07 (1.9-3, 5, 0: 1.9 on the generic face, 3 on a photo-fitted one,
+  // whose eye pictures narrow more with it) and the cheeks' push, AU06 (1, 2.5, 5).
+  // The first is the closure, the second AU07; the narrowing the others explain is no
+  // closure (a photo-fitted face's AU06 read AU43 1.2 from it, its AU04+AU07 1.6 with
+  // AU07's at 1.9, 0.9 at 3).
+  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {3.0, 5.0, 0.0}, {1.0, 2.5, 5.0}};
   const std::vector<double> eyeMix = nonNegativeFit({readClosure, scale05(d.lidRise, 0.0139), au06}, kEyeColumns);
   const double tightened = eyeMix[1];
   // The closure AU07 and AU06 explain, to take off what the pictures read.
@@ -185,7 +191,7 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // With a real face's landmarks the quads, which a turning head shrinks, have no
   // say (Megamind: AU07 at 1 or more in 0.4% of its frames, 6.7% with them).
   const double quadsNarrowed =
-      byLandmarks ? 0.0 : std::clamp((-eyeOpen - 1.7 * std::max(0.0, browLower)) / 0.03, 0.0, 1.0);
+      byLandmarks ? 0.0 : std::clamp(quadsShrunk / 0.03, 0.0, 1.0);
   const double narrowed =
       image ? std::max(quadsNarrowed, std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.025, 0.0, 1.0))
             : 1.0;
