@@ -173,15 +173,12 @@ void run(const DemoCommand& c) {
       // one side moves the AU's own column by half, an AU on both sides each side's).
       for (const auto& [au, curve] : truth.intensities)
         if (std::any_of(curve.begin(), curve.end(), [](double v) { return v > 0.0; })) truthCurves[au] = curve;
+      // A driven AU with no column (AU16: the 3D face has it, aus.csv does not) is
+      // scored as not read, its truth from the timeline.
       for (const std::string& au : timeline.driven()) {
-        const auto found = truth.intensities.find(au);
-        // A driven AU with no column (AU06) is scored as not read, from the timeline.
-        if (found != truth.intensities.end()) {
-          truthCurves[au] = found->second;
-        } else {
-          std::vector<double>& curve = truthCurves[au];
-          for (float v : timeline.curves.at(au)) curve.push_back(5.0 * v);
-        }
+        if (truth.intensities.contains(au)) continue;
+        std::vector<double>& curve = truthCurves[au];
+        for (float v : timeline.curves.at(au)) curve.push_back(5.0 * v);
       }
       SequenceRun r;
       r.size = size.name;

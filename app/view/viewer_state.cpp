@@ -46,20 +46,16 @@ void ViewerState::followTracked(const std::vector<double>& tracked) {
   std::fill(sliders.begin(), sliders.end(), 0.0f);
   sides.clear();
   const auto& targets = face::auNames();
-  const auto known = [&](const std::vector<std::string>& list, const std::string& name) {
-    return std::find(list.begin(), list.end(), name) != list.end();
-  };
   for (size_t m = 0; m < measured.size() && m < tracked.size(); ++m) {
     // + 0: a -0 from the tracker would read "-0.00" on the slider.
     const float value = face::fromOpenFaceScale(static_cast<float>(std::clamp(tracked[m], 0.0, 5.0))) + 0.0f;
     const auto at = std::find(names.begin(), names.end(), measured[m]);
     if (at != names.end()) sliders[at - names.begin()] = value;
-    // A side of an AU the face has one-sided targets for, its other side read too.
+    // A side of an AU read on each side, which the face has one-sided targets for.
     const std::string& au = measured[m];
-    if (au.size() == 6 && au[4] == '_' && known(targets, au)) {
-      const std::string other = au.substr(0, 5) + (au[5] == 'L' ? "R" : "L");
-      if (known(measured, other)) sides[au] = value;
-    }
+    if (au.size() == 6 && au[4] == '_' && motion::readOnEachSide(au.substr(0, 4)) &&
+        std::find(targets.begin(), targets.end(), au) != targets.end())
+      sides[au] = value;
   }
   preset.clear();
 }

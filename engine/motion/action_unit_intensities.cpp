@@ -31,6 +31,11 @@ constexpr double kBrowPress = 2.5;
 // OpenFace's 0-5: 5 at `saturation`, linear below, 0 for values ≤ 0.
 double scale05(double value, double saturation) { return 5.0 * std::clamp(value / saturation, 0.0, 1.0); }
 
+// Where the brows' and the corners' AUs reach 5, in face heights — on both sides and
+// on one alone alike: a brow raised by 0.04 (AU01's inner part, AU02's outer) or
+// lowered by 0.03 (AU04); a corner lifted by 0.03 (AU12) or dropped by 0.02 (AU15).
+constexpr double kBrowRaiseFull = 0.04, kBrowLowerFull = 0.03, kCornerLiftFull = 0.03, kCornerDropFull = 0.02;
+
 }  // namespace
 
 void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d, const ImageF* image,
@@ -214,7 +219,7 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // frames as far as their mean moved, 11% as far as both did; the demo's surprise
   // moves them alike).
   const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
-  const double au12 = scale05(lift, 0.03);
+  const double au12 = scale05(lift, kCornerLiftFull);
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
   // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
   // 15%): narrowing counts as AU18 beyond that.
@@ -240,16 +245,16 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
   intensities_ = {
-      scale05(innerRaise, 0.04),                 // AU01 inner brow raiser
-      scale05(outerRaise, 0.04),                 // AU02 outer brow raiser
-      scale05(browLower, 0.03),                  // AU04 brow lowerer
+      scale05(innerRaise, kBrowRaiseFull),       // AU01 inner brow raiser
+      scale05(outerRaise, kBrowRaiseFull),       // AU02 outer brow raiser
+      scale05(browLower, kBrowLowerFull),        // AU04 brow lowerer
       closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
       au06,                                      // AU06 cheek raiser
       au07,                                      // AU07 lid tightener
       au09,                                      // AU09 nose wrinkler
       au10,                                      // AU10 upper lip raiser
       au12,                                      // AU12 lip corner puller
-      scale05(-lift - chinPush, 0.02),           // AU15 lip corner depressor, less a chin raiser's push
+      scale05(-lift - chinPush, kCornerDropFull),  // AU15 lip corner depressor, less a chin raiser's push
       au17,                                      // AU17 chin raiser
       scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
@@ -264,9 +269,9 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   };
   // One side's brow and mouth corner alone, on the scales of both's (a one-sided AU01
   // reads AU01_L 5 and AU01 2.5, their mean): AU01_L, AU01_R, AU02_L, ... AU15_R.
-  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kInnerRaise[e], 0.04));
-  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kOuterRaise[e], 0.04));
-  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kBrowLower[e], 0.03));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kInnerRaise[e], kBrowRaiseFull));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kOuterRaise[e], kBrowRaiseFull));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(d.*kBrowLower[e], kBrowLowerFull));
   // A corner pulled up alone lifts the other by 0.22 of its own lift (the lips between
   // them rise with it: the closed loop's AU12_L read AU12_R 1.0): each side's own pull
   // is what is left of its lift once the other's share is out, and a smile on both
@@ -274,9 +279,9 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   constexpr double kCornerShare = 0.22;
   for (int e = 0; e < 2; ++e) {
     const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
-    intensities_.push_back(scale05(own, 0.03 / (1.0 + kCornerShare)));
+    intensities_.push_back(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)));
   }
-  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, 0.02));
+  for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, kCornerDropFull));
 }
 
 }  // namespace facsimile::motion

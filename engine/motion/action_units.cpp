@@ -48,6 +48,14 @@ const std::vector<std::string>& actionUnitNames() {
   return names;
 }
 
+bool readOnEachSide(std::string_view au) {
+  const auto& names = actionUnitNames();
+  const auto read = [&](const char* side) {
+    return std::find(names.begin(), names.end(), std::string(au) + side) != names.end();
+  };
+  return read("_L") && read("_R");
+}
+
 ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const ActionUnitOptions& options)
     : options_(options),
       initial_(initial),

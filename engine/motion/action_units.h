@@ -96,6 +96,11 @@ struct ActionUnitOptions {
 
 // The AUs reported, in OpenFace's naming and order.
 const std::vector<std::string>& actionUnitNames();  // "AU01", "AU02", ...
+// Whether `au` (a bilateral name, "AU12") is read on each side as well: "AU12_L" and
+// "AU12_R" are among actionUnitNames(). A face driven by both its sides and the AU
+// would move twice (AU45's sides are each eye's closure, which the face has no
+// one-sided targets for).
+bool readOnEachSide(std::string_view au);
 
 class ActionUnitEstimator {
  public:

@@ -58,6 +58,9 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   // three quarters of the way back to the skin's on that side, interpolated between
   // rows (pressed lips roll in and show less of themselves; the line's shadow
   // alone, darkRows, moves by whole rows).
+  // How far from row value `a` to row value `b` the grey crosses `level` (0-1 between
+  // the rows where it lies between them).
+  const auto fraction = [](double level, double a, double b) { return (level - a) / std::max(1e-6, b - a); };
   auto reach = [&](int step) {
     double skin = profile[at];
     for (int d = 1; d <= 3 * k; ++d) {
@@ -70,8 +73,7 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
       const int y = at + step * d;
       if (y < 0 || y >= grey.rows) break;
       if (profile[y] >= level) {
-        const double before = profile[y - step];
-        return d - 1 + (level - before) / std::max(1e-6, profile[y] - before);
+        return d - 1 + fraction(level, profile[y - step], profile[y]);
       }
     }
     return static_cast<double>(3 * k);
@@ -81,7 +83,7 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   // part, and a parting a row wide read either together or parted.
   const auto crossing = [&](int inside, int outside) {
     if (outside < 0 || outside >= grey.rows) return 0.0;
-    return std::clamp((halfway - profile[inside]) / std::max(1e-6, profile[outside] - profile[inside]), 0.0, 1.0);
+    return std::clamp(fraction(halfway, profile[inside], profile[outside]), 0.0, 1.0);
   };
   const double dark = (down - up) + crossing(up, up - 1) + crossing(down, down + 1);
   return {dark, reach(-1) + reach(+1)};

@@ -65,11 +65,10 @@ void FaceAnimator::show(fit::FaceAssets face) {
   targetOf_.assign(columns.size(), -1);
   // An AU read on each side as well (AU12_L, AU12_R) moves the face by its sides, which
   // add up to the AU on both: by both and by its sides it would move twice.
-  const auto read = [&](const std::string& name) { return std::find(columns.begin(), columns.end(), name) != columns.end(); };
   for (size_t c = 0; c < columns.size(); ++c) {
     const std::string& au = columns[c];
-    const bool bySides = read(au + "_L") && read(au + "_R") && face_.basis.index(au + "_L") >= 0 &&
-                         face_.basis.index(au + "_R") >= 0;
+    const bool bySides =
+        motion::readOnEachSide(au) && face_.basis.index(au + "_L") >= 0 && face_.basis.index(au + "_R") >= 0;
     targetOf_[c] = bySides ? -1 : face_.basis.index(au);
   }
 }
