@@ -40,6 +40,7 @@ constexpr double kPi = std::numbers::pi;
 
 struct Builder {
   std::vector<dvec3> pos;
+  std::vector<dvec2> tex;  // where in the neutral face's frontal picture each vertex takes its colour
   std::vector<Part> parts;
   std::vector<Region> regions;
   std::vector<std::array<uint32_t, 3>> tris;
@@ -50,6 +51,7 @@ struct Builder {
 
   uint32_t add(dvec3 p, Part part, Region region) {
     pos.push_back(p);
+    tex.emplace_back(p);
     parts.push_back(part);
     regions.push_back(region);
     return static_cast<uint32_t>(pos.size() - 1);
@@ -166,31 +168,52 @@ void buildEye(Builder& b, int side) {
   b.holes.push_back(rings[2]);
 
   // The eyeball: a shallow dome 0.02 behind where the skin would be, reaching under
-  // the lids past the corners so that a closing or opening lid never uncovers an edge.
+  // the lids past the corners and above the highest a raised lid goes (AU05: 0.03 over
+  // the margin's 0.055), so that a closing or opening lid never uncovers an edge.
+  // Inside the opening it takes its colour where it is; under the lids, from inside
+  // the opening (a ring along the margins takes it from 0.9 of the way out, the outer
+  // ring from 0.75): the neutral picture there is the lids and the lash line, and a
+  // lid raised over the eyeball uncovers more of the eye, not a second lash line.
   auto ball = [&](double ux, double uy) {
     const double x = cx + side * ux, y = cy + uy;
     const double r2 = ux * ux + uy * uy;
     return b.add({x, y, shape::skinZ(x, y) - 0.02 - 0.8 * r2}, Part::Eyeball, region);
   };
+  // A point of the ellipse through the margins (at angle a, `out` of the way out),
+  // relative to the eye's centre.
+  auto onMargins = [&](double a, double out) {
+    const double h = std::sin(a) > 0 ? kLidUp : kLidDown;
+    return dvec2(out * kEyeHalfWidth * std::cos(a), out * h * std::sin(a) + 0.012 * out * std::cos(a));
+  };
+  auto takesColourAt = [&](uint32_t v, dvec2 d) { b.tex[v] = {cx + side * d.x, cy + d.y}; };
   std::vector<uint32_t> eyeball{ball(0.0, 0.0)};
   b.name("eyeball_" + s + "_centre", eyeball[0]);
-  std::vector<uint32_t> ring1, ring2;
+  std::vector<uint32_t> ring1, margins, ring2;
   for (int i = 0; i < 8; ++i) {
     const double a = 2 * kPi * i / 8;
     ring1.push_back(ball(0.55 * kEyeHalfWidth * std::cos(a), 0.6 * kLidUp * std::sin(a)));
   }
   for (int i = 0; i < 16; ++i) {
     const double a = 2 * kPi * i / 16;
-    const double h = std::sin(a) > 0 ? 1.35 * kLidUp : 1.5 * kLidDown;
+    const dvec2 m = onMargins(a, 1.0);
+    margins.push_back(ball(m.x, m.y));
+    takesColourAt(margins.back(), onMargins(a, 0.9));
+    const double h = std::sin(a) > 0 ? 1.9 * kLidUp : 1.5 * kLidDown;
     ring2.push_back(ball(1.1 * kEyeHalfWidth * std::cos(a), h * std::sin(a) + 0.012 * std::cos(a)));
+    takesColourAt(ring2.back(), onMargins(a, 0.75));
   }
   for (int i = 0; i < 8; ++i) {
     b.triangle(eyeball[0], ring1[i], ring1[(i + 1) % 8]);
-    b.triangle(ring1[i], ring2[2 * i], ring2[2 * i + 1]);
-    b.triangle(ring1[i], ring2[2 * i + 1], ring1[(i + 1) % 8]);
-    b.triangle(ring1[(i + 1) % 8], ring2[2 * i + 1], ring2[(2 * i + 2) % 16]);
+    b.triangle(ring1[i], margins[2 * i], margins[2 * i + 1]);
+    b.triangle(ring1[i], margins[2 * i + 1], ring1[(i + 1) % 8]);
+    b.triangle(ring1[(i + 1) % 8], margins[2 * i + 1], margins[(2 * i + 2) % 16]);
+  }
+  for (int i = 0; i < 16; ++i) {
+    b.triangle(margins[i], ring2[i], ring2[(i + 1) % 16]);
+    b.triangle(margins[i], ring2[(i + 1) % 16], margins[(i + 1) % 16]);
   }
   eyeball.insert(eyeball.end(), ring1.begin(), ring1.end());
+  eyeball.insert(eyeball.end(), margins.begin(), margins.end());
   eyeball.insert(eyeball.end(), ring2.begin(), ring2.end());
   b.row("eyeball_" + s, eyeball);
 }
@@ -509,6 +532,24 @@ void triangulateSkin(Builder& b) {
 
 }  // namespace
 
+namespace {
+// The neutral positions' bounding box in x and y: the uvs' frame.
+std::pair<dvec2, dvec2> frontalBox(const std::vector<glm::vec3>& positions) {
+  dvec2 lo(1e9), hi(-1e9);
+  for (const glm::vec3& p : positions) {
+    lo = glm::min(lo, dvec2(p));
+    hi = glm::max(hi, dvec2(p));
+  }
+  return {lo, hi};
+}
+}  // namespace
+
+glm::dvec2 texturePoint(const FaceMesh& generic, size_t v) {
+  const auto [lo, hi] = frontalBox(generic.positions);
+  const glm::vec2 uv = generic.uvs.at(v);
+  return {lo.x + uv.x * (hi.x - lo.x), hi.y - uv.y * (hi.y - lo.y)};
+}
+
 FaceMesh buildGenericFace() {
   Builder b;
   const std::vector<dvec2> outline = buildOutline(b);
@@ -521,16 +562,10 @@ FaceMesh buildGenericFace() {
   triangulateSkin(b);
 
   FaceMesh mesh;
-  dvec2 lo(1e9), hi(-1e9);
-  for (const dvec3& p : b.pos) {
-    lo = glm::min(lo, dvec2(p));
-    hi = glm::max(hi, dvec2(p));
-  }
-  for (const dvec3& p : b.pos) {
-    mesh.positions.emplace_back(p);
-    // Frontal orthographic projection of the neutral face onto its bounding box, v down.
-    mesh.uvs.emplace_back((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y));
-  }
+  for (const dvec3& p : b.pos) mesh.positions.emplace_back(p);
+  // Frontal orthographic projection of the neutral face onto its bounding box, v down.
+  const auto [lo, hi] = frontalBox(mesh.positions);
+  for (const dvec2& t : b.tex) mesh.uvs.emplace_back((t.x - lo.x) / (hi.x - lo.x), (hi.y - t.y) / (hi.y - lo.y));
   for (const auto& t : b.tris) mesh.indices.insert(mesh.indices.end(), t.begin(), t.end());
   mesh.parts = b.parts;
   mesh.regions = b.regions;

@@ -203,7 +203,9 @@ void eye(dvec3& c, dvec2 p, const Features& f, const std::string& side) {
   // Lash lines, thicker towards the outer corner.
   if (q.x > -0.03 && q.x < 1.06) {
     const double lash = 0.006 + 0.006 * s;
-    blend(c, kLash, 1 - smoothstep(0.5 * lash, lash, std::abs(q.y - upper)));
+    // Above the margin only: inside the opening is the eye, which a lid raised
+    // over the eyeball (AU05) uncovers (generic_face.cpp).
+    if (q.y >= upper) blend(c, kLash, 1 - smoothstep(lash, 1.6 * lash, q.y - upper));
     blend(c, kLash, 0.45 * (1 - smoothstep(0.0015, 0.004, std::abs(q.y - lower))));
   }
 }

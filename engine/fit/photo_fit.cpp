@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "face/feature_points.h"
+#include "face/generic_face.h"
 #include "fit/thin_plate_spline.h"
 
 namespace facsimile::fit {
@@ -196,8 +197,15 @@ PhotoFit fitToPhoto(const face::FaceMesh& generic, const FittingPoints& points, 
     const glm::dvec2 f = back.apply(q);
     fit.mesh.positions[v] = {static_cast<float>(f.x), static_cast<float>(f.y), static_cast<float>(generic.positions[v].z * depth)};
     // Pixel centres sit at integer coordinates; a vertex off the photo takes its edge.
-    fit.mesh.uvs[v] = {static_cast<float>(std::clamp((q.x + 0.5) / w, 0.0, 1.0)),
-                       static_cast<float>(std::clamp((q.y + 0.5) / h, 0.0, 1.0))};
+    // The eyeball under the lids takes its colour from inside the opening, as on the
+    // generic face (face::texturePoint): the photo shows lids there.
+    glm::dvec2 t = q;
+    if (generic.parts[v] == face::Part::Eyeball) {
+      const glm::dvec2 p = face::texturePoint(generic, v);
+      t = fit.affine.apply(p + spline(p));
+    }
+    fit.mesh.uvs[v] = {static_cast<float>(std::clamp((t.x + 0.5) / w, 0.0, 1.0)),
+                       static_cast<float>(std::clamp((t.y + 0.5) / h, 0.0, 1.0))};
   }
   fit.texture = photo;
   return fit;

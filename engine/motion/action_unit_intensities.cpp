@@ -200,7 +200,14 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double narrowed =
       image ? std::max(quadsNarrowed, std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.025, 0.0, 1.0))
             : 1.0;
-  const double au07 = 5.0 * std::min(1.0, tightened) * narrowed;
+  // And not while the upper lids come down beyond what a raised lower lid narrows the
+  // eyes by (the opening on the eyes' pictures, eye_appearance.h: AU07 narrows it by
+  // 0.03 of the eye quads' height for each unit of the lower lids' rise, a closure by
+  // 0.29 at 5): a closing eye's lower-lid patch leads its picture's closure by a frame
+  // (the closed loop's AU43 read AU07 1.15 in the frame it began to close).
+  const double lidsFell = std::max(0.0, -d.upperLidRise - 0.03 * scale05(d.lidRise, 0.0139));
+  const double upperFalling = std::clamp(lidsFell / 0.05, 0.0, 1.0);
+  const double au07 = 5.0 * std::min(1.0, tightened) * narrowed * (1.0 - upperFalling);
   const double closure = std::clamp(readClosure - explained, 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));
@@ -219,6 +226,15 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // frames as far as their mean moved, 11% as far as both did; the demo's surprise
   // moves them alike).
   const double widened = image ? std::clamp(std::min(patternGone(0), patternGone(1)) / kWiderEvidence, 0.0, 1.0) : 1.0;
+  // How far the upper lids have risen: on the picture, their margins (the closed
+  // loop's AU05 raises them by 0.12 of the eye quads' height); without one, the eye
+  // quads' tracked height (0.15 taller), which the lids' skin drags up with a raised
+  // brow too (the closed loop's AU01 read AU05 2.6 from it, from the margins 0).
+  // Not where a real face's landmarks are: a webcam's 12-px eyes are too coarse for
+  // the margins (cap13_edit2: neither of its two widenings read AU05 1 from them,
+  // both from the quads and the eyes' pattern; Megamind: AU05 at 1 or more in 3% of
+  // its resting frames and one closed-eye frame, from the quads 0%).
+  const double au05Lids = image && !byLandmarks ? scale05(d.upperLidRise, 0.12) : scale05(eyeOpen, 0.15);
   const double au12 = scale05(lift, kCornerLiftFull);
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
   // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
@@ -248,7 +264,7 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
       scale05(innerRaise, kBrowRaiseFull),       // AU01 inner brow raiser
       scale05(outerRaise, kBrowRaiseFull),       // AU02 outer brow raiser
       scale05(browLower, kBrowLowerFull),        // AU04 brow lowerer
-      closing ? 0.0 : widened * scale05(eyeOpen, 0.15),  // AU05 upper lid raiser
+      closing ? 0.0 : widened * au05Lids,        // AU05 upper lid raiser
       au06,                                      // AU06 cheek raiser
       au07,                                      // AU07 lid tightener
       au09,                                      // AU09 nose wrinkler

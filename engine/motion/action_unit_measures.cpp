@@ -215,6 +215,9 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
   // turned and shifted back onto their first places (not scaled: a point far under
   // the eye line would move with a change of the eyes' distance).
   EyeLine line(eyes.centres[0], eyes.centres[1], eyes_[0].centreAtStart(), eyes_[1].centreAtStart(), true);
+  // The upper lids' margins on the eyes' pictures (eye_appearance.h), both eyes':
+  // the lids rise together.
+  if (image) now.upperLidRise = 0.5 * (looks_[0].lidRise + looks_[1].lidRise);
   if (image && patches_.learnt()) {
     // Against the eyes, as the brows are (measure()): the face's quad, which the jaw
     // drags down as it drops, carried every patch up with it (the closed loop's AU26:

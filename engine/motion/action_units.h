@@ -136,6 +136,7 @@ class ActionUnitEstimator {
     double innerRaiseL = 0, innerRaiseR = 0, outerRaiseL = 0, outerRaiseR = 0, browLowerL = 0, browLowerR = 0;
     double cornerLiftL = 0, cornerLiftR = 0;
     double eyeOpen = 0;                                     // relative change of eye height
+    double upperLidRise = 0;  // the upper lids' margins on the picture, the eyes' first quad heights, up positive
     double cornerLift = 0;                                  // mouth corners vs centre, face heights
     double mouthWidth = 0, mouthHeight = 0;                 // relative changes
     // The dark band between the lips on the picture (lip_finder.h), in the first
@@ -162,7 +163,7 @@ class ActionUnitEstimator {
       &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
       &Measures::lowerLipRise, &Measures::innerRaiseL, &Measures::innerRaiseR, &Measures::outerRaiseL,
       &Measures::outerRaiseR,  &Measures::browLowerL,  &Measures::browLowerR,  &Measures::cornerLiftL,
-      &Measures::cornerLiftR};
+      &Measures::cornerLiftR, &Measures::upperLidRise};
   // The one-sided measures, the subject's left then right.
   static constexpr double Measures::*kInnerRaise[] = {&Measures::innerRaiseL, &Measures::innerRaiseR};
   static constexpr double Measures::*kOuterRaise[] = {&Measures::outerRaiseL, &Measures::outerRaiseR};

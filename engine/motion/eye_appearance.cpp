@@ -25,6 +25,24 @@ constexpr double kPivot = 0.7;
 // mis-tracks a head turn leaves the window that far off an open eye (Megamind's
 // animated heads: 5-14 px of 24-33 rows), which then reads as a closure.
 constexpr double kReach = 0.6;
+// The upper lid's rise: the profile of the columns from kMiddleFrom to kMiddleTo of
+// the window's width (where the opening is tallest), its rows from kBandFrom of the
+// window's height to the pivot matched against the neutral profile shifted by up to
+// kLidReach of the window's rows, in steps of kLidStep rows.
+constexpr double kMiddleFrom = 0.25, kMiddleTo = 0.75, kBandFrom = 0.05, kLidReach = 0.15, kLidStep = 0.1;
+// The lower lid's band, which the upper lid's rise is measured against.
+constexpr double kLowerFrom = 0.5, kLowerTo = 0.95;
+
+// The mean over the middle columns of each row of a rows × columns window.
+std::vector<double> middleProfile(const std::vector<float>& window, int rows, int columns) {
+  const int from = static_cast<int>(kMiddleFrom * columns), to = std::max(from + 1, static_cast<int>(kMiddleTo * columns));
+  std::vector<double> profile(rows, 0.0);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = from; c < to; ++c) profile[r] += window[static_cast<size_t>(r) * columns + c];
+    profile[r] /= to - from;
+  }
+  return profile;
+}
 
 FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart) {
   if (faceAtStart.size() != 4 || eyeAtStart.size() != 4) throw Error("EyeAppearance: the face and the eye need 4 corners");
@@ -38,7 +56,10 @@ FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector
 }  // namespace
 
 EyeAppearance::EyeAppearance(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart)
-    : faceAtStart_(faceAtStart), window_(eyeWindow(faceAtStart, eyeAtStart)), startCentre_(window_.centre()) {}
+    : faceAtStart_(faceAtStart),
+      window_(eyeWindow(faceAtStart, eyeAtStart)),
+      startCentre_(window_.centre()),
+      quadHeight_(boundsOf(eyeAtStart).height()) {}
 
 Point EyeAppearance::centre(const std::vector<Point>& face) const {
   return window_.centre(fitAffineMap(faceAtStart_, face));
@@ -53,6 +74,56 @@ void EyeAppearance::learn(const ImageF& image, const std::vector<Point>& face) {
 void EyeAppearance::finishLearning() {
   window_.finishLearning();
   scaleTemplates();
+  neutralProfile_ = middleProfile(window_.neutralTemplate(), window_.rows(), window_.columns());
+}
+
+double EyeAppearance::lidRise(const std::vector<float>& now, double stretch) const {
+  const int rows = window_.rows();
+  // The window is carried by the face's corners, whose quad an expression stretches
+  // (the planar face model: the surprise's raised brows and dropped jaw, 11% taller):
+  // the eye, which did not stretch, shows `stretch` times squashed in its rows, and
+  // its lids closer together. The profile stretched back about the window's middle
+  // (which row it is stretched about moves both lids alike, which does not count).
+  const std::vector<double> squashed = middleProfile(now, rows, window_.columns());
+  std::vector<double> profile(rows);
+  const double middle = 0.5 * (rows - 1);
+  for (int r = 0; r < rows; ++r) {
+    const double at = std::clamp(middle + (r - middle) / stretch, 0.0, rows - 1.0);
+    const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
+    profile[r] = squashed[r0] + (at - r0) * (squashed[r1] - squashed[r0]);
+  }
+  const int steps = static_cast<int>(std::lround(kLidReach * rows / kLidStep));
+  // How far rows [from, to) have risen: the shift of the neutral profile that matches
+  // them best (NCC; a margin risen by `shift` rows shows in row r what the neutral
+  // showed in row r + shift), the smallest of the best (a flat band matches every
+  // shift alike).
+  const auto rise = [&](int from, int to) {
+    const int n = to - from;
+    if (n < 3) return 0.0;
+    const auto ncc = [&](double shift) {
+      double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+      for (int r = from; r < to; ++r) {
+        const double at = std::clamp(r + shift, 0.0, rows - 1.0);
+        const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
+        const double b = neutralProfile_[r0] + (at - r0) * (neutralProfile_[r1] - neutralProfile_[r0]), a = profile[r];
+        sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
+      }
+      const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+      return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : -1.0;
+    };
+    double best = -2.0, shift = 0.0;
+    for (int k = -steps; k <= steps; ++k) {
+      const double v = ncc(k * kLidStep);
+      if (v > best + 1e-9 || (v > best - 1e-9 && std::abs(k * kLidStep) < std::abs(shift))) best = v, shift = k * kLidStep;
+    }
+    return shift;
+  };
+  // The upper lid against the lower one: the window, carried by the face's corners
+  // and following its eye a pixel at a time, moves both alike.
+  const int pivot = static_cast<int>(std::lround(kPivot * (rows - 1)));
+  const double upper = rise(static_cast<int>(kBandFrom * rows), pivot);
+  const double lower = rise(static_cast<int>(kLowerFrom * rows), static_cast<int>(kLowerTo * rows));
+  return (upper - lower) / quadHeight_;
 }
 
 void EyeAppearance::scaleTemplates() {
@@ -89,7 +160,8 @@ EyeLook EyeAppearance::scaleMatch(const std::vector<float>& now) const {
 
 EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face) {
   if (!learnt()) return {};
-  const std::vector<float> samples = window_.samples(image, fitAffineMap(faceAtStart_, face));
+  const AffineMap toNow = fitAffineMap(faceAtStart_, face);
+  const std::vector<float> samples = window_.samples(image, toNow);
   const std::vector<float> now = window_.part(samples, 0, 0);
   const double similarity = window_.similarity(now);
   // An eye unlike its open self where the window is may be an open eye a little
@@ -103,8 +175,12 @@ EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face)
     const FeatureWindow::Match far = window_.bestMatch(samples, similarity, window_.reach());
     if (window_.asAtRest(far)) found = far;
   }
-  EyeLook out = scaleMatch(found.dx == 0 && found.dy == 0 ? now : window_.part(samples, found.dx, found.dy));
+  const std::vector<float> eye = found.dx == 0 && found.dy == 0 ? now : window_.part(samples, found.dx, found.dy);
+  EyeLook out = scaleMatch(eye);
   out.similarity = found.similarity;
+  // How much taller than wide the face's map has made the window.
+  const double wide = std::hypot(toNow.m[0], toNow.m[3]), tall = std::hypot(toNow.m[1], toNow.m[4]);
+  out.lidRise = lidRise(eye, wide > 0.0 ? tall / wide : 1.0);
   // Follow the eye where it matches best nearby, as well as at rest.
   window_.follow(window_.bestMatch(samples, similarity));
   return out;

@@ -15,7 +15,13 @@
 //  - openness: the vertical scale of the template that matches the window best
 //    (the template squashed or stretched about the eye's middle line, shifted up
 //    or down a little), ~1 open, ~0.5 shut, above 1 opened wider — it tells a
-//    closing eye from one opened wider, which both lower the similarity.
+//    closing eye from one opened wider, which both lower the similarity;
+//  - the upper lid's rise: how far the window's upper rows — the lid's margin, the
+//    eye's strongest edge there — have moved up against their neutral picture,
+//    found in the profile of the eye's middle columns. A lid raised (AU05) moves
+//    it; a brow raised stretches the lid's skin above it but leaves the margin
+//    where it was (the closed loop's AU01: 0.004 of a quad's height, AU05 0.12),
+//    which the eye quads' flow, following that skin, does not tell apart.
 // The window follows the eye slowly (feature_window.h), not while it is closing. An
 // eye that does not look as at rest where the window is, but does a little further
 // off (a face quad that mis-tracks a head turn leaves the window behind an open
@@ -36,6 +42,7 @@ struct EyeLook {
   double similarity = 1.0;  // NCC with the open template at the window's offset
   double openness = 1.0;    // the template's best vertical scale (1 at rest)
   double match = 1.0;       // the NCC at that scale
+  double lidRise = 0.0;     // the upper lid's margin risen (down negative), in the eye's first quad heights
 };
 
 class EyeAppearance {
@@ -68,6 +75,9 @@ class EyeAppearance {
   // The best scale for `now`, the window's centre part normalised.
   [[nodiscard]] EyeLook scaleMatch(const std::vector<float>& now) const;
   void scaleTemplates();  // scaled_, from the window's template
+  // The upper lid's rise against the lower in `now` (a normalised part), against the
+  // neutral profile; `stretch`: the window's height over its width, as carried.
+  [[nodiscard]] double lidRise(const std::vector<float>& now, double stretch) const;
 
   std::vector<Point> faceAtStart_;
   FeatureWindow window_;
@@ -77,6 +87,8 @@ class EyeAppearance {
     std::vector<float> pattern;  // the template at that scale (its best shift kept apart), normalised
   };
   std::vector<Scaled> scaled_;   // every scale and shift scaleMatch tries
+  std::vector<double> neutralProfile_;  // the template's rows, over the eye's middle columns
+  double quadHeight_ = 1.0;             // the eye's first quad's height, in the window's rows
 };
 
 }  // namespace facsimile::motion

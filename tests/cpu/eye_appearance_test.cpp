@@ -10,6 +10,7 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <utility>
 #include <vector>
@@ -102,6 +103,25 @@ TEST(EyeAppearance, OpenReadsAsAtRestAndShutAsClosed) {
   const EyeLook half = eye.look(drawFace({0.5}, {}), face);
   EXPECT_GT(half.similarity, shut.similarity);
   EXPECT_LT(half.similarity, open.similarity);
+}
+
+TEST(EyeAppearance, AnUpperLidRaisedRisesAndTheWholeEyeMovedDoesNot) {
+  const auto regions = anthropometricRegions(kBox);
+  const double quadHeight = regions[RegionId::EyeLeft][3].y - regions[RegionId::EyeLeft][0].y;
+  const auto lidRise = [&](EyeDrawing d) { return learnt(RegionId::EyeLeft).look(drawFace(d, {}), regions[RegionId::Face]).lidRise; };
+  EXPECT_NEAR(lidRise({}), 0.0, 1e-9);
+  // Opened 1.3 times as wide: the upper lid up by 0.3 x 1.6 of the drawing's
+  // half-height (0.35 of the quad's height) at the eye's middle, a little less
+  // towards the corners.
+  const double raised = lidRise({1.3});
+  std::printf("upper lid raised by %.3f quad heights: lidRise %.3f\n", 0.3 * 1.6 * 0.35, raised);
+  EXPECT_GT(raised, 0.7 * 0.3 * 1.6 * 0.35);
+  EXPECT_LT(raised, 1.1 * 0.3 * 1.6 * 0.35);
+  // The whole eye 2 px (about 0.1 of the quad's height) lower than the face carries
+  // it: both lids alike, no rise.
+  EXPECT_NEAR(lidRise({1.0, 2.0}), 0.0, 0.1 / quadHeight);
+  // Half shut: the upper lid down.
+  EXPECT_LT(lidRise({0.5}), -0.1);
 }
 
 TEST(EyeAppearance, TheWindowMovesWithTheFace) {

@@ -222,13 +222,39 @@ TEST(FaceMesh, DenserAtTheFeatures) {
 }
 
 TEST(FaceMesh, UvsAreTheFrontalProjection) {
+  // Every vertex takes its colour where it is on the neutral face's frontal picture,
+  // but the eyeball, which takes it from inside the eye's opening (a raised lid
+  // uncovers more eye, not the lid's lash line).
   const FaceMesh& m = mesh();
   float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
   for (const glm::vec3& p : m.positions) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  // The height of a margin row (a polyline from corner to corner) at x.
+  const auto heightAt = [&](const std::string& row, double x) {
+    const auto& r = m.row(row);
+    for (size_t i = 0; i + 1 < r.size(); ++i) {
+      const glm::vec3 a = m.positions[r[i]], b = m.positions[r[i + 1]];
+      if ((x - a.x) * (x - b.x) <= 0.0 && a.x != b.x) return a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y);
+    }
+    return std::nan("");
+  };
+  int eyeball = 0;
   for (size_t i = 0; i < m.vertexCount(); ++i) {
-    EXPECT_NEAR(m.uvs[i].x, (m.positions[i].x - x0) / (x1 - x0), 1e-5f);
-    EXPECT_NEAR(m.uvs[i].y, (y1 - m.positions[i].y) / (y1 - y0), 1e-5f);
+    const glm::dvec2 at = texturePoint(m, i);
+    EXPECT_NEAR(m.uvs[i].x, (at.x - x0) / (x1 - x0), 1e-5);
+    EXPECT_NEAR(m.uvs[i].y, (y1 - at.y) / (y1 - y0), 1e-5);
+    if (m.parts[i] != Part::Eyeball) {
+      EXPECT_NEAR(at.x, m.positions[i].x, 1e-5);
+      EXPECT_NEAR(at.y, m.positions[i].y, 1e-5);
+      continue;
+    }
+    ++eyeball;
+    const std::string eye = m.positions[i].x > 0 ? "eye_left" : "eye_right";
+    const double upper = heightAt(eye + "_margin_upper", at.x), lower = heightAt(eye + "_margin_lower", at.x);
+    ASSERT_FALSE(std::isnan(upper) || std::isnan(lower)) << "vertex " << i << " takes its colour beyond the eye's corners";
+    EXPECT_LE(at.y, upper + 1e-6) << "vertex " << i;
+    EXPECT_GE(at.y, lower - 1e-6) << "vertex " << i;
   }
+  EXPECT_GT(eyeball, 0);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
 // the skin patches (AU06, AU07, AU09, AU10, AU17) among them. `demo --all-aus` runs
 // every AU aus.csv has a column for; those not listed here miss a target (docs/all_aus.md).
 TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
-  const std::vector<std::string> met{"AU04",      "AU06",      "AU07", "AU09", "AU10", "AU12", "AU15",
+  const std::vector<std::string> met{"AU01",      "AU02",      "AU05",      "AU04",      "AU06",      "AU07", "AU09", "AU10", "AU12", "AU15",
                                      "AU17",      "AU18",      "AU20", "AU24", "AU25", "AU26", "AU43",
                                      "AU45",      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24",
                                      "AU01_L",    "AU02_R",    "AU04_L", "AU12_L", "AU12_R", "AU15_R"};
