@@ -125,6 +125,10 @@ MarginLimit makeLimit(const FaceMesh& mesh, const FaceMesh& rows, std::string na
     const auto& l = rows.row(down);
     if (u.size() != l.size()) throw Error("action units: rows " + up + " and " + down + " differ in length");
     for (size_t i = 1; i + 1 < u.size(); ++i) {  // the corners are shared by both rows
+      // A pair the neutral face already has out of order cannot be kept in it, and
+      // would stop every AU that closes it at 0 (a fit whose spline spiked the lips'
+      // middle rows through their border: its face moved nothing for AU20, AU24 or AU25).
+      if (mesh.positions[u[i]].y <= mesh.positions[l[i]].y) continue;
       limit.upper.push_back(u[i]);
       limit.lower.push_back(l[i]);
     }

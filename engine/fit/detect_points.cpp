@@ -4,9 +4,12 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
+#include "face/feature_points.h"
 #include "fit/photo_fit.h"
 #include "motion/face_detector.h"
 
@@ -60,7 +63,63 @@ std::vector<glm::dvec2> imageAnchors(const motion::Detection& d, bool& eyesUsed,
   return {right, left, mouth};
 }
 
+// fitUpperLids (detect_points.h) on a grey photo.
+void fitUpperLidsTo(const cv::Mat& grey, FittingPoints& points) {
+  const auto index = [](std::string_view name) {
+    for (int i = 0; i < face::kFittingPointCount; ++i)
+      if (face::kFittingPoints[i] == name) return i;
+    throw Error("detect_points: no fitting point '" + std::string(name) + "'");
+  };
+  for (const char* side : {"right", "left"}) {
+    const std::string eye = std::string("eye_") + side;
+    glm::vec2& top = points[index(eye + "_top")];
+    const glm::vec2 bottom = points[index(eye + "_bottom")];
+    const glm::vec2 inner = points[index(eye + "_inner")], outer = points[index(eye + "_outer")];
+    const double opening = bottom.y - top.y;  // image y down
+    if (opening < 2.0) continue;
+    const double centreX = 0.5 * (inner.x + outer.x), third = std::abs(outer.x - inner.x) / 6.0;
+    const int x0 = static_cast<int>(std::floor(centreX - third)), x1 = static_cast<int>(std::ceil(centreX + third));
+    const double from = top.y - 0.8 * opening, to = bottom.y + 0.8 * opening;
+    const int y0 = static_cast<int>(std::floor(from)), y1 = static_cast<int>(std::ceil(to));
+    if (x0 < 0 || y0 < 0 || x1 >= grey.cols || y1 >= grey.rows || x1 <= x0 || y1 - y0 < 6) continue;
+    std::vector<double> rows;
+    for (int y = y0; y <= y1; ++y) {
+      double sum = 0.0;
+      for (int x = x0; x <= x1; ++x) sum += grey.at<uint8_t>(y, x);
+      rows.push_back(sum / (x1 - x0 + 1));
+    }
+    // The darkest row near the carried eye's middle, and the skin: the brightest row
+    // above it.
+    const double middle = 0.5 * (top.y + bottom.y) - y0;
+    int darkest = -1;
+    for (int r = 0; r < static_cast<int>(rows.size()); ++r)
+      if (std::abs(r - middle) <= 0.5 * opening && (darkest < 0 || rows[r] < rows[darkest])) darkest = r;
+    if (darkest < 0) continue;
+    const double skin = *std::max_element(rows.begin(), rows.begin() + darkest + 1);
+    const double half = 0.5 * (skin + rows[darkest]);
+    if (skin - rows[darkest] < 10.0) continue;  // no band to speak of
+    int up = darkest;
+    while (up > 0 && rows[up - 1] < half) --up;
+    if (up == 0) continue;  // the band runs off the rows
+    // The crossing, between the band's first dark row and the bright one above.
+    const double upper = y0 + up - (half - rows[up]) / (rows[up - 1] - rows[up]);
+    const double corners = 0.5 * (inner.y + outer.y);
+    if (std::abs(upper - top.y) > 0.5 * opening || bottom.y - upper < 0.35 * opening ||
+        upper > corners - 0.15 * opening)
+      continue;
+    top.y = static_cast<float>(upper);
+  }
+}
+
 }  // namespace
+
+void fitUpperLids(const ImageRGBA& photo, FittingPoints& points) {
+  if (photo.empty()) return;
+  const cv::Mat rgba(photo.height, photo.width, CV_8UC4, const_cast<uint8_t*>(photo.data.data()));
+  cv::Mat grey;
+  cv::cvtColor(rgba, grey, cv::COLOR_RGBA2GRAY);
+  fitUpperLidsTo(grey, points);
+}
 
 DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh& generic, const std::string& photoName) {
   if (photo.empty()) throw InputError("'" + photoName + "': the photo is empty");
@@ -79,6 +138,9 @@ DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh&
     const glm::dvec2 p = map.apply(modelPoint(generic, face::kFittingPoints[i]));
     out.points[i] = {static_cast<float>(p.x), static_cast<float>(p.y)};
   }
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  fitUpperLidsTo(grey, out.points);
   return out;
 }
 

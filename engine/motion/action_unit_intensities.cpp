@@ -178,11 +178,13 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // Three things narrow an eye's picture and raise its lower lid, in their own
   // proportions (closure read, lower lid, cheeks; 0-5 at full intensity): a closure
   // (5, 2.4, 0), AU07 (1.9-3, 5, 0: 1.9 on the generic face, 3 on a photo-fitted one,
-  // whose eye pictures narrow more with it) and the cheeks' push, AU06 (1, 2.5, 5).
-  // The first is the closure, the second AU07; the narrowing the others explain is no
-  // closure (a photo-fitted face's AU06 read AU43 1.2 from it, its AU04+AU07 1.6 with
-  // AU07's at 1.9, 0.9 at 3).
-  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {3.0, 5.0, 0.0}, {1.0, 2.5, 5.0}};
+  // whose eye pictures narrow more with it) and the cheeks' push, AU06 (1-1.8, 2.5, 5:
+  // 1 on the generic face, 1.8 on the photo-fitted one, whose upper lids are the
+  // photo's narrower ones, fit/detect_points.h). The first is the closure, the second
+  // AU07; the narrowing the others explain is no closure (a photo-fitted face's AU06
+  // read AU43 1.2 from it, its AU04+AU07 1.6 with AU07's at 1.9, 0.9 at 3; its
+  // AU06+AU12 1.3 with AU06's at 1, 0 at 1.8).
+  static const std::vector<std::vector<double>> kEyeColumns = {{5.0, 2.4, 0.0}, {3.0, 5.0, 0.0}, {1.8, 2.5, 5.0}};
   const std::vector<double> eyeMix = nonNegativeFit({readClosure, scale05(d.lidRise, 0.0139), au06}, kEyeColumns);
   const double tightened = eyeMix[1];
   // The closure AU07 and AU06 explain, to take off what the pictures read.
@@ -200,14 +202,13 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double narrowed =
       image ? std::max(quadsNarrowed, std::clamp(std::min(appearanceClosure(0), appearanceClosure(1)) / 0.025, 0.0, 1.0))
             : 1.0;
-  // And not while the upper lids come down beyond what a raised lower lid narrows the
-  // eyes by (the opening on the eyes' pictures, eye_appearance.h: AU07 narrows it by
-  // 0.03 of the eye quads' height for each unit of the lower lids' rise, a closure by
-  // 0.29 at 5): a closing eye's lower-lid patch leads its picture's closure by a frame
-  // (the closed loop's AU43 read AU07 1.15 in the frame it began to close).
-  const double lidsFell = std::max(0.0, -d.upperLidRise - 0.03 * scale05(d.lidRise, 0.0139));
-  const double upperFalling = std::clamp(lidsFell / 0.05, 0.0, 1.0);
-  const double au07 = 5.0 * std::min(1.0, tightened) * narrowed * (1.0 - upperFalling);
+  // And only as far as it did in the frame before as well: a lid tightener holds, and
+  // a blink's lids pass through its look in a frame on the way down and one on the way
+  // up — the lower-lid patch leads the picture's closure (the closed loop's blink read
+  // AU07 2.0 in those frames on a 120-px face, the AU43 sequence 1.15 in its first).
+  const double au07Now = 5.0 * std::min(1.0, tightened) * narrowed;
+  const double au07 = std::min(au07Now, au07Before_);
+  au07Before_ = au07Now;
   const double closure = std::clamp(readClosure - explained, 0.0, 5.0);
   closedFrames_ = closure >= 1.0 ? closedFrames_ + 1 : 0;
   const bool blink = closedFrames_ <= static_cast<int>(std::lround(options_.blinkSeconds * options_.fps));

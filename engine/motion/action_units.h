@@ -201,6 +201,7 @@ class ActionUnitEstimator {
   double faceHeight_;
   int frames_ = 0;
   int closedFrames_ = 0;
+  double au07Before_ = 0.0;  // AU07 as the last frame's measures read it, before its own hold-off
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
   Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};
   std::deque<Measures> history_;          // the frames since the neutral ones, up to neutralSeconds

@@ -260,5 +260,26 @@ TEST(ActionUnitCombinations, AnotherMeshIsSplitOnItsOwnX) {
     EXPECT_EQ(fittedSides[v], mesh().positions[v].x > 1e-6f ? 1 : mesh().positions[v].x < -1e-6f ? -1 : 0) << v;
 }
 
+TEST(FaceAuCombination, APairOutOfOrderInTheNeutralStopsNothing) {
+  // A fitted face whose middle row of the upper lip sits above its border at one place
+  // (a fit's spline spiking the lips' middle): the AUs that close that pair still move
+  // the face, as far as the sum of their targets takes it.
+  FaceMesh spiked = genericFace();
+  const auto& middle = spiked.row("mouth_middle_upper");
+  const auto& border = spiked.row("mouth_border_upper");
+  const size_t i = middle.size() / 2;
+  spiked.positions[middle[i]].y = spiked.positions[border[i]].y + 0.01f;
+  const AuBasis b = buildAuBasis(spiked);
+  for (const char* au : {"AU20", "AU24"}) {
+    SCOPED_TRACE(au);
+    const std::vector<glm::vec3> moved = deform(spiked, b, {{au, 1.0f}});
+    std::vector<glm::vec3> sum = spiked.positions;
+    const auto& d = b.targets.at(b.index(au)).delta;
+    for (size_t v = 0; v < sum.size(); ++v) sum[v] += d[v];
+    EXPECT_GT(largestDifference(moved, spiked.positions), 0.01f);
+    EXPECT_LT(largestDifference(moved, sum), 1e-6f);
+  }
+}
+
 }  // namespace
 }  // namespace facsimile::face

@@ -3,7 +3,10 @@
 // when there is no face.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
+#include <string>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -50,9 +53,50 @@ TEST(FitDetectPoints, PlacesTheGenericProportionsInTheDetectedFace) {
   EXPECT_LT(at(d.points, "eye_left_bottom").y, at(d.points, "nose_tip").y);
   EXPECT_LT(at(d.points, "nose_base").y, at(d.points, "upper_lip_outer").y);
   EXPECT_LT(at(d.points, "lower_lip_outer").y, at(d.points, "contour_06").y);
-  // And they fit: the same generic proportions give an affine fit with no residual.
+  // And they fit. The generic proportions alone would give an affine fit with no
+  // residual; with an upper lid moved onto the photo's (the left one here, 1.9 px
+  // up) the map is no longer exact, and at most the inner lips' gap, which the fit
+  // keeps at the generic's, is set back.
   const PhotoFit fit = fitToPhoto(generic, d.points, photo, "Megamind.avi");
-  EXPECT_EQ(fit.repairs, 0);
+  EXPECT_LE(fit.repairs, 1);
+}
+
+TEST(FitDetectPoints, TheUpperLidsMoveOntoThePhotosEyes) {
+  // Skin, and in each carried eye's place a dark band (lashes and iris) from 3 px
+  // under the carried upper lid to the carried lower one: each upper lid moves down
+  // onto the band's edge, the lower lids stay. A band far off, or none, moves nothing.
+  FittingPoints points{};
+  const auto place = [&](const std::string& eye, float x, float top, float bottom) {
+    points[fittingIndex(eye + "_inner")] = {x - 12.0f, 0.5f * (top + bottom)};
+    points[fittingIndex(eye + "_outer")] = {x + 12.0f, 0.5f * (top + bottom)};
+    points[fittingIndex(eye + "_top")] = {x, top};
+    points[fittingIndex(eye + "_bottom")] = {x, bottom};
+  };
+  place("eye_right", 60.0f, 50.0f, 60.0f);
+  place("eye_left", 140.0f, 50.0f, 60.0f);
+  const auto photo = [](int bandTop, int bandBottom) {
+    ImageRGBA image(200, 120, 180, 150, 130);
+    for (int y = bandTop; y < bandBottom; ++y)
+      for (int x = 0; x < 200; ++x) {
+        uint8_t* p = image.at(x, y);
+        p[0] = 40, p[1] = 30, p[2] = 30;
+      }
+    return image;
+  };
+  FittingPoints fitted = points;
+  fitUpperLids(photo(53, 60), fitted);
+  for (const std::string eye : {"eye_right", "eye_left"}) {
+    SCOPED_TRACE(eye);
+    EXPECT_NEAR(at(fitted, eye + "_top").y, 53.0f, 0.6f);  // the edge lies between rows 52 and 53
+    EXPECT_EQ(at(fitted, eye + "_bottom").y, 60.0f);
+    EXPECT_EQ(at(fitted, eye + "_top").x, 60.0f + (eye == "eye_left" ? 80.0f : 0.0f));
+  }
+  for (const auto& [top, bottom] : {std::pair{5, 12}, std::pair{0, 0}}) {
+    FittingPoints unmoved = points;
+    fitUpperLids(photo(top, bottom), unmoved);
+    EXPECT_EQ(at(unmoved, "eye_right_top").y, 50.0f) << "band " << top << "-" << bottom;
+    EXPECT_EQ(at(unmoved, "eye_left_top").y, 50.0f) << "band " << top << "-" << bottom;
+  }
 }
 
 TEST(FitDetectPoints, NoFaceIsAnInputError) {
