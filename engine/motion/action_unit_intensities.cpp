@@ -258,7 +258,15 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // from the chin).
   const double au25 = scale05(height, 0.10);
   const double au26 = scale05(height - 0.10, 0.30) * (patched ? std::clamp(jaw / 0.01, 0.0, 1.0) : 1.0);
-  const double au27 = std::max(scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0);
+  // And the mouth's dark opening on the picture beyond 0.55 of the first outline's
+  // height (lip_finder.h: 1.05 more at the closed loop's AU27, 0.45 at AU26's, 0.2 at
+  // AU25's and AU10's): the outline, losing the stretched lips, and the chin's window,
+  // losing the chin, both stop at AU26 on the photo-fitted face (its AU27 r 0.17 from
+  // them). Where a real face's landmarks are, as far as their inner lips have parted
+  // beyond 0.35 of the eyes' distance too: a talking mouth's inside shows dark.
+  const double darkStretch = scale05(d.mouthDark - 0.55, 0.4);
+  const double au27 = std::max({scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0,
+                                byLandmarks ? std::min(darkStretch, scale05(d.mouthOpenL - 0.35, 0.3)) : darkStretch});
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
   intensities_ = {

@@ -264,6 +264,11 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
   if (lipsNow_ && frames_ <= options_.neutralFrames) ++lipsInNeutral_;
   now.lipsGap = lipsGap_;
   now.lipsThick = lipsThick_;
+  // The mouth's dark opening, the same units (a frame where its rows leave the image
+  // keeps the last).
+  if (image)
+    if (const auto opening = darkOpening(*image, regions[RegionId::Mouth])) mouthDark_ = *opening / eyes.scale / mouthHeight_;
+  now.mouthDark = mouthDark_;
   if (landmarks) {
     now.aspectLeft = eyeAspect(*landmarks, 0);
     now.aspectRight = eyeAspect(*landmarks, 1);
@@ -277,6 +282,8 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
       now.wingsUpL = (eyesY - 0.5 * (q[31].y + q[35].y)) / span;
       now.lipToNoseL = -(q[51].y - q[33].y) / span;
       now.chinUpL = (eyesY - q[8].y) / span;
+      // The inner lips' gap (61-63 over 65-67).
+      now.mouthOpenL = ((q[65].y + q[66].y + q[67].y) - (q[61].y + q[62].y + q[63].y)) / 3.0 / span;
     }
     // The mouth's width from the landmarks' corners where there are landmarks: the
     // outline's corners, tracked by the flow where the lips fade into the cheeks,

@@ -143,12 +143,14 @@ class ActionUnitEstimator {
     // outline's heights, lengths scaled by the eyes' distance.
     double lipsGap = 0;
     double lipsThick = 0;  // the lips' darkness round their line on the picture, the same units
+    double mouthDark = 0;  // the mouth's dark opening on the picture (lip_finder.h's darkOpening), the same units
     double aspectLeft = 0, aspectRight = 0;  // the landmarks' eye aspect ratios (0 without them)
     // The landmarks' own say on the skin patches' AUs, in eyes' distances, up
     // positive (0 without them): the lower lids against the eyes' corners (AU06),
     // the nose's wings against the eyes (AU09), the upper lip towards the nose
     // (AU10), the chin against the eyes (AU17).
     double lidsUpL = 0, wingsUpL = 0, lipToNoseL = 0, chinUpL = 0;
+    double mouthOpenL = 0;  // the landmarks' inner lips' gap, eyes' distances
     // The skin patches' rise (skin_patches.h), face heights, up positive: both
     // cheeks', both nose wings', the chin's, both lower lids'.
     double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0;
@@ -163,7 +165,7 @@ class ActionUnitEstimator {
       &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
       &Measures::lowerLipRise, &Measures::innerRaiseL, &Measures::innerRaiseR, &Measures::outerRaiseL,
       &Measures::outerRaiseR,  &Measures::browLowerL,  &Measures::browLowerR,  &Measures::cornerLiftL,
-      &Measures::cornerLiftR, &Measures::upperLidRise};
+      &Measures::cornerLiftR, &Measures::upperLidRise, &Measures::mouthDark, &Measures::mouthOpenL};
   // The one-sided measures, the subject's left then right.
   static constexpr double Measures::*kInnerRaise[] = {&Measures::innerRaiseL, &Measures::innerRaiseR};
   static constexpr double Measures::*kOuterRaise[] = {&Measures::outerRaiseL, &Measures::outerRaiseR};
@@ -201,6 +203,7 @@ class ActionUnitEstimator {
   double faceHeight_;
   int frames_ = 0;
   int closedFrames_ = 0;
+  double mouthDark_ = 0.0;   // the last frame's measure of the mouth's dark opening
   double au07Before_ = 0.0;  // AU07 as the last frame's measures read it, before its own hold-off
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
   Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};

@@ -181,6 +181,54 @@ std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& fa
                   nearY);
 }
 
+std::optional<double> darkOpening(const ImageF& image, const std::vector<Point>& outline) {
+  if (image.channels != 1 || image.data.empty() || outline.size() < 3) return {};
+  const Bounds box = boundsOf(outline);
+  const double width = box.width(), height = std::max(1.0, box.height()), middle = 0.5 * (box.minY + box.maxY);
+  const int x0 = static_cast<int>(std::lround(box.minX + 0.375 * width)),
+            x1 = static_cast<int>(std::lround(box.minX + 0.625 * width));
+  // Rows from a mouth's height above its middle to three below (the jaw drops), as far
+  // as the image goes.
+  const int y0 = std::max(0, static_cast<int>(std::floor(middle - height)));
+  const int y1 = std::min(image.height - 1, static_cast<int>(std::ceil(middle + 3.0 * height)));
+  // The cheeks just beside the mouth's corners, 0.05 to 0.2 of its width out on each
+  // side (further out, a wide-open mouth's outline reaches the shading of the face's
+  // edge).
+  const int c0 = static_cast<int>(std::lround(box.minX - 0.2 * width)), c1 = static_cast<int>(std::lround(box.maxX + 0.05 * width));
+  const int cw = std::max(1, static_cast<int>(std::lround(0.15 * width)));
+  const int r0 = static_cast<int>(std::lround(box.minY)), r1 = std::max(r0 + 1, static_cast<int>(std::lround(box.maxY)));
+  if (x1 <= x0 || y1 <= y0 || middle < y0 || middle > y1 || c0 < 0 || c1 + cw > image.width || r0 < 0 ||
+      r1 > image.height)
+    return {};
+  std::vector<float> cheeks;
+  for (int y = r0; y < r1; ++y)
+    for (int k = 0; k < cw; ++k) cheeks.push_back(image.at(c0 + k, y)), cheeks.push_back(image.at(c1 + k, y));
+  std::nth_element(cheeks.begin(), cheeks.begin() + cheeks.size() / 2, cheeks.end());
+  const double dark = kOpeningDark * cheeks[cheeks.size() / 2];
+  std::vector<double> rows;
+  for (int y = y0; y <= y1; ++y) {
+    double sum = 0.0;
+    for (int x = x0; x < x1; ++x) sum += image.at(x, y);
+    rows.push_back(sum / (x1 - x0));
+  }
+  // The darkest row within half a mouth's height of its middle.
+  const int centre = static_cast<int>(std::lround(middle)) - y0, reach = static_cast<int>(std::lround(0.5 * height));
+  int darkest = centre;
+  for (int r = std::max(0, centre - reach); r <= std::min<int>(rows.size() - 1, centre + reach); ++r)
+    if (rows[r] < rows[darkest]) darkest = r;
+  if (rows[darkest] >= dark) return 0.0;
+  int up = darkest, down = darkest;
+  while (up > 0 && rows[up - 1] < dark) --up;
+  while (down + 1 < static_cast<int>(rows.size()) && rows[down + 1] < dark) ++down;
+  // To a fraction of a row at each end: where the rows cross the threshold, between
+  // the last dark row's centre and the next one's.
+  const auto beyond = [&](int inside, int outside) {
+    if (outside < 0 || outside >= static_cast<int>(rows.size())) return 0.5;
+    return std::clamp((dark - rows[inside]) / std::max(1e-9, rows[outside] - rows[inside]), 0.0, 1.0);
+  };
+  return (down - up) + beyond(up, up - 1) + beyond(down, down + 1);
+}
+
 std::vector<Point> lipOutline(const LipBox& lips) {
   const double cx = 0.5 * (lips.left + lips.right), quarter = 0.25 * (lips.right - lips.left);
   // The lower lip's curve: under the bow's peaks a little above its middle.

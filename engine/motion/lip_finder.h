@@ -51,6 +51,16 @@ std::optional<LipBox> findLips(const cv::Mat& frame, const cv::Rect& face,
 std::optional<LipBox> findLips(const ImageF& image, const std::vector<Point>& faceQuad,
                                double nearY = std::numeric_limits<double>::quiet_NaN());
 
+// How tall the mouth's dark opening is (px) where the tracked `outline` (any order)
+// is now: over the middle quarter of its width, the rows darker than kOpeningDark of
+// the cheeks beside it, run together up and down from the darkest row near its
+// middle — the line of closed lips, the gap of parted ones, the whole mouth's inside
+// when the jaw is pulled wide open (AU27), which a tracked outline, losing the
+// stretched lips, follows only to AU26's opening. None where the mouth or its cheeks
+// leave the image.
+std::optional<double> darkOpening(const ImageF& image, const std::vector<Point>& outline);
+inline constexpr double kOpeningDark = 0.55;
+
 // The mouth outline on those lips, in anthropometric.h's mouthOutline order: the
 // corners, the upper lip's bow (its middle a little under its peaks), the lower lip
 // (its middle point lowest).

@@ -212,3 +212,26 @@ TEST(LipFinder, ThinnerLipsShowFewerLipRows) {
   EXPECT_GE(a->lipRows - b->lipRows, 2.0) << a->lipRows << " rows of lips, pressed " << b->lipRows;
   EXPECT_NEAR(a->darkRows, b->darkRows, 1.0);
 }
+
+// A mouth opened wide shows its dark inside: darkOpening measures it from the tracked
+// outline's place, however far below the outline's middle the jaw has taken it, and
+// reads a mouth that shows no dark as 0.
+TEST(LipFinder, TheDarkOpeningIsAsTallAsTheMouthsInside) {
+  // Skin at 150 on a 200x200 working image, an outline 60 px wide and 20 tall round
+  // row 100, and a dark inside (30) from row 95 down to `bottom`.
+  const auto mouth = [](int bottom) {
+    facsimile::ImageF img(200, 200, 1, 150.0f);
+    for (int y = 95; y < bottom; ++y)
+      for (int x = 75; x < 125; ++x) img.at(x, y) = 30.0f;
+    return img;
+  };
+  const std::vector<Point> outline{{70, 100}, {100, 90}, {130, 100}, {100, 110}};
+  for (int bottom : {98, 110, 140, 160}) {
+    const auto opening = darkOpening(mouth(bottom), outline);
+    ASSERT_TRUE(opening.has_value()) << bottom;
+    EXPECT_NEAR(*opening, bottom - 95, 1.0) << "dark rows 95 to " << bottom;
+  }
+  EXPECT_EQ(darkOpening(facsimile::ImageF(200, 200, 1, 150.0f), outline).value(), 0.0);
+  // A mouth at the image's edge, its cheeks off it: nothing to measure against.
+  EXPECT_FALSE(darkOpening(mouth(110), {{0, 100}, {30, 90}, {60, 100}, {30, 110}}).has_value());
+}
