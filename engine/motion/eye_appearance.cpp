@@ -44,6 +44,50 @@ std::vector<double> middleProfile(const std::vector<float>& window, int rows, in
   return profile;
 }
 
+// The window is carried by the face's corners, whose quad an expression stretches
+// (the planar face model: the surprise's raised brows and dropped jaw, 11% taller):
+// the eye, which did not stretch, shows `stretch` times squashed in its rows, and its
+// lids closer together. Its profile stretched back about the window's middle (which
+// row it is stretched about moves both lids alike, which the lids' measure does not
+// count).
+std::vector<double> stretchedBack(const std::vector<double>& squashed, double stretch) {
+  const int rows = static_cast<int>(squashed.size());
+  std::vector<double> profile(rows);
+  const double middle = 0.5 * (rows - 1);
+  for (int r = 0; r < rows; ++r) {
+    const double at = std::clamp(middle + (r - middle) / stretch, 0.0, rows - 1.0);
+    const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
+    profile[r] = squashed[r0] + (at - r0) * (squashed[r1] - squashed[r0]);
+  }
+  return profile;
+}
+
+// How far rows [from, to) of `now` have risen against `neutral`: the shift, up to
+// `steps` of kLidStep rows each way, of the neutral profile that matches them best
+// (NCC; a margin risen by `shift` rows shows in row r what the neutral showed in row
+// r + shift), the smallest of the best (a flat band matches every shift alike).
+double profileRise(const std::vector<double>& now, const std::vector<double>& neutral, int from, int to, int steps) {
+  const int n = to - from, rows = static_cast<int>(neutral.size());
+  if (n < 3) return 0.0;
+  const auto ncc = [&](double shift) {
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    for (int r = from; r < to; ++r) {
+      const double at = std::clamp(r + shift, 0.0, rows - 1.0);
+      const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
+      const double b = neutral[r0] + (at - r0) * (neutral[r1] - neutral[r0]), a = now[r];
+      sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
+    }
+    const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+    return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : -1.0;
+  };
+  double best = -2.0, shift = 0.0;
+  for (int k = -steps; k <= steps; ++k) {
+    const double v = ncc(k * kLidStep);
+    if (v > best + 1e-9 || (v > best - 1e-9 && std::abs(k * kLidStep) < std::abs(shift))) best = v, shift = k * kLidStep;
+  }
+  return shift;
+}
+
 FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart) {
   if (faceAtStart.size() != 4 || eyeAtStart.size() != 4) throw Error("EyeAppearance: the face and the eye need 4 corners");
   const Bounds eye = boundsOf(eyeAtStart);
@@ -79,50 +123,14 @@ void EyeAppearance::finishLearning() {
 
 double EyeAppearance::lidRise(const std::vector<float>& now, double stretch) const {
   const int rows = window_.rows();
-  // The window is carried by the face's corners, whose quad an expression stretches
-  // (the planar face model: the surprise's raised brows and dropped jaw, 11% taller):
-  // the eye, which did not stretch, shows `stretch` times squashed in its rows, and
-  // its lids closer together. The profile stretched back about the window's middle
-  // (which row it is stretched about moves both lids alike, which does not count).
-  const std::vector<double> squashed = middleProfile(now, rows, window_.columns());
-  std::vector<double> profile(rows);
-  const double middle = 0.5 * (rows - 1);
-  for (int r = 0; r < rows; ++r) {
-    const double at = std::clamp(middle + (r - middle) / stretch, 0.0, rows - 1.0);
-    const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
-    profile[r] = squashed[r0] + (at - r0) * (squashed[r1] - squashed[r0]);
-  }
+  const std::vector<double> profile = stretchedBack(middleProfile(now, rows, window_.columns()), stretch);
   const int steps = static_cast<int>(std::lround(kLidReach * rows / kLidStep));
-  // How far rows [from, to) have risen: the shift of the neutral profile that matches
-  // them best (NCC; a margin risen by `shift` rows shows in row r what the neutral
-  // showed in row r + shift), the smallest of the best (a flat band matches every
-  // shift alike).
-  const auto rise = [&](int from, int to) {
-    const int n = to - from;
-    if (n < 3) return 0.0;
-    const auto ncc = [&](double shift) {
-      double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-      for (int r = from; r < to; ++r) {
-        const double at = std::clamp(r + shift, 0.0, rows - 1.0);
-        const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
-        const double b = neutralProfile_[r0] + (at - r0) * (neutralProfile_[r1] - neutralProfile_[r0]), a = profile[r];
-        sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
-      }
-      const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-      return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : -1.0;
-    };
-    double best = -2.0, shift = 0.0;
-    for (int k = -steps; k <= steps; ++k) {
-      const double v = ncc(k * kLidStep);
-      if (v > best + 1e-9 || (v > best - 1e-9 && std::abs(k * kLidStep) < std::abs(shift))) best = v, shift = k * kLidStep;
-    }
-    return shift;
-  };
   // The upper lid against the lower one: the window, carried by the face's corners
   // and following its eye a pixel at a time, moves both alike.
   const int pivot = static_cast<int>(std::lround(kPivot * (rows - 1)));
-  const double upper = rise(static_cast<int>(kBandFrom * rows), pivot);
-  const double lower = rise(static_cast<int>(kLowerFrom * rows), static_cast<int>(kLowerTo * rows));
+  const double upper = profileRise(profile, neutralProfile_, static_cast<int>(kBandFrom * rows), pivot, steps);
+  const double lower = profileRise(profile, neutralProfile_, static_cast<int>(kLowerFrom * rows),
+                                   static_cast<int>(kLowerTo * rows), steps);
   return (upper - lower) / quadHeight_;
 }
 
