@@ -63,18 +63,18 @@ std::vector<glm::dvec2> imageAnchors(const motion::Detection& d, bool& eyesUsed,
   return {right, left, mouth};
 }
 
-// fitUpperLids (detect_points.h) on a grey photo.
-void fitUpperLidsTo(const cv::Mat& grey, FittingPoints& points) {
-  const auto index = [](std::string_view name) {
-    for (int i = 0; i < face::kFittingPointCount; ++i)
-      if (face::kFittingPoints[i] == name) return i;
-    throw Error("detect_points: no fitting point '" + std::string(name) + "'");
-  };
+}  // namespace
+
+void fitUpperLids(const ImageRGBA& photo, FittingPoints& points) {
+  if (photo.empty()) return;
+  const cv::Mat rgba(photo.height, photo.width, CV_8UC4, const_cast<uint8_t*>(photo.data.data()));
+  cv::Mat grey;
+  cv::cvtColor(rgba, grey, cv::COLOR_RGBA2GRAY);
   for (const char* side : {"right", "left"}) {
     const std::string eye = std::string("eye_") + side;
-    glm::vec2& top = points[index(eye + "_top")];
-    const glm::vec2 bottom = points[index(eye + "_bottom")];
-    const glm::vec2 inner = points[index(eye + "_inner")], outer = points[index(eye + "_outer")];
+    glm::vec2& top = points[fittingIndex(eye + "_top")];
+    const glm::vec2 bottom = points[fittingIndex(eye + "_bottom")];
+    const glm::vec2 inner = points[fittingIndex(eye + "_inner")], outer = points[fittingIndex(eye + "_outer")];
     const double opening = bottom.y - top.y;  // image y down
     if (opening < 2.0) continue;
     const double centreX = 0.5 * (inner.x + outer.x), third = std::abs(outer.x - inner.x) / 6.0;
@@ -111,16 +111,6 @@ void fitUpperLidsTo(const cv::Mat& grey, FittingPoints& points) {
   }
 }
 
-}  // namespace
-
-void fitUpperLids(const ImageRGBA& photo, FittingPoints& points) {
-  if (photo.empty()) return;
-  const cv::Mat rgba(photo.height, photo.width, CV_8UC4, const_cast<uint8_t*>(photo.data.data()));
-  cv::Mat grey;
-  cv::cvtColor(rgba, grey, cv::COLOR_RGBA2GRAY);
-  fitUpperLidsTo(grey, points);
-}
-
 DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh& generic, const std::string& photoName) {
   if (photo.empty()) throw InputError("'" + photoName + "': the photo is empty");
   const cv::Mat rgba(photo.height, photo.width, CV_8UC4, const_cast<uint8_t*>(photo.data.data()));
@@ -138,9 +128,7 @@ DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh&
     const glm::dvec2 p = map.apply(modelPoint(generic, face::kFittingPoints[i]));
     out.points[i] = {static_cast<float>(p.x), static_cast<float>(p.y)};
   }
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  fitUpperLidsTo(grey, out.points);
+  fitUpperLids(photo, out.points);
   return out;
 }
 

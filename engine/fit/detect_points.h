@@ -23,9 +23,9 @@ struct DetectedPoints {
 
 // Each eye's upper lid (eye_*_top) moved to where the photo shows it. The generic
 // face's eye, carried by the three anchors, keeps the generic opening, and a person's
-// eyes are often narrower (cap13_edit2's, 5 px tall at 56 px between the eyes, where the carried
-// generic eye is 7): its upper margin then lies on the photo's lid, and a lid the 3D
-// face raises uncovers lid skin rather than eye. In the middle third of the eye's
+// eyes are often narrower (cap13_edit2's, 5 px tall at 56 px between the eyes, where
+// the carried generic eye is 7): its upper margin then lies on the photo's lid, and a
+// lid the 3D face raises uncovers lid skin rather than eye. In the middle third of the eye's
 // width the open eye is the darkest band of the rows round it (the lash line, the
 // iris); its upper edge, where the rows' mean crosses halfway between the band's
 // darkest row and the skin above, is the upper margin's middle (cap13_edit2's frame

@@ -37,6 +37,26 @@ struct Band {
   double lips = 0.0;  // the rows darker than three quarters of the way (lipRows), to a fraction of a row
 };
 
+// How far from row value `a` to row value `b` the grey crosses `level` (0-1 between
+// the rows where it lies between them).
+double fraction(double level, double a, double b) { return (level - a) / std::max(1e-6, b - a); }
+
+// The run of rows darker than `level` through row `at` of `profile` (itself darker):
+// its height between where the profile crosses `level` above and below it,
+// interpolated between rows (counted in whole rows it jumps by one as the lips part);
+// `atEnd` counts where the run reaches the profile's end.
+double darkRun(const std::vector<double>& profile, int at, double level, double atEnd) {
+  const int n = static_cast<int>(profile.size());
+  int up = at, down = at;
+  while (up > 0 && profile[up - 1] < level) --up;
+  while (down < n - 1 && profile[down + 1] < level) ++down;
+  const auto crossing = [&](int inside, int outside) {
+    if (outside < 0 || outside >= n) return atEnd;
+    return std::clamp(fraction(level, profile[inside], profile[outside]), 0.0, 1.0);
+  };
+  return (down - up) + crossing(up, up - 1) + crossing(down, down + 1);
+}
+
 Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   const int x0 = std::max(0, mid - half), x1 = std::min(grey.cols - 1, mid + half);
   std::vector<double> profile(grey.rows, 0.0);
@@ -51,16 +71,10 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
   for (int y = std::max(0, at - 3 * k); y <= std::min(grey.rows - 1, at + 3 * k); ++y)
     bright = std::max(bright, profile[y]);
   const double halfway = 0.5 * (profile[at] + bright);
-  int up = at, down = at;
-  while (up > 0 && profile[up - 1] < halfway) --up;
-  while (down < grey.rows - 1 && profile[down + 1] < halfway) ++down;
   // The lips' own darkness round the line: each side out to where the grey has come
   // three quarters of the way back to the skin's on that side, interpolated between
   // rows (pressed lips roll in and show less of themselves; the line's shadow
   // alone, darkRows, moves by whole rows).
-  // How far from row value `a` to row value `b` the grey crosses `level` (0-1 between
-  // the rows where it lies between them).
-  const auto fraction = [](double level, double a, double b) { return (level - a) / std::max(1e-6, b - a); };
   auto reach = [&](int step) {
     double skin = profile[at];
     for (int d = 1; d <= 3 * k; ++d) {
@@ -78,15 +92,9 @@ Band darkBand(const cv::Mat& grey, int row, int mid, int half, int k) {
     }
     return static_cast<double>(3 * k);
   };
-  // The band's height between where the grey crosses halfway above and below it,
-  // interpolated between rows: counted in whole rows it jumps by one as the lips
-  // part, and a parting a row wide read either together or parted.
-  const auto crossing = [&](int inside, int outside) {
-    if (outside < 0 || outside >= grey.rows) return 0.0;
-    return std::clamp(fraction(halfway, profile[inside], profile[outside]), 0.0, 1.0);
-  };
-  const double dark = (down - up) + crossing(up, up - 1) + crossing(down, down + 1);
-  return {dark, reach(-1) + reach(+1)};
+  // The band's height between where the grey crosses halfway above and below it: a
+  // parting a row wide read either together or parted in whole rows.
+  return {darkRun(profile, at, halfway, 0.0), reach(-1) + reach(+1)};
 }
 
 }  // namespace
@@ -217,16 +225,8 @@ std::optional<double> darkOpening(const ImageF& image, const std::vector<Point>&
   for (int r = std::max(0, centre - reach); r <= std::min<int>(rows.size() - 1, centre + reach); ++r)
     if (rows[r] < rows[darkest]) darkest = r;
   if (rows[darkest] >= dark) return 0.0;
-  int up = darkest, down = darkest;
-  while (up > 0 && rows[up - 1] < dark) --up;
-  while (down + 1 < static_cast<int>(rows.size()) && rows[down + 1] < dark) ++down;
-  // To a fraction of a row at each end: where the rows cross the threshold, between
-  // the last dark row's centre and the next one's.
-  const auto beyond = [&](int inside, int outside) {
-    if (outside < 0 || outside >= static_cast<int>(rows.size())) return 0.5;
-    return std::clamp((dark - rows[inside]) / std::max(1e-9, rows[outside] - rows[inside]), 0.0, 1.0);
-  };
-  return (down - up) + beyond(up, up - 1) + beyond(down, down + 1);
+  // Half a row beyond where the run leaves the rows looked at.
+  return darkRun(rows, darkest, dark, 0.5);
 }
 
 std::vector<Point> lipOutline(const LipBox& lips) {
