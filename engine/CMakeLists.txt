@@ -60,6 +60,8 @@ add_library(facsimile_motion STATIC
   motion/face_detector.cpp
   motion/affine_map.cpp
   motion/eye_appearance.cpp
+  motion/lip_appearance.cpp
+  motion/profile_shift.cpp
   motion/feature_window.cpp
   motion/skin_patches.cpp
   motion/non_negative_fit.cpp

@@ -55,6 +55,8 @@ facsimile_test(eye_appearance_test LABEL cpu SOURCES cpu/eye_appearance_test.cpp
 # The skin patches and the non-negative fit of issue 20 (AU06, AU07, AU09, AU10, AU17).
 facsimile_test(skin_patches_test LABEL cpu SOURCES cpu/skin_patches_test.cpp)
 facsimile_test(lip_finder_test LABEL cpu SOURCES cpu/lip_finder_test.cpp)
+# The lips' picture of issue 20 (AU28's red rolled in, the line's ends for AU12).
+facsimile_test(lip_appearance_test LABEL cpu SOURCES cpu/lip_appearance_test.cpp)
 # The viewer's face following the tracker's AUs, one-sided ones included (app/view/).
 facsimile_test(viewer_state_test LABEL cpu SOURCES cpu/viewer_state_test.cpp ../app/view/viewer_state.cpp)
 target_include_directories(viewer_state_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -180,23 +180,31 @@ float limitFactor(const MarginLimit& limit, const std::vector<float>& w, std::ve
 }  // namespace
 
 AuBasis buildAuBasis(const FaceMesh& mesh) {
-  // The key set is the same for every AU; only the sides pinned differ. Sides come
-  // from vertexSides (the generic face's x), the same test auKeys uses.
-  const std::vector<bool> keys = auKeys(mesh, "AU01", 0).pinned;
+  // Two key sets: most AUs leave the skin round the lips to the interpolation, the
+  // lip family (au_catalog.h's movesPerioralSkin) moves it itself. Each set has one
+  // fill for both sides and one for each side alone. Sides come from vertexSides (the
+  // generic face's x), the same test auKeys uses.
   const std::vector<int> sides = vertexSides(mesh);
-  std::vector<bool> pinRight = keys, pinLeft = keys;
-  for (size_t v = 0; v < mesh.vertexCount(); ++v) {
-    if (sides[v] < 0) pinRight[v] = true;
-    if (sides[v] > 0) pinLeft[v] = true;
-  }
-  const HarmonicFill both(mesh, keys), leftOnly(mesh, pinRight), rightOnly(mesh, pinLeft);
+  struct Fills {
+    HarmonicFill both, leftOnly, rightOnly;
+  };
+  auto fillsFor = [&](const std::vector<bool>& keys) {
+    std::vector<bool> pinRight = keys, pinLeft = keys;
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+      if (sides[v] < 0) pinRight[v] = true;
+      if (sides[v] > 0) pinLeft[v] = true;
+    }
+    return Fills{HarmonicFill(mesh, keys), HarmonicFill(mesh, pinRight), HarmonicFill(mesh, pinLeft)};
+  };
+  const Fills usual = fillsFor(auKeys(mesh, "AU01", 0).pinned), perioral = fillsFor(auKeys(mesh, "AU28", 0).pinned);
   AuBasis basis;
   for (const AuDefinition& au : auDefinitions()) {
     const std::string code(au.code);
-    if (au.laterality != Laterality::OneSidedOnly) basis.targets.push_back(makeTarget(code, both, auKeys(mesh, code, 0)));
+    const Fills& fills = movesPerioralSkin(code) ? perioral : usual;
+    if (au.laterality != Laterality::OneSidedOnly) basis.targets.push_back(makeTarget(code, fills.both, auKeys(mesh, code, 0)));
     if (au.laterality != Laterality::Bilateral) {
-      basis.targets.push_back(makeTarget(code + "_L", leftOnly, auKeys(mesh, code, +1)));
-      basis.targets.push_back(makeTarget(code + "_R", rightOnly, auKeys(mesh, code, -1)));
+      basis.targets.push_back(makeTarget(code + "_L", fills.leftOnly, auKeys(mesh, code, +1)));
+      basis.targets.push_back(makeTarget(code + "_R", fills.rightOnly, auKeys(mesh, code, -1)));
     }
   }
   prepareAuBasis(mesh, basis);

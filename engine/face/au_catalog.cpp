@@ -33,6 +33,7 @@ enum class Kind {
   Brow, Forehead1, Forehead2,
   Nose, Cheek, Chin, OutlineJaw, OutlineTop,
   LipInnerUpper, LipInnerLower, LipMiddleUpper, LipMiddleLower, LipBorderUpper, LipBorderLower,
+  LipSkinUpper, LipSkinLower,  // the skin round the lips: keys only of the AUs movesPerioralSkin names
   Interior,
 };
 
@@ -44,11 +45,15 @@ struct Key {
   // Eye rows: the upper and lower margin points at the same place along the row.
   dvec3 upperMargin{0.0}, lowerMargin{0.0};
   int interiorRow = 0;
+  // The mouth's line: the height of its corners (the lip rules that scale the lips'
+  // heights towards it, so that a photo-fitted mouth keeps its own line).
+  double mouthY = 0;
 };
 
 bool upperLip(Kind k) { return k == Kind::LipInnerUpper || k == Kind::LipMiddleUpper || k == Kind::LipBorderUpper; }
 bool lowerLip(Kind k) { return k == Kind::LipInnerLower || k == Kind::LipMiddleLower || k == Kind::LipBorderLower; }
 bool lip(Kind k) { return upperLip(k) || lowerLip(k); }
+bool perioralSkin(Kind k) { return k == Kind::LipSkinUpper || k == Kind::LipSkinLower; }
 
 std::map<uint32_t, Key> describeKeys(const FaceMesh& mesh) {
   std::map<uint32_t, Key> keys;
@@ -83,6 +88,8 @@ std::map<uint32_t, Key> describeKeys(const FaceMesh& mesh) {
   addRow("mouth_middle_lower", Kind::LipMiddleLower, 0);
   addRow("mouth_border_upper", Kind::LipBorderUpper, 0);
   addRow("mouth_border_lower", Kind::LipBorderLower, 0);
+  addRow("mouth_skin_upper", Kind::LipSkinUpper, 0);
+  addRow("mouth_skin_lower", Kind::LipSkinLower, 0);
   addRow("nose", Kind::Nose, 0);
   addRow("chin", Kind::Chin, 0);
   addRow("outline_jaw", Kind::OutlineJaw, 0);
@@ -93,6 +100,9 @@ std::map<uint32_t, Key> describeKeys(const FaceMesh& mesh) {
       k.interiorRow = r;
       keys[v] = k;
     }
+  const auto& inner = mesh.row("mouth_inner_upper");
+  const double mouthY = 0.5 * (mesh.positions[inner.front()].y + mesh.positions[inner.back()].y);
+  for (auto& [v, k] : keys) k.mouthY = mouthY;
   return keys;
 }
 
@@ -210,8 +220,10 @@ const std::map<std::string_view, Rule>& rules() {
          if (k.kind == Kind::EyeFoldLower) return dvec3(0.0, 0.006 * lidShape(k), 0.0);
          return dvec3(0.0);
        }},
-      {"AU14", [](const Key& k) {  // dimpler: corners tightened inward
+      {"AU14", [](const Key& k) {  // dimpler: corners tightened inward and back, a dimple beside each
          if (lip(k.kind)) return cornerFlat(k) * dvec3(-sgn(u(k)) * 0.02, 0.008, -0.025);
+         // The dimple: the skin just beyond each corner drawn in and back into the cheek.
+         if (perioralSkin(k.kind)) return corner(k, 6.0) * dvec3(-sgn(u(k)) * 0.012, 0.006, -0.07);
          if (k.kind == Kind::Cheek) return dvec3(-k.side * 0.005, 0.0, 0.0);
          return dvec3(0.0);
        }},
@@ -258,16 +270,14 @@ const std::map<std::string_view, Rule>& rules() {
          }
          return dvec3(0.0);
        }},
-      {"AU23", [](const Key& k) {  // lip tightener: the red of the lips thinner
-         const dvec3 corners(-0.01 * u(k), 0.0, 0.0);
-         switch (k.kind) {
-           case Kind::LipBorderUpper: return corners + dvec3(0.0, -0.025 * middle(k), -0.005 * middle(k));
-           case Kind::LipMiddleUpper: return corners + dvec3(0.0, -0.012 * middle(k), 0.0);
-           case Kind::LipBorderLower: return corners + dvec3(0.0, 0.03 * middle(k), -0.005 * middle(k));
-           case Kind::LipMiddleLower: return corners + dvec3(0.0, 0.015 * middle(k), 0.0);
-           case Kind::LipInnerUpper: case Kind::LipInnerLower: return corners;
-           default: return dvec3(0.0);
-         }
+      // AU23 and AU28 scale the lips' heights from the mouth's line (the red thinner as
+      // the lips tighten or roll in, never crossing it) and draw the skin round them
+      // after them, each its own way.
+      {"AU23", [](const Key& k) {  // lip tightener: narrowed, the red thinner, the lips tense and a little forward
+         const double h = k.p.y - k.mouthY;
+         if (lip(k.kind)) return dvec3(-0.02 * u(k), -0.3 * h, 0.008 * middle(k));
+         if (perioralSkin(k.kind)) return dvec3(-0.012 * u(k), -0.08 * h, 0.0);
+         return dvec3(0.0);
        }},
       {"AU24", [](const Key& k) {  // lip pressor: lips pressed together
          const dvec3 common(-0.008 * u(k), 0.0, -0.015 * middle(k));
@@ -297,17 +307,12 @@ const std::map<std::string_view, Rule>& rules() {
          if (upperLip(k.kind)) d.y += 0.015 * middle(k);
          return d;
        }},
-      {"AU28", [](const Key& k) {  // lip suck: lips drawn in over the teeth
-         const double m = middle(k);
-         switch (k.kind) {
-           case Kind::LipBorderUpper: return dvec3(0.0, -0.03 * m, -0.035 * m);
-           case Kind::LipMiddleUpper: return dvec3(0.0, -0.015 * m, -0.045 * m);
-           case Kind::LipInnerUpper: return dvec3(0.0, 0.0, -0.03 * m);
-           case Kind::LipBorderLower: return dvec3(0.0, 0.035 * m, -0.035 * m);
-           case Kind::LipMiddleLower: return dvec3(0.0, 0.018 * m, -0.045 * m);
-           case Kind::LipInnerLower: return dvec3(0.0, 0.0, -0.03 * m);
-           default: return dvec3(0.0);
-         }
+      {"AU28", [](const Key& k) {  // lip suck: the lips rolled in over the teeth, their red gone, the skin drawn after them
+         const double h = k.p.y - k.mouthY;
+         const bool inner = k.kind == Kind::LipInnerUpper || k.kind == Kind::LipInnerLower;
+         if (lip(k.kind)) return dvec3(-0.006 * u(k), -0.8 * h, (inner ? -0.02 : -0.04) * middle(k));
+         if (perioralSkin(k.kind)) return dvec3(-0.004 * u(k), -0.4 * h, -0.02 * middle(k));
+         return dvec3(0.0);
        }},
       {"AU41", [](const Key& k) { return lids(k, 0.3, 0.0); }},    // lid droop
       {"AU42", [](const Key& k) { return lids(k, 0.7, 0.1); }},    // slit
@@ -338,6 +343,8 @@ std::vector<int> vertexSides(const FaceMesh& mesh) {
   for (size_t v = 0; v < at.size(); ++v) sides[v] = at[v].x > kMidline ? 1 : at[v].x < -kMidline ? -1 : 0;
   return sides;
 }
+
+bool movesPerioralSkin(std::string_view code) { return code == "AU14" || code == "AU23" || code == "AU28"; }
 
 double sideShare(int vertexSide, int side) {
   if (side == 0) return 1.0;
@@ -385,7 +392,11 @@ KeyDisplacements auKeys(const FaceMesh& mesh, std::string_view code, int side) {
   const std::map<uint32_t, Key> keys = describeKeys(mesh);
   const std::vector<int> sides = vertexSides(mesh);
   KeyDisplacements out{std::vector<dvec3>(mesh.vertexCount(), dvec3(0.0)), std::vector<bool>(mesh.vertexCount(), false)};
+  // The skin round the lips is a key only of the AUs that move it; the others leave
+  // it to the interpolation between the lips and the cheeks, as it always was.
+  const bool perioral = movesPerioralSkin(code);
   for (const auto& [v, k] : keys) {
+    if (perioralSkin(k.kind) && !perioral) continue;
     out.pinned[v] = true;
     if (k.kind != Kind::Interior) out.delta[v] = sideShare(sides[v], side) * it->second(k);
   }

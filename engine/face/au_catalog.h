@@ -45,6 +45,12 @@ struct KeyDisplacements {
 // (vertices on the midline move half, see sideShare). Throws Error for an unknown code.
 KeyDisplacements auKeys(const FaceMesh& mesh, std::string_view code, int side);
 
+// Whether `code`'s rule moves the skin round the lips (the generic face's
+// mouth_skin rows: AU14's dimples, AU23's and AU28's skin drawn after the lips): for
+// these AUs that ring is a key, for the others it is interpolated
+// between the lips and the cheeks (face/action_units.cpp keeps a fill for each set).
+bool movesPerioralSkin(std::string_view code);
+
 // The side of each vertex: +1 the subject's left, -1 the right, 0 the midline
 // (|x| <= 1e-6). Decided on the generic face's x, not the mesh's: a face fitted to a
 // photo (fit/photo_fit.h) keeps the generic's vertices in the same order, but its

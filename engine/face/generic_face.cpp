@@ -253,11 +253,13 @@ void buildMouth(Builder& b) {
        Part::Skin, "border"},
       {w + 0.075, [](double t, double) { return 0.165 * std::pow(std::sin(kPi * t), 0.5); },
        [](double t) { return -0.2 * std::pow(std::sin(kPi * t), 0.6); }, 0.0, Part::Skin, Part::Skin, Part::Skin,
-       nullptr},
+       "skin"},
   };
   std::vector<std::vector<uint32_t>> rings;
   for (const RingShape& r : shapes) {
-    const bool skinRing = r.rowName == nullptr;
+    // The skin round the lips: the philtrum above, the skin over the chin's top below,
+    // the corners' sides (AU14's dimples, AU23 and AU28 move it: au_catalog.h).
+    const bool skinRing = std::string_view(r.rowName) == "skin";
     auto region = [&](double y, double x) {
       if (!skinRing) return y >= ym ? Region::UpperLip : Region::LowerLip;
       if (y >= ym) return Region::UpperLip;
@@ -276,16 +278,14 @@ void buildMouth(Builder& b) {
     const uint32_t left = b.addSkin({r.halfWidth, ym}, r.cornerPart, region(ym, r.halfWidth));
     for (int i = 1; i <= kLipPoints; ++i) lower.push_back(point(i / 10.0, false, r.downPart));
     rings.push_back(ring(right, upper, left, lower));
-    if (!skinRing) {
-      b.row(std::string("mouth_") + r.rowName + "_upper", withCorners(right, upper, left));
-      b.row(std::string("mouth_") + r.rowName + "_lower", withCorners(right, lower, left));
-    }
-    if (std::string_view(r.rowName ? r.rowName : "") == "inner") {
+    b.row(std::string("mouth_") + r.rowName + "_upper", withCorners(right, upper, left));
+    b.row(std::string("mouth_") + r.rowName + "_lower", withCorners(right, lower, left));
+    if (std::string_view(r.rowName) == "inner") {
       b.name("mouth_right_corner", right);
       b.name("mouth_left_corner", left);
       b.name("upper_lip_inner", upper[kLipPoints / 2]);
       b.name("lower_lip_inner", lower[kLipPoints / 2]);
-    } else if (std::string_view(r.rowName ? r.rowName : "") == "border") {
+    } else if (std::string_view(r.rowName) == "border") {
       b.name("upper_lip_right_peak", upper[kLipPoints / 2 - 1]);
       b.name("upper_lip_left_peak", upper[kLipPoints / 2 + 1]);
       b.name("upper_lip_outer", upper[kLipPoints / 2]);

@@ -35,6 +35,9 @@ double scale05(double value, double saturation) { return 5.0 * std::clamp(value 
 // on one alone alike: a brow raised by 0.04 (AU01's inner part, AU02's outer) or
 // lowered by 0.03 (AU04); a corner lifted by 0.03 (AU12) or dropped by 0.02 (AU15).
 constexpr double kBrowRaiseFull = 0.04, kBrowLowerFull = 0.03, kCornerLiftFull = 0.03, kCornerDropFull = 0.02;
+// Where the lips' picture lets a corner's lift count fully: the end of their line
+// risen by this much (face heights) against its middle.
+constexpr double kLineEndFull = 0.015;
 
 }  // namespace
 
@@ -60,9 +63,23 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // open as to leave no valley between them, or open on their teeth (holding the
   // last band they showed read those frames as together).
   const double gap = d.lipsGap - kChinShadow * std::max(0.0, d.chinRise);
-  const double parted = !fromLips_           ? 1.0
-                        : image && !lipsNow_ ? 1.0
-                                            : std::clamp((gap - gapFloor) * mouthHeight_, 0.0, 1.0);
+  // The lips' red thinned on their picture (lip_appearance.h; each lip's border come
+  // towards the line, in that lip's heights: parted lips move them apart), where the
+  // picture still shows lips to find (their bands' match 0.5 or more: 0.72-0.99
+  // through the closed loop's lip family, 0.42 at worst as AU26's jaw drops, none on
+  // a mouth open on flat teeth). Lips rolled in over the teeth (AU28) leave a dark
+  // band as wide as parted ones, or no valley, and a red thinned by a quarter of its
+  // height or more, with the outline not opened, is lips together whatever the band
+  // says (a photo-fitted face's AU28 read as parted from its third frame on, and as
+  // nothing).
+  constexpr double kLipsFound = 0.5;
+  const double redThinned = image && lipPicture_.learnt() && lipLook_.match >= kLipsFound
+                                ? std::max(0.0, 0.5 * (d.upperThin + d.lowerThin))
+                                : 0.0;
+  const double rolledIn = d.mouthHeight < 0.05 ? std::clamp((redThinned - 0.2) / 0.1, 0.0, 1.0) : 0.0;
+  const double parted = (1.0 - rolledIn) * (!fromLips_           ? 1.0
+                                           : image && !lipsNow_ ? 1.0
+                                                               : std::clamp((gap - gapFloor) * mouthHeight_, 0.0, 1.0));
   const double lift = d.cornerLift, width = d.mouthWidth;
   // The skin the six regions do not cover (skin_patches.h), each against the eyes,
   // and what else moves it taken out. Sizes at full intensity on the 3D face (the
@@ -236,7 +253,16 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // both from the quads and the eyes' pattern; Megamind: AU05 at 1 or more in 3% of
   // its resting frames and one closed-eye frame, from the quads 0%).
   const double au05Lids = image && !byLandmarks ? scale05(d.upperLidRise, 0.12) : scale05(eyeOpen, 0.15);
-  const double au12 = scale05(lift, kCornerLiftFull);
+  // The corners' lift counts only as far as the lips' picture sees the ends of their
+  // line lifted too (lip_appearance.h: 0.019 face heights at a full AU12, each side
+  // its own), while the lips are together: the outline, tracked through lips that
+  // roll in (AU28) or tighten, lifted a corner of its own (the closed loop's AU28
+  // read AU12_R 3.3). Parted lips change the line's picture; there the outline alone.
+  const bool linePicture = image && lipPicture_.learnt();
+  const auto lineAllows = [&](double lineEnd) {
+    return linePicture ? (1.0 - parted) * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
+  };
+  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR)));
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
   // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
   // 15%): narrowing counts as AU18 beyond that.
@@ -267,6 +293,27 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double darkStretch = scale05(d.mouthDark - 0.55, 0.4);
   const double au27 = std::max({scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0,
                                 byLandmarks ? std::min(darkStretch, scale05(d.mouthOpenL - 0.35, 0.3)) : darkStretch});
+  // Pressed (AU24) or sucked in (AU28): both bring the lips' borders together, and
+  // the outline reads them alike (its height 0.12 less at a full AU24, 0.2 at AU28),
+  // but AU28 rolls the red in over the teeth and AU24 only presses it: on the lips'
+  // picture (lip_appearance.h) each lip's red thins by 0.11 of its height at a full
+  // AU24 and by 0.6 at AU28 (on a photo-fitted face 0.076 and 0.49, AU23+AU24 0.2 and
+  // 0.28). A red thinned beyond kRolledFrom, more than a pressor and a tightener
+  // together thin it, is rolled in: AU28 from the thinning (full at kRolledFull), and
+  // the outline's pressing no AU24. Below it, pressing only: a weak AU28 looks like a
+  // pressing in every measure here (docs/all_aus.md), and a non-negative mix of the
+  // two, tried, read the generic face's AU23+AU24 as AU28 2.1 (its outline, losing the
+  // thinned lips, pressed them by 0.01).
+  constexpr double kRolledFrom = 0.3, kRolledFull = 0.55;
+  const double thinning = (1.0 - parted) * redThinned;
+  const double rolled = std::clamp((thinning - kRolledFrom) / 0.1, 0.0, 1.0);
+  const double au24 = (1.0 - rolled) * scale05(-height, 0.20);
+  // Where a real face's landmarks are, AU28 only as far as their lips' red has
+  // thinned too (by half of it at a full AU28): a talking mouth's lips close on
+  // every m, b and p.
+  const double au28Picture = rolled * scale05(thinning, kRolledFull);
+  const double neutralRed = byLandmarks ? runningNeutral(&Measures::lipsRedL, options_.neutralSeconds) : 0.0;
+  const double au28 = upTo(au28Picture, neutralRed > 0.0 ? -d.lipsRedL / neutralRed : 0.0, 0.5);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
   intensities_ = {
@@ -283,10 +330,11 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
       au17,                                      // AU17 chin raiser
       scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
-      scale05(-height, 0.20),                    // AU24 lip pressor
+      au24,                                      // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop
       au27,                                      // AU27 mouth stretch
+      au28,                                      // AU28 lip suck
       closure,                                   // AU43 eyes closed, whether or not it is a blink yet
       blink ? closure : 0.0,                     // AU45 blink
       std::max(0.0, closureScale(closures[0]) - explained),  // AU45_L the left eye's closure
@@ -304,7 +352,7 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   constexpr double kCornerShare = 0.22;
   for (int e = 0; e < 2; ++e) {
     const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
-    intensities_.push_back(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)));
+    intensities_.push_back(std::min(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)), lineAllows(d.*kLineEnd[e])));
   }
   for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, kCornerDropFull));
 }

@@ -269,6 +269,11 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
   if (image)
     if (const auto opening = darkOpening(*image, regions[RegionId::Mouth])) mouthDark_ = *opening / eyes.scale / mouthHeight_;
   now.mouthDark = mouthDark_;
+  now.upperThin = lipLook_.upperThin;
+  now.lowerThin = lipLook_.lowerThin;
+  // The image's left is the subject's right.
+  now.lineEndR = lipLook_.cornerRise[0] / faceHeight_;
+  now.lineEndL = lipLook_.cornerRise[1] / faceHeight_;
   if (landmarks) {
     now.aspectLeft = eyeAspect(*landmarks, 0);
     now.aspectRight = eyeAspect(*landmarks, 1);
@@ -284,6 +289,9 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
       now.chinUpL = (eyesY - q[8].y) / span;
       // The inner lips' gap (61-63 over 65-67).
       now.mouthOpenL = ((q[65].y + q[66].y + q[67].y) - (q[61].y + q[62].y + q[63].y)) / 3.0 / span;
+      // The lips' red at their middle: the outer lips' 51 and 57 from the inner ones'
+      // 62 and 66.
+      now.lipsRedL = ((q[62].y - q[51].y) + (q[57].y - q[66].y)) / span;
     }
     // The mouth's width from the landmarks' corners where there are landmarks: the
     // outline's corners, tracked by the flow where the lips fade into the cheeks,

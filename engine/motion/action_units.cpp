@@ -42,7 +42,7 @@ std::string_view actionLabel(Quantity q, double value, double threshold) {
 const std::vector<std::string>& actionUnitNames() {
   static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09",
                                                  "AU10", "AU12", "AU15", "AU17", "AU18", "AU20", "AU24",
-                                                 "AU25", "AU26", "AU27", "AU43", "AU45", "AU45_L", "AU45_R",
+                                                 "AU25", "AU26", "AU27", "AU28", "AU43", "AU45", "AU45_L", "AU45_R",
                                                  "AU01_L", "AU01_R", "AU02_L", "AU02_R", "AU04_L", "AU04_R",
                                                  "AU12_L", "AU12_R", "AU15_L", "AU15_R"};
   return names;
@@ -62,7 +62,8 @@ ActionUnitEstimator::ActionUnitEstimator(const FaceRegions& initial, const Actio
       intensities_(actionUnitNames().size(), 0.0),
       eyes_{EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeLeft]),
             EyeAppearance(initial[RegionId::Face], initial[RegionId::EyeRight])},
-      patches_(initial) {
+      patches_(initial),
+      lipPicture_(initial[RegionId::Face], initial[RegionId::Mouth]) {
   if (options.neutralFrames < 1) throw InputError("neutral frames must be 1 or more");
   if (!(options.fps > 0.0)) throw InputError("frame rate must be positive");
   const auto& face = initial[RegionId::Face];
@@ -147,7 +148,10 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
     }
     if (frames_ <= options_.neutralFrames) {
       patches_.learn(*image, regions[RegionId::Face]);
-      if (frames_ == options_.neutralFrames) patches_.finishLearning();
+      lipPicture_.learn(*image, regions[RegionId::Face]);
+      if (frames_ == options_.neutralFrames) patches_.finishLearning(), lipPicture_.finishLearning();
+    } else {
+      lipLook_ = lipPicture_.look(*image, regions[RegionId::Face]);
     }
   }
   const Measures now = measureFrame(regions, image, landmarks);

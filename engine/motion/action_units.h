@@ -38,8 +38,11 @@
 //           closure (a blink); each eye's closure either way → AU45_L, AU45_R; the
 //           lower lids raised, the eyes' pictures narrowed as far and the cheeks not
 //           the cause → AU7 (and that narrowing is no closure)
-//   mouth:  corners up → AU12; corners down → AU15; widened with the corners level →
-//           AU20; narrowed with the lips together → AU18; pressed (thinner) → AU24;
+//   mouth:  corners up → AU12 (given the frame, only as far as the ends of the lips'
+//           line rise on the picture too: lip_appearance.h); corners down → AU15;
+//           widened with the corners level → AU20; narrowed with the lips together →
+//           AU18; pressed (thinner) → AU24; the lips' red rolled in over the teeth (on
+//           the picture, thinned far more than a pressing thins it) → AU28;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
 //           count as up or down only against both lips' middles alike (an opening
 //           jaw drops them below the upper lip but not the lower). Given the frame,
@@ -57,7 +60,7 @@
 //           same scales (AU01_L … AU15_R, the subject's left first; the AU's own value is
 //           both sides' mean), a corner's lift less the share the other corner's pull
 //           gives it.
-//   Not read (their aus.csv cells are empty): AU14, AU23, AU28.
+//   Not read (their aus.csv cells are empty): AU14, AU23.
 #pragma once
 
 #include <array>
@@ -71,6 +74,7 @@
 #include "motion/eye_appearance.h"
 #include "motion/face_landmarks.h"
 #include "motion/face_regions.h"
+#include "motion/lip_appearance.h"
 #include "motion/region_tracker.h"
 #include "motion/skin_patches.h"
 
@@ -151,11 +155,15 @@ class ActionUnitEstimator {
     // (AU10), the chin against the eyes (AU17).
     double lidsUpL = 0, wingsUpL = 0, lipToNoseL = 0, chinUpL = 0;
     double mouthOpenL = 0;  // the landmarks' inner lips' gap, eyes' distances
+    double lipsRedL = 0;    // the landmarks' lips' red at their middle, both lips, eyes' distances
     // The skin patches' rise (skin_patches.h), face heights, up positive: both
     // cheeks', both nose wings', the chin's, both lower lids'.
     double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0;
     // The mouth outline's upper and lower lip middles' rise against the face, face heights.
     double upperLipRise = 0, lowerLipRise = 0;
+    // The lips' picture (lip_appearance.h): each lip's red thinned (its first heights),
+    // each end of their line risen against its middle (face heights; the subject's left, right).
+    double upperThin = 0, lowerThin = 0, lineEndL = 0, lineEndR = 0;
   };
   static constexpr double Measures::*kFields[] = {
       &Measures::innerRaise,  &Measures::outerRaise, &Measures::browLower, &Measures::eyeOpen,
@@ -165,12 +173,14 @@ class ActionUnitEstimator {
       &Measures::wingRise,    &Measures::chinRise,   &Measures::lidRise,     &Measures::upperLipRise,
       &Measures::lowerLipRise, &Measures::innerRaiseL, &Measures::innerRaiseR, &Measures::outerRaiseL,
       &Measures::outerRaiseR,  &Measures::browLowerL,  &Measures::browLowerR,  &Measures::cornerLiftL,
-      &Measures::cornerLiftR, &Measures::upperLidRise, &Measures::mouthDark, &Measures::mouthOpenL};
+      &Measures::cornerLiftR, &Measures::upperLidRise, &Measures::mouthDark, &Measures::mouthOpenL,
+      &Measures::upperThin,   &Measures::lowerThin,  &Measures::lineEndL,   &Measures::lineEndR,   &Measures::lipsRedL};
   // The one-sided measures, the subject's left then right.
   static constexpr double Measures::*kInnerRaise[] = {&Measures::innerRaiseL, &Measures::innerRaiseR};
   static constexpr double Measures::*kOuterRaise[] = {&Measures::outerRaiseL, &Measures::outerRaiseR};
   static constexpr double Measures::*kBrowLower[] = {&Measures::browLowerL, &Measures::browLowerR};
   static constexpr double Measures::*kCornerLift[] = {&Measures::cornerLiftL, &Measures::cornerLiftR};
+  static constexpr double Measures::*kLineEnd[] = {&Measures::lineEndL, &Measures::lineEndR};
   // Where the eye windows are in a frame, and that frame's lengths over the start
   // frame's by their distance: found once a frame, for every measure against the eyes.
   struct EyesNow {
@@ -214,6 +224,8 @@ class ActionUnitEstimator {
   std::array<EyeAppearance, 2> eyes_;  // left, right
   std::array<EyeLook, 2> looks_{};
   SkinPatches patches_;
+  LipAppearance lipPicture_;
+  LipLook lipLook_{};  // this frame's
   std::array<double, 2> restSimilarity_{};  // above it each eye looks as usual, this frame
   // The lips on the picture: their band's height the last time they were found
   // (held through frames where they are not), how many neutral frames found them,

@@ -1,5 +1,6 @@
 #include "motion/aus_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,7 +21,7 @@ const std::vector<std::string> kOpenFaceIntensities = {"AU01", "AU02", "AU04", "
 const std::vector<std::string> kOpenFacePresences = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
                                                      "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
                                                      "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
-const std::vector<std::string> kExtras = {"AU18",   "AU24",   "AU27",   "AU43",   "AU01_L", "AU01_R", "AU02_L", "AU02_R",
+const std::vector<std::string> kExtras = {"AU18",   "AU24",   "AU27",   "AU28",   "AU43",   "AU01_L", "AU01_R", "AU02_L", "AU02_R",
                                           "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
 
 std::string cell(const AuReadings& readings, const std::string& au, bool presence) {
@@ -37,7 +38,11 @@ const std::vector<AusColumn>& ausColumns() {
     for (const auto& au : kOpenFaceIntensities) out.push_back({au, false});
     for (const auto& au : kOpenFacePresences) out.push_back({au, true});
     for (const auto& au : kExtras) out.push_back({au, false});
-    for (const auto& au : kExtras) out.push_back({au, true});
+    // AU28 is OpenFace's as a presence only: its intensity is an extra, its presence
+    // stays where OpenFace writes it.
+    for (const auto& au : kExtras)
+      if (std::find(kOpenFacePresences.begin(), kOpenFacePresences.end(), au) == kOpenFacePresences.end())
+        out.push_back({au, true});
     return out;
   }();
   return columns;

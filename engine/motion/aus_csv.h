@@ -4,8 +4,9 @@
 //   frame, face_id, timestamp, confidence, success,
 //   AU01_r ... AU45_r   (OpenFace's 17 intensities, its order),
 //   AU01_c ... AU45_c   (its 18 presences: the same and AU28, its order),
-//   then the project's extras, AU18 AU24 AU27 AU43 AU45_L AU45_R, _r then _c —
-// after all of OpenFace's, so that a script that picks OpenFace's columns by their
+//   then the project's extras, AU18 AU24 AU27 AU28 AU43 and the one-sided columns,
+//   _r then _c (AU28's presence is OpenFace's already, so only its intensity is an
+//   extra) — after all of OpenFace's, so that a script that picks OpenFace's columns by their
 // place finds them where OpenFace puts them.
 //
 // Separator ", ", frames numbered from 1 as OpenFace numbers them, the timestamp in

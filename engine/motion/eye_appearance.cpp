@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "motion/affine_map.h"
+#include "motion/profile_shift.h"
 
 namespace facsimile::motion {
 
@@ -35,13 +36,7 @@ constexpr double kLowerFrom = 0.5, kLowerTo = 0.95;
 
 // The mean over the middle columns of each row of a rows × columns window.
 std::vector<double> middleProfile(const std::vector<float>& window, int rows, int columns) {
-  const int from = static_cast<int>(kMiddleFrom * columns), to = std::max(from + 1, static_cast<int>(kMiddleTo * columns));
-  std::vector<double> profile(rows, 0.0);
-  for (int r = 0; r < rows; ++r) {
-    for (int c = from; c < to; ++c) profile[r] += window[static_cast<size_t>(r) * columns + c];
-    profile[r] /= to - from;
-  }
-  return profile;
+  return rowProfile(window, rows, columns, static_cast<int>(kMiddleFrom * columns), static_cast<int>(kMiddleTo * columns));
 }
 
 // The window is carried by the face's corners, whose quad an expression stretches
@@ -62,30 +57,9 @@ std::vector<double> stretchedBack(const std::vector<double>& squashed, double st
   return profile;
 }
 
-// How far rows [from, to) of `now` have risen against `neutral`: the shift, up to
-// `steps` of kLidStep rows each way, of the neutral profile that matches them best
-// (NCC; a margin risen by `shift` rows shows in row r what the neutral showed in row
-// r + shift), the smallest of the best (a flat band matches every shift alike).
+// How far rows [from, to) of `now` have risen against `neutral`, in kLidStep rows.
 double profileRise(const std::vector<double>& now, const std::vector<double>& neutral, int from, int to, int steps) {
-  const int n = to - from, rows = static_cast<int>(neutral.size());
-  if (n < 3) return 0.0;
-  const auto ncc = [&](double shift) {
-    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-    for (int r = from; r < to; ++r) {
-      const double at = std::clamp(r + shift, 0.0, rows - 1.0);
-      const int r0 = static_cast<int>(at), r1 = std::min(rows - 1, r0 + 1);
-      const double b = neutral[r0] + (at - r0) * (neutral[r1] - neutral[r0]), a = now[r];
-      sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
-    }
-    const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
-    return va > 0 && vb > 0 ? (sab - sa * sb / n) / std::sqrt(va * vb) : -1.0;
-  };
-  double best = -2.0, shift = 0.0;
-  for (int k = -steps; k <= steps; ++k) {
-    const double v = ncc(k * kLidStep);
-    if (v > best + 1e-9 || (v > best - 1e-9 && std::abs(k * kLidStep) < std::abs(shift))) best = v, shift = k * kLidStep;
-  }
-  return shift;
+  return profileShift(now, neutral, from, to, steps, kLidStep);
 }
 
 FeatureWindow eyeWindow(const std::vector<Point>& faceAtStart, const std::vector<Point>& eyeAtStart) {

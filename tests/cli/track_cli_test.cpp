@@ -191,12 +191,13 @@ const std::vector<std::string> kOpenFaceIntensities{"AU01", "AU02", "AU04", "AU0
 const std::vector<std::string> kOpenFacePresences{"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
                                                   "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
                                                   "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
-const std::vector<std::string> kExtras{"AU18",   "AU24",   "AU27",   "AU43",   "AU01_L", "AU01_R", "AU02_L", "AU02_R",
-                                       "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
+const std::vector<std::string> kExtras{"AU18",   "AU24",   "AU27",   "AU28",   "AU43",   "AU01_L", "AU01_R", "AU02_L",
+                                       "AU02_R", "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L", "AU15_R", "AU45_L",
+                                       "AU45_R"};
 // The AUs the tracker measures (an AU added to the estimator is added here).
 const std::set<std::string> kMeasured{"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10",
                                       "AU12", "AU15", "AU17", "AU20", "AU25", "AU26", "AU45", "AU18",
-                                      "AU24", "AU27", "AU43", "AU45_L", "AU45_R", "AU01_L", "AU01_R",
+                                      "AU24", "AU27", "AU28", "AU43", "AU45_L", "AU45_R", "AU01_L", "AU01_R",
                                       "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L",
                                       "AU15_R"};
 
@@ -227,7 +228,10 @@ std::vector<int> checkAus(const fs::path& folder, int frames) {
   for (const auto& au : kOpenFaceIntensities) expected.push_back(au + "_r");
   for (const auto& au : kOpenFacePresences) expected.push_back(au + "_c");
   for (const auto& au : kExtras) expected.push_back(au + "_r");
-  for (const auto& au : kExtras) expected.push_back(au + "_c");
+  // AU28's presence is OpenFace's (its intensity is not): only once, where OpenFace has it.
+  for (const auto& au : kExtras)
+    if (std::find(kOpenFacePresences.begin(), kOpenFacePresences.end(), au) == kOpenFacePresences.end())
+      expected.push_back(au + "_c");
   const std::vector<std::string> header = openFaceFields(line);
   EXPECT_EQ(header, expected);
   if (header != expected) return {};

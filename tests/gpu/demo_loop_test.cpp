@@ -90,5 +90,24 @@ TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
   }
 }
 
+// The sequences whose own AU the tracker reads at r >= 0.9 though another AU leaks
+// above 1.0 in them (docs/all_aus.md): AU27 (the eye windows lag the face quad its jaw
+// drags: a brow leak), AU28 (its first frames look like AU24's pressing).
+TEST(DemoLoop, TheAusReadWhereAnotherLeaks) {
+  Scratch scratch("facsimile-demo-leaks");
+  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--sequences", "AU27,AU28"});
+  ASSERT_TRUE(succeeded(r)) << r;
+  const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
+  for (const std::string name : {"AU27", "AU28"}) {
+    SCOPED_TRACE(name);
+    const auto& s = report["sizes"]["default"]["sequences"][name];
+    ASSERT_EQ(s["driven"].size(), 1u);
+    const auto& d = s["driven"][0];
+    ASSERT_TRUE(d["read"].get<bool>());
+    ASSERT_FALSE(d["correlation"].is_null());
+    EXPECT_GE(d["correlation"].get<double>(), kTargetCorrelation);
+  }
+}
+
 }  // namespace
 }  // namespace facsimile::cli

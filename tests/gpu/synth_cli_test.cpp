@@ -119,11 +119,13 @@ TEST(CliSynth, WritesFramesTruthAndRegions) {
   add({"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15", "AU17", "AU20", "AU23",
        "AU25", "AU26", "AU28", "AU45"},
       "_c");
-  const std::vector<std::string> extras{"AU18",   "AU24",   "AU27",   "AU43",   "AU01_L", "AU01_R",
-                                        "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L", "AU12_R",
-                                        "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
+  const std::vector<std::string> extras{"AU18",   "AU24",   "AU27",   "AU28",   "AU43",   "AU01_L",
+                                        "AU01_R", "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L",
+                                        "AU12_R", "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
   add(extras, "_r");
-  add(extras, "_c");
+  // AU28's presence is already OpenFace's.
+  for (const std::string& au : extras)
+    if (au != "AU28") expectedHeader += ", " + au + "_c";
   EXPECT_EQ(truth[0], expectedHeader);
   const auto header = cells(truth[0]);
   const int au45 = column(header, "AU45_r"), au01 = column(header, "AU01_r");
