@@ -120,7 +120,10 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
     const double corner = (side == 0 ? left_ : right_) + moved[side], in = side == 0 ? 1.0 : -1.0;
     const double a = corner + in * kEndFrom * width, b = corner + in * kEndTo * width;
     const int c0 = static_cast<int>(std::lround(std::min(a, b))), c1 = static_cast<int>(std::lround(std::max(a, b))) + 1;
-    const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1), neutral = rowProfile(neutral_, rows_, columns_, c0, c1);
+    // The neutral profile where the corner was at rest: what is at c0..c1 now.
+    const double restA = a - moved[side], restB = b - moved[side];
+    const int n0 = static_cast<int>(std::lround(std::min(restA, restB))), n1 = static_cast<int>(std::lround(std::max(restA, restB))) + 1;
+    const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1), neutral = rowProfile(neutral_, rows_, columns_, n0, n1);
     const int from = static_cast<int>(std::floor(line_ - 2.0 * lineBand)), to = static_cast<int>(std::ceil(line_ + 2.0 * lineBand)) + 1;
     out.cornerRise[side] =
         profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep) - lineRise;
