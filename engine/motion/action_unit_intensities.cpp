@@ -165,7 +165,14 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // brows' drop, on a photo-fitted face by more; with none of it taken off, AU04 read
   // AU43 0.9, on the photo-fitted face 1.3; with 1.7 of it 0.4 and 0.8; with
   // kBrowPress 0.15 and 0.6).
-  const double quadsShrunk = -eyeOpen - kBrowPress * std::max(0.0, browLower);
+  // And less the quad's own growth in height over its width while the chin has
+  // dropped: the jaw drags the quad's lower corners down, which leaves the eyes as they
+  // were, and mapped back by it they read shut by as much (the closed loop's AU27 on a
+  // photo-fitted face, its quad 6.5% taller: AU43 1.1 through its hold). Only with the
+  // chin's drop: a head turned aside makes the quad taller over its width too, its
+  // eyes as they were in height.
+  const double jawStretch = patched ? std::clamp(jaw / 0.02, 0.0, 1.0) * std::max(0.0, lastStretch_ - 1.0) : 0.0;
+  const double quadsShrunk = -eyeOpen - kBrowPress * std::max(0.0, browLower) - jawStretch;
   const double tracked = kClosureOnset + (kFullClosure - kClosureOnset) * scale05(quadsShrunk, 0.30) / 5.0;
   for (int e = 0; e < 2; ++e) closures[e] = image ? std::max(appearanceClosure(e), tracked) : tracked;
   // A closure that one eye alone reads counts only where the landmarks' eye has

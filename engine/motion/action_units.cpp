@@ -124,6 +124,13 @@ double ActionUnitEstimator::patternGone(int e) const {
   return std::clamp((rest - looks_[e].similarity) / std::max(0.05, rest - kShutSimilarity), 0.0, 1.0);
 }
 
+double ActionUnitEstimator::quadReshaped() const {
+  // A change of the quad's height over its width from one frame to the next (AU27's
+  // ramp: 0.02-0.04 a frame) at which it counts as reshaped fully.
+  constexpr double kReshapedFull = 0.01;
+  return std::clamp(stretchChange_ / kReshapedFull, 0.0, 1.0);
+}
+
 double ActionUnitEstimator::appearanceClosure(int e) const {
   // Closing takes both: the open eye's pattern gone (its similarity down from its
   // neutral level, beyond three spreads of it) and the template squashed to match
@@ -137,13 +144,31 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
                                    const Landmarks* landmarks) {
   for (RegionId id : kRegions) velocity_[static_cast<int>(id)] = quantitiesOf(velocities[id].params);
   ++frames_;
+  // How much the face quad's height over its width has lately changed (remembered as
+  // a window's lag fades). The eye windows are carried by the quad, which a dropping
+  // jaw stretches (the planar face model drags it down with the chin), and follow
+  // their eyes a third of the way a frame: for a few frames after the quad's shape
+  // changes they lagged the eyes by a pixel or two, and a brow measured against them
+  // read raised on the way down and lowered on the way back (the closed loop's AU27:
+  // AU01_R 1.06, on the photo-fitted face AU04_L 1.21), a closure one frame (AU45_L
+  // 1.02). While the quad reshapes they follow all the way; a face whose quad keeps
+  // its shape — a blink, a nose wrinkled — keeps the slow follow (following half the
+  // way always, tried: the photo-fitted face's AU43 and AU45 read AU02_L 1.23).
+  {
+    const AffineMap toNow = fitAffineMap(initial_[RegionId::Face], regions[RegionId::Face]);
+    const double wide = std::hypot(toNow.m[0], toNow.m[3]), tall = std::hypot(toNow.m[1], toNow.m[4]);
+    const double stretch = wide > 0.0 ? tall / wide : 1.0;
+    stretchChange_ = std::max(std::abs(stretch - lastStretch_), (1.0 - FeatureWindow::kFollowRate) * stretchChange_);
+    lastStretch_ = stretch;
+  }
+  const double followRate = FeatureWindow::kFollowRate + (1.0 - FeatureWindow::kFollowRate) * quadReshaped();
   if (image) {
     for (int e = 0; e < 2; ++e) {
       if (frames_ <= options_.neutralFrames) {
         eyes_[e].learn(*image, regions[RegionId::Face]);
         if (frames_ == options_.neutralFrames) eyes_[e].finishLearning();
       } else {
-        looks_[e] = eyes_[e].look(*image, regions[RegionId::Face]);
+        looks_[e] = eyes_[e].look(*image, regions[RegionId::Face], followRate);
       }
     }
     if (frames_ <= options_.neutralFrames) {

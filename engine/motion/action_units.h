@@ -188,6 +188,9 @@ class ActionUnitEstimator {
     double scale = 1.0;
   };
   [[nodiscard]] EyesNow eyesNow(const FaceRegions& regions) const;
+  // How far the face quad's shape has lately changed (0-1): a jaw's drop or return
+  // stretching it, which the eye windows lag.
+  [[nodiscard]] double quadReshaped() const;
   Measures measure(const FaceRegions& regions, const EyesNow& eyes) const;
   // Everything measured in a frame (action_unit_measures.cpp): measure()'s shapes, the
   // skin patches and the lips' middles against the eyes, the lips on the picture, the
@@ -215,6 +218,9 @@ class ActionUnitEstimator {
   int closedFrames_ = 0;
   double mouthDark_ = 0.0;   // the last frame's measure of the mouth's dark opening
   double au07Before_ = 0.0;  // AU07 as the last frame's measures read it, before its own hold-off
+  // The face quad's height over its width in the last frame, and how much it has
+  // lately changed (addFrame: the eye windows lag such a change).
+  double lastStretch_ = 1.0, stretchChange_ = 0.0;
   std::array<std::array<double, kQuantityCount>, kRegionCount> velocity_{}, sumSquares_{}, theta_{};
   Measures baseline_{}, deadZone_{}, baselineSum_{}, baselineSquares_{};
   std::deque<Measures> history_;          // the frames since the neutral ones, up to neutralSeconds

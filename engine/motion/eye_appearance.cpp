@@ -140,7 +140,7 @@ EyeLook EyeAppearance::scaleMatch(const std::vector<float>& now) const {
   return best;
 }
 
-EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face) {
+EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face, double followRate) {
   if (!learnt()) return {};
   const AffineMap toNow = fitAffineMap(faceAtStart_, face);
   const std::vector<float> samples = window_.samples(image, toNow);
@@ -164,7 +164,7 @@ EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face)
   const double wide = std::hypot(toNow.m[0], toNow.m[3]), tall = std::hypot(toNow.m[1], toNow.m[4]);
   out.lidRise = lidRise(eye, wide > 0.0 ? tall / wide : 1.0);
   // Follow the eye where it matches best nearby, as well as at rest.
-  window_.follow(window_.bestMatch(samples, similarity));
+  window_.follow(window_.bestMatch(samples, similarity), followRate);
   return out;
 }
 

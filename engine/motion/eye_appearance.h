@@ -60,7 +60,8 @@ class EyeAppearance {
 
   // The eye in `image` (the working image) where the face's quad is now `face`;
   // moves the window's offset as above. Before finishLearning(): a look at rest.
-  EyeLook look(const ImageF& image, const std::vector<Point>& face);
+  // `followRate`: how far the window follows its eye this frame (FeatureWindow::follow).
+  EyeLook look(const ImageF& image, const std::vector<Point>& face, double followRate = FeatureWindow::kFollowRate);
 
   [[nodiscard]] double neutralSimilarity() const { return window_.neutralSimilarity(); }
   [[nodiscard]] double similaritySpread() const { return window_.similaritySpread(); }

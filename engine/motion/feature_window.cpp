@@ -108,10 +108,10 @@ FeatureWindow::Match FeatureWindow::bestMatch(const std::vector<float>& samples,
   return best;
 }
 
-void FeatureWindow::follow(const Match& best) {
+void FeatureWindow::follow(const Match& best, double rate) {
   if (asAtRest(best)) {
-    offset_.x += kFollowRate * best.dx;
-    offset_.y += kFollowRate * best.dy;
+    offset_.x += rate * best.dx;
+    offset_.y += rate * best.dy;
   }
 }
 

@@ -58,8 +58,9 @@ class FeatureWindow {
   // Whether `m` matches about as well as at rest (within kFollowMargin of the
   // neutral similarity).
   [[nodiscard]] bool asAtRest(const Match& m) const { return m.similarity >= neutralSimilarity_ - kFollowMargin; }
-  // Moves the offset towards `best` where it matches about as well as at rest.
-  void follow(const Match& best);
+  // Moves the offset `rate` of the way towards `best` where it matches about as
+  // well as at rest.
+  void follow(const Match& best, double rate = kFollowRate);
 
   // Zero-mean, unit-norm; empty until learnt.
   [[nodiscard]] const std::vector<float>& neutralTemplate() const { return template_; }
