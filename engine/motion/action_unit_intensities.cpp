@@ -38,6 +38,9 @@ constexpr double kBrowRaiseFull = 0.04, kBrowLowerFull = 0.03, kCornerLiftFull =
 // Where the lips' picture lets a corner's lift count fully: the end of their line
 // risen by this much (face heights) against its middle.
 constexpr double kLineEndFull = 0.015;
+// An end of the line found again with its band's match below kLineEndLost is not
+// found; at kLineEndFound or more it is.
+constexpr double kLineEndLost = 0.85, kLineEndFound = 0.95;
 
 }  // namespace
 
@@ -265,15 +268,22 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // its own), while the lips are together: the outline, tracked through lips that
   // roll in (AU28) or tighten, lifted a corner of its own (the closed loop's AU28
   // read AU12_R 3.3). Parted lips change the line's picture; there the outline alone.
+  // And only an end found again as the line's end (its band's match 0.95 or more: 0.96
+  // or more through the closed loop's smiles): lips rolling in change the picture
+  // there, and its best shift is no rise (the closed loop's AU28, its ends matched at
+  // 0.77 as the lips rolled, read AU12_R 1.9 in that frame).
   const bool linePicture = image && lipPicture_.learnt();
-  const auto lineAllows = [&](double lineEnd) {
-    return linePicture ? (1.0 - parted) * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
+  const auto lineAllows = [&](double lineEnd, double match) {
+    const double found = std::clamp((match - kLineEndLost) / (kLineEndFound - kLineEndLost), 0.0, 1.0);
+    return linePicture ? (1.0 - parted) * found * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
   };
-  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR)));
+  // lipLook_'s ends are the image's left (the subject's right) then right.
+  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR),
+                                                                          std::min(lipLook_.endMatch[0], lipLook_.endMatch[1])));
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
   // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
   // 15%): narrowing counts as AU18 beyond that.
-  constexpr double kPuckerOnset = 0.06;
+  constexpr double kPuckerOnset = 0.06, kSuckNarrowing = 0.05;
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
   // not parted (AU25), as widening counts as AU20 only without AU12 (closed loop of
@@ -301,24 +311,30 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double au27 = std::max({scale05(height - 0.40, 0.40), patched ? scale05(jaw - 0.085, 0.07) : 0.0,
                                 byLandmarks ? std::min(darkStretch, scale05(d.mouthOpenL - 0.35, 0.3)) : darkStretch});
   // Pressed (AU24) or sucked in (AU28): both bring the lips' borders together, and
-  // the outline reads them alike (its height 0.12 less at a full AU24, 0.2 at AU28),
-  // but AU28 rolls the red in over the teeth and AU24 only presses it: on the lips'
-  // picture (lip_appearance.h) each lip's red thins by 0.11 of its height at a full
-  // AU24 and by 0.6 at AU28 (on a photo-fitted face 0.076 and 0.49, AU23+AU24 0.2 and
-  // 0.28). A red thinned beyond kRolledFrom, more than a pressor and a tightener
-  // together thin it, is rolled in: AU28 from the thinning (full at kRolledFull), and
-  // the outline's pressing no AU24. Below it, pressing only: a weak AU28 looks like a
-  // pressing in every measure here (docs/all_aus.md), and a non-negative mix of the
-  // two, tried, read the generic face's AU23+AU24 as AU28 2.1 (its outline, losing the
-  // thinned lips, pressed them by 0.01).
-  constexpr double kRolledFrom = 0.3, kRolledFull = 0.55;
+  // the outline reads them alike (its height 0.12 less at a full AU24, 0.2 at AU28 —
+  // on a photo-fitted face, whose lips it loses as they roll in, 0.09 and 0.34), and
+  // on the lips' picture (lip_appearance.h) the red thins with both (each lip by 0.11
+  // of its height at a full AU24, 0.6 at AU28; 0.076 and 0.49), a lip rolling in
+  // slowly at first. What tells them apart from the start is the skin: AU28 draws the
+  // philtrum down after the upper lip (0.027 face heights at full on both faces,
+  // nearly in proportion from its first frames), AU24 and AU23 hardly (0.0033 and
+  // 0.004 with the red thinned by 0.11 and 0.18: 0.03 of the thinning or less, AU28
+  // 0.037 or more all along its ramp). So the red's thinning is AU28's as far as the
+  // philtrum has come down by more than a pressing's share of it, AU28 itself the
+  // philtrum's drop; and a red thinned beyond kRolledFrom, more than a pressor and a
+  // tightener together thin it, is rolled in whatever the philtrum says.
+  constexpr double kRolledFrom = 0.3, kRolledFull = 0.55, kPhiltrumFull = 0.027;
+  constexpr double kPressingShare = 0.031, kSuckingShare = 0.039;
   const double thinning = (1.0 - parted) * redThinned;
+  const double philtrumDrop = patched ? std::max(0.0, -d.philtrumRise) : 0.0;
   const double rolled = std::clamp((thinning - kRolledFrom) / 0.1, 0.0, 1.0);
-  const double au24 = (1.0 - rolled) * scale05(-height, 0.20);
+  const double sucked = std::max(
+      rolled, thinning > 0.0 ? std::clamp((philtrumDrop / thinning - kPressingShare) / (kSuckingShare - kPressingShare), 0.0, 1.0) : 0.0);
+  const double au24 = (1.0 - sucked) * scale05(-height, 0.20);
   // Where a real face's landmarks are, AU28 only as far as their lips' red has
   // thinned too (by half of it at a full AU28): a talking mouth's lips close on
   // every m, b and p.
-  const double au28Picture = rolled * scale05(thinning, kRolledFull);
+  const double au28Picture = std::max(sucked * scale05(philtrumDrop, kPhiltrumFull), rolled * scale05(thinning, kRolledFull));
   const double neutralRed = byLandmarks ? runningNeutral(&Measures::lipsRedL, options_.neutralSeconds) : 0.0;
   const double au28 = upTo(au28Picture, neutralRed > 0.0 ? -d.lipsRedL / neutralRed : 0.0, 0.5);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
@@ -335,7 +351,10 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
       au12,                                      // AU12 lip corner puller
       scale05(-lift - chinPush, kCornerDropFull),  // AU15 lip corner depressor, less a chin raiser's push
       au17,                                      // AU17 chin raiser
-      scale05(-width - kPuckerOnset, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),  // AU18 lip pucker: narrower, lips not parted
+      // AU18 lip pucker: narrower, lips not parted, beyond what a lip suck narrows
+      // the outline (the closed loop's AU28: by up to 10% as its lips roll in, which
+      // read AU18 1.5)
+      scale05(-width - kPuckerOnset - kSuckNarrowing * au28 / 5.0, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
       au24,                                      // AU24 lip pressor
       au25,                                      // AU25 lips part
@@ -359,7 +378,8 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   constexpr double kCornerShare = 0.22;
   for (int e = 0; e < 2; ++e) {
     const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
-    intensities_.push_back(std::min(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)), lineAllows(d.*kLineEnd[e])));
+    intensities_.push_back(
+        std::min(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)), lineAllows(d.*kLineEnd[e], lipLook_.endMatch[1 - e])));
   }
   for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, kCornerDropFull));
 }

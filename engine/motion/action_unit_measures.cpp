@@ -242,6 +242,7 @@ ActionUnitEstimator::Measures ActionUnitEstimator::measureFrame(const FaceRegion
     now.wingRise = 0.5 * (rise(SkinPatch::WingLeft) + rise(SkinPatch::WingRight));
     now.chinRise = rise(SkinPatch::Chin);
     now.lidRise = 0.5 * (rise(SkinPatch::LidLeft) + rise(SkinPatch::LidRight));
+    now.philtrumRise = rise(SkinPatch::Philtrum);
   }
   // Each lip's middle against the eyes, as the patches are: the face's quad, dragged
   // by the jaw, lifts them with it.

@@ -41,8 +41,9 @@
 //   mouth:  corners up → AU12 (given the frame, only as far as the ends of the lips'
 //           line rise on the picture too: lip_appearance.h); corners down → AU15;
 //           widened with the corners level → AU20; narrowed with the lips together →
-//           AU18; pressed (thinner) → AU24; the lips' red rolled in over the teeth (on
-//           the picture, thinned far more than a pressing thins it) → AU28;
+//           AU18; pressed (thinner) → AU24; the lips' red thinned on the picture with
+//           the philtrum drawn down after it (more than a pressing draws it), or far
+//           more than a pressing thins it → AU28;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
 //           count as up or down only against both lips' middles alike (an opening
 //           jaw drops them below the upper lip but not the lower). Given the frame,
@@ -55,7 +56,8 @@
 //           cheeks up, beyond what a smile's corners and a wrinkled nose lift them →
 //           AU6; the nose's wings and the upper lip's middle up, told apart by their
 //           proportions (non_negative_fit.h) → AU9, AU10; the chin up → AU17; the
-//           chin down → AU26 only as far as it has dropped, AU27 beyond AU26's drop.
+//           chin down → AU26 only as far as it has dropped, AU27 beyond AU26's drop;
+//           the philtrum down → AU28 (with the lips' red thinned, above).
 //   one side alone: each brow's AU1, AU2, AU4 and each mouth corner's AU12, AU15 on the
 //           same scales (AU01_L … AU15_R, the subject's left first; the AU's own value is
 //           both sides' mean), a corner's lift less the share the other corner's pull
@@ -159,6 +161,7 @@ class ActionUnitEstimator {
     // The skin patches' rise (skin_patches.h), face heights, up positive: both
     // cheeks', both nose wings', the chin's, both lower lids'.
     double cheekRise = 0, wingRise = 0, chinRise = 0, lidRise = 0;
+    double philtrumRise = 0;  // the skin just above the lips, face heights, up positive
     // The mouth outline's upper and lower lip middles' rise against the face, face heights.
     double upperLipRise = 0, lowerLipRise = 0;
     // The lips' picture (lip_appearance.h): each lip's red thinned (its first heights),
@@ -174,7 +177,8 @@ class ActionUnitEstimator {
       &Measures::lowerLipRise, &Measures::innerRaiseL, &Measures::innerRaiseR, &Measures::outerRaiseL,
       &Measures::outerRaiseR,  &Measures::browLowerL,  &Measures::browLowerR,  &Measures::cornerLiftL,
       &Measures::cornerLiftR, &Measures::upperLidRise, &Measures::mouthDark, &Measures::mouthOpenL,
-      &Measures::upperThin,   &Measures::lowerThin,  &Measures::lineEndL,   &Measures::lineEndR,   &Measures::lipsRedL};
+      &Measures::upperThin,   &Measures::lowerThin,  &Measures::lineEndL,   &Measures::lineEndR,   &Measures::lipsRedL,
+      &Measures::philtrumRise};
   // The one-sided measures, the subject's left then right.
   static constexpr double Measures::*kInnerRaise[] = {&Measures::innerRaiseL, &Measures::innerRaiseR};
   static constexpr double Measures::*kOuterRaise[] = {&Measures::outerRaiseL, &Measures::outerRaiseR};

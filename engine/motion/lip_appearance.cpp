@@ -125,8 +125,11 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
     const int n0 = static_cast<int>(std::lround(std::min(restA, restB))), n1 = static_cast<int>(std::lround(std::max(restA, restB))) + 1;
     const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1), neutral = rowProfile(neutral_, rows_, columns_, n0, n1);
     const int from = static_cast<int>(std::floor(line_ - 2.0 * lineBand)), to = static_cast<int>(std::ceil(line_ + 2.0 * lineBand)) + 1;
+    double match = -1.0;
     out.cornerRise[side] =
-        profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep) - lineRise;
+        profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep, &match) -
+        lineRise;
+    out.endMatch[side] = match;
   }
   return out;
 }

@@ -40,6 +40,7 @@ struct LipLook {
   // Each corner's line risen against the middle's (start-frame pixels, up positive),
   // the image's left then right: a smile lifts the line's ends.
   double cornerRise[2] = {0, 0};
+  double endMatch[2] = {1, 1};  // how well each end of the line was found again (its band's best NCC)
 };
 
 class LipAppearance {

@@ -60,6 +60,7 @@ SkinPatches::SkinPatches(const FaceRegions& initial) : faceAtStart_(initial[Regi
     windows_.push_back(windowAt({0.5 * (eye.minX + eye.maxX), 0.5 * (eye.minY + eye.maxY)}, eye.width(), eye.height(),
                                 reach));
   }
+  windows_.push_back(windowAt({eyes.x, mouth.minY - 0.1 * d}, 0.25 * d, 0.12 * d, reach));
 }
 
 void SkinPatches::learn(const ImageF& image, const std::vector<Point>& face) {

@@ -1,7 +1,7 @@
 // Patches of skin the six regions do not cover (issue 20): the cheeks (AU06), the
-// nose's wings (AU09, AU10), the chin (AU17, and the jaw's drop: AU26, AU27) and each
-// eye's lower lid (AU07). Each is looked at in a window placed by the face's
-// proportions round the first frame's regions and carried by the face's corners
+// nose's wings (AU09, AU10), the chin (AU17, and the jaw's drop: AU26, AU27), each
+// eye's lower lid (AU07) and the philtrum (AU28). Each is looked at in a window
+// placed by the face's proportions round the first frame's regions and carried by the face's corners
 // (feature_window.h), as the eyes' are; its neutral picture is the mean of its windows over the neutral
 // frames, and in each later frame it is found where that picture matches best —
 // within kReachShare of the face's height, to about a tenth of a pixel (a parabola through
@@ -20,7 +20,10 @@
 //           of its height down;
 //   eye     the eye quad itself: the eyes found this frame, to measure the others
 //           against (the eye windows of eye_appearance.h follow their eyes a third
-//           of the way a frame, and lag a face quad the jaw drags).
+//           of the way a frame, and lag a face quad the jaw drags);
+//   philtrum on the midline, 0.1 D above the mouth's top (the skin a lip suck, AU28,
+//           draws down after the upper lip, and an upper lip raiser lifts), 0.25 D ×
+//           0.12 D.
 #pragma once
 
 #include <array>
@@ -35,9 +38,10 @@ namespace facsimile::motion {
 
 enum class SkinPatch {
   CheekLeft, CheekRight, WingLeft, WingRight, Chin, LidLeft, LidRight,
-  EyeLeft, EyeRight  // the eyes themselves: where they are this frame, what the others are measured against
+  EyeLeft, EyeRight,  // the eyes themselves: where they are this frame, what the others are measured against
+  Philtrum  // the skin just above the lips
 };
-constexpr int kSkinPatchCount = 9;
+constexpr int kSkinPatchCount = 10;
 
 // How far a patch is looked for, as a share of the face's height: a cheek rises by
 // 2% of it at the most (the 3D face's AU06), a chin by 2%.

@@ -63,7 +63,7 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
 // every AU aus.csv has a column for; those not listed here miss a target (docs/all_aus.md).
 TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
   const std::vector<std::string> met{"AU01",      "AU02",      "AU05",      "AU04",      "AU06",      "AU07", "AU09", "AU10", "AU12", "AU15",
-                                     "AU17",      "AU18",      "AU20", "AU24", "AU25", "AU26", "AU27", "AU43",
+                                     "AU17",      "AU18",      "AU20", "AU24", "AU25", "AU26", "AU27", "AU28", "AU43",
                                      "AU45",      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24",
                                      "AU01_L",    "AU02_R",    "AU04_L", "AU12_L", "AU12_R", "AU15_R"};
   std::string list;
@@ -87,24 +87,6 @@ TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
     }
     EXPECT_LE(s["leak"].get<double>(), kTargetLeakage) << s["leak_au"].get<std::string>();
     EXPECT_TRUE(s["met"].get<bool>());
-  }
-}
-
-// A sequence whose own AU the tracker reads at r >= 0.9 though another AU leaks above
-// 1.0 in it (docs/all_aus.md): AU28, whose first frames look like AU24's pressing.
-TEST(DemoLoop, TheAusReadWhereAnotherLeaks) {
-  Scratch scratch("facsimile-demo-leaks");
-  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--sequences", "AU28"});
-  ASSERT_TRUE(succeeded(r)) << r;
-  const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
-  for (const std::string name : {"AU28"}) {
-    SCOPED_TRACE(name);
-    const auto& s = report["sizes"]["default"]["sequences"][name];
-    ASSERT_EQ(s["driven"].size(), 1u);
-    const auto& d = s["driven"][0];
-    ASSERT_TRUE(d["read"].get<bool>());
-    ASSERT_FALSE(d["correlation"].is_null());
-    EXPECT_GE(d["correlation"].get<double>(), kTargetCorrelation);
   }
 }
 
