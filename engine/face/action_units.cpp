@@ -201,7 +201,8 @@ AuBasis buildAuBasis(const FaceMesh& mesh) {
   for (const AuDefinition& au : auDefinitions()) {
     const std::string code(au.code);
     const Fills& fills = movesPerioralSkin(code) ? perioral : usual;
-    if (au.laterality != Laterality::OneSidedOnly) basis.targets.push_back(makeTarget(code, fills.both, auKeys(mesh, code, 0)));
+    if (au.laterality != Laterality::OneSidedOnly)
+      basis.targets.push_back(makeTarget(code, fills.both, auKeys(mesh, code, 0)));
     if (au.laterality != Laterality::Bilateral) {
       basis.targets.push_back(makeTarget(code + "_L", fills.leftOnly, auKeys(mesh, code, +1)));
       basis.targets.push_back(makeTarget(code + "_R", fills.rightOnly, auKeys(mesh, code, -1)));

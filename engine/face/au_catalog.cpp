@@ -307,7 +307,7 @@ const std::map<std::string_view, Rule>& rules() {
          if (upperLip(k.kind)) d.y += 0.015 * middle(k);
          return d;
        }},
-      {"AU28", [](const Key& k) {  // lip suck: the lips rolled in over the teeth, their red gone, the skin drawn after them
+      {"AU28", [](const Key& k) {  // lip suck: the lips rolled in over the teeth, the skin drawn after them
          const double h = k.p.y - k.mouthY;
          const bool inner = k.kind == Kind::LipInnerUpper || k.kind == Kind::LipInnerLower;
          if (lip(k.kind)) return dvec3(-0.006 * u(k), -0.8 * h, (inner ? -0.02 : -0.04) * middle(k));

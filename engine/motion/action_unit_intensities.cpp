@@ -278,8 +278,8 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
     return linePicture ? (1.0 - parted) * found * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
   };
   // lipLook_'s ends are the image's left (the subject's right) then right.
-  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR),
-                                                                          std::min(lipLook_.endMatch[0], lipLook_.endMatch[1])));
+  const double endsFound = std::min(lipLook_.endMatch[0], lipLook_.endMatch[1]);
+  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR), endsFound));
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
   // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
   // 15%): narrowing counts as AU18 beyond that.
@@ -328,13 +328,15 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   const double thinning = (1.0 - parted) * redThinned;
   const double philtrumDrop = patched ? std::max(0.0, -d.philtrumRise) : 0.0;
   const double rolled = std::clamp((thinning - kRolledFrom) / 0.1, 0.0, 1.0);
-  const double sucked = std::max(
-      rolled, thinning > 0.0 ? std::clamp((philtrumDrop / thinning - kPressingShare) / (kSuckingShare - kPressingShare), 0.0, 1.0) : 0.0);
+  const double drawnShare = thinning > 0.0 ? philtrumDrop / thinning : 0.0;
+  const double sucked =
+      std::max(rolled, std::clamp((drawnShare - kPressingShare) / (kSuckingShare - kPressingShare), 0.0, 1.0));
   const double au24 = (1.0 - sucked) * scale05(-height, 0.20);
   // Where a real face's landmarks are, AU28 only as far as their lips' red has
   // thinned too (by half of it at a full AU28): a talking mouth's lips close on
   // every m, b and p.
-  const double au28Picture = std::max(sucked * scale05(philtrumDrop, kPhiltrumFull), rolled * scale05(thinning, kRolledFull));
+  const double au28Picture =
+      std::max(sucked * scale05(philtrumDrop, kPhiltrumFull), rolled * scale05(thinning, kRolledFull));
   const double neutralRed = byLandmarks ? runningNeutral(&Measures::lipsRedL, options_.neutralSeconds) : 0.0;
   const double au28 = upTo(au28Picture, neutralRed > 0.0 ? -d.lipsRedL / neutralRed : 0.0, 0.5);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
@@ -378,8 +380,8 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   constexpr double kCornerShare = 0.22;
   for (int e = 0; e < 2; ++e) {
     const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
-    intensities_.push_back(
-        std::min(scale05(own, kCornerLiftFull / (1.0 + kCornerShare)), lineAllows(d.*kLineEnd[e], lipLook_.endMatch[1 - e])));
+    const double ownLift = scale05(own, kCornerLiftFull / (1.0 + kCornerShare));
+    intensities_.push_back(std::min(ownLift, lineAllows(d.*kLineEnd[e], lipLook_.endMatch[1 - e])));
   }
   for (int e = 0; e < 2; ++e) intensities_.push_back(scale05(-(d.*kCornerLift[e]) - chinPush, kCornerDropFull));
 }

@@ -21,8 +21,9 @@ const std::vector<std::string> kOpenFaceIntensities = {"AU01", "AU02", "AU04", "
 const std::vector<std::string> kOpenFacePresences = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07",
                                                      "AU09", "AU10", "AU12", "AU14", "AU15", "AU17",
                                                      "AU20", "AU23", "AU25", "AU26", "AU28", "AU45"};
-const std::vector<std::string> kExtras = {"AU18",   "AU24",   "AU27",   "AU28",   "AU43",   "AU01_L", "AU01_R", "AU02_L", "AU02_R",
-                                          "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
+const std::vector<std::string> kExtras = {"AU18",   "AU24",   "AU27",   "AU28",   "AU43",   "AU01_L",
+                                          "AU01_R", "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L",
+                                          "AU12_R", "AU15_L", "AU15_R", "AU45_L", "AU45_R"};
 
 std::string cell(const AuReadings& readings, const std::string& au, bool presence) {
   const auto found = readings.find(au);

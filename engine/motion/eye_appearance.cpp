@@ -36,7 +36,8 @@ constexpr double kLowerFrom = 0.5, kLowerTo = 0.95;
 
 // The mean over the middle columns of each row of a rows × columns window.
 std::vector<double> middleProfile(const std::vector<float>& window, int rows, int columns) {
-  return rowProfile(window, rows, columns, static_cast<int>(kMiddleFrom * columns), static_cast<int>(kMiddleTo * columns));
+  const int from = static_cast<int>(kMiddleFrom * columns), to = static_cast<int>(kMiddleTo * columns);
+  return rowProfile(window, rows, columns, from, to);
 }
 
 // The window is carried by the face's corners, whose quad an expression stretches

@@ -57,7 +57,8 @@ std::vector<float> LipAppearance::window(const ImageF& image, const std::vector<
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < columns_; ++c) {
       const Point p = toNow({origin_.x + c, origin_.y + r});
-      out[static_cast<size_t>(r) * columns_ + c] = sampleBilinear(image, static_cast<float>(p.x), static_cast<float>(p.y));
+      out[static_cast<size_t>(r) * columns_ + c] =
+          sampleBilinear(image, static_cast<float>(p.x), static_cast<float>(p.y));
     }
   return out;
 }
@@ -67,14 +68,14 @@ void LipAppearance::learn(const ImageF& image, const std::vector<Point>& face) {
   const std::vector<float> w = window(image, face);
   if (windowSum_.empty()) windowSum_.assign(w.size(), 0.0);
   for (size_t i = 0; i < w.size(); ++i) windowSum_[i] += w[i];
-  ++learnt_;
+  ++neutralFrames_;
 }
 
 void LipAppearance::finishLearning() {
-  if (learnt_ == 0) return;
+  if (neutralFrames_ == 0) return;
   std::vector<float>& mean = neutral_;
   mean.resize(windowSum_.size());
-  for (size_t i = 0; i < windowSum_.size(); ++i) mean[i] = static_cast<float>(windowSum_[i] / learnt_);
+  for (size_t i = 0; i < windowSum_.size(); ++i) mean[i] = static_cast<float>(windowSum_[i] / neutralFrames_);
   const double middle = 0.5 * (left_ + right_), width = right_ - left_;
   neutralRows_ = rowProfile(mean, rows_, columns_, static_cast<int>(middle - kMiddle * width),
                             static_cast<int>(middle + kMiddle * width) + 1);
@@ -94,8 +95,8 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
   const auto rise = [&](double at, double reach) {
     const int from = static_cast<int>(std::floor(at - reach)), to = static_cast<int>(std::ceil(at + reach)) + 1;
     double match = -1.0;
-    const double shift =
-        profileShift(rows, neutralRows_, from, to, static_cast<int>(std::ceil(kReach * 2.0 * reach / kStep)), kStep, &match);
+    const double shift = profileShift(rows, neutralRows_, from, to,
+                                      static_cast<int>(std::ceil(kReach * 2.0 * reach / kStep)), kStep, &match);
     out.match = std::min(out.match, match);
     return shift;
   };
@@ -105,8 +106,9 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
   // line's own move.
   out.upperThin = (lineRise - topRise) / upperHeight;
   out.lowerThin = (bottomRise - lineRise) / lowerHeight;
-  const std::vector<double> columns = columnProfile(w, rows_, columns_, static_cast<int>(line_ - kRoundLine * upperHeight),
-                                                    static_cast<int>(line_ + kRoundLine * lowerHeight) + 1);
+  const std::vector<double> columns =
+      columnProfile(w, rows_, columns_, static_cast<int>(line_ - kRoundLine * upperHeight),
+                    static_cast<int>(line_ + kRoundLine * lowerHeight) + 1);
   const double band = kCornerBand * width;
   const auto along = [&](double at) {
     const int from = static_cast<int>(std::floor(at - band)), to = static_cast<int>(std::ceil(at + band)) + 1;
@@ -119,15 +121,20 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
   for (int side = 0; side < 2; ++side) {
     const double corner = (side == 0 ? left_ : right_) + moved[side], in = side == 0 ? 1.0 : -1.0;
     const double a = corner + in * kEndFrom * width, b = corner + in * kEndTo * width;
-    const int c0 = static_cast<int>(std::lround(std::min(a, b))), c1 = static_cast<int>(std::lround(std::max(a, b))) + 1;
+    const int c0 = static_cast<int>(std::lround(std::min(a, b))),
+              c1 = static_cast<int>(std::lround(std::max(a, b))) + 1;
     // The neutral profile where the corner was at rest: what is at c0..c1 now.
     const double restA = a - moved[side], restB = b - moved[side];
-    const int n0 = static_cast<int>(std::lround(std::min(restA, restB))), n1 = static_cast<int>(std::lround(std::max(restA, restB))) + 1;
-    const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1), neutral = rowProfile(neutral_, rows_, columns_, n0, n1);
-    const int from = static_cast<int>(std::floor(line_ - 2.0 * lineBand)), to = static_cast<int>(std::ceil(line_ + 2.0 * lineBand)) + 1;
+    const int n0 = static_cast<int>(std::lround(std::min(restA, restB))),
+              n1 = static_cast<int>(std::lround(std::max(restA, restB))) + 1;
+    const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1),
+                              neutral = rowProfile(neutral_, rows_, columns_, n0, n1);
+    const int from = static_cast<int>(std::floor(line_ - 2.0 * lineBand)),
+              to = static_cast<int>(std::ceil(line_ + 2.0 * lineBand)) + 1;
     double match = -1.0;
     out.cornerRise[side] =
-        profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep, &match) -
+        profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep,
+                     &match) -
         lineRise;
     out.endMatch[side] = match;
   }

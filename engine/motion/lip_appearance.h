@@ -65,7 +65,7 @@ class LipAppearance {
   // the upper lip's top and the lower lip's bottom rows.
   double left_ = 0, right_ = 0, line_ = 0, top_ = 0, bottom_ = 0;
   std::vector<double> windowSum_;
-  int learnt_ = 0;
+  int neutralFrames_ = 0;
   std::vector<float> neutral_;  // the mean window
   std::vector<double> neutralRows_, neutralColumns_;
 };

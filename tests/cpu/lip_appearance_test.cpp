@@ -5,13 +5,14 @@
 // with the line's ends drawn higher it reads their rise, each side apart; and a
 // profile shifted by a fraction of a sample is found to that fraction
 // (motion/profile_shift.h).
+#include "motion/lip_appearance.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
-#include "motion/lip_appearance.h"
 #include "motion/profile_shift.h"
 
 using namespace facsimile;
@@ -46,8 +47,10 @@ ImageF drawLips(const LipsDrawing& d) {
         const double lift = d.endRise * u * u * (d.leftOnly && u > 0 ? 0.0 : 1.0);
         const double line = kLine + d.dy - lift;
         const double top = line - d.upperScale * kUpper * shape, bottom = line + d.lowerScale * kLower * shape;
-        if (std::abs(y - line) < 1.0) v = 45.0f;
-        else if (y > top && y < bottom) v = 110.0f;
+        if (std::abs(y - line) < 1.0)
+          v = 45.0f;
+        else if (y > top && y < bottom)
+          v = 110.0f;
       }
       img.at(x, y) = v;
     }
