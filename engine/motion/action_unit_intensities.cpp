@@ -76,7 +76,8 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // says (a photo-fitted face's AU28 read as parted from its third frame on, and as
   // nothing).
   constexpr double kLipsFound = 0.5;
-  const double redThinned = image && lipPicture_.learnt() && lipLook_.match >= kLipsFound
+  const bool lipsPictured = image && lipPicture_.learnt();
+  const double redThinned = lipsPictured && lipLook_.match >= kLipsFound
                                 ? std::max(0.0, 0.5 * (d.upperThin + d.lowerThin))
                                 : 0.0;
   const double rolledIn = d.mouthHeight < 0.05 ? std::clamp((redThinned - 0.2) / 0.1, 0.0, 1.0) : 0.0;
@@ -272,10 +273,9 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // or more through the closed loop's smiles): lips rolling in change the picture
   // there, and its best shift is no rise (the closed loop's AU28, its ends matched at
   // 0.77 as the lips rolled, read AU12_R 1.9 in that frame).
-  const bool linePicture = image && lipPicture_.learnt();
   const auto lineAllows = [&](double lineEnd, double match) {
     const double found = std::clamp((match - kLineEndLost) / (kLineEndFound - kLineEndLost), 0.0, 1.0);
-    return linePicture ? (1.0 - parted) * found * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
+    return lipsPictured ? (1.0 - parted) * found * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
   };
   // lipLook_'s ends are the image's left (the subject's right) then right.
   const double endsFound = std::min(lipLook_.endMatch[0], lipLook_.endMatch[1]);

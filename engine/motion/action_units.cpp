@@ -155,9 +155,7 @@ void ActionUnitEstimator::addFrame(const RegionFits& velocities, const FaceRegio
   // its shape — a blink, a nose wrinkled — keeps the slow follow (following half the
   // way always, tried: the photo-fitted face's AU43 and AU45 read AU02_L 1.23).
   {
-    const AffineMap toNow = fitAffineMap(initial_[RegionId::Face], regions[RegionId::Face]);
-    const double wide = std::hypot(toNow.m[0], toNow.m[3]), tall = std::hypot(toNow.m[1], toNow.m[4]);
-    const double stretch = wide > 0.0 ? tall / wide : 1.0;
+    const double stretch = heightOverWidth(fitAffineMap(initial_[RegionId::Face], regions[RegionId::Face]));
     stretchChange_ = std::max(std::abs(stretch - lastStretch_), (1.0 - FeatureWindow::kFollowRate) * stretchChange_);
     lastStretch_ = stretch;
   }

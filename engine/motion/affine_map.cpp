@@ -36,4 +36,9 @@ AffineMap fitAffineMap(const std::vector<Point>& from, const std::vector<Point>&
   return out;
 }
 
+double heightOverWidth(const AffineMap& map) {
+  const double wide = std::hypot(map.m[0], map.m[3]), tall = std::hypot(map.m[1], map.m[4]);
+  return wide > 0.0 ? tall / wide : 1.0;
+}
+
 }  // namespace facsimile::motion

@@ -19,4 +19,8 @@ struct AffineMap {
 // a line; otherwise the identity).
 AffineMap fitAffineMap(const std::vector<Point>& from, const std::vector<Point>& to);
 
+// How much taller than wide `map` makes what it carries: the length it gives a unit
+// step down over the length it gives a unit step across (1 for a similarity).
+double heightOverWidth(const AffineMap& map);
+
 }  // namespace facsimile::motion

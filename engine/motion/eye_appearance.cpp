@@ -161,9 +161,8 @@ EyeLook EyeAppearance::look(const ImageF& image, const std::vector<Point>& face,
   const std::vector<float> eye = found.dx == 0 && found.dy == 0 ? now : window_.part(samples, found.dx, found.dy);
   EyeLook out = scaleMatch(eye);
   out.similarity = found.similarity;
-  // How much taller than wide the face's map has made the window.
-  const double wide = std::hypot(toNow.m[0], toNow.m[3]), tall = std::hypot(toNow.m[1], toNow.m[4]);
-  out.lidRise = lidRise(eye, wide > 0.0 ? tall / wide : 1.0);
+  // As much taller than wide as the face's map has made the window.
+  out.lidRise = lidRise(eye, heightOverWidth(toNow));
   // Follow the eye where it matches best nearby, as well as at rest.
   window_.follow(window_.bestMatch(samples, similarity), followRate);
   return out;

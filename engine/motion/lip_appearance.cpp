@@ -29,6 +29,15 @@ constexpr double kEndFrom = 0.02, kEndTo = 0.12;
 // The narrowest mouth (px) the picture is read on.
 constexpr double kSmallest = 12.0;
 
+// How far the band of `now` within `half` samples of `at` has moved against `neutral`
+// (profileShift), looked for up to `search` samples each way in steps of kStep;
+// `match`, if given, gets the best NCC.
+double bandShift(const std::vector<double>& now, const std::vector<double>& neutral, double at, double half,
+                 double search, double* match = nullptr) {
+  const int from = static_cast<int>(std::floor(at - half)), to = static_cast<int>(std::ceil(at + half)) + 1;
+  return profileShift(now, neutral, from, to, static_cast<int>(std::ceil(search / kStep)), kStep, match);
+}
+
 }  // namespace
 
 LipAppearance::LipAppearance(const std::vector<Point>& faceAtStart, const std::vector<Point>& mouthAtStart)
@@ -76,48 +85,54 @@ void LipAppearance::finishLearning() {
   std::vector<float>& mean = neutral_;
   mean.resize(windowSum_.size());
   for (size_t i = 0; i < windowSum_.size(); ++i) mean[i] = static_cast<float>(windowSum_[i] / neutralFrames_);
+  neutralRows_ = middleRows(mean);
+  neutralColumns_ = roundLine(mean);
+}
+
+double LipAppearance::upperHeight() const {
+  return std::max(1.0, line_ - top_);
+}
+double LipAppearance::lowerHeight() const {
+  return std::max(1.0, bottom_ - line_);
+}
+
+std::vector<double> LipAppearance::middleRows(const std::vector<float>& w) const {
   const double middle = 0.5 * (left_ + right_), width = right_ - left_;
-  neutralRows_ = rowProfile(mean, rows_, columns_, static_cast<int>(middle - kMiddle * width),
-                            static_cast<int>(middle + kMiddle * width) + 1);
-  neutralColumns_ = columnProfile(mean, rows_, columns_, static_cast<int>(line_ - kRoundLine * (line_ - top_)),
-                                  static_cast<int>(line_ + kRoundLine * (bottom_ - line_)) + 1);
+  return rowProfile(w, rows_, columns_, static_cast<int>(middle - kMiddle * width),
+                    static_cast<int>(middle + kMiddle * width) + 1);
+}
+
+std::vector<double> LipAppearance::roundLine(const std::vector<float>& w) const {
+  return columnProfile(w, rows_, columns_, static_cast<int>(line_ - kRoundLine * upperHeight()),
+                       static_cast<int>(line_ + kRoundLine * lowerHeight()) + 1);
 }
 
 LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face) const {
   LipLook out;
   if (!learnt()) return out;
   const std::vector<float> w = window(image, face);
-  const double middle = 0.5 * (left_ + right_), width = right_ - left_;
-  const double upperHeight = std::max(1.0, line_ - top_), lowerHeight = std::max(1.0, bottom_ - line_);
-  const std::vector<double> rows = rowProfile(w, rows_, columns_, static_cast<int>(middle - kMiddle * width),
-                                              static_cast<int>(middle + kMiddle * width) + 1);
+  const double width = right_ - left_, upperHeight = this->upperHeight(), lowerHeight = this->lowerHeight();
+  const std::vector<double> rows = middleRows(w);
   out.match = 1.0;
   const auto rise = [&](double at, double reach) {
-    const int from = static_cast<int>(std::floor(at - reach)), to = static_cast<int>(std::ceil(at + reach)) + 1;
     double match = -1.0;
-    const double shift = profileShift(rows, neutralRows_, from, to,
-                                      static_cast<int>(std::ceil(kReach * 2.0 * reach / kStep)), kStep, &match);
+    const double shift = bandShift(rows, neutralRows_, at, reach, kReach * 2.0 * reach, &match);
     out.match = std::min(out.match, match);
     return shift;
   };
-  const double lineRise = rise(line_, kBorderBand * std::min(upperHeight, lowerHeight));
+  const double lineBand = kBorderBand * std::min(upperHeight, lowerHeight);
+  const double lineRise = rise(line_, lineBand);
   const double topRise = rise(top_, kBorderBand * upperHeight), bottomRise = rise(bottom_, kBorderBand * lowerHeight);
   // A border come down towards the line (the upper) or up (the lower), against the
   // line's own move.
   out.upperThin = (lineRise - topRise) / upperHeight;
   out.lowerThin = (bottomRise - lineRise) / lowerHeight;
-  const std::vector<double> columns =
-      columnProfile(w, rows_, columns_, static_cast<int>(line_ - kRoundLine * upperHeight),
-                    static_cast<int>(line_ + kRoundLine * lowerHeight) + 1);
+  const std::vector<double> columns = roundLine(w);
   const double band = kCornerBand * width;
-  const auto along = [&](double at) {
-    const int from = static_cast<int>(std::floor(at - band)), to = static_cast<int>(std::ceil(at + band)) + 1;
-    return profileShift(columns, neutralColumns_, from, to, static_cast<int>(std::ceil(kReach * band / kStep)), kStep);
-  };
+  const auto along = [&](double at) { return bandShift(columns, neutralColumns_, at, band, kReach * band); };
   // A corner moved right by d shows at column c what the neutral showed at c - d:
   // its shift is -d. Each end of the line is looked at where its corner is now.
   const double moved[2] = {-along(left_), -along(right_)};
-  const double lineBand = kBorderBand * std::min(upperHeight, lowerHeight);
   for (int side = 0; side < 2; ++side) {
     const double corner = (side == 0 ? left_ : right_) + moved[side], in = side == 0 ? 1.0 : -1.0;
     const double a = corner + in * kEndFrom * width, b = corner + in * kEndTo * width;
@@ -129,13 +144,9 @@ LipLook LipAppearance::look(const ImageF& image, const std::vector<Point>& face)
               n1 = static_cast<int>(std::lround(std::max(restA, restB))) + 1;
     const std::vector<double> now = rowProfile(w, rows_, columns_, c0, c1),
                               neutral = rowProfile(neutral_, rows_, columns_, n0, n1);
-    const int from = static_cast<int>(std::floor(line_ - 2.0 * lineBand)),
-              to = static_cast<int>(std::ceil(line_ + 2.0 * lineBand)) + 1;
     double match = -1.0;
     out.cornerRise[side] =
-        profileShift(now, neutral, from, to, static_cast<int>(std::ceil(2.0 * kReach * 2.0 * lineBand / kStep)), kStep,
-                     &match) -
-        lineRise;
+        bandShift(now, neutral, line_, 2.0 * lineBand, 2.0 * kReach * 2.0 * lineBand, &match) - lineRise;
     out.endMatch[side] = match;
   }
   return out;

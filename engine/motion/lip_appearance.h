@@ -57,6 +57,13 @@ class LipAppearance {
 
  private:
   [[nodiscard]] std::vector<float> window(const ImageF& image, const std::vector<Point>& face) const;
+  // Each lip's first height at the middle (rows, at least one).
+  [[nodiscard]] double upperHeight() const;
+  [[nodiscard]] double lowerHeight() const;
+  // A window's profiles: the middle columns' mean of each row (the borders and the
+  // line), and the rows round the line's mean of each column (the corners).
+  [[nodiscard]] std::vector<double> middleRows(const std::vector<float>& w) const;
+  [[nodiscard]] std::vector<double> roundLine(const std::vector<float>& w) const;
 
   std::vector<Point> faceAtStart_;
   Point origin_{};  // the window's top-left in the start frame
