@@ -280,7 +280,7 @@ const std::map<std::string_view, Rule>& rules() {
          return dvec3(0.0);
        }},
       {"AU24", [](const Key& k) {  // lip pressor: lips pressed together
-         const dvec3 common(-0.008 * u(k), 0.0, -0.015 * middle(k));
+         const dvec3 common(0.0, 0.0, -0.015 * middle(k));
          switch (k.kind) {
            case Kind::LipBorderUpper: return common + dvec3(0.0, -0.015 * middle(k), 0.0);
            case Kind::LipMiddleUpper: return common + dvec3(0.0, -0.008 * middle(k), 0.0);

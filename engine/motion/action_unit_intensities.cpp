@@ -41,6 +41,18 @@ constexpr double kLineEndFull = 0.015;
 // An end of the line found again with its band's match below kLineEndLost is not
 // found; at kLineEndFound or more it is.
 constexpr double kLineEndLost = 0.85, kLineEndFound = 0.95;
+// A full AU14 (the closed loop's 3D face): the mouth narrowed by kDimplerNarrowing of
+// its width, the corners lifted by kDimplerLift face heights and the line's ends by
+// kDimplerLineEnd; a pucker lifts its corners by kPuckerLift of its narrowing.
+constexpr double kDimplerNarrowing = 0.045, kDimplerLift = 0.0083, kDimplerLineEnd = 0.007, kPuckerLift = 0.03;
+// A pressor (AU24) narrows the outline by kPressorNarrowing of the red's thinning (its
+// lips' thinned ends), by kPressorNarrowingMax of the mouth's width at most. A full
+// tightener (AU23) narrows it by kTightenerNarrowing beyond that, thins the red by
+// kTightenerThinning or more (kTightenerRedThinning at most) and presses the outline
+// by kTightenerPressing.
+constexpr double kPressorNarrowing = 0.3, kPressorNarrowingMax = 0.03;
+constexpr double kTightenerNarrowing = 0.06, kTightenerThinning = 0.1, kTightenerRedThinning = 0.176,
+                 kTightenerPressing = 0.17;
 
 }  // namespace
 
@@ -81,7 +93,23 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
                                 ? std::max(0.0, 0.5 * (d.upperThin + d.lowerThin))
                                 : 0.0;
   const double rolledIn = d.mouthHeight < 0.05 ? std::clamp((redThinned - 0.2) / 0.1, 0.0, 1.0) : 0.0;
-  const double parted = (1.0 - rolledIn) * (!fromLips_           ? 1.0
+  // Nor are lips parted that the outline sees pressed (by 0.05-0.08 of the mouth's
+  // height) while the picture sees their red thinned (by 0.05-0.1): a tightener's
+  // thinned lips darken the band round the line, which the finder read as a parting
+  // (the closed loop's AU23 on the generic face: parted from two thirds of its ramp on,
+  // and AU28 in its fourth frame).
+  // With a real face's landmarks, only as far as their lips' red (51-62, 57-66, against
+  // its running neutral) has thinned too, by a tenth: the outline's lips drift
+  // together over a talk, and a webcam's lips are a few rows on the picture
+  // (cap13_edit2: AU24 at 1 or more in 8% of its resting frames; without the
+  // landmarks' say 20%).
+  const bool byLandmarks = fromLandmarks_ && landmarks;
+  const double neutralRed = byLandmarks ? runningNeutral(&Measures::lipsRedL, options_.neutralSeconds) : 0.0;
+  const double redLeft = neutralRed > 0.0 ? -d.lipsRedL / neutralRed : 0.0;  // the landmarks' red thinned
+  const double redConfirmed = byLandmarks ? std::clamp(redLeft / 0.1, 0.0, 1.0) : 1.0;
+  const double thinnedShut = redConfirmed * std::clamp((-d.mouthHeight - 0.05) / 0.03, 0.0, 1.0) *
+                             std::clamp((redThinned - 0.05) / 0.05, 0.0, 1.0);
+  const double parted = (1.0 - std::max(rolledIn, thinnedShut)) * (!fromLips_           ? 1.0
                                            : image && !lipsNow_ ? 1.0
                                                                : std::clamp((gap - gapFloor) * mouthHeight_, 0.0, 1.0));
   const double lift = d.cornerLift, width = d.mouthWidth;
@@ -134,7 +162,6 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // intensity moves them by about `full` eyes' distances (AU06's lower lids 0.03,
   // AU09's wings 0.04, AU10's upper lip 0.05, AU17's chin 0.05: a few millimetres
   // of a 63-mm eye span, as FACS describes them at E).
-  const bool byLandmarks = fromLandmarks_ && landmarks;
   const auto upTo = [&](double au, double landmarkMove, double full) {
     return byLandmarks ? std::min(au, scale05(landmarkMove, full)) : au;
   };
@@ -273,16 +300,41 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // or more through the closed loop's smiles): lips rolling in change the picture
   // there, and its best shift is no rise (the closed loop's AU28, its ends matched at
   // 0.77 as the lips rolled, read AU12_R 1.9 in that frame).
+  const auto endFound = [](double match) {
+    return std::clamp((match - kLineEndLost) / (kLineEndFound - kLineEndLost), 0.0, 1.0);
+  };
   const auto lineAllows = [&](double lineEnd, double match) {
-    const double found = std::clamp((match - kLineEndLost) / (kLineEndFound - kLineEndLost), 0.0, 1.0);
-    return lipsPictured ? (1.0 - parted) * found * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
+    return lipsPictured ? (1.0 - parted) * endFound(match) * scale05(lineEnd, kLineEndFull) + parted * 5.0 : 5.0;
   };
   // lipLook_'s ends are the image's left (the subject's right) then right.
   const double endsFound = std::min(lipLook_.endMatch[0], lipLook_.endMatch[1]);
-  const double au12 = std::min(scale05(lift, kCornerLiftFull), lineAllows(0.5 * (d.lineEndL + d.lineEndR), endsFound));
+  // AU14 dimpler: the corners drawn in — the mouth narrower — and tucked up a little
+  // into their dimples, the lips as thick as they were. On the 3D face a full AU14
+  // narrows the outline by 0.05 of its width and lifts its corners by 0.008 face
+  // heights, and the ends of the lips' line rise on the picture by as much or more
+  // (the line curls up into each corner; 0.008-0.026 on the side that shows it best).
+  // A smile lifts the corners too but widens the mouth; a pucker narrows it three
+  // times as far with the corners all but level (0.004 face heights at a full AU18:
+  // 0.03 of its narrowing, which is taken off); a tightener or a suck narrows it with
+  // the corners level. So: the corners' lift beyond a pucker's share of the narrowing,
+  // as far as the mouth has narrowed and as far as an end of the line, found again,
+  // has risen on the picture with the lips together — the outline lifts its corners
+  // of its own through lips rolling in (the closed loop's AU28: 0.016 at a third of
+  // its ramp), which the picture does not see.
+  const double narrowing = std::max(0.0, -width);
+  const double endRisen =
+      lipsPictured ? (1.0 - parted) * std::max(endFound(lipLook_.endMatch[1]) * d.lineEndL,
+                                               endFound(lipLook_.endMatch[0]) * d.lineEndR)
+                   : 0.0;
+  const double au14 = std::min({scale05(lift - kPuckerLift * narrowing, kDimplerLift - kPuckerLift * kDimplerNarrowing),
+                                scale05(narrowing, kDimplerNarrowing), scale05(endRisen, kDimplerLineEnd)});
+  // AU14's lift is no smile's: taken off the corners' before AU12 reads them (at a full
+  // AU14 0.0083 face heights on both corners, each corner's own pull 0.0068 of it).
+  const double au12 = std::min(scale05(lift - kDimplerLift * au14 / 5.0, kCornerLiftFull),
+                               lineAllows(0.5 * (d.lineEndL + d.lineEndR), endsFound));
   // The lips' other movers narrow the mouth too, by a third of a pucker's narrowing
-  // or less (the closed loop's AU14, AU24 and AU28: 5% of its width; AU23 7%, AU18
-  // 15%): narrowing counts as AU18 beyond that.
+  // or less (the closed loop's AU14 and AU28: 5% of its width, AU18 15%; what AU23
+  // and AU24 narrow it by is taken off below): narrowing counts as AU18 beyond that.
   constexpr double kPuckerOnset = 0.06, kSuckNarrowing = 0.05;
   // A jaw dropping (AU26) narrows the mouth as it opens; a pucker (AU18) narrows it
   // with the lips together. So narrowing counts as AU18 only as far as the lips have
@@ -318,27 +370,59 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // slowly at first. What tells them apart from the start is the skin: AU28 draws the
   // philtrum down after the upper lip (0.027 face heights at full on both faces,
   // nearly in proportion from its first frames), AU24 and AU23 hardly (0.0033 and
-  // 0.004 with the red thinned by 0.11 and 0.18: 0.03 of the thinning or less, AU28
-  // 0.037 or more all along its ramp). So the red's thinning is AU28's as far as the
-  // philtrum has come down by more than a pressing's share of it, AU28 itself the
+  // 0.004 with the red thinned by 0.11 and 0.18: 0.028 and 0.023 of the thinning, both
+  // together 0.027; AU28 0.037 or more all along its ramp). So the red's thinning is
+  // AU28's as far as the philtrum has come down by more than a pressing's share of it
+  // (0.03; all of it by 0.036: AU28's first frames drew it by 0.037 and read AU24 1.1
+  // with 0.039), AU28 itself the
   // philtrum's drop; and a red thinned beyond kRolledFrom, more than a pressor and a
   // tightener together thin it, is rolled in whatever the philtrum says.
   constexpr double kRolledFrom = 0.3, kRolledFull = 0.55, kPhiltrumFull = 0.027;
-  constexpr double kPressingShare = 0.031, kSuckingShare = 0.039;
+  constexpr double kPressingShare = 0.030, kSuckingShare = 0.036;
   const double thinning = (1.0 - parted) * redThinned;
   const double philtrumDrop = patched ? std::max(0.0, -d.philtrumRise) : 0.0;
   const double rolled = std::clamp((thinning - kRolledFrom) / 0.1, 0.0, 1.0);
   const double drawnShare = thinning > 0.0 ? philtrumDrop / thinning : 0.0;
   const double sucked =
       std::max(rolled, std::clamp((drawnShare - kPressingShare) / (kSuckingShare - kPressingShare), 0.0, 1.0));
-  const double au24 = (1.0 - sucked) * scale05(-height, 0.20);
   // Where a real face's landmarks are, AU28 only as far as their lips' red has
   // thinned too (by half of it at a full AU28): a talking mouth's lips close on
   // every m, b and p.
   const double au28Picture =
       std::max(sucked * scale05(philtrumDrop, kPhiltrumFull), rolled * scale05(thinning, kRolledFull));
-  const double neutralRed = byLandmarks ? runningNeutral(&Measures::lipsRedL, options_.neutralSeconds) : 0.0;
-  const double au28 = upTo(au28Picture, neutralRed > 0.0 ? -d.lipsRedL / neutralRed : 0.0, 0.5);
+  const double au28 = upTo(au28Picture, redLeft, 0.5);
+  // AU23 lip tightener and AU24 lip pressor both thin the red, and the outline sees
+  // both pressed alike (0.13-0.17 of its height at a full AU23, 0.09-0.12 at AU24);
+  // what tells them apart is the width. The tightener draws the lips in as it thins
+  // them (the closed loop's 3D face: the outline narrowed by 0.57-0.69 of the red's
+  // thinning on the picture), the pressor squeezes them with the corners where they
+  // were (0.3 of it, from the thinned lips' ends, and 0.03 of the mouth's width at most,
+  // also with AU23: the pair narrows the mouth as AU23 alone). So AU23 is the narrowing
+  // beyond a pressor's, as far as the red has thinned (a pucker narrows it more with
+  // the red as thick, AU14 as far with the red as it was), while the narrowing is
+  // 0.3 or more of the thinning (a red thinned five times further than the mouth
+  // narrowed is rolled in, AU28's, whose suck then rules it out). Thinning here leaves
+  // out a stretch's (AU20 thins the red on the picture by as much as it widens the
+  // mouth) and an opening mouth's.
+  const double opening = std::clamp(opened / 0.05, 0.0, 1.0);
+  const double redThinner = std::max(0.0, redThinned - std::max(0.0, width)) * (1.0 - opening);
+  const double pressorNarrowing = std::min(kPressorNarrowing * redThinner, kPressorNarrowingMax);
+  const double drawnIn =
+      redThinner > 0.01 ? std::clamp((narrowing / redThinner - kPressorNarrowing) / 0.1, 0.0, 1.0) : 0.0;
+  const double lipsTightened =
+      std::clamp(std::min((narrowing - pressorNarrowing) / kTightenerNarrowing, redThinner / kTightenerThinning), 0.0,
+                 1.0) *
+      drawnIn * (1.0 - sucked);
+  // With a real face's landmarks, only as far as their lips' red has thinned too (by
+  // a third at full).
+  const double au23 = upTo(5.0 * lipsTightened, redLeft, 1.0 / 3.0);
+  // AU24: pressed, less what a tightener presses — on the outline, or as far as the
+  // picture's red has thinned beyond a tightener's (the outline loses lips thinned by
+  // both: the generic face's AU23+AU24 sequence reads it pressed by 0.17 half-way and
+  // 0.01 at its hold, the picture by 0.14 and 0.28).
+  const double press = std::max(-height - kTightenerPressing * au23 / 5.0,
+                                redConfirmed * redThinner - kTightenerRedThinning * au23 / 5.0);
+  const double au24 = (1.0 - sucked) * scale05(press, 0.20);
   const double outlineDrop = scale05(d.mouthHeight - 0.10, 0.30);
   const double chinPush = 0.3 * std::max(0.0, d.chinRise);  // AU17 lifts the lower lip's middle above its corners
   intensities_ = {
@@ -351,13 +435,19 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
       au09,                                      // AU09 nose wrinkler
       au10,                                      // AU10 upper lip raiser
       au12,                                      // AU12 lip corner puller
+      au14,                                      // AU14 dimpler
       scale05(-lift - chinPush, kCornerDropFull),  // AU15 lip corner depressor, less a chin raiser's push
       au17,                                      // AU17 chin raiser
-      // AU18 lip pucker: narrower, lips not parted, beyond what a lip suck narrows
-      // the outline (the closed loop's AU28: by up to 10% as its lips roll in, which
-      // read AU18 1.5)
-      scale05(-width - kPuckerOnset - kSuckNarrowing * au28 / 5.0, 0.20 - kPuckerOnset) * (1.0 - au25 / 5.0),
+      // AU18 lip pucker: narrower, lips not parted, beyond what a pressor and a
+      // tightener narrow it (AU23+AU24 read AU18 2.2) and a lip suck narrows the
+      // outline (the closed loop's AU28: by up to 10% as its lips roll in, which read
+      // AU18 1.5)
+      scale05(narrowing - pressorNarrowing - kTightenerNarrowing * au23 / 5.0 - kPuckerOnset -
+                  kSuckNarrowing * au28 / 5.0,
+              0.20 - kPuckerOnset) *
+          (1.0 - au25 / 5.0),
       scale05(width, 0.25) * (1.0 - au12 / 5.0) * (1.0 - outlineDrop / 5.0),  // AU20 lip stretcher: wider, corners level, jaw up
+      au23,                                      // AU23 lip tightener
       au24,                                      // AU24 lip pressor
       au25,                                      // AU25 lips part
       au26,                                      // AU26 jaw drop
@@ -379,7 +469,9 @@ void ActionUnitEstimator::readIntensities(const Measures& now, const Measures& d
   // sides lifts each corner by its own pull and 0.22 of the other's.
   constexpr double kCornerShare = 0.22;
   for (int e = 0; e < 2; ++e) {
-    const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / (1.0 - kCornerShare * kCornerShare);
+    const double shared = 1.0 - kCornerShare * kCornerShare;
+    const double own = (d.*kCornerLift[e] - kCornerShare * d.*kCornerLift[1 - e]) / shared -
+                       kDimplerLift * (1.0 - kCornerShare) / shared * au14 / 5.0;
     const double ownLift = scale05(own, kCornerLiftFull / (1.0 + kCornerShare));
     intensities_.push_back(std::min(ownLift, lineAllows(d.*kLineEnd[e], lipLook_.endMatch[1 - e])));
   }

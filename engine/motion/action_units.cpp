@@ -41,7 +41,7 @@ std::string_view actionLabel(Quantity q, double value, double threshold) {
 
 const std::vector<std::string>& actionUnitNames() {
   static const std::vector<std::string> names = {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09",
-                                                 "AU10", "AU12", "AU15", "AU17", "AU18", "AU20", "AU24",
+                                                 "AU10", "AU12", "AU14", "AU15", "AU17", "AU18", "AU20", "AU23", "AU24",
                                                  "AU25", "AU26", "AU27", "AU28", "AU43", "AU45", "AU45_L", "AU45_R",
                                                  "AU01_L", "AU01_R", "AU02_L", "AU02_R", "AU04_L", "AU04_R",
                                                  "AU12_L", "AU12_R", "AU15_L", "AU15_R"};

@@ -41,7 +41,10 @@
 //   mouth:  corners up → AU12 (given the frame, only as far as the ends of the lips'
 //           line rise on the picture too: lip_appearance.h); corners down → AU15;
 //           widened with the corners level → AU20; narrowed with the lips together →
-//           AU18; pressed (thinner) → AU24; the lips' red thinned on the picture with
+//           AU18; narrowed a little with the corners tucked up and the ends of the lips'
+//           line risen on the picture → AU14; the red thinned on the picture with the
+//           mouth narrowed beyond a pressing's share → AU23; pressed (thinner) beyond
+//           that → AU24; the lips' red thinned on the picture with
 //           the philtrum drawn down after it (more than a pressing draws it), or far
 //           more than a pressing thins it → AU28;
 //           opened → AU25, then AU26, then AU27 as it opens wider. The corners
@@ -62,7 +65,6 @@
 //           same scales (AU01_L … AU15_R, the subject's left first; the AU's own value is
 //           both sides' mean), a corner's lift less the share the other corner's pull
 //           gives it.
-//   Not read (their aus.csv cells are empty): AU14, AU23.
 #pragma once
 
 #include <array>

@@ -196,7 +196,7 @@ const std::vector<std::string> kExtras{"AU18",   "AU24",   "AU27",   "AU28",   "
                                        "AU45_R"};
 // The AUs the tracker measures (an AU added to the estimator is added here).
 const std::set<std::string> kMeasured{"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10",
-                                      "AU12", "AU15", "AU17", "AU20", "AU25", "AU26", "AU45", "AU18",
+                                      "AU12", "AU14", "AU15", "AU17", "AU20", "AU23", "AU25", "AU26", "AU45", "AU18",
                                       "AU24", "AU27", "AU28", "AU43", "AU45_L", "AU45_R", "AU01_L", "AU01_R",
                                       "AU02_L", "AU02_R", "AU04_L", "AU04_R", "AU12_L", "AU12_R", "AU15_L",
                                       "AU15_R"};

@@ -138,6 +138,10 @@ TEST(ActionUnits, MouthMovesTheWayFacsSays) {
   EXPECT_GT(pucker.sz - n.sz, 0.02f);
   EXPECT_GT(measured({{"AU20", 1.0f}}).sx - n.sx, 0.06f);
   EXPECT_LT(measured({{"AU14", 1.0f}}).sx - n.sx, -0.02f);
+  // The tightener draws the lips in as it thins them; the pressor squeezes them with
+  // the corners where they were (what the tracker tells the two apart by).
+  EXPECT_LT(measured({{"AU23", 1.0f}}).sx - n.sx, -0.02f);
+  EXPECT_NEAR(measured({{"AU24", 1.0f}}).sx, n.sx, 0.002f);
   EXPECT_GT(measured({{"AU10", 1.0f}}).syUpper - n.syUpper, 0.03f);
   EXPECT_GT(measured({{"AU16", 1.0f}}).syLower - n.syLower, 0.03f);
   EXPECT_GT(measured({{"AU22", 1.0f}}).sz - n.sz, 0.02f);

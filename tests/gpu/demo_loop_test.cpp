@@ -56,26 +56,25 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
   }
 }
 
-// Issue 20: the AU sequences (`demo --sequences`, the face of each AU alone and of
-// FACS' combinations) that the tracker meets at the close-up size, each AU the
-// sequence drives read at r >= 0.9 and no other above 1.0 — the new AUs read from
-// the skin patches (AU06, AU07, AU09, AU10, AU17) among them. `demo --all-aus` runs
-// every AU aus.csv has a column for; those not listed here miss a target (docs/all_aus.md).
-TEST(DemoLoop, TheAuSequencesTheTrackerMeets) {
-  const std::vector<std::string> met{"AU01",      "AU02",      "AU05",      "AU04",      "AU06",      "AU07", "AU09", "AU10", "AU12", "AU15",
-                                     "AU17",      "AU18",      "AU20", "AU24", "AU25", "AU26", "AU27", "AU28", "AU43",
-                                     "AU45",      "AU06+AU12", "AU01+AU02+AU05+AU26", "AU04+AU07", "AU09+AU10", "AU17+AU24",
-                                     "AU01_L",    "AU02_R",    "AU04_L", "AU12_L", "AU12_R", "AU15_R"};
-  std::string list;
-  for (const std::string& name : met) list += (list.empty() ? "" : ",") + name;
+// Issue 20: every AU sequence `demo --all-aus` runs (the face of each AU aus.csv has
+// a column for alone, FACS' combinations and one side alone), tracked at the close-up
+// size: each AU the sequence drives read at r >= 0.9 and no other above 1.0.
+TEST(DemoLoop, EveryAuSequenceIsMet) {
   Scratch scratch("facsimile-demo-aus");
-  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--sequences", list});
+  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--all-aus"});
   ASSERT_TRUE(succeeded(r)) << r;
   const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
-  for (const std::string& name : met) {
+  const auto& sequences = report["sizes"]["default"]["sequences"];
+  std::vector<std::string> names;
+  for (const auto& item : sequences.items()) names.push_back(item.key());
+  // Each of OpenFace's AUs and each extra has a sequence of its own.
+  for (const char* au : {"AU01", "AU02", "AU04", "AU05", "AU06", "AU07", "AU09", "AU10", "AU12", "AU14", "AU15",
+                         "AU17", "AU20", "AU23", "AU25", "AU26", "AU28", "AU45", "AU18", "AU24", "AU27", "AU43",
+                         "AU23+AU24", "AU12_L", "AU15_R"})
+    EXPECT_TRUE(sequences.contains(au)) << au;
+  for (const std::string& name : names) {
     SCOPED_TRACE(name);
-    ASSERT_TRUE(report["sizes"]["default"]["sequences"].contains(name));
-    const auto& s = report["sizes"]["default"]["sequences"][name];
+    const auto& s = sequences[name];
     EXPECT_EQ(s["tracked_frames"].get<int>(), s["frames"].get<int>());
     for (const auto& d : s["driven"]) {
       const std::string au = d["au"];
