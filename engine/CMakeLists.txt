@@ -38,6 +38,7 @@ add_library(facsimile_flow STATIC
   flow/peers.cpp
   flow/roi.cpp
   flow/cpu_flow.cpp
+  flow/finite_check.cpp
   flow/flow_runner.cpp)
 target_include_directories(facsimile_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(facsimile_flow PUBLIC facsimile_gpu)

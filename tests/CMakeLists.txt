@@ -36,6 +36,8 @@ facsimile_test(buffer_view_test LABEL gpu SOURCES gpu/buffer_view_test.cpp)
 facsimile_test(flow_accuracy_test LABEL cpu SOURCES cpu/flow_accuracy_test.cpp)
 # The slot API and regions of interest (flow/roi.h, flow/cpu_flow.h, app's TrackFlows).
 facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)
+# No NaN or Inf leaves the flow stages (flow/finite_check.h).
+facsimile_test(flow_finite_test LABEL cpu SOURCES cpu/flow_finite_test.cpp)
 facsimile_test(flow_strip_layout_test LABEL cpu SOURCES cpu/flow_strip_layout_test.cpp)
 facsimile_test(frame_read_ahead_test LABEL cpu SOURCES cpu/frame_read_ahead_test.cpp)
 facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)

@@ -11,10 +11,13 @@
 
 namespace facsimile {
 
-// Channel `c` of `image` at (x, y), clamped into the image first.
+// Channel `c` of `image` at (x, y), clamped into the image first; a NaN coordinate
+// reads as 0 (the comparisons below are false for it, where std::clamp would pass it
+// on to the index).
 inline float sampleBilinear(const ImageF& image, float x, float y, int c = 0) {
-  x = std::min(std::max(x, 0.0f), static_cast<float>(image.width - 1));
-  y = std::min(std::max(y, 0.0f), static_cast<float>(image.height - 1));
+  const float lastX = static_cast<float>(image.width - 1), lastY = static_cast<float>(image.height - 1);
+  x = x > 0.0f ? (x < lastX ? x : lastX) : 0.0f;
+  y = y > 0.0f ? (y < lastY ? y : lastY) : 0.0f;
   const int x0 = static_cast<int>(std::floor(x));
   const int y0 = static_cast<int>(std::floor(y));
   const int x1 = std::min(x0 + 1, image.width - 1);

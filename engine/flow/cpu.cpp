@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/image_sample.h"
+#include "flow/finite_check.h"
 #include "flow/shader_limits.h"
 
 namespace facsimile::flow::cpu {
@@ -164,9 +165,14 @@ Correlation correlate(const ImageF& bp1, const ImageF& bp2, const ImageF* prior,
       const float mu = su / sr, mv = sv / sr;
       out.ucc.at(x, y, 0) = prior ? prior->at(x, y, 0) + mu : mu;
       out.ucc.at(x, y, 1) = prior ? prior->at(x, y, 1) + mv : mv;
-      out.scc.at(x, y, 0) = std::max(suu / sr - mu * mu, 0.0f);
-      out.scc.at(x, y, 1) = suv / sr - mu * mv;
-      out.scc.at(x, y, 2) = std::max(svv / sr - mv * mv, 0.0f);
+      // A covariance, so |sxy| ≤ √(sxx·syy): the moments' rounding can break that
+      // where the response is one sharp peak (a large κ), and a matrix that is not
+      // positive semi-definite makes eq. 21's inverse blow up.
+      const float sxx = std::max(suu / sr - mu * mu, 0.0f), syy = std::max(svv / sr - mv * mv, 0.0f);
+      const float bound = std::sqrt(sxx * syy);
+      out.scc.at(x, y, 0) = sxx;
+      out.scc.at(x, y, 1) = std::min(std::max(suv / sr - mu * mv, -bound), bound);
+      out.scc.at(x, y, 2) = syy;
     }
   }
   return out;
@@ -217,16 +223,20 @@ FlowField propagate(const Correlation& c, const FlowParams& params) {
             sum[k] = sum[k] - (twice + twice);
           }
         }
+        // Sn a covariance too: its off-diagonal bounded by its diagonal (the raw
+        // moments lose about |U|²·2⁻²² each, more than a small ε for a large flow).
         const float nu = sum[0] * scale, nv = sum[1] * scale;
-        const float nxx = std::max(sum[2] * scale - nu * nu, 0.0f) + eps;
-        const float nxy = sum[3] * scale - nu * nv;
-        const float nyy = std::max(sum[4] * scale - nv * nv, 0.0f) + eps;
+        const float vxx = std::max(sum[2] * scale - nu * nu, 0.0f), vyy = std::max(sum[4] * scale - nv * nv, 0.0f);
+        const float bound = std::sqrt(vxx * vyy);
+        const float nxx = vxx + eps, nxy = std::min(std::max(sum[3] * scale - nu * nv, -bound), bound), nyy = vyy + eps;
 
         // Eq. 21 in the form U = Ucc + Scc (Scc + Sn)⁻¹ (Un - Ucc), which equals
         // [Scc⁻¹ + Sn⁻¹]⁻¹ [Scc⁻¹ Ucc + Sn⁻¹ Un] with one 2×2 inverse instead of three.
         const float cxx = c.scc.at(x, y, 0) + eps, cxy = c.scc.at(x, y, 1), cyy = c.scc.at(x, y, 2) + eps;
         const float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-        const float inverseDet = 1.0f / (sxx * syy - sxy * sxy);
+        // Both terms positive semi-definite plus ε·I each: det ≥ ε·(sxx + syy) exactly,
+        // and the floor holds it there against rounding.
+        const float inverseDet = 1.0f / std::max(sxx * syy - sxy * sxy, eps * (sxx + syy));
         const float ixx = syy * inverseDet, ixy = -sxy * inverseDet, iyy = sxx * inverseDet;
         // G = Scc (Scc + Sn)⁻¹
         const float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
@@ -327,6 +337,7 @@ FlowField flowFromPyramids(const std::vector<ImageF>& bp1, const std::vector<Ima
     times->propagation += spent.propagation;
     times->valid = true;
   }
+  checkFinite(result, "CPU");
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "flow/finite_check.h"
 #include "flow/pyramid.h"
 #include "flow/request_check.h"
 #include "gpu/check.h"
@@ -392,6 +393,7 @@ void GpuFlow::finish() {
     } else {
       target.covariance = ImageF();
     }
+    checkFinite(target, "GPU");
     if (!whole) placeField(cropped_, s.roi, s.frameWidth, s.frameHeight, *r.out);
     if (r.trace) {
       *r.trace = {ImageF(w, h, 1), ImageF(w, h, 1), {ImageF(w, h, 2), ImageF(w, h, kCovarianceChannels)}};

@@ -149,8 +149,10 @@ void respond(int row, int y, int x0) {
     if (p.hasPrior != 0) flow = texelFetch(prior, index).xy + vec2(mu, mv);
     ucc[index] = flow;
     precise float sxx = max(suu / sr - mu * mu, 0.0);
-    precise float sxy = suv[b] / sr - mu * mv;
     precise float syy = max(svv / sr - mv * mv, 0.0);
+    // A covariance: |sxy| ≤ √(sxx·syy) (flow/cpu.cpp's correlate).
+    precise float bound = sqrt(sxx * syy);
+    precise float sxy = clamp(suv[b] / sr - mu * mv, -bound, bound);
     scc[index] = vec4(sxx, sxy, syy, 0.0);
   }
 }

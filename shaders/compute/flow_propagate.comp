@@ -84,13 +84,17 @@ vec3 binomial(vec3 a, vec3 m, vec3 b) {
 vec2 combine(vec2 flowSum, vec3 productSum, vec2 u, vec3 c, out vec3 combined) {
   const float eps = p.eps;
   precise float nu = flowSum.x * p.maskScale, nv = flowSum.y * p.maskScale;
-  precise float nxx = max(productSum.x * p.maskScale - nu * nu, 0.0) + eps;
-  precise float nxy = productSum.y * p.maskScale - nu * nv;
-  precise float nyy = max(productSum.z * p.maskScale - nv * nv, 0.0) + eps;
+  // Sn a covariance, its off-diagonal bounded by its diagonal (flow/cpu.cpp).
+  precise float vxx = max(productSum.x * p.maskScale - nu * nu, 0.0);
+  precise float vyy = max(productSum.z * p.maskScale - nv * nv, 0.0);
+  precise float bound = sqrt(vxx * vyy);
+  precise float nxx = vxx + eps, nyy = vyy + eps;
+  precise float nxy = clamp(productSum.y * p.maskScale - nu * nv, -bound, bound);
 
   const float cxx = c.x, cxy = c.y, cyy = c.z;
   precise float sxx = cxx + nxx, sxy = cxy + nxy, syy = cyy + nyy;
-  precise float inverseDet = 1.0 / (sxx * syy - sxy * sxy);
+  // det ≥ ε·(sxx + syy) exactly; the floor holds it there against rounding.
+  precise float inverseDet = 1.0 / max(sxx * syy - sxy * sxy, eps * (sxx + syy));
   precise float ixx = syy * inverseDet, ixy = -sxy * inverseDet, iyy = sxx * inverseDet;
   precise float g00 = cxx * ixx + cxy * ixy, g01 = cxx * ixy + cxy * iyy;
   precise float g10 = cxy * ixx + cyy * ixy, g11 = cxy * ixy + cyy * iyy;

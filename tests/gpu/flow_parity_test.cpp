@@ -142,6 +142,15 @@ TEST_F(FlowParityTest, FacsimilePreset) {
   checkPreset({"facsimile", "facsimile", "", 0.05, kPyramid});
 }
 
+// Issue 21: κ = 1000 makes the responses one sharp peak and ε = 1e-6 leaves eq. 21's
+// inverse no margin: rounding left Scc and Sn not positive semi-definite, the CPU
+// flow went NaN (and its warp crashed) and the GPU's silently so. Both backends now
+// bound each covariance's off-diagonal and eq. 21's determinant, and check that what
+// they produce is finite (computeFlow and compute throw otherwise).
+TEST_F(FlowParityTest, ASharpResponseWithATinyEpsilon) {
+  checkPreset({"facsimile kappa=1000 eps=1e-6", "facsimile", "kappa=1000,eps=1e-6", 0.05, kPyramid});
+}
+
 // GpuFlow records every stage into one command buffer, with its own buffers, barriers
 // and ping-pong; StageRunner runs each stage alone. Chained by hand in the order of
 // cpu::computeFlow, the stages must give GpuFlow's answer bit for bit — so whatever
