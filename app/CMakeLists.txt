@@ -27,6 +27,8 @@ target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_track fa
 # over engine/ (the tracking pipeline itself is engine/track/).
 # The CLI lands at build/facsimile, where the README says it is.
 set_target_properties(facsimile PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `facsimile --version` prints the project's version.
+target_compile_definitions(facsimile PRIVATE FACSIMILE_VERSION="${PROJECT_VERSION}")
 
 # The viewer (`facsimile view`, app/view/): Dear ImGui from Debian's libimgui-dev (a
 # static library with its GLFW and Vulkan backends) over facsimile_window.

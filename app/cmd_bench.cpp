@@ -32,7 +32,7 @@ struct BenchCommand {
   std::string size = "440x330";
   std::string first, second;
   int repeat = 5;
-  bool cpu = true;
+  bool noCpu = false;
 };
 
 // Per-stage medians over `repeat` runs of `run`, which reports its StageTimes.
@@ -187,7 +187,7 @@ void runFlowBench(const BenchCommand& c) {
                   wall / farnebackMs);
     };
     row("gpu", g, gpuWall);
-    if (c.cpu) {
+    if (!c.noCpu) {
       const int cpuRepeat = std::min(c.repeat, 3);  // the reference is slow: at most 3 runs
       std::vector<double> walls;
       const flow::StageTimes cpuTimes = medianStages(cpuRepeat, [&] {
@@ -259,7 +259,7 @@ void registerBench(CLI::App& app) {
   auto* first = flowBench->add_option("A", c->first, "first frame instead of the generated input");
   auto* second = flowBench->add_option("B", c->second, "second frame");
   first->needs(second);
-  flowBench->add_flag("!--no-cpu", c->cpu, "skip the (slow) CPU reference");
+  flowBench->add_flag("--no-cpu", c->noCpu, "skip the (slow) CPU reference");
   flowBench->callback([c] { runFlowBench(*c); });
   auto regionsRepeat = std::make_shared<int>(50);
   auto* regionsBench = bench->add_subcommand("regions", "ms to fit the six regions of a 440x330 frame, per fit method");

@@ -25,7 +25,7 @@
 #include "app/flow_options.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/output_folder.h"
+#include "io/folder_lock.h"
 #include "motion/aus_csv.h"
 #include "synth/au_timeline.h"
 #include "synth/loop_metrics.h"
@@ -127,7 +127,7 @@ void run(const DemoCommand& c) {
     sizes.push_back(*found);
   }
   if (sizes.empty()) throw InputError("--sizes: expected one or more of small, default, large");
-  io::checkOutputFolder(c.output);
+  const io::FolderLock lock(c.output);  // one run at a time into it
   const flow::FlowParams flowParams = c.flow.params();  // a bad --preset or --set before any work
   const fit::FaceAssets face = fit::loadFace(c.source);
   std::vector<SequenceRun> runs;

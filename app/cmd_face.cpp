@@ -17,13 +17,14 @@
 #include "face/face_asset.h"
 #include "face/generic_face.h"
 #include "io/atomic_file.h"
+#include "io/folder_lock.h"
 
 namespace facsimile::app {
 
 namespace {
 
 void generate(const std::string& folder) {
-  if (!std::filesystem::is_directory(folder)) throw InputError("'" + folder + "': not a folder");
+  const io::FolderLock lock(folder);  // made if missing, as every command's output folder
   const face::FaceMesh mesh = face::buildGenericFace();
   const std::string obj = face::faceObjText(mesh);
   const std::string json = face::faceSidecarText(mesh, face::kGenericFaceVersion);
@@ -55,13 +56,13 @@ void registerFace(CLI::App& app) {
   command->require_subcommand(1);
   auto* gen = command->add_subcommand("generate", "write generic_face.obj and generic_face.json into a folder");
   static std::string folder;
-  gen->add_option("-o,--output", folder, "folder to write into (e.g. assets/face)")->required();
+  gen->add_option("-o,--output", folder, "folder to write into, created if missing (e.g. assets/face)")->required();
   gen->callback([] { generate(folder); });
   command->add_subcommand("aus", "list the Action Units, their one-sided variants and the expressions")
       ->callback(listAus);
   auto* figures = command->add_subcommand("figures", "render the labelled fitting points and the expression sheet");
   static std::string figuresFolder;
-  figures->add_option("-o,--output", figuresFolder, "folder to write into (e.g. docs)")->required();
+  figures->add_option("-o,--output", figuresFolder, "folder to write into, created if missing (e.g. docs)")->required();
   figures->callback([] { writeFaceFigures(figuresFolder); });
 }
 

@@ -10,7 +10,7 @@
 #include "app/face_source.h"
 #include "app/flow_options.h"
 #include "core/error.h"
-#include "io/output_folder.h"
+#include "io/folder_lock.h"
 #include "synth/au_timeline.h"
 #include "synth/sequence_renderer.h"
 #include "synth/synth_folder.h"
@@ -45,7 +45,7 @@ void run(const SynthCommand& c) {
     throw InputError(faceHeight() + ": does not fit a " + c.size + " frame (at most " +
                      std::to_string(static_cast<int>(synth::kFaceHeightShare * framing.height)) + " px)");
   framing.faceHeight = c.faceHeight;
-  io::checkOutputFolder(c.output);
+  const io::FolderLock lock(c.output);  // one run at a time into it
   const std::unique_ptr<gpu::Context> context = makeContext();
   const fit::FaceAssets face = fit::loadFace(c.source);
   const synth::SynthResult result = synth::writeSynthFolder(*context, face, timeline, c.output, framing);

@@ -19,6 +19,7 @@
 #include "face/generic_face.h"
 #include "face/skin_texture.h"
 #include "io/color_image.h"
+#include "io/folder_lock.h"
 #include "render/renderer.h"
 
 namespace facsimile::app {
@@ -123,7 +124,7 @@ ImageRGBA expressionSheet(render::Renderer& renderer, const face::FaceMesh& mesh
 }  // namespace
 
 void writeFaceFigures(const std::string& folder) {
-  if (!std::filesystem::is_directory(folder)) throw InputError("'" + folder + "': not a folder");
+  const io::FolderLock lock(folder);  // made if missing, as every command's output folder
   const std::unique_ptr<gpu::Context> context = makeContext();
   const face::FaceMesh& mesh = face::genericFace();
   render::Renderer renderer(*context);

@@ -1,5 +1,6 @@
 #include "app/flow_options.h"
 
+#include <cctype>
 #include <charconv>
 
 #include "core/error.h"
@@ -20,9 +21,21 @@ void addFlowOptions(CLI::App& command, FlowOptions& options) {
 }
 
 void addBackendOption(CLI::App& command, Backend& backend) {
-  static const std::map<std::string, Backend> kNames{{"gpu", Backend::Gpu}, {"cpu", Backend::Cpu}};
+  // The name (any case) to the enum's number, refusing any other word; the help shows
+  // the two names, not a validator's text (CLI11's own would print the enum's type and
+  // both maps, and its refusal the numbers too).
+  const CLI::Validator names(
+      [](std::string& value) -> std::string {
+        std::string lower = value;
+        for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (lower != "gpu" && lower != "cpu") return "'" + value + "' is no backend: gpu or cpu";
+        value = std::to_string(static_cast<int>(lower == "gpu" ? Backend::Gpu : Backend::Cpu));
+        return "";
+      },
+      "", "backend");
   command.add_option("--backend", backend, "gpu (Vulkan compute) or cpu (the reference)")
-      ->transform(CLI::IsMember(kNames, CLI::ignore_case) & CLI::Transformer(kNames, CLI::ignore_case))
+      ->transform(names)
+      ->type_name("gpu|cpu")
       ->default_str("gpu");
 }
 

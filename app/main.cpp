@@ -22,6 +22,8 @@ std::string oneLine(std::string text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"facsimile: a face in a video drives a 3D face (Park, Shim & Byun 2000)"};
+  app.set_version_flag("--version", "facsimile " FACSIMILE_VERSION);
+  // Without a subcommand the help (or the version) is all there is to do.
   app.require_subcommand(1);
   app.fallthrough();  // --device may come before or after the subcommand
   app.add_option("--device", facsimile::app::deviceOption(),
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "facsimile: %s (see --help)\n", oneLine(e.what()).c_str());

@@ -20,6 +20,7 @@ add_library(facsimile_io STATIC
   io/frame_source.cpp
   io/color_image.cpp
   io/output_folder.cpp
+  io/folder_lock.cpp
   io/video_file.cpp
   io/image_reduce.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

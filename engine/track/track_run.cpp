@@ -14,7 +14,7 @@
 #include "gpu/context.h"
 #include "io/frame_read_ahead.h"
 #include "io/frame_source.h"
-#include "io/output_folder.h"
+#include "io/folder_lock.h"
 #include "motion/regions_json.h"
 #include "track/face_animator.h"
 #include "track/frame_tracker.h"
@@ -239,7 +239,7 @@ TrackSummary trackVideo(const TrackSettings& settings, const SinkFactory& sinks,
 
 TrackSummary trackToFolder(const TrackSettings& settings, const std::string& folder, TrackObserver* observer) {
   checkSettings(settings);
-  io::checkOutputFolder(folder);  // before any work
+  const io::FolderLock lock(folder);  // before any work; one run at a time into it
   return runTrack(
       settings,
       [&](const TrackStream& stream, const FaceAnimator& animator) { return folderSinks(folder, stream, animator); },

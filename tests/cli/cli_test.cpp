@@ -357,6 +357,61 @@ TEST(CliBadInput, SetValueNotANumber) {
   expectRefusal(scratch, flowArgs("a.png", "b.png", {"--set", "k=abc"}), kBadInput, {"k=abc"});
 }
 
+// Every command's --help in the user's words: the options' own types and choices, not
+// CLI11's (ENUM, a validator's maps, a negated flag's {false}).
+TEST(CliHelp, EveryCommandsHelpIsClean) {
+  Scratch scratch;
+  for (const std::vector<std::string>& command :
+       std::vector<std::vector<std::string>>{{},
+                                             {"info"},
+                                             {"flow"},
+                                             {"flowcmp"},
+                                             {"bench"},
+                                             {"bench", "flow"},
+                                             {"bench", "regions"},
+                                             {"bench", "face"},
+                                             {"bench", "track"},
+                                             {"track"},
+                                             {"show"},
+                                             {"fit"},
+                                             {"face"},
+                                             {"face", "generate"},
+                                             {"face", "aus"},
+                                             {"face", "figures"},
+                                             {"render"},
+                                             {"synth"},
+                                             {"demo"},
+                                             {"view"}}) {
+    std::vector<std::string> args = command;
+    args.push_back("--help");
+    const Result r = scratch.run(args);
+    SCOPED_TRACE(r.command);
+    ASSERT_TRUE(succeeded(r)) << r;
+    EXPECT_NE(r.out.find("Usage:"), std::string::npos) << r.out;
+    for (const char* internal : {"ENUM", "{false}", "{true}", " AND ", "->", " OR "})
+      EXPECT_EQ(r.out.find(internal), std::string::npos) << internal << " in:\n" << r.out;
+  }
+}
+
+// `face generate` and `face figures` make their folder, as `track`, `synth` and `demo`
+// do theirs.
+TEST(CliFace, OutputFoldersAreMadeIfMissing) {
+  Scratch scratch;
+  ASSERT_TRUE(succeeded(scratch.run({"face", "generate", "-o", "made/face"}))) << "face generate";
+  EXPECT_TRUE(fs::exists(scratch.path("made/face/generic_face.obj")));
+  EXPECT_TRUE(fs::exists(scratch.path("made/face/generic_face.json")));
+  EXPECT_FALSE(fs::exists(scratch.path("made/face/.facsimile.lock")));
+  ASSERT_TRUE(succeeded(scratch.run({"face", "figures", "-o", "made/figures"}))) << "face figures";
+  EXPECT_TRUE(fs::exists(scratch.path("made/figures/expressions.png")));
+}
+
+TEST(CliHelp, VersionPrintsTheProjectsVersion) {
+  Scratch scratch;
+  const Result r = scratch.run({"--version"});
+  ASSERT_TRUE(succeeded(r)) << r;
+  EXPECT_TRUE(std::regex_match(r.out, std::regex("facsimile [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
+}
+
 TEST(CliBadInput, UnknownBackendIsACommandLineError) {
   Scratch scratch;
   writeShiftedPair(scratch);

@@ -16,7 +16,10 @@
 // flow shows up on their stderr and fails the test.
 //
 // The child process and the refusal checks are cli_test.cpp's, in cli_support.h.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -501,6 +504,29 @@ TEST(CliTrackRefusal, EmptyFolder) {
   writeBytes(scratch.path("frames") / "notes.txt", "not an image\n");
   expectRefusal(scratch, {"track", "frames", "-o", "out", "--regions", "regions.json"}, kBadInput,
                 {"'frames'", "no images"});
+}
+
+// A folder another run is writing into is refused before any work, and the run that
+// holds it is left alone (issue 21: two runs into one folder interleaved their CSVs and
+// videos). The lock is an flock on out/.facsimile.lock, here held by the test.
+TEST(CliTrackRefusal, AFolderAnotherRunIsWritingInto) {
+  Scratch scratch(kScratchPrefix);
+  writeFrames(scratch, "frames", kFrames);
+  writeRegions(scratch, "regions.json");
+  fs::create_directory(scratch.path("out"));
+  const std::string lockFile = (scratch.path("out") / ".facsimile.lock").string();
+  const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const Result r = scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"});
+  EXPECT_TRUE(failedWith(r, kBadInput, {"-o 'out'", "another facsimile run"}, true)) << r;
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch.path("out")), fs::directory_iterator()), 1)
+      << "the refused run wrote into the folder";
+  ::close(fd);
+  fs::remove(lockFile);
+  // Once it is free the folder takes a run, and is left without the lock file.
+  ASSERT_TRUE(trackSucceeded(scratch.run({"track", "frames", "-o", "out", "--regions", "regions.json"})));
+  EXPECT_FALSE(fs::exists(lockFile));
 }
 
 TEST(CliTrackRefusal, OneFrameOnly) {
