@@ -9,6 +9,7 @@
 #include "app/commands.h"
 #include "app/flow_options.h"
 #include "core/error.h"
+#include "io/library_logs.h"
 
 namespace {
 // Errors reach the user as one line, whatever a library put into the message.
@@ -21,6 +22,7 @@ std::string oneLine(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  facsimile::io::quietVideoLibraries();  // errors reach the user as our one line
   CLI::App app{"facsimile: a face in a video drives a 3D face (Park, Shim & Byun 2000)"};
   app.set_version_flag("--version", "facsimile " FACSIMILE_VERSION);
   // Without a subcommand the help (or the version) is all there is to do.

@@ -21,6 +21,7 @@ add_library(facsimile_io STATIC
   io/color_image.cpp
   io/output_folder.cpp
   io/folder_lock.cpp
+  io/library_logs.cpp
   io/video_file.cpp
   io/image_reduce.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include "core/error.h"
 #include "io/mat_convert.h"
@@ -41,7 +42,10 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
     count_ = static_cast<int>(files_.size());
   } else {
     if (!fs::exists(input, ec)) throw InputError(name + ": no such file or folder");
-    if (!video_.open(input)) throw InputError(name + ": cannot be opened as a video");
+    // By FFmpeg where OpenCV has it: the backend OpenCV tries first (GStreamer) reads
+    // no file FFmpeg cannot, and says so at length when it fails.
+    const int backend = cv::videoio_registry::hasBackend(cv::CAP_FFMPEG) ? cv::CAP_FFMPEG : cv::CAP_ANY;
+    if (!video_.open(input, backend)) throw InputError(name + ": cannot be opened as a video");
     const double fps = video_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && fps < 1000.0) fps_ = fps;
     const double count = video_.get(cv::CAP_PROP_FRAME_COUNT);
@@ -68,6 +72,13 @@ bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
       if (pattern && count_ >= 0 && read_ < count_)
         throw InputError("input '" + input_ + "': frame " + std::to_string(read_ + 1) + " of " +
                          std::to_string(count_) + " cannot be read");
+      // Nor is a video's end short of the frames its container holds: a damaged or
+      // cut file stops decoding part-way (a few bytes flipped in cap13_edit2's
+      // middle: 381 of 765). A container's count may be its duration times its
+      // rate, a frame or two off, hence the slack.
+      if (!pattern && count_ > 0 && read_ < count_ - std::max(2, count_ / 100))
+        throw InputError("input '" + input_ + "': frame " + std::to_string(read_ + 1) + " of " +
+                         std::to_string(count_) + " cannot be decoded (the file is damaged or cut short)");
       return false;
     }
   }

@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -464,6 +465,38 @@ TEST(CliTrack, FramesLimitIgnoresTheFramesAfterIt) {
   expectTrackedTexture(scratch.path("out"), 2);
 }
 
+// A video that stops decoding part-way (here an MJPEG AVI cut at 60% of its bytes: its
+// header still says 20 frames, FFmpeg decodes 12) is an error, not its end: exit 1,
+// one line naming the frame, and the outputs of the frames before it whole (issue 21:
+// a damaged file ended early with exit 0).
+TEST(CliTrackPartWay, AVideoCutShortIsAnError) {
+  constexpr int kCount = 20;
+  Scratch scratch(kScratchPrefix);
+  writeFrames(scratch, "frames", kCount);
+  writeRegions(scratch, "regions.json");
+  {
+    cv::VideoWriter writer(scratch.path("whole.avi").string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25.0,
+                           cv::Size(kWidth, kHeight));
+    ASSERT_TRUE(writer.isOpened());
+    for (int k = 1; k <= kCount; ++k) writer.write(cv::imread((scratch.path("frames") / frameName(k)).string()));
+  }
+  const std::string whole = readAll(scratch.path("whole.avi"));
+  writeBytes(scratch.path("cut.avi"), whole.substr(0, whole.size() * 6 / 10));
+  const Result r = scratch.run({"track", "cut.avi", "-o", "out", "--regions", "regions.json"});
+  EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput,
+                         {"'cut.avi'", "of 20 cannot be decoded", "damaged or cut short", "track stopped at frame"},
+                         false));
+  std::smatch held;
+  ASSERT_TRUE(std::regex_search(r.err, held, std::regex("hold frames 1-([0-9]+)"))) << r;
+  const int frames = std::stoi(held[1]);
+  EXPECT_GE(frames, 5);
+  EXPECT_LT(frames, kCount - 2);
+  const fs::path out = scratch.path("out");
+  expectOutputFiles(out);
+  checkAus(out, frames);
+  checkRegionsJson(out, frames);
+}
+
 // --- refusals before any work -----------------------------------------------------------
 
 TEST(CliTrackRefusal, RegionsOrInitExactlyOnce) {
@@ -495,6 +528,16 @@ TEST(CliTrackRefusal, MissingInput) {
                 {"'nothing-here'", "no such file"});
   expectRefusal(scratch, {"track", "nothing/%04d.png", "-o", "out", "--regions", "regions.json"}, kBadInput,
                 {"'nothing/%04d.png'"});
+}
+
+// One line of ours and nothing of OpenCV's, GStreamer's or FFmpeg's (issue 21: 6-12
+// lines of theirs came first).
+TEST(CliTrackRefusal, ATextFileNamedAsAVideo) {
+  Scratch scratch(kScratchPrefix);
+  writeRegions(scratch, "regions.json");
+  writeBytes(scratch.path("notes.mp4"), "not a video\n");
+  expectRefusal(scratch, {"track", "notes.mp4", "-o", "out", "--regions", "regions.json"}, kBadInput,
+                {"'notes.mp4'", "cannot be opened as a video"});
 }
 
 TEST(CliTrackRefusal, EmptyFolder) {
