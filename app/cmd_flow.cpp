@@ -12,6 +12,7 @@
 #include "flow/flow_color.h"
 #include "flow/flow_io.h"
 #include "io/image_io.h"
+#include "io/output_folder.h"
 
 namespace facsimile::app {
 
@@ -22,13 +23,6 @@ struct FlowCommand {
   FlowOptions flow;
   Backend backend = Backend::Gpu;
 };
-
-void checkWritable(const std::string& path) {
-  const auto parent = std::filesystem::path(path).parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
-    throw InputError("'" + path + "': the folder '" + parent.string() + "' does not exist");
-}
 
 // The same file named twice (also as "./x", or through a symlinked folder).
 bool sameFile(const std::string& a, const std::string& b) {
@@ -46,12 +40,20 @@ bool sameFile(const std::string& a, const std::string& b) {
 
 void run(const FlowCommand& c) {
   const flow::FlowParams params = c.flow.params();
-  checkWritable(c.output);
+  // Every output checked before the flow is computed, and none of them an input: a
+  // flow written over its own first frame (`flow A A -o A`) lost the frame.
+  io::checkOutputFile(c.output, "--output");
+  for (const std::string& input : {c.first, c.second})
+    if (sameFile(c.output, input))
+      throw InputError("'" + c.output + "' (--output) is the input '" + input + "': it would be overwritten");
   if (!c.png.empty()) {
-    checkWritable(c.png);
+    io::checkOutputFile(c.png, "--png");
     io::checkImageWritable(c.png);
     if (sameFile(c.output, c.png))
       throw InputError("'" + c.png + "' (--png) and '" + c.output + "' (--output) are the same file");
+    for (const std::string& input : {c.first, c.second})
+      if (sameFile(c.png, input))
+        throw InputError("'" + c.png + "' (--png) is the input '" + input + "': it would be overwritten");
   }
   const ImageF a = io::loadGray(c.first);
   const ImageF b = io::loadGray(c.second);

@@ -438,7 +438,6 @@ TEST(CliBadInput, UnencodablePngExtensionLeavesNoFlo) {
       kBadInput, {"vis.xyz"});
 }
 
-std::string reasonFor(int error) { return std::generic_category().message(error); }
 
 // Regression: the .flo was written before the PNG, and a failed PNG rename was reported
 // as "(Success)": a --png naming an existing folder left out.flo behind, with no reason.
@@ -448,7 +447,7 @@ TEST(CliBadInput, PngPathIsAFolderLeavesNoFlo) {
   fs::create_directories(scratch.path("vis.png") / "child");
   expectRefusal(
       scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
-      kBadInput, {"'vis.png'", "could not be written (" + reasonFor(EISDIR) + ")"});
+      kBadInput, {"--png 'vis.png'", "is a folder, not a file"});
 }
 
 // The other order: the .flo failing after the PNG was written takes the PNG away again.
@@ -458,10 +457,23 @@ TEST(CliBadInput, FloPathIsAFolderLeavesNoPng) {
   fs::create_directories(scratch.path("out.flo") / "child");
   expectRefusal(
       scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
-      kBadInput, {"'out.flo'", "could not be written (" + reasonFor(EISDIR) + ")"});
+      kBadInput, {"--output 'out.flo'", "is a folder, not a file"});
 }
 
 // One file cannot be both outputs; refused before any work.
+// An output that is an input is refused before the flow, and the input is left as it
+// was (issue 21: `flow A A -o A` wrote the .flo over its own frame).
+TEST(CliBadInput, AnOutputThatIsAnInput) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const std::string before = readAll(scratch.path("a.png"));
+  expectRefusal(scratch, {"flow", "a.png", "a.png", "-o", "a.png", "--backend", "cpu"}, kBadInput,
+                {"'a.png' (--output)", "input"});
+  expectRefusal(scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "./b.png", "--backend", "cpu"},
+                kBadInput, {"(--png)", "input"});
+  EXPECT_EQ(readAll(scratch.path("a.png")), before);
+}
+
 TEST(CliBadInput, SameFileForFloAndPng) {
   Scratch scratch;
   writeShiftedPair(scratch);
