@@ -8,6 +8,14 @@
 namespace facsimile::motion {
 
 FaceRegions regionsFromJson(const nlohmann::json& json, const std::string& source) {
+  // `track`'s own regions.json: a frame per entry, each with its regions; its first
+  // frame's are the regions to start from.
+  if (json.is_object() && json.contains("frames")) {
+    const auto& frames = json.at("frames");
+    if (!frames.is_array() || frames.empty() || !frames[0].is_object() || !frames[0].contains("regions"))
+      throw InputError(source + ": 'frames' must be track's list of frames, each with its 'regions'");
+    return regionsFromJson(frames[0].at("regions"), source + " (its first frame)");
+  }
   if (!json.is_object()) throw InputError(source + ": expected an object with a key per region");
   for (const auto& item : json.items()) {
     RegionId id;
@@ -21,6 +29,11 @@ FaceRegions regionsFromJson(const nlohmann::json& json, const std::string& sourc
     if (!json.contains(name)) throw InputError(source + ": region '" + name + "' is missing");
     const auto& points = json.at(name);
     if (!points.is_array()) throw InputError(source + ": region '" + name + "' must be an array of [x, y] points");
+    // An outline is a few dozen points; a million of them tracked at 0.2 fps and
+    // wrote 195 MB of regions.json in three frames.
+    if (points.size() > kMostOutlinePoints)
+      throw InputError(source + ": region '" + name + "' has " + std::to_string(points.size()) +
+                       " points, more than the " + std::to_string(kMostOutlinePoints) + " an outline may have");
     for (size_t i = 0; i < points.size(); ++i) {
       const auto& p = points[i];
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
@@ -39,7 +52,8 @@ FaceRegions readRegionsFile(const std::string& path, int width, int height) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error, or a number no double holds (1e999).
     throw InputError("--regions '" + path + "': malformed JSON (" + std::string(e.what()) + ")");
   }
   const std::string source = "--regions '" + path + "'";

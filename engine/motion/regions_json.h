@@ -14,7 +14,11 @@ namespace facsimile::motion {
 // Reads and validates (validateRegions) a regions file for a width×height video.
 // Every error is an InputError naming the file and what is wrong with it.
 FaceRegions readRegionsFile(const std::string& path, int width, int height);
+// Also takes `track`'s own regions.json ({"frames": [{"regions": ...}, ...]}): its
+// first frame's regions.
 FaceRegions regionsFromJson(const nlohmann::json& json, const std::string& source);
+// The most points an outline of a regions file may have.
+constexpr size_t kMostOutlinePoints = 1000;
 nlohmann::json regionsToJson(const FaceRegions& regions);
 
 }  // namespace facsimile::motion

@@ -438,7 +438,6 @@ TEST(CliBadInput, UnencodablePngExtensionLeavesNoFlo) {
       kBadInput, {"vis.xyz"});
 }
 
-
 // Regression: the .flo was written before the PNG, and a failed PNG rename was reported
 // as "(Success)": a --png naming an existing folder left out.flo behind, with no reason.
 TEST(CliBadInput, PngPathIsAFolderLeavesNoFlo) {

@@ -628,6 +628,34 @@ TEST(CliTrackRefusal, BadRegionsFiles) {
   regions["eye_right"].pop_back();  // a quad with three corners
   writeRegions(scratch, "corners.json", regions);
   expectRefusal(scratch, with("corners.json"), kBadInput, {"'corners.json'", "'eye_right'", "4 corners"});
+
+  // A number no double holds: the JSON library's own words, with the file's name.
+  writeBytes(scratch.path("huge.json"), "{\"face\": [[1e999, 12]]}\n");
+  expectRefusal(scratch, with("huge.json"), kBadInput, {"'huge.json'", "malformed JSON"});
+
+  // An outline of more points than any outline has (a million tracked at 0.2 fps).
+  regions = validRegions();
+  Outline many;
+  for (int i = 0; i < 1001; ++i) {
+    const double a = 2.0 * M_PI * i / 1001.0;
+    many.push_back({78 + 20 * std::cos(a), 88 + 6 * std::sin(a)});
+  }
+  regions["mouth"] = many;
+  writeRegions(scratch, "many.json", regions);
+  expectRefusal(scratch, with("many.json"), kBadInput, {"'many.json'", "'mouth'", "1001 points", "1000"});
+}
+
+// `track`'s own regions.json starts a track from its first frame's regions.
+TEST(CliTrack, RegionsFromAnEarlierTracksRegionsJson) {
+  Scratch scratch(kScratchPrefix);
+  writeFrames(scratch, "frames", 3);
+  writeRegions(scratch, "regions.json");
+  ASSERT_TRUE(trackSucceeded(scratch.run({"track", "frames", "-o", "first", "--regions", "regions.json"})));
+  const Result r = scratch.run({"track", "frames", "-o", "again", "--regions", "first/regions.json"});
+  ASSERT_TRUE(trackSucceeded(r));
+  const nlohmann::json first = nlohmann::json::parse(readAll(scratch.path("first/regions.json")));
+  const nlohmann::json again = nlohmann::json::parse(readAll(scratch.path("again/regions.json")));
+  EXPECT_EQ(again.at("frames")[0].at("regions"), first.at("frames")[0].at("regions"));
 }
 
 // --- a failure part-way ------------------------------------------------------------------
