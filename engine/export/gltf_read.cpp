@@ -2,6 +2,7 @@
 
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,8 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError("'" + path_ + "': " + what); }
 
-  // The accessor's elements as floats, `width` components each (FLOAT only).
+  // The accessor's elements as floats, `width` components each (FLOAT only), every one
+  // finite: a NaN vertex rendered a blank face with exit 0.
   std::vector<float> floats(int index, int width) const {
     const tinygltf::Accessor& a = accessor(index);
     if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail("accessor " + std::to_string(index) + " is not float");
@@ -29,6 +31,10 @@ class Reader {
     checkBounds(a, sizeof(float) * width);  // before allocating: the count is the file's word
     std::vector<float> out(a.count * width);
     copy(a, out.data(), sizeof(float) * width);
+    for (size_t i = 0; i < out.size(); ++i)
+      if (!std::isfinite(out[i]))
+        fail("accessor " + std::to_string(index) + " element " + std::to_string(i / width) +
+             " is not a finite number");
     return out;
   }
 

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -143,6 +144,38 @@ TEST(GltfExport, RefusesInconsistentInput) {
   GlbOptions badFrame;
   badFrame.animation.weightsPerFrame = {{0.0f, 1.0f}};
   EXPECT_THROW((void)encodeGlb(mesh, texture, randomTargets(mesh.vertexCount(), {"AU01"}), badFrame), Error);
+}
+
+// A vertex that is not a number is refused where the file is read, naming the file
+// (issue 21: a NaN vertex rendered a blank face with exit 0).
+TEST(GltfRead, RefusesAVertexThatIsNotANumber) {
+  Scratch scratch;
+  const std::string path = (scratch.dir / "nan.glb").string();
+  writeGlb(path, testFace(), gradient(8, 8), {}, {});  // the writer refuses a NaN itself
+  // Vertex 3's y in the binary chunk (after the 12-byte header, the JSON chunk and the
+  // binary chunk's own 8-byte header) made a NaN.
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  const tinygltf::Accessor& positions = model.accessors.at(model.meshes[0].primitives[0].attributes.at("POSITION"));
+  const tinygltf::BufferView& view = model.bufferViews.at(positions.bufferView);
+  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+  uint32_t jsonLength = 0;
+  file.seekg(12);
+  file.read(reinterpret_cast<char*>(&jsonLength), 4);
+  const size_t stride = view.byteStride ? view.byteStride : 12;
+  file.seekp(static_cast<std::streamoff>(12 + 8 + jsonLength + 8 + view.byteOffset + positions.byteOffset + 3 * stride + 4));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  file.write(reinterpret_cast<const char*>(&nan), 4);
+  file.close();
+  try {
+    (void)readGlb(path);
+    FAIL() << "a NaN vertex was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.glb"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+  }
 }
 
 TEST(GltfExport, AFailedWriteLeavesNoFile) {
