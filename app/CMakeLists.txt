@@ -19,7 +19,8 @@ add_executable(facsimile
   cmd_show.cpp
   cmd_synth.cpp
   cmd_demo.cpp
-  progress.cpp)
+  progress.cpp
+  stop_signals.cpp)
 # facsimile_window (GLFW) is for `show` alone; every other command is headless.
 target_link_libraries(facsimile PRIVATE facsimile_app_options facsimile_track facsimile_flow facsimile_motion facsimile_io
   facsimile_face facsimile_fit facsimile_export facsimile_render facsimile_window facsimile_synth nlohmann_json::nlohmann_json)

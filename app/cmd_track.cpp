@@ -16,6 +16,7 @@
 #include "app/face_source.h"
 #include "app/flow_options.h"
 #include "app/progress.h"
+#include "app/stop_signals.h"
 #include "core/error.h"
 #include "track/track_run.h"
 
@@ -48,6 +49,7 @@ class ProgressObserver final : public track::TrackObserver {
   void ended(int frames, double seconds) override {
     if (progress_) progress_->finish(frames, seconds);
   }
+  [[nodiscard]] std::string stopRequested() const override { return StopSignals::requested(); }
 
  private:
   std::optional<Progress> progress_;
@@ -65,6 +67,7 @@ void run(const TrackCommand& c) {
   settings.face = c.face;
   settings.device = deviceOption();
   ProgressObserver progress;
+  const StopSignals stop;  // Ctrl-C ends the run with its files whole
   const track::TrackSummary s = track::trackToFolder(settings, c.output, &progress);
   std::string files;
   for (const std::string& path : s.files)

@@ -172,6 +172,9 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
       bool more = frame != c.maxFrames;
       std::exception_ptr nextFailure;
       try {
+        if (more && observer)
+          if (const std::string reason = observer->stopRequested(); !reason.empty())
+            throw Error("interrupted by " + reason);
         if (more && !haveNext) {
           StageClock clock(times.decode);
           more = reader.read(*nextColourSlot, *nextGray);

@@ -67,6 +67,10 @@ class TrackObserver {
   virtual void written(int /*frame*/, double /*seconds*/) {}
   // The run ends with `frames` written, on success or failure.
   virtual void ended(int /*frames*/, double /*seconds*/) {}
+  // Asked before each next frame is read: a reason ("SIGINT") stops the run there as
+  // an input that failed would, every file finished with the frames written so far
+  // and the run's error naming the reason; empty goes on.
+  [[nodiscard]] virtual std::string stopRequested() const { return {}; }
 };
 
 struct TrackSummary {

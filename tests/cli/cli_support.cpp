@@ -132,7 +132,12 @@ Result Scratch::run(const std::vector<std::string>& args, const RunOptions& opti
 
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
+  bool signalled = false;
   while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (options.signalOnProgress != 0 && !signalled && readAll(errPath).find("track: ") != std::string::npos) {
+      ::kill(pid, options.signalOnProgress);
+      signalled = true;
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       r.timedOut = true;
       ::kill(pid, SIGKILL);

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -495,6 +496,41 @@ TEST(CliTrackPartWay, AVideoCutShortIsAnError) {
   expectOutputFiles(out);
   checkAus(out, frames);
   checkRegionsJson(out, frames);
+}
+
+// SIGINT or SIGTERM part-way stops the run before its next frame with every file whole:
+// the videos playable with the frames written, the CSVs and regions.json to the same
+// frame; exit 1 and one line naming the signal (issue 21: the default action left
+// every .mp4 without its index and no regions.json, aus.png or animation.glb).
+TEST(CliTrackPartWay, ASignalClosesEveryFileWhole) {
+  constexpr int kCount = 240;
+  Scratch scratch(kScratchPrefix);
+  writeFrames(scratch, "frames", kCount);
+  writeRegions(scratch, "regions.json");
+  for (const auto& [signal, name] : std::vector<std::pair<int, std::string>>{{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}}) {
+    SCOPED_TRACE(name);
+    RunOptions options;
+    options.signalOnProgress = signal;
+    const std::string folder = "out_" + name;
+    const Result r = scratch.run({"track", "frames", "-o", folder, "--regions", "regions.json"}, options);
+    EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput, {"interrupted by " + name, "track stopped at frame"}, false));
+    std::smatch held;
+    ASSERT_TRUE(std::regex_search(r.err, held, std::regex("hold frames 1-([0-9]+)"))) << r;
+    const int frames = std::stoi(held[1]);
+    EXPECT_GE(frames, 1);
+    EXPECT_LT(frames, kCount);
+    const fs::path out = scratch.path(folder);
+    expectOutputFiles(out);
+    checkAus(out, frames);
+    checkRegionsJson(out, frames);
+    for (const char* video : {"overlay.mp4", "face.mp4", "side_by_side.mp4"}) {
+      cv::VideoCapture capture((out / video).string());
+      ASSERT_TRUE(capture.isOpened()) << video;
+      int decoded = 0;
+      for (cv::Mat frame; capture.read(frame);) ++decoded;
+      EXPECT_EQ(decoded, frames) << video;
+    }
+  }
 }
 
 // --- refusals before any work -----------------------------------------------------------
