@@ -73,6 +73,7 @@ void run(const TrackCommand& c) {
   for (const std::string& path : s.files)
     files += (files.empty() ? "" : ", ") + std::filesystem::path(path).filename().string();
   std::printf("3D face: %s\n", s.faceDescription.c_str());
+  for (const std::string& note : s.notes) std::printf("note: %s\n", note.c_str());
   std::printf("%d frames, %d with a tracked face (%d tracks), %.1f fps; wrote %s in '%s'\n", s.frames, s.withFace,
               s.tracks, s.fps(), files.c_str(), c.output.c_str());
   const track::StageTimes& t = s.stages;

@@ -23,9 +23,15 @@ add_library(facsimile_io STATIC
   io/folder_lock.cpp
   io/library_logs.cpp
   io/video_file.cpp
+  io/h264_writer.cpp
   io/image_reduce.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS} Threads::Threads)
+# The H.264 videos (io/h264_writer.h): FFmpeg's own libraries, which OpenCV's video
+# I/O already runs on.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
+target_link_libraries(facsimile_io PRIVATE PkgConfig::FFMPEG)
 
 add_library(facsimile_flow STATIC
   flow/params.cpp

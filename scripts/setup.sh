@@ -10,6 +10,8 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
   libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
+  # the H.264 videos: FFmpeg's libraries (with libx264) and their pkg-config files
+  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev pkg-config
   # the 3D face: maths, the viewer's window, glTF export (tinygltf reads PNGs with stb)
   libglm-dev libglfw3-dev libtinygltf-dev libstb-dev
   # the viewer's controls (Dear ImGui with its GLFW and Vulkan backends)

@@ -40,6 +40,8 @@ facsimile_test(flow_roi_test LABEL cpu SOURCES cpu/flow_roi_test.cpp)
 facsimile_test(flow_finite_test LABEL cpu SOURCES cpu/flow_finite_test.cpp)
 facsimile_test(flow_strip_layout_test LABEL cpu SOURCES cpu/flow_strip_layout_test.cpp)
 facsimile_test(frame_read_ahead_test LABEL cpu SOURCES cpu/frame_read_ahead_test.cpp)
+# The videos track writes (io/video_file.h): H.264, every frame.
+facsimile_test(video_file_test LABEL cpu SOURCES cpu/video_file_test.cpp)
 facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)
 target_link_libraries(flow_slots_test PRIVATE facsimile_track)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)

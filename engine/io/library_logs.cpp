@@ -2,6 +2,11 @@
 
 #include <cstdlib>
 #include <opencv2/core/utils/logger.hpp>
+#include <string>
+
+extern "C" {
+#include <libavutil/log.h>
+}
 
 namespace facsimile::io {
 
@@ -9,6 +14,9 @@ void quietVideoLibraries() {
   // FFmpeg's own log level, which OpenCV's FFmpeg backend reads when it starts:
   // AV_LOG_QUIET (-8).
   ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", /*overwrite=*/0);
+  // And FFmpeg's own, for the videos facsimile writes through it (io/h264_writer.h).
+  if (!std::getenv("OPENCV_FFMPEG_LOGLEVEL") || std::string(std::getenv("OPENCV_FFMPEG_LOGLEVEL")) == "-8")
+    av_log_set_level(AV_LOG_QUIET);
   if (!std::getenv("OPENCV_LOG_LEVEL")) cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
 }
 

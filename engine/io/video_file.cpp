@@ -6,14 +6,25 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "io/h264_writer.h"
 
 namespace facsimile::io {
 
 VideoFile::VideoFile(const std::string& stem, double fps, cv::Size size) : size_(size) {
   std::error_code ec;
   path_ = stem + ".mp4";
-  if (writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size)) return;
+  h264_ = H264Writer::open(path_, fps, size);
+  if (h264_) {
+    codec_ = "h264";
+    return;
+  }
   std::filesystem::remove(path_, ec);
+  if (writer_.open(path_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size)) {
+    codec_ = "mpeg4";
+    return;
+  }
+  std::filesystem::remove(path_, ec);
+  codec_ = "mjpeg";
   path_ = stem + ".avi";
   if (!writer_.open(path_, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size))
     throw InputError("'" + path_ + "': OpenCV can write neither an mp4 nor an avi video here");
@@ -63,7 +74,10 @@ void VideoFile::encodeQueued() {
     lock.unlock();
     std::exception_ptr failure;
     try {
-      if (!failure_) writer_.write(frame);  // failure_ is only set here, on this thread
+      if (!failure_) {  // failure_ is only set here, on this thread
+        if (h264_) h264_->write(frame);
+        else writer_.write(frame);
+      }
     } catch (...) {
       failure = std::current_exception();
     }
@@ -137,9 +151,16 @@ void VideoFile::close() {
   if (closed_) return;
   closed_ = true;
   stopEncoder();
-  writer_.release();
   {
     std::lock_guard lock(mutex_);
+    if (h264_ && !failure_) {
+      try {
+        h264_->close();
+      } catch (...) {
+        failure_ = std::current_exception();
+      }
+    }
+    if (!h264_) writer_.release();
     rethrowFailure();
   }
   // Whole, then the container's own frame count (no decoding): a cut-short file

@@ -1,6 +1,6 @@
-// A video written frame by frame through OpenCV: an .mp4 (MPEG-4 Part 2, 'mp4v')
-// where the OpenCV build can write one, else a Motion-JPEG .avi, as `track`'s
-// overlay.mp4, face.mp4 and side_by_side.mp4.
+// A video written frame by frame: an H.264 .mp4 (io/h264_writer.h) where FFmpeg has
+// libx264, else through OpenCV an .mp4 in MPEG-4 Part 2 ('mp4v'), else a Motion-JPEG
+// .avi, as `track`'s overlay.mp4, face.mp4 and side_by_side.mp4.
 //
 // OpenCV's writer says nothing when a write fails (a full disk, a file-size limit:
 // cv::VideoWriter::write returns void), so close() reads the file back and checks
@@ -17,12 +17,15 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "io/h264_writer.h"
 
 namespace facsimile::io {
 
@@ -51,12 +54,15 @@ class VideoFile {
   static constexpr size_t kQueued = 3;
 
   [[nodiscard]] const std::string& path() const { return path_; }
+  // The codec it is written in, as ffprobe names it: "h264", else "mpeg4" or "mjpeg".
+  [[nodiscard]] const std::string& codec() const { return codec_; }
   [[nodiscard]] int frames() const { return frames_; }
   [[nodiscard]] cv::Size size() const { return size_; }
 
  private:
-  std::string path_;
+  std::string path_, codec_;
   cv::Size size_;
+  std::unique_ptr<H264Writer> h264_;  // or, where FFmpeg has no H.264 encoder, OpenCV's writer:
   cv::VideoWriter writer_;
   int frames_ = 0;
   bool closed_ = false;

@@ -227,6 +227,8 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
   summary.seconds = seconds;
   for (const auto& sink : sinks)
     for (std::string& file : sink->files()) summary.files.push_back(std::move(file));
+  for (const auto& sink : sinks)
+    for (std::string& note : sink->notes()) summary.notes.push_back(std::move(note));
   summary.faceDescription = animator.description();
   summary.stages = times;
   summary.stages.deform = animator.deformMs();

@@ -82,6 +82,7 @@ struct TrackSummary {
   int withdrawn = 0; // next frames' flows started ahead and then withdrawn (FrameTracker::withdrawn)
   double seconds = 0.0;
   std::vector<std::string> files;  // every sink's files, in the sinks' order
+  std::vector<std::string> notes;  // what the sinks say of their files, a line each
   std::string faceDescription;     // where the 3D face came from, one line
   StageTimes stages;               // from the first frame read to the last file closed
   [[nodiscard]] double fps() const { return frames / std::max(seconds, 1e-9); }

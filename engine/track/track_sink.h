@@ -56,6 +56,8 @@ class TrackSink {
   virtual void finish(StageTimes& times) = 0;
   // The files it writes, as paths.
   [[nodiscard]] virtual std::vector<std::string> files() const = 0;
+  // What a user should know of them, a line each ("face.mp4 is MPEG-4 Part 2: ...").
+  [[nodiscard]] virtual std::vector<std::string> notes() const { return {}; }
 };
 
 }  // namespace facsimile::track

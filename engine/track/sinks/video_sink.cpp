@@ -1,5 +1,7 @@
 #include "track/sinks/video_sink.h"
 
+#include <filesystem>
+
 #include "core/error.h"
 #include "track/region_overlay.h"
 #include "track/side_by_side.h"
@@ -52,6 +54,13 @@ void VideoSink::write(const TrackedFrame& frame, StageTimes& times) {
 void VideoSink::finish(StageTimes& times) {
   StageClock clock(times.encode);
   video_.close();
+}
+
+std::vector<std::string> VideoSink::notes() const {
+  if (video_.codec() == "h264") return {};
+  const std::string name = std::filesystem::path(video_.path()).filename().string();
+  return {name + " is " + (video_.codec() == "mpeg4" ? "MPEG-4 Part 2" : "Motion-JPEG") +
+          ", not H.264: this FFmpeg has no libx264 (browsers play only H.264 in an .mp4)"};
 }
 
 }  // namespace facsimile::track

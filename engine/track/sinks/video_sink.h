@@ -1,5 +1,5 @@
-// One of a track's videos (io/video_file.h: .mp4, or .avi where OpenCV has no mp4
-// encoder), a frame per tracked frame:
+// One of a track's videos (io/video_file.h: an H.264 .mp4, else MPEG-4 Part 2 or
+// Motion-JPEG, with a note saying so), a frame per tracked frame:
 //   overlay.mp4       the input with the regions drawn (track/region_overlay.h), drawn
 //                     straight into the buffer the encoder takes; at most
 //                     kMaxOverlayHeight tall (a larger input reduced)
@@ -25,6 +25,7 @@ class VideoSink final : public TrackSink {
   void write(const TrackedFrame& frame, StageTimes& times) override;
   void finish(StageTimes& times) override;
   [[nodiscard]] std::vector<std::string> files() const override { return {video_.path()}; }
+  [[nodiscard]] std::vector<std::string> notes() const override;
 
  private:
   Picture picture_;
