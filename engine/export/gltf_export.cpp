@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "face/mesh_normals.h"
@@ -120,19 +121,21 @@ void validate(const face::FaceMesh& mesh, const ImageRGBA& texture, const std::v
   }
 }
 
+// The mesh's extras: `targetNames` (the convention Blender and three.js read) and
+// ours, `facsimile`, as one JSON text: Blender keeps a custom property it cannot store
+// as its text (our features, pairs of a name and a vertex, are no Blender type), and
+// a text it writes back as it was (gltf_read.h).
 tinygltf::Value extras(const face::FaceMesh& mesh, const std::vector<MorphTarget>& targets) {
   tinygltf::Value::Array targetNames;
   for (const MorphTarget& t : targets) targetNames.emplace_back(t.name);
-  tinygltf::Value::Array partNames, parts, features;
-  for (int p = 0; p <= static_cast<int>(face::Part::Nose); ++p) partNames.emplace_back(std::string(face::partName(face::Part(p))));
-  for (face::Part p : mesh.parts) parts.emplace_back(static_cast<int>(p));
-  for (const face::FeaturePoint& f : mesh.features)
-    features.emplace_back(tinygltf::Value::Array{tinygltf::Value(f.name), tinygltf::Value(static_cast<int>(f.vertex))});
-  tinygltf::Value::Object facsimile{{"partNames", tinygltf::Value(partNames)},
-                                    {"parts", tinygltf::Value(parts)},
-                                    {"features", tinygltf::Value(features)}};
+  nlohmann::json partNames = nlohmann::json::array(), parts = nlohmann::json::array(),
+                 features = nlohmann::json::array();
+  for (int p = 0; p <= static_cast<int>(face::Part::Nose); ++p) partNames.push_back(std::string(face::partName(face::Part(p))));
+  for (face::Part p : mesh.parts) parts.push_back(static_cast<int>(p));
+  for (const face::FeaturePoint& f : mesh.features) features.push_back({f.name, f.vertex});
+  const nlohmann::json facsimile{{"partNames", partNames}, {"parts", parts}, {"features", features}};
   return tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(targetNames)},
-                                                 {"facsimile", tinygltf::Value(facsimile)}});
+                                                 {"facsimile", tinygltf::Value(facsimile.dump())}});
 }
 
 void addAnimation(tinygltf::Model& model, const WeightAnimation& a, size_t targetCount) {

@@ -2,6 +2,8 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -115,33 +117,64 @@ ImageRGBA toRgba(const tinygltf::Image& image) {
 
 // Parts and feature points are taken only when they are valid for this mesh (a part
 // code we know, a vertex that exists): a file's extras are not trusted further.
-void readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector<MorphTarget>& targets,
-                const Reader& reader) {
-  if (!extras.IsObject()) return;
+// A tinygltf value as JSON: the extras of files written before they were one JSON text.
+nlohmann::json toJson(const tinygltf::Value& v) {
+  if (v.IsBool()) return v.Get<bool>();
+  if (v.IsInt()) return v.Get<int>();
+  if (v.IsNumber()) return v.GetNumberAsDouble();
+  if (v.IsString()) return v.Get<std::string>();
+  if (v.IsArray()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (size_t i = 0; i < v.ArrayLen(); ++i) out.push_back(toJson(v.Get(int(i))));
+    return out;
+  }
+  if (v.IsObject()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const std::string& key : v.Keys()) out[key] = toJson(v.Get(key));
+    return out;
+  }
+  return nullptr;
+}
+
+// The target names and our extras; returns why the face's parts are missing, or
+// empty when they are there.
+std::string readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std::vector<MorphTarget>& targets,
+                       const Reader& reader) {
+  if (!extras.IsObject()) return "the mesh has no extras";
   const tinygltf::Value& names = extras.Get("targetNames");
   if (names.IsArray())
     for (size_t i = 0; i < names.ArrayLen() && i < targets.size(); ++i)
       if (names.Get(int(i)).IsString()) targets[i].name = names.Get(int(i)).Get<std::string>();
-  const tinygltf::Value& ours = extras.Get("facsimile");
-  if (!ours.IsObject()) return;
-  const tinygltf::Value& parts = ours.Get("parts");
-  if (parts.IsArray() && parts.ArrayLen() == mesh.vertexCount())
-    for (size_t i = 0; i < parts.ArrayLen(); ++i) {
-      const int code = parts.Get(int(i)).GetNumberAsInt();
-      if (code < 0 || code > static_cast<int>(face::Part::Nose)) reader.fail("extras: unknown part code " + std::to_string(code));
-      mesh.parts[i] = static_cast<face::Part>(code);
-    }
-  const tinygltf::Value& features = ours.Get("features");
-  if (features.IsArray())
-    for (size_t i = 0; i < features.ArrayLen(); ++i) {
-      const tinygltf::Value& f = features.Get(int(i));
-      if (!f.IsArray() || f.ArrayLen() != 2 || !f.Get(0).IsString()) continue;
-      const int vertex = f.Get(1).GetNumberAsInt();
+  const tinygltf::Value& stored = extras.Get("facsimile");
+  // One JSON text (what facsimile writes, and what Blender keeps), or an object (what
+  // it wrote before; Blender turns one into Python's own text of it, which is no JSON).
+  nlohmann::json ours;
+  if (stored.IsString()) {
+    ours = nlohmann::json::parse(stored.Get<std::string>(), nullptr, /*allow_exceptions=*/false);
+    if (ours.is_discarded()) return "its extras.facsimile is text but no JSON (an older file re-exported by Blender?)";
+  } else if (stored.IsObject()) {
+    ours = toJson(stored);
+  } else {
+    return "its mesh has no extras.facsimile (not written by facsimile)";
+  }
+  const nlohmann::json& parts = ours.contains("parts") ? ours["parts"] : nlohmann::json();
+  if (!parts.is_array() || parts.size() != mesh.vertexCount())
+    return "its extras.facsimile has no part for each of its " + std::to_string(mesh.vertexCount()) + " vertices";
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const int code = parts[i].is_number_integer() ? parts[i].get<int>() : -1;
+    if (code < 0 || code > static_cast<int>(face::Part::Nose)) reader.fail("extras: unknown part code at vertex " + std::to_string(i));
+    mesh.parts[i] = static_cast<face::Part>(code);
+  }
+  if (ours.contains("features") && ours["features"].is_array())
+    for (const nlohmann::json& f : ours["features"]) {
+      if (!f.is_array() || f.size() != 2 || !f[0].is_string() || !f[1].is_number_integer()) continue;
+      const long long vertex = f[1].get<long long>();
       if (vertex < 0 || static_cast<size_t>(vertex) >= mesh.vertexCount())
-        reader.fail("extras: feature point '" + f.Get(0).Get<std::string>() + "' names vertex " + std::to_string(vertex) +
+        reader.fail("extras: feature point '" + f[0].get<std::string>() + "' names vertex " + std::to_string(vertex) +
                     " of " + std::to_string(mesh.vertexCount()));
-      mesh.features.push_back({f.Get(0).Get<std::string>(), static_cast<uint32_t>(vertex)});
+      mesh.features.push_back({f[0].get<std::string>(), static_cast<uint32_t>(vertex)});
     }
+  return "";
 }
 
 }  // namespace
@@ -185,7 +218,7 @@ GlbFace readGlb(const std::string& path) {
     if (target.positions.size() != n) r.fail("morph target " + std::to_string(t) + " differs in length from POSITION");
     face.targets.push_back(std::move(target));
   }
-  readExtras(m.extras, face.mesh, face.targets, r);
+  face.partsMissing = readExtras(m.extras, face.mesh, face.targets, r);
   for (double w : m.weights) face.weights.push_back(static_cast<float>(w));
 
   if (p.material >= 0 && p.material < static_cast<int>(model.materials.size())) {

@@ -19,10 +19,15 @@ struct GlbFace {
   std::vector<MorphTarget> targets;
   std::vector<float> weights;
   WeightAnimation animation;  // no frames when the file has none
+  // Why the face's parts (lips, eyes, teeth...) and feature points are not there (then
+  // every vertex is skin), empty when they are: a glb not written by facsimile, or one
+  // whose extras an editor could not keep.
+  std::string partsMissing;
 };
 
 // InputError "'<path>': ..." for a missing file, one tinygltf cannot parse, or one
-// without the parts above.
+// whose mesh, indices or numbers are not a face's; a face without facsimile's
+// extras is read all skin, `partsMissing` saying why.
 GlbFace readGlb(const std::string& path);
 
 }  // namespace facsimile::gltf

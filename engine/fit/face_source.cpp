@@ -47,6 +47,8 @@ FaceAssets loadFace(const FaceSource& options) {
     // A .glb without a texture (not one of ours) still gets skin to show.
     out.texture = glb.texture.empty() ? face::generateSkinTexture(out.mesh) : std::move(glb.texture);
     out.description = "'" + options.face + "'";
+    if (!glb.partsMissing.empty())
+      out.description += " without its parts: " + glb.partsMissing + "; every vertex is skin (no lip or eye colours, no eyeballs)";
     return out;
   }
   out.mesh = face::genericFace();

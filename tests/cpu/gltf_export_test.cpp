@@ -6,6 +6,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -144,6 +145,48 @@ TEST(GltfExport, RefusesInconsistentInput) {
   GlbOptions badFrame;
   badFrame.animation.weightsPerFrame = {{0.0f, 1.0f}};
   EXPECT_THROW((void)encodeGlb(mesh, texture, randomTargets(mesh.vertexCount(), {"AU01"}), badFrame), Error);
+}
+
+// Blender imports a glTF's extras as custom properties and exports them back: a value
+// it cannot store (a dictionary holding lists of mixed pairs) as its Python text,
+// which is no JSON; a text as it was (issue 21: the face's parts were silently lost).
+// Our extras are one JSON text, and survive that; a file whose extras did not is read
+// all skin, saying so.
+void asBlenderWould(const std::string& path, bool oldObjectExtras) {
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  tinygltf::Value::Object extras = model.meshes[0].extras.Get<tinygltf::Value::Object>();
+  std::string text = extras.at("facsimile").IsString() ? extras.at("facsimile").Get<std::string>() : "";
+  if (oldObjectExtras) {
+    // The extras as facsimile wrote them before: an object, which Blender turns into
+    // Python's text of it (single quotes).
+    std::replace(text.begin(), text.end(), '"', '\'');
+    extras["facsimile"] = tinygltf::Value(text);
+  }
+  model.meshes[0].extras = tinygltf::Value(extras);
+  ASSERT_TRUE(loader.WriteGltfSceneToFile(&model, path, true, true, false, true));
+}
+
+TEST(GltfRead, TheExtrasSurviveABlenderRoundTrip) {
+  Scratch scratch;
+  const face::FaceMesh mesh = testFace();
+  const std::string path = (scratch.dir / "blender.glb").string();
+  writeGlb(path, mesh, gradient(16, 16), randomTargets(mesh.vertexCount(), {"AU01", "AU12"}), {});
+  asBlenderWould(path, false);
+  const GlbFace face = readGlb(path);
+  EXPECT_EQ(face.partsMissing, "");
+  EXPECT_EQ(face.mesh.parts, mesh.parts);
+  ASSERT_EQ(face.mesh.features.size(), mesh.features.size());
+  EXPECT_EQ(face.mesh.features.front().name, mesh.features.front().name);
+  EXPECT_EQ(face.targets[1].name, "AU12");
+
+  asBlenderWould(path, true);
+  const GlbFace lost = readGlb(path);
+  EXPECT_NE(lost.partsMissing.find("no JSON"), std::string::npos) << lost.partsMissing;
+  EXPECT_TRUE(std::all_of(lost.mesh.parts.begin(), lost.mesh.parts.end(),
+                          [](face::Part p) { return p == face::Part::Skin; }));
 }
 
 // A vertex that is not a number is refused where the file is read, naming the file
