@@ -11,6 +11,17 @@ namespace facsimile::track {
 
 inline constexpr double kActive = 0.5;
 
+// How the k-th curve is drawn: one of ten colours that stay apart on white (Tableau's,
+// BGR for OpenCV), then solid, dashed, dotted or dash-dotted — kStyles curves each
+// their own look, more than the AU columns aus.csv has (ten colours alone repeated on
+// Megamind: AU01/AU26, AU02/AU43 and AU04/AU45 shared one).
+struct CurveStyle {
+  int colour = 0;   // 0-9
+  int pattern = 0;  // 0 solid, 1 dashed, 2 dotted, 3 dash-dotted
+};
+inline constexpr int kStyles = 40;
+CurveStyle curveStyle(int k);
+
 // Draws `table` (frames at `fps`) under `title`, written atomically to `path`.
 void writeAuPlot(const std::string& path, const motion::AusTable& table, double fps, const std::string& title);
 

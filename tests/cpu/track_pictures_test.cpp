@@ -12,6 +12,11 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include <set>
+#include <utility>
+
+#include "motion/action_units.h"
+#include "track/au_plot.h"
 #include "track/face_photo.h"
 #include "track/region_overlay.h"
 #include "track/side_by_side.h"
@@ -139,3 +144,15 @@ TEST(TrackPictures, FacePhotoIsTheFacesPartAtABoundedSizeWithThePointsOnIt) {
 
 }  // namespace
 }  // namespace facsimile::track
+
+// aus.png: every curve its own look, for more curves than aus.csv has AU columns
+// (issue 21: ten colours repeated, and three pairs of Megamind's AUs shared one).
+TEST(TrackPictures, EveryAuCurveHasALookOfItsOwn) {
+  std::set<std::pair<int, int>> looks;
+  for (int k = 0; k < facsimile::track::kStyles; ++k) {
+    const facsimile::track::CurveStyle s = facsimile::track::curveStyle(k);
+    looks.insert({s.colour, s.pattern});
+  }
+  EXPECT_EQ(looks.size(), static_cast<size_t>(facsimile::track::kStyles));
+  EXPECT_GE(facsimile::track::kStyles, static_cast<int>(facsimile::motion::actionUnitNames().size()));
+}
