@@ -123,7 +123,18 @@ DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh&
   DetectedPoints out;
   out.faceX = detection.face.x, out.faceY = detection.face.y;
   out.faceWidth = detection.face.width, out.faceHeight = detection.face.height;
+  // A portrait's face, not a face somewhere in a scene: OpenCV's messi5.jpg (a player
+  // among a crowd, his face 37 px of a 548x342 photo) was fitted and textured with
+  // shirt and crowd, and neither its eyes nor its mouth were found in the face box.
+  if (detection.face.width < kSmallestPortraitFace)
+    throw InputError("'" + photoName + "': the face found is " + std::to_string(detection.face.width) +
+                     " px wide, too small to fit and texture (" + std::to_string(kSmallestPortraitFace) +
+                     " px or more): give a closer frontal portrait, or its points with --points F.pts");
   const Affine2 map = fitAffine(modelAnchors(generic), imageAnchors(detection, out.eyesFound, out.mouthFound));
+  if (!out.eyesFound && !out.mouthFound)
+    throw InputError("'" + photoName + "': neither eyes nor a mouth found in the face at (" +
+                     std::to_string(detection.face.x) + ", " + std::to_string(detection.face.y) +
+                     "): not a frontal face? give its points with --points F.pts");
   for (int i = 0; i < face::kFittingPointCount; ++i) {
     const glm::dvec2 p = map.apply(modelPoint(generic, face::kFittingPoints[i]));
     out.points[i] = {static_cast<float>(p.x), static_cast<float>(p.y)};

@@ -36,9 +36,14 @@ struct DetectedPoints {
 // 0.15 of it, the opening left at least 0.35 of the carried.
 void fitUpperLids(const ImageRGBA& photo, FittingPoints& points);
 
+// The narrowest face (px) a photo is fitted and textured from.
+inline constexpr int kSmallestPortraitFace = 64;
+
 // The cascades' points, their upper lids fitted to the photo (fitUpperLids).
 // InputError "'<photoName>': no face found; give its points with --points F.pts"
-// when the face cascade finds nothing.
+// when the face cascade finds nothing, and one naming the photo where the face is
+// narrower than kSmallestPortraitFace or shows neither eyes nor a mouth (a scene, not
+// a portrait).
 DetectedPoints detectFittingPoints(const ImageRGBA& photo, const face::FaceMesh& generic, const std::string& photoName);
 
 }  // namespace facsimile::fit

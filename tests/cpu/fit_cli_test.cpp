@@ -77,6 +77,15 @@ TEST(FitCli, FitsAPhotoFromTheCascades) {
   EXPECT_EQ(face.texture.width, frame.cols);
 }
 
+// A photo of a scene rather than a portrait (opencv-doc's messi5.jpg: a player among
+// a crowd) is refused, not fitted and textured with shirt and crowd (issue 21).
+TEST(FitCli, RefusesAPhotoThatIsNoPortrait) {
+  Scratch scratch("facsimile-fit");
+  const std::string scene = std::string(FACSIMILE_TEST_IMAGES) + "/messi5.jpg";
+  ASSERT_TRUE(fs::exists(scene)) << scene << " is missing: scripts/setup.sh installs opencv-doc";
+  expectRefusal(scratch, {"fit", scene, "-o", "out.glb"}, kBadInput, {"messi5.jpg", "--points F.pts"});
+}
+
 TEST(FitCli, Refusals) {
   Scratch scratch("facsimile-fit");
   writePhoto(scratch, "me.png");

@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-
 #include <set>
 #include <utility>
 
