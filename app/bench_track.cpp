@@ -32,6 +32,7 @@
 #include "synth/sequence_renderer.h"
 #include "synth/synth_folder.h"
 #include "synth/synth_video.h"
+#include "track/frame_tracker.h"
 #include "track/track_run.h"
 
 namespace facsimile::app {
@@ -88,14 +89,24 @@ double residentMiB() {
   return 0.0;
 }
 
-// The peak of residentMiB() over a run's frames.
+// The peak of residentMiB() over a run's frames, and the resident memory at the
+// 1,000th frame and at the last: a soak (--frames 10000) shows whether memory grows with
+// the video (issue 21's target: the last within 5% of the 1,000th).
 class MemoryWatch final : public track::TrackObserver {
  public:
-  void written(int, double) override { peak_ = std::max(peak_, residentMiB()); }
+  static constexpr int kEarly = 1000;
+  void written(int frame, double) override {
+    const double now = residentMiB();
+    peak_ = std::max(peak_, now);
+    if (frame == kEarly) early_ = now;
+    last_ = now;
+  }
   [[nodiscard]] double peak() const { return peak_; }
+  [[nodiscard]] double early() const { return early_; }  // 0 for a run shorter than kEarly
+  [[nodiscard]] double last() const { return last_; }
 
  private:
-  double peak_ = 0.0;
+  double peak_ = 0.0, early_ = 0.0, last_ = 0.0;
 };
 
 struct SizeRuns {
@@ -103,7 +114,7 @@ struct SizeRuns {
   track::TrackSettings settings;
   fs::path output;
   std::vector<track::TrackSummary> runs;
-  double peakMiB = 0.0;
+  double peakMiB = 0.0, earlyMiB = 0.0, lastMiB = 0.0;  // the last run's, at frame 1,000 and at its end
   [[nodiscard]] const track::TrackSummary& median() const {
     std::vector<const track::TrackSummary*> bySpeed;
     for (const track::TrackSummary& run : runs) bySpeed.push_back(&run);
@@ -152,7 +163,9 @@ void run(const TrackBench& c) {
   for (SizeRuns& size : sizes) {
     size.settings.flow = params;
     size.settings.backend = c.backend;
-    size.settings.neutralFrames = std::max(1, timeline.neutralLeadIn() - 1);
+    // A sequence stretched to thousands of frames (a soak) has a lead-in longer than
+    // the most neutral frames track takes: the first thousand of it, then.
+    size.settings.neutralFrames = std::clamp(timeline.neutralLeadIn() - 1, 1, track::kMaxNeutralFrames);
     size.settings.fps = synth::kFrameRate;
     size.settings.flowContext = flowContext.get();
     size.settings.device = deviceOption();
@@ -163,6 +176,8 @@ void run(const TrackBench& c) {
       MemoryWatch memory;
       size.runs.push_back(track::trackToFolder(size.settings, size.output.string(), &memory));
       size.peakMiB = std::max(size.peakMiB, memory.peak());
+      size.earlyMiB = memory.early();
+      size.lastMiB = memory.last();
     }
 
   std::printf(
@@ -205,6 +220,14 @@ void run(const TrackBench& c) {
     std::printf("%dx%d: every run's fps:", size.width, size.height);
     for (const track::TrackSummary& r : size.runs) std::printf(" %.1f", r.fps());
     std::printf("\n");
+  }
+  if (frames > MemoryWatch::kEarly) {
+    std::printf("\n");
+    for (const SizeRuns& size : sizes)
+      std::printf("%dx%d: resident %.0f MiB at frame %d, %.0f MiB at frame %d (%+.1f%%; target within 5%%: %s)\n",
+                  size.width, size.height, size.earlyMiB, MemoryWatch::kEarly, size.lastMiB, frames,
+                  100.0 * (size.lastMiB / size.earlyMiB - 1.0),
+                  size.lastMiB <= 1.05 * size.earlyMiB ? "met" : "MISSED");
   }
   const double first = sizes.front().median().fps(), last = sizes.back().median().fps();
   std::printf("\n%s: %.1f fps (target %.0f: %s)", c.sizes.front().c_str(), first, kTargetFps,

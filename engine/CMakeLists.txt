@@ -102,6 +102,8 @@ facsimile_embed_face_asset(facsimile_face ${PROJECT_SOURCE_DIR}/assets/face/gene
   ${PROJECT_SOURCE_DIR}/assets/face/generic_face.json)
 target_include_directories(facsimile_face PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_face PUBLIC glm::glm nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(facsimile_face PUBLIC Eigen3::Eigen)  # harmonic_fill.h's factor
 
 # Modules with their own list file: render/ (Vulkan graphics pass), fit/ (fit to a
 # photo), export/ (glTF).

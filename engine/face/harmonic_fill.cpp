@@ -2,7 +2,7 @@
 // Σ_j w_ij (x_i - x_j) = 0 with w_ij = 1/|p_i - p_j|, the pinned x_j given. The
 // free-free block is symmetric positive definite when every free vertex reaches a
 // pinned one, and small (~150 unknowns), so it is factored once by dense Cholesky
-// and each Action Unit costs three triangular solves.
+// (Eigen's LLT) and each Action Unit costs two triangular solves for its three axes.
 #include "face/harmonic_fill.h"
 
 #include <glm/geometric.hpp>
@@ -33,49 +33,42 @@ HarmonicFill::HarmonicFill(const FaceMesh& mesh, const std::vector<bool>& pinned
       unknown_[v] = static_cast<int>(free_.size());
       free_.push_back(v);
     }
-  const size_t n = free_.size();
-  std::vector<double> a(n * n, 0.0);
-  for (size_t i = 0; i < n; ++i)
-    for (const auto& [j, w] : edges_[free_[i]]) {
-      a[i * n + i] += w;
-      if (unknown_[j] >= 0) a[i * n + unknown_[j]] -= w;
-    }
-  // In-place Cholesky, A = L Lᵀ.
-  for (size_t j = 0; j < n; ++j) {
-    double d = a[j * n + j];
-    for (size_t k = 0; k < j; ++k) d -= a[j * n + k] * a[j * n + k];
-    if (d <= 1e-12)
-      throw Error("harmonic fill: free vertex " + std::to_string(free_[j]) + " is not connected to any key vertex");
-    a[j * n + j] = std::sqrt(d);
-    for (size_t i = j + 1; i < n; ++i) {
-      double s = a[i * n + j];
-      for (size_t k = 0; k < j; ++k) s -= a[i * n + k] * a[j * n + k];
-      a[i * n + j] = s / a[j * n + j];
-    }
+  // Every free vertex must reach a pinned one through the mesh's edges, or the block
+  // is singular and its displacement undefined: found by a walk from the pinned ones.
+  std::vector<bool> reached = pinned;
+  std::vector<uint32_t> frontier;
+  for (uint32_t v = 0; v < mesh.vertexCount(); ++v)
+    if (pinned[v]) frontier.push_back(v);
+  while (!frontier.empty()) {
+    const uint32_t v = frontier.back();
+    frontier.pop_back();
+    for (const auto& [j, w] : edges_[v])
+      if (!reached[j]) reached[j] = true, frontier.push_back(j);
   }
-  cholesky_ = std::move(a);
+  for (uint32_t v : free_)
+    if (!reached[v]) throw Error("harmonic fill: free vertex " + std::to_string(v) + " is not connected to any key vertex");
+  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (const auto& [j, w] : edges_[free_[i]]) {
+      a(i, i) += w;
+      if (unknown_[j] >= 0) a(i, unknown_[j]) -= w;
+    }
+  factor_.compute(a);
+  if (factor_.info() != Eigen::Success) throw Error("harmonic fill: the free vertices' system is not positive definite");
 }
 
 std::vector<glm::dvec3> HarmonicFill::fill(const std::vector<glm::dvec3>& keys) const {
   if (keys.size() != unknown_.size()) throw Error("harmonic fill: one key displacement per vertex needed");
   std::vector<glm::dvec3> out = keys;
-  const size_t n = free_.size();
-  std::vector<glm::dvec3> b(n, glm::dvec3(0.0));
-  for (size_t i = 0; i < n; ++i)
+  const Eigen::Index n = static_cast<Eigen::Index>(free_.size());
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);  // x, y, z: one right-hand side each
+  for (Eigen::Index i = 0; i < n; ++i)
     for (const auto& [j, w] : edges_[free_[i]])
-      if (unknown_[j] < 0) b[i] += w * keys[j];
-  // L y = b, then Lᵀ x = y.
-  for (size_t i = 0; i < n; ++i) {
-    glm::dvec3 s = b[i];
-    for (size_t k = 0; k < i; ++k) s -= cholesky_[i * n + k] * b[k];
-    b[i] = s / cholesky_[i * n + i];
-  }
-  for (size_t i = n; i-- > 0;) {
-    glm::dvec3 s = b[i];
-    for (size_t k = i + 1; k < n; ++k) s -= cholesky_[k * n + i] * b[k];
-    b[i] = s / cholesky_[i * n + i];
-  }
-  for (size_t i = 0; i < n; ++i) out[free_[i]] = b[i];
+      if (unknown_[j] < 0)
+        for (int c = 0; c < 3; ++c) b(i, c) += w * keys[j][c];
+  const Eigen::MatrixXd x = factor_.solve(b);
+  for (Eigen::Index i = 0; i < n; ++i) out[free_[i]] = {x(i, 0), x(i, 1), x(i, 2)};
   return out;
 }
 

@@ -14,6 +14,8 @@
 // fixed hairline ramps smoothly from one to the other.
 #pragma once
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -37,7 +39,7 @@ class HarmonicFill {
   std::vector<uint32_t> free_;                               // free vertex of each unknown
   std::vector<int> unknown_;                                 // unknown of each vertex, -1 if pinned
   std::vector<std::vector<std::pair<uint32_t, double>>> edges_;  // weighted neighbours per vertex
-  std::vector<double> cholesky_;                             // lower factor, row-major n×n
+  Eigen::LLT<Eigen::MatrixXd> factor_;                       // of the free-free block, A = L Lᵀ
 };
 
 }  // namespace facsimile::face

@@ -1,38 +1,31 @@
 #include "motion/affine_map.h"
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
 
 namespace facsimile::motion {
 
 AffineMap fitAffineMap(const std::vector<Point>& from, const std::vector<Point>& to) {
-  // Normal equations of [x y 1]·(m0 m1 m2) = x' (and the same for y'), 3×3.
-  double a[3][3] = {}, bx[3] = {}, by[3] = {};
-  for (size_t i = 0; i < from.size() && i < to.size(); ++i) {
-    const double r[3] = {from[i].x, from[i].y, 1.0};
-    for (int j = 0; j < 3; ++j) {
-      for (int k = 0; k < 3; ++k) a[j][k] += r[j] * r[k];
-      bx[j] += r[j] * to[i].x;
-      by[j] += r[j] * to[i].y;
-    }
+  // Least squares of [x y 1]·(m0 m1 m2) = x' (and the same for y'), by its normal
+  // equations, 3×3, solved by OpenCV; the identity where the points are degenerate
+  // (collinear, or fewer than three).
+  const int n = static_cast<int>(std::min(from.size(), to.size()));
+  cv::Mat rows(n, 3, CV_64F), targets(n, 2, CV_64F);
+  for (int i = 0; i < n; ++i) {
+    rows.at<double>(i, 0) = from[i].x, rows.at<double>(i, 1) = from[i].y, rows.at<double>(i, 2) = 1.0;
+    targets.at<double>(i, 0) = to[i].x, targets.at<double>(i, 1) = to[i].y;
   }
-  auto det3 = [](const double q[3][3]) {
-    return q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) - q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
-           q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0]);
-  };
-  const double d = det3(a);
   AffineMap out;
-  if (!(std::abs(d) > 1e-12)) return out;
-  // Cramer's rule, column by column.
-  auto solve = [&](const double* b, double* x) {
-    for (int c = 0; c < 3; ++c) {
-      double q[3][3];
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) q[j][k] = k == c ? b[j] : a[j][k];
-      x[c] = det3(q) / d;
-    }
-  };
-  solve(bx, out.m);
-  solve(by, out.m + 3);
+  if (n == 0) return out;
+  const cv::Mat normal = rows.t() * rows;
+  if (!(std::abs(cv::determinant(normal)) > 1e-12)) return out;
+  cv::Mat solution;
+  if (!cv::solve(normal, rows.t() * targets, solution, cv::DECOMP_LU)) return out;
+  for (int c = 0; c < 3; ++c) {
+    out.m[c] = solution.at<double>(c, 0);
+    out.m[3 + c] = solution.at<double>(c, 1);
+  }
   return out;
 }
 
