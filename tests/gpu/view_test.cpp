@@ -99,6 +99,24 @@ class View : public GpuTest {
   }
 };
 
+// The README's `facsimile view my_video.mp4`: a video file tracked as it plays
+// (opencv-doc's Megamind.avi, its regions found by --init auto's detector).
+TEST_F(View, PlaysAVideoFile) {
+  const fs::path dir = freshDir("view-video");
+  const std::string video = std::string(FACSIMILE_TEST_IMAGES) + "/Megamind.avi";
+  ASSERT_TRUE(fs::exists(video)) << video << " is missing: scripts/setup.sh installs opencv-doc";
+  const ChildResult run = view(dir, "'" + video + "' --frames 4 --screenshot shot.png");
+  ASSERT_EQ(run.exitCode, 0) << "stdout: " << run.out << "\nstderr: " << run.err;
+  EXPECT_EQ(run.err.find("vulkan validation"), std::string::npos) << run.err;
+  const ImageRGBA shot = readPng((dir / "shot.png").string());
+  ASSERT_EQ(shot.width, kWidth);
+  ASSERT_EQ(shot.height, kHeight);
+  const app::view::ViewLayout layout = app::view::layoutView(kWidth, kHeight, 720, 528);
+  const PanelStats v = statsOf(crop(shot, layout.video));
+  EXPECT_GT(v.lumaStddev, 20.0) << "the video panel should show Megamind";
+  EXPECT_GT(v.colours, 1000u);
+}
+
 TEST_F(View, ScreenshotShowsTheVideoPanelAndARenderedFace) {
   const fs::path dir = freshDir("view-screenshot");
   const ChildResult run = view(dir, "--frames 6 --screenshot shot.png");
