@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 
-#include "track/frame_tracker.h"
 #include "app/view/frame_composer.h"
 #include "app/view/imgui_layer.h"
 #include "app/view/layout.h"
@@ -26,6 +25,8 @@
 #include "render/renderer.h"
 #include "render/window.h"
 #include "synth/au_timeline.h"
+#include "track/frame_tracker.h"
+#include "track/head_pose_from_face.h"
 
 namespace facsimile::app::view {
 
@@ -142,6 +143,8 @@ void runViewer(const ViewerSettings& s) {
   renderer.setTexture(face.texture);
   std::vector<glm::vec3> positions = face.mesh.positions;
   face::AuIntensities shownIntensities;
+  std::vector<motion::Point> poseReference;  // the face quad of the track the head pose is read against
+  int poseTrack = -1;
 
   render::Window window(system, context, width, height, "facsimile view");
   render::Presenter presenter(context, window);
@@ -214,7 +217,18 @@ void runViewer(const ViewerSettings& s) {
     ui.endFrame();
     if (state.quit) break;
 
-    const face::AuIntensities intensities = state.intensities();
+    face::AuIntensities intensities = state.intensities();
+    // While the face follows the tracking, the head turns as track's 3D face does
+    // (track/head_pose_from_face.h): the tracked face quad against its track's first,
+    // yaw and roll (pitch not read: an expression moves its cue as much).
+    const motion::FaceRegions* tracked = play.session->tracked() ? play.session->regions() : nullptr;
+    if (state.follow && tracked) {
+      const std::vector<motion::Point>& quad = (*tracked)[motion::RegionId::Face];
+      if (play.session->tracks() != poseTrack) poseReference = quad, poseTrack = play.session->tracks();
+      face::HeadPose pose = track::headPoseFromFaceQuad(poseReference, quad, track::assumedFocalPixels(play.colour.cols));
+      pose.pitch = 0.0f;
+      track::setHeadAus(pose, intensities);
+    }
     if (intensities != shownIntensities) {
       // Deformed on the CPU (well under a millisecond) and drawn as given.
       face::deform(face.mesh, face.basis, intensities, positions);
