@@ -26,6 +26,7 @@
 #include "render/window.h"
 #include "synth/au_timeline.h"
 #include "track/frame_tracker.h"
+#include "track/face_from_frame.h"
 #include "track/head_pose_from_face.h"
 
 namespace facsimile::app::view {
@@ -88,7 +89,10 @@ void runViewer(const ViewerSettings& s) {
   gpu::ContextOptions options;
   options.device = deviceOption();
   const gpu::Context context(system.contextOptions(options));
-  const fit::FaceAssets face = fit::loadFace(s.face);
+  fit::FaceAssets face = fit::loadFace(s.face);
+  // Unless a face is given, a video's or a camera's person gets their own, as in
+  // `track`: the generic face fitted to the first tracked frame (one try).
+  bool fitPending = !synthetic && s.face.generic();
   auto openInput = [&]() { return synthetic ? openSynthetic(context, face, sequence) : openGiven(); };
   // The flows' device, kept across restarts: each tracking session started on it
   // finds stage 1 compiled (2-3 s on llvmpipe). Made before the playback, whose
@@ -143,6 +147,7 @@ void runViewer(const ViewerSettings& s) {
   renderer.setTexture(face.texture);
   std::vector<glm::vec3> positions = face.mesh.positions;
   face::AuIntensities shownIntensities;
+  bool redeform = true;  // the face is new: deformed whatever the intensities
   std::vector<motion::Point> poseReference;  // the face quad of the track the head pose is read against
   int poseTrack = -1;
 
@@ -195,6 +200,19 @@ void runViewer(const ViewerSettings& s) {
     }
     state.step = false;
     if (state.follow) state.followTracked(play.session->intensities());
+    if (fitPending && play.session->tracked() && play.session->regions()) {
+      fitPending = false;
+      try {
+        face = track::faceFromFrame(play.colour, *play.session->regions(), play.frame, play.session->landmarks());
+        presenter.waitIdle();  // the last frame still draws the old mesh and texture
+        renderer.setMesh(face.mesh);
+        renderer.setTexture(face.texture);
+        positions = face.mesh.positions;
+        redeform = true;
+      } catch (const InputError&) {
+        // The fit refused the frame's points: the generic face stays.
+      }
+    }
 
     const VkExtent2D size = window.framebufferSize();
     const ViewLayout layout =
@@ -229,10 +247,11 @@ void runViewer(const ViewerSettings& s) {
       pose.pitch = 0.0f;
       track::setHeadAus(pose, intensities);
     }
-    if (intensities != shownIntensities) {
+    if (redeform || intensities != shownIntensities) {
       // Deformed on the CPU (well under a millisecond) and drawn as given.
       face::deform(face.mesh, face.basis, intensities, positions);
       shownIntensities = intensities;
+      redeform = false;
     }
     const VideoKey key{play.frame, layout.video.width, layout.video.height, state.overlay.flow, state.overlay.regions};
     if (!(key == drawnVideo)) {

@@ -10,6 +10,7 @@ add_library(facsimile_track STATIC
   head_pose_from_face.cpp
   fit_points_from_regions.cpp
   face_animator.cpp
+  face_from_frame.cpp
   face_photo.cpp
   region_overlay.cpp
   side_by_side.cpp

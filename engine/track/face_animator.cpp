@@ -6,16 +6,11 @@
 #include <glm/vec4.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "track/face_photo.h"
-#include "track/fit_points_from_regions.h"
+#include "track/face_from_frame.h"
 #include "track/head_pose_from_face.h"
 #include "track/stage_times.h"
 #include "core/error.h"
 #include "export/gltf_export.h"
-#include "face/generic_face.h"
-#include "fit/landmark_map.h"
-#include "fit/photo_fit.h"
-#include "io/color_image.h"
 #include "motion/action_units.h"
 
 namespace facsimile::track {
@@ -78,29 +73,10 @@ std::string FaceAnimator::fitToFrame(const cv::Mat& colour, const motion::FaceRe
   personal_ = true;  // one try: a refused fit is not retried on every later frame
   const std::string name = "frame " + std::to_string(frame);
   try {
-    const face::FaceMesh& generic = face::genericFace();
-    // The landmarks outline the person's own eyes, brows, nose, mouth and jaw; the
-    // regions are padded boxes round the features, which place the generic face's
-    // points by its own proportions (an animated face's large eyes then lie partly
-    // outside the mesh's lids, and a closing lid carries the iris down with it).
-    fit::FittingPoints points;
-    if (landmarks) {
-      fit::IbugPoints ibug;
-      for (size_t i = 0; i < ibug.size(); ++i)
-        ibug[i] = {static_cast<float>((*landmarks)[i].x), static_cast<float>((*landmarks)[i].y)};
-      points = fit::fittingPointsFromIbug(ibug);
-    } else {
-      points = fittingPointsFromRegions(regions, generic);
-    }
-    const cv::Mat photo = facePhoto(colour, points);
-    fit::PhotoFit fitted = fit::fitToPhoto(generic, points, io::fromMat(photo), name);
-    fit::FaceAssets face;
-    face.basis = face::buildAuBasis(fitted.mesh);
-    face.mesh = std::move(fitted.mesh);
-    face.texture = std::move(fitted.texture);
-    face.description = "the generic face fitted to " + name +
-                       (landmarks ? " (points from its 68 landmarks)" : " (points placed from its tracked regions)");
-    show(std::move(face));
+    // The landmarks outline the person's own features; the regions place the generic
+    // face's points by its own proportions (an animated face's large eyes then lie
+    // partly outside the mesh's lids, and a closing lid carries the iris down with it).
+    show(faceFromFrame(colour, regions, frame, landmarks));
     return face_.description;
   } catch (const std::exception& e) {
     face_.description += " (the fit to " + name + " was refused: " + e.what() + ")";
