@@ -11,8 +11,8 @@
 #include "core/error.h"
 #include "flow/flow_color.h"
 #include "flow/flow_io.h"
+#include "io/atomic_file.h"
 #include "io/image_io.h"
-#include "io/output_folder.h"
 
 namespace facsimile::app {
 
@@ -42,18 +42,18 @@ void run(const FlowCommand& c) {
   const flow::FlowParams params = c.flow.params();
   // Every output checked before the flow is computed, and none of them an input: a
   // flow written over its own first frame (`flow A A -o A`) lost the frame.
-  io::checkOutputFile(c.output, "--output");
-  for (const std::string& input : {c.first, c.second})
-    if (sameFile(c.output, input))
-      throw InputError("'" + c.output + "' (--output) is the input '" + input + "': it would be overwritten");
+  const auto checkOutput = [&](const std::string& path, const char* option) {
+    io::checkWritable(path);
+    for (const std::string& input : {c.first, c.second})
+      if (sameFile(path, input))
+        throw InputError("'" + path + "' (" + option + ") is the input '" + input + "': it would be overwritten");
+  };
+  checkOutput(c.output, "--output");
   if (!c.png.empty()) {
-    io::checkOutputFile(c.png, "--png");
+    checkOutput(c.png, "--png");
     io::checkImageWritable(c.png);
     if (sameFile(c.output, c.png))
       throw InputError("'" + c.png + "' (--png) and '" + c.output + "' (--output) are the same file");
-    for (const std::string& input : {c.first, c.second})
-      if (sameFile(c.png, input))
-        throw InputError("'" + c.png + "' (--png) is the input '" + input + "': it would be overwritten");
   }
   const ImageF a = io::loadGray(c.first);
   const ImageF b = io::loadGray(c.second);

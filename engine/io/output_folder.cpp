@@ -28,19 +28,4 @@ void checkOutputFolder(const std::string& folder, const std::string& option) {
     throw InputError(name + ": cannot be written ('" + at.string() + "' is not writable)");
 }
 
-void checkOutputFile(const std::string& path, const std::string& option) {
-  const std::string name = option + " '" + path + "'";
-  if (path.empty()) throw InputError(option + ": expected a file name");
-  std::error_code ec;
-  const fs::path at = fs::absolute(path, ec);
-  if (ec) throw InputError(name + ": not a usable path");
-  if (fs::is_directory(at, ec)) throw InputError(name + ": is a folder, not a file");
-  const fs::path folder = at.parent_path();
-  if (!fs::is_directory(folder, ec)) throw InputError(name + ": the folder '" + folder.string() + "' does not exist");
-  // Written atomically (a temporary beside it, renamed over it): the folder must take
-  // new files, whatever the file's own permissions.
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    throw InputError(name + ": cannot be written ('" + folder.string() + "' is not writable)");
-}
-
 }  // namespace facsimile::io

@@ -11,9 +11,4 @@ namespace facsimile::io {
 // in. Makes nothing.
 void checkOutputFolder(const std::string& folder, const std::string& option = "-o");
 
-// Refuses (InputError, one line naming it after `option`) an output file that cannot
-// be written: its folder missing or not writable, a folder in its place, or a file
-// there that cannot be replaced. Writes nothing.
-void checkOutputFile(const std::string& path, const std::string& option = "-o");
-
 }  // namespace facsimile::io

@@ -446,7 +446,7 @@ TEST(CliBadInput, PngPathIsAFolderLeavesNoFlo) {
   fs::create_directories(scratch.path("vis.png") / "child");
   expectRefusal(
       scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
-      kBadInput, {"--png 'vis.png'", "is a folder, not a file"});
+      kBadInput, {"'vis.png'", "could not be written (it is a folder)"});
 }
 
 // The other order: the .flo failing after the PNG was written takes the PNG away again.
@@ -456,7 +456,7 @@ TEST(CliBadInput, FloPathIsAFolderLeavesNoPng) {
   fs::create_directories(scratch.path("out.flo") / "child");
   expectRefusal(
       scratch, {"flow", "a.png", "b.png", "-o", "out.flo", "--png", "vis.png", "--backend", "cpu", "--preset", "paper"},
-      kBadInput, {"--output 'out.flo'", "is a folder, not a file"});
+      kBadInput, {"'out.flo'", "could not be written (it is a folder)"});
 }
 
 // One file cannot be both outputs; refused before any work.
