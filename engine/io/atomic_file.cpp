@@ -50,32 +50,53 @@ int writeAll(int fd, std::span<const char> bytes) {
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path, std::span<const char> bytes) {
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   const fs::path target(path);
   const std::string name = target.filename().string();
-  if (name.empty() || name == "." || name == "..") fail(path, "not a file name");
-
-  fs::path temporary;
-  int fd = -1;
-  for (int attempt = 0; fd < 0; ++attempt) {
+  if (name.empty() || name == "." || name == "..") io::fail(path, "not a file name");
+  for (int attempt = 0; fd_ < 0; ++attempt) {
     // Appended piece by piece: GCC 12 reads `"." + std::string` as an overlapping
     // memcpy (a known false -Wrestrict) on every build.
     std::string temporaryName = ".";
     temporaryName += name.substr(0, kMaxNameInTemporary);
     temporaryName += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temporaryCounter++);
-    temporary = target.parent_path() / temporaryName;
-    fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && !(errno == EEXIST && attempt < kMaxCollisions)) fail(path, reasonOf(errno));
+    temporary_ = (target.parent_path() / temporaryName).string();
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ < 0 && !(errno == EEXIST && attempt < kMaxCollisions)) io::fail(path, reasonOf(errno));
   }
+}
 
-  int error = writeAll(fd, bytes);
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temporary_.c_str());
+}
+
+void AtomicFile::fail(int error) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(temporary_.c_str());
+  io::fail(path_, reasonOf(error));
+}
+
+void AtomicFile::write(std::span<const char> bytes) {
+  if (fd_ < 0) throw Error("'" + path_ + "': written after it was committed or failed");
+  if (const int error = writeAll(fd_, bytes); error != 0) fail(error);
+}
+
+void AtomicFile::commit() {
+  if (fd_ < 0) throw Error("'" + path_ + "': committed twice, or after it failed");
   // close() reports deferred write errors (NFS, quotas), so it counts as part of writing.
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && ::rename(temporary.c_str(), target.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temporary.c_str());
-    fail(path, reasonOf(error));
-  }
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) fail(errno);
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0) fail(errno);
+}
+
+void writeFileAtomically(const std::string& path, std::span<const char> bytes) {
+  AtomicFile file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 void checkWritable(const std::string& path) {

@@ -1,49 +1,29 @@
 #include "track/sinks/regions_json_sink.h"
 
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/error.h"
 #include "motion/regions_json.h"
 
 namespace facsimile::track {
 
-namespace fs = std::filesystem;
-
 RegionsJsonSink::RegionsJsonSink(std::string path) : path_(std::move(path)) {
-  const fs::path at(path_);
-  std::string name = ".";  // appended, not added: GCC 12 warns (-Wrestrict) on "." + string
-  name += at.filename().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  temporary_ = (at.parent_path() / name).string();
-  out_.open(temporary_, std::ios::trunc);
-  if (!out_) fail(std::strerror(errno));
+  out_.emplace(path_);
   // As nlohmann::json's dump(1) of {"frames": [...]} writes it, entry by entry.
-  out_ << "{\n \"frames\": [";
+  put("{\n \"frames\": [");
 }
 
-RegionsJsonSink::~RegionsJsonSink() {
-  if (finished_) return;
-  out_.close();
-  std::error_code ec;
-  fs::remove(temporary_, ec);
-}
-
-void RegionsJsonSink::fail(const std::string& why) {
-  out_.close();
-  std::error_code ec;
-  fs::remove(temporary_, ec);
-  finished_ = true;
-  throw InputError("'" + path_ + "': could not be written (" + why + ")");
+void RegionsJsonSink::put(const std::string& text) {
+  try {
+    out_->write({text.data(), text.size()});
+  } catch (...) {
+    out_.reset();  // its temporary is gone: nothing is left to finish
+    throw;
+  }
 }
 
 void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
+  if (!out_) return;  // a write failed before: the run stops on it
   StageClock clock(times.write);
   nlohmann::json entry{{"frame", frame.index},
                        {"regions", frame.success() ? motion::regionsToJson(*frame.regions) : nlohmann::json()}};
@@ -55,23 +35,24 @@ void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
   }
   // The entry at the array's depth: each of its lines two spaces in.
   std::istringstream lines(entry.dump(1));
-  out_ << (frames_ == 0 ? "\n" : ",\n");
+  std::string text = frames_ == 0 ? "\n" : ",\n";
   bool first = true;
-  for (std::string line; std::getline(lines, line); first = false) out_ << (first ? "" : "\n") << "  " << line;
-  if (!out_) fail("the write failed; is the disk full?");
+  for (std::string line; std::getline(lines, line); first = false) text += (first ? "  " : "\n  ") + line;
+  put(text);
   ++frames_;
 }
 
 void RegionsJsonSink::finish(StageTimes& times) {
   StageClock clock(times.write);
-  if (finished_) return;
-  out_ << (frames_ == 0 ? "]\n}\n" : "\n ]\n}\n");
-  out_.close();
-  if (!out_) fail("the write failed; is the disk full?");
-  std::error_code ec;
-  fs::rename(temporary_, path_, ec);
-  if (ec) fail(ec.message());
-  finished_ = true;
+  if (!out_) return;
+  put(frames_ == 0 ? "]\n}\n" : "\n ]\n}\n");
+  try {
+    out_->commit();
+  } catch (...) {
+    out_.reset();
+    throw;
+  }
+  out_.reset();
 }
 
 }  // namespace facsimile::track
