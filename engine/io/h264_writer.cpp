@@ -38,7 +38,7 @@ struct H264Writer::State {
   AVPacket* packet = nullptr;
   cv::Mat padded;
   int64_t next = 0;
-  bool opened = false, closed = false;
+  bool closed = false;
 
   ~State() {
     sws_freeContext(convert);
@@ -106,7 +106,6 @@ std::unique_ptr<H264Writer> H264Writer::open(const std::string& path, double fps
   const int header = avformat_write_header(s->format, &options);
   av_dict_free(&options);
   if (header < 0) return nullptr;
-  s->opened = true;
   s->frame->format = AV_PIX_FMT_YUV420P;
   s->frame->width = s->coded.width;
   s->frame->height = s->coded.height;
