@@ -15,6 +15,23 @@ endif()
 # OpenCV 4.6 headers mix enum types, which C++20 deprecates.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-deprecated-enum-enum-conversion -ffp-contract=off)
 
+# scripts/sanitize.sh's build: AddressSanitizer and UndefinedBehaviorSanitizer over the
+# whole engine, the CLI and the tests, and the parsers' fuzz targets (tests/fuzz) with
+# libFuzzer, which needs clang; the engine is compiled with libFuzzer's coverage so the
+# fuzzer sees the parsers' branches, not only the targets'.
+option(FACSIMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FACSIMILE_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
+if(FACSIMILE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FACSIMILE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FACSIMILE_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Vulkan REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio video objdetect)
 find_package(CLI11 REQUIRED)

@@ -6,6 +6,9 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ cmake ninja-build
+  # the sanitized build and the fuzz targets (scripts/sanitize.sh): clang, its
+  # sanitizer and libFuzzer runtimes, llvm-symbolizer for the reports' stacks
+  clang libclang-rt-14-dev llvm
   # Vulkan: loader, headers, Mesa's lavapipe (Vulkan on the CPU), validation layer, glslc
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries

@@ -171,3 +171,4 @@ facsimile_test(track_face_cli_test LABEL gpu SOURCES cli/track_face_cli_test.cpp
 target_compile_definitions(track_face_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_FILE:facsimile>")
 target_link_libraries(track_face_cli_test PRIVATE facsimile_face facsimile_export)
 add_dependencies(track_face_cli_test facsimile)
+add_subdirectory(fuzz)

@@ -179,16 +179,16 @@ std::string readExtras(const tinygltf::Value& extras, face::FaceMesh& mesh, std:
 
 }  // namespace
 
-GlbFace readGlb(const std::string& path) {
-  const std::string bytes = io::readInputFile(path, "a .glb file");
+GlbFace readGlb(const std::string& path) { return parseGlb(io::readInputFile(path, "a .glb file"), path); }
 
+GlbFace parseGlb(const std::string& bytes, const std::string& name) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   std::string err, warn;
   if (!loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                    static_cast<unsigned int>(bytes.size()), ""))
-    throw InputError("'" + path + "': not a glTF binary tinygltf can read (" + err + ")");
-  const Reader r(model, path);
+    throw InputError("'" + name + "': not a glTF binary tinygltf can read (" + err + ")");
+  const Reader r(model, name);
   if (model.meshes.size() != 1 || model.meshes[0].primitives.size() != 1) r.fail("expected one mesh with one primitive");
   const tinygltf::Mesh& m = model.meshes[0];
   const tinygltf::Primitive& p = m.primitives[0];

@@ -30,4 +30,7 @@ struct GlbFace {
 // extras is read all skin, `partsMissing` saying why.
 GlbFace readGlb(const std::string& path);
 
+// The same from the file's bytes; `name` is what errors call it.
+GlbFace parseGlb(const std::string& bytes, const std::string& name);
+
 }  // namespace facsimile::gltf

@@ -92,38 +92,40 @@ ImageF readFlo(const std::string& path) {
   const std::streamoff end = in.tellg();
   in.seekg(0, std::ios::beg);
   if (end < 0 || !in) throw InputError(named(path) + ": cannot determine its size (not a regular file?)");
-  const auto fileBytes = static_cast<std::uint64_t>(end);
+  return readFlo(in, static_cast<std::uint64_t>(end), path);
+}
 
+ImageF readFlo(std::istream& in, std::uint64_t fileBytes, const std::string& name) {
   char header[kHeaderBytes] = {};
   in.read(header, static_cast<std::streamsize>(std::min(fileBytes, kHeaderBytes)));
   if (fileBytes >= 4 && std::memcmp(header, kMagic, 4) != 0)
-    throw InputError(named(path) + ": not a .flo file (bad magic)");
+    throw InputError(named(name) + ": not a .flo file (bad magic)");
   if (fileBytes < kHeaderBytes)
-    throw InputError(named(path) + ": truncated .flo header (" + std::to_string(fileBytes) + " bytes, need " +
+    throw InputError(named(name) + ": truncated .flo header (" + std::to_string(fileBytes) + " bytes, need " +
                      std::to_string(kHeaderBytes) + ")");
 
   const std::int64_t width = static_cast<std::int32_t>(getWord(header + 4));
   const std::int64_t height = static_cast<std::int32_t>(getWord(header + 8));
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width <= 0 || height <= 0)
-    throw InputError(named(path) + ": invalid .flo size " + size + " (width and height must be positive)");
+    throw InputError(named(name) + ": invalid .flo size " + size + " (width and height must be positive)");
   if (!plausibleSize(width, height))
-    throw InputError(named(path) + ": implausible .flo size " + size + " (at most " + std::to_string(kMaxSide) +
+    throw InputError(named(name) + ": implausible .flo size " + size + " (at most " + std::to_string(kMaxSide) +
                      " per side and 2^28 pixels)");
 
   const std::uint64_t expected = kHeaderBytes + static_cast<std::uint64_t>(width * height) * 2 * sizeof(float);
   if (fileBytes < expected)
-    throw InputError(named(path) + ": truncated: a " + size + " field needs " + std::to_string(expected) +
+    throw InputError(named(name) + ": truncated: a " + size + " field needs " + std::to_string(expected) +
                      " bytes, the file has " + std::to_string(fileBytes));
   if (fileBytes > expected)
-    throw InputError(named(path) + ": " + std::to_string(fileBytes - expected) + " bytes of trailing data after a " +
+    throw InputError(named(name) + ": " + std::to_string(fileBytes - expected) + " bytes of trailing data after a " +
                      size + " field");
 
   ImageF flow(static_cast<int>(width), static_cast<int>(height), 2);
   in.read(reinterpret_cast<char*>(flow.data.data()), static_cast<std::streamsize>(flow.bytes()));
-  // The file can still shrink between the size check and here.
+  // A file can still shrink between the size check and here.
   if (static_cast<std::uint64_t>(in.gcount()) != flow.bytes())
-    throw InputError(named(path) + ": truncated while reading");
+    throw InputError(named(name) + ": truncated while reading");
   swapWordsIfBigEndian(reinterpret_cast<char*>(flow.data.data()), flow.data.size());
   return flow;
 }

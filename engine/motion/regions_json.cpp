@@ -44,22 +44,25 @@ FaceRegions regionsFromJson(const nlohmann::json& json, const std::string& sourc
   return regions;
 }
 
+FaceRegions parseRegions(std::string_view text, const std::string& source, int width, int height) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error, or a number no double holds (1e999).
+    throw InputError(source + ": malformed JSON (" + std::string(e.what()) + ")");
+  }
+  FaceRegions regions = regionsFromJson(json, source);
+  validateRegions(regions, width, height, source);
+  return regions;
+}
+
 FaceRegions readRegionsFile(const std::string& path, int width, int height) {
   std::ifstream in(path);
   if (!in) throw InputError("--regions '" + path + "': cannot open the file");
   std::stringstream text;
   text << in.rdbuf();
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    // A syntax error, or a number no double holds (1e999).
-    throw InputError("--regions '" + path + "': malformed JSON (" + std::string(e.what()) + ")");
-  }
-  const std::string source = "--regions '" + path + "'";
-  FaceRegions regions = regionsFromJson(json, source);
-  validateRegions(regions, width, height, source);
-  return regions;
+  return parseRegions(text.str(), "--regions '" + path + "'", width, height);
 }
 
 nlohmann::json regionsToJson(const FaceRegions& regions) {

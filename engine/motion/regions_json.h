@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "motion/face_regions.h"
 
@@ -14,6 +15,9 @@ namespace facsimile::motion {
 // Reads and validates (validateRegions) a regions file for a width×height video.
 // Every error is an InputError naming the file and what is wrong with it.
 FaceRegions readRegionsFile(const std::string& path, int width, int height);
+
+// The same from the file's text; `source` is what errors call it.
+FaceRegions parseRegions(std::string_view text, const std::string& source, int width, int height);
 // Also takes `track`'s own regions.json ({"frames": [{"regions": ...}, ...]}): its
 // first frame's regions.
 FaceRegions regionsFromJson(const nlohmann::json& json, const std::string& source);
