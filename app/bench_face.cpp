@@ -45,7 +45,8 @@ void run(const FaceBench& c) {
   std::vector<glm::vec3> positions(mesh.vertexCount());
   constexpr int kBatch = 1000;
   std::printf("deform, %zu vertices (target <= 0.1 ms)        ms\n", mesh.vertexCount());
-  for (const auto& [label, aus] : cases) {
+  for (const auto& [label, intensities] : cases) {
+    const auto& aus = intensities;  // a structured binding clang 14 cannot capture
     face::deform(mesh, basis, aus, positions);
     const double ms = medianMs(c.repeat, [&] {
       for (int k = 0; k < kBatch; ++k) face::deform(mesh, basis, aus, positions);

@@ -22,4 +22,12 @@ class InputError : public Error {
   explicit InputError(const std::string& message) : Error(message) {}
 };
 
+// A message about `subject` without its leading "'subject': ", for a message that
+// names the subject itself: "'out/a.mp4': H.264 writing failed (...)" → "H.264
+// writing failed (...)". Any other message is returned whole.
+inline std::string withoutSubject(const std::string& message, const std::string& subject) {
+  const std::string prefix = "'" + subject + "': ";
+  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+
 }  // namespace facsimile

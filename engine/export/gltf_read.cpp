@@ -59,7 +59,7 @@ class Reader {
   std::vector<glm::vec3> vec3s(int index) const {
     const std::vector<float> f = floats(index, 3);
     std::vector<glm::vec3> out(f.size() / 3);
-    std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
+    if (!f.empty()) std::memcpy(out.data(), f.data(), f.size() * sizeof(float));
     return out;
   }
 
@@ -202,6 +202,7 @@ GlbFace parseGlb(const std::string& bytes, const std::string& name) {
   GlbFace face;
   face.mesh.positions = r.vec3s(attribute(p.attributes, "POSITION"));
   const size_t n = face.mesh.vertexCount();
+  if (n == 0) r.fail("the mesh has no vertices");
   const std::vector<float> uv = r.floats(attribute(p.attributes, "TEXCOORD_0"), 2);
   if (uv.size() != 2 * n) r.fail("TEXCOORD_0 and POSITION differ in length");
   face.mesh.uvs.resize(n);

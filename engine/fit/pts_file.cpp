@@ -51,7 +51,10 @@ class Reader {
     throw InputError("'" + name_ + "': " + what);
   }
   bool atEnd() const { return next_ >= lines_.size(); }
-  const Line& peek() const { return lines_[next_]; }
+  const Line& peek(const std::string& expected) const {
+    if (atEnd()) failAtEnd("ends early, expected " + expected);
+    return lines_[next_];
+  }
   const Line& take(const std::string& expected) {
     if (atEnd()) failAtEnd("ends early, expected " + expected);
     return lines_[next_++];
@@ -111,10 +114,10 @@ class Reader {
 IbugPoints parsePts(const std::string& text, const std::string& name) {
   Reader r(text, name);
   if (r.atEnd()) r.failAtEnd("is empty, expected a 68-point .pts file ('version: 1', 'n_points: 68', '{', 68 lines 'x y', '}')");
-  const int versionLine = r.peek().number;
+  const int versionLine = r.peek("'version: ...'").number;
   const long version = r.header("version");
   if (version != 1) r.fail(versionLine, "version " + std::to_string(version) + ", expected 1");
-  const int countLine = r.peek().number;
+  const int countLine = r.peek("'n_points: ...'").number;
   const long count = r.header("n_points");
   if (count != kIbugPointCount)
     r.fail(countLine, "n_points is " + std::to_string(count) + ", expected " + std::to_string(kIbugPointCount) +
@@ -123,7 +126,7 @@ IbugPoints parsePts(const std::string& text, const std::string& name) {
   IbugPoints points;
   for (int i = 0; i < kIbugPointCount; ++i) points[i] = r.point(i);
   if (r.atEnd()) r.failAtEnd("ends without the closing '}'");
-  const Line& closing = r.peek();
+  const Line& closing = r.peek("'}'");
   if (closing.text != "}") {
     // One more coordinate line means more points than the header says.
     std::istringstream probe(closing.text);
@@ -133,7 +136,10 @@ IbugPoints parsePts(const std::string& text, const std::string& name) {
                                  std::to_string(kIbugPointCount) + " then '}'");
   }
   r.brace('}');
-  if (!r.atEnd()) r.fail(r.peek().number, "unexpected text after the closing '}': '" + r.peek().text + "'");
+  if (!r.atEnd()) {
+    const Line& after = r.peek("nothing");
+    r.fail(after.number, "unexpected text after the closing '}': '" + after.text + "'");
+  }
   return points;
 }
 

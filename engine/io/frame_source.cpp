@@ -22,6 +22,12 @@ bool isImageName(const std::filesystem::path& p) {
   return false;
 }
 
+// A container's frame count, or -1 where it has none a video could have: a damaged
+// header's 5e13 is no count, and no int.
+int plausibleCount(double count) {
+  return count > 0.0 && count < 1e9 ? static_cast<int>(count) : -1;
+}
+
 }  // namespace
 
 FrameSource::FrameSource(const std::string& input) : input_(input) {
@@ -32,7 +38,7 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
     if (!video_.open(input, cv::CAP_IMAGES)) throw InputError(name + ": no image matches the pattern");
     // Known here, and reading past it would make OpenCV log its failed attempt.
     const double count = video_.get(cv::CAP_PROP_FRAME_COUNT);
-    if (count > 0.0) count_ = static_cast<int>(count);
+    count_ = plausibleCount(count);
   } else if (fs::is_directory(input, ec)) {
     for (const auto& entry : fs::directory_iterator(input, ec))
       if (entry.is_regular_file() && isImageName(entry.path())) files_.push_back(entry.path().string());
@@ -49,7 +55,7 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
     const double fps = video_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && fps < 1000.0) fps_ = fps;
     const double count = video_.get(cv::CAP_PROP_FRAME_COUNT);
-    if (count > 0.0) count_ = static_cast<int>(count);
+    count_ = plausibleCount(count);
   }
 }
 

@@ -102,7 +102,7 @@ void VideoFile::rethrowFailure() {
   try {
     std::rethrow_exception(failure_);
   } catch (const std::exception& e) {
-    throw InputError("'" + path_ + "': could not be written (" + e.what() + ")");
+    throw InputError("'" + path_ + "': could not be written (" + withoutSubject(e.what(), path_) + ")");
   }
 }
 
@@ -161,19 +161,32 @@ void VideoFile::close() {
       }
     }
     if (!h264_) writer_.release();
-    rethrowFailure();
   }
   // Whole, then the container's own frame count (no decoding): a cut-short file
-  // or one whose index never reached the disk is reported here.
+  // or one whose index never reached the disk is reported here. A file that is not
+  // whole plays nowhere; it is removed rather than left under the video's name.
+  const bool whole = wholeContainer(path_);
+  if (!whole) {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  const std::string removed = whole ? "" : ", and was removed";
+  if (failure_) {
+    try {
+      rethrowFailure();
+    } catch (const InputError& e) {
+      throw InputError(e.what() + removed);
+    }
+  }
   int read = -1;
-  if (wholeContainer(path_)) {
+  if (whole) {
     cv::VideoCapture check(path_, cv::CAP_ANY);  // whichever backend wrote it (FFmpeg, or OpenCV's own MJPEG)
     if (check.isOpened()) read = static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT));
   }
   if (read != frames_)
     throw InputError("'" + path_ + "': could not be written (" + std::to_string(frames_) + " frames written, " +
                      (read < 0 ? std::string("the file is not whole") : std::to_string(read) + " read back") +
-                     "; is the disk full?)");
+                     "; is the disk full?)" + removed);
 }
 
 }  // namespace facsimile::io

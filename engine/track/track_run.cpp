@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
-#include "core/first_failure.h"
 #include "face/generic_face.h"
 #include "face/skin_texture.h"
 #include "gpu/context.h"
@@ -61,6 +61,15 @@ double confidenceOf(const motion::FaceRegions* regions, const motion::RegionFits
   return std::clamp(1.0 - face.rmse / lostResidual(face), 0.0, 1.0);
 }
 
+// Files by their names alone, for messages that have named their folder: "aus.csv,
+// params.csv".
+std::string fileNames(const std::vector<std::string>& paths) {
+  std::string names;
+  for (const std::string& path : paths)
+    names += (names.empty() ? "" : ", ") + std::filesystem::path(path).filename().string();
+  return names;
+}
+
 // `outputs` names where the sinks write, for the message of a run that stops.
 TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, TrackObserver* observer,
                       const std::string& outputs) {
@@ -109,13 +118,30 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
   stream.frameSize = colour.size();
   stream.faceSize = {faceSize, faceSize};
   const std::vector<std::unique_ptr<TrackSink>> sinks = makeSinks(stream, animator);
-  // Every sink finished, each tried whatever the others did (a video that failed
-  // leaves the rest to be written); the first failure is thrown after them.
+  // Every sink finished, each tried whatever the others did (a video that failed to
+  // close leaves the rest to be written): the files that could not be finished, each
+  // with why ("side_by_side.mp4 ('...': could not be closed (No space left on
+  // device))"), empty when all were.
   auto finishSinks = [&] {
-    FirstFailure failures;
-    for (const auto& sink : sinks) failures.attempt([&] { sink->finish(times); });
-    failures.rethrow();
+    std::string unfinished;
+    for (const auto& sink : sinks) {
+      try {
+        sink->finish(times);
+      } catch (const std::exception& e) {
+        // The file the message names, by its name alone ("side_by_side.mp4 (could
+        // not be written (...))"), or the sink's files.
+        std::string entry = fileNames(sink->files()) + " (" + e.what() + ")";
+        for (const std::string& file : sink->files())
+          if (const std::string rest = withoutSubject(e.what(), file); rest != e.what())
+            entry = fileNames({file}) + " (" + rest + ")";
+        unfinished += (unfinished.empty() ? "" : ", ") + entry;
+      }
+    }
+    return unfinished;
   };
+  // A write that fails part-way through a frame leaves that frame in the sinks
+  // before the one that failed: how many took it.
+  size_t sinksWithLastFrame = 0;
   // One frame into every sink: the 3D face first (fitted on the first tracked frame
   // unless the user gave one; a track's first frame is its head pose's reference).
   auto emit = [&](int frame, const cv::Mat& image, const motion::FaceRegions* regions,
@@ -141,8 +167,12 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     }
     tracked.confidence = confidenceOf(regions, velocities, actions);
     tracked.faceId = std::max(0, tracker.faceId());
+    sinksWithLastFrame = 0;
     try {
-      for (const auto& sink : sinks) sink->write(tracked, times);
+      for (const auto& sink : sinks) {
+        sink->write(tracked, times);
+        ++sinksWithLastFrame;
+      }
     } catch (...) {
       animator.dropLastKeyframe();  // the other files end at the frame before
       throw;
@@ -206,15 +236,24 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     }
   } catch (const std::exception& e) {
     if (observer) observer->ended(frame - 1, elapsed());
-    try {
-      finishSinks();  // the frames before the failure, in every sink
-    } catch (const std::exception&) {
-      // The failure that stopped the run is the one to report.
+    // What each file holds: the frames before this one, and this one too in the
+    // sinks before a write that failed within it.
+    std::string extra;
+    const bool partFrame = sinksWithLastFrame > 0 && sinksWithLastFrame < sinks.size();
+    if (partFrame) {
+      std::vector<std::string> names;
+      for (size_t i = 0; i < sinksWithLastFrame; ++i)
+        for (std::string& file : sinks[i]->files()) names.push_back(std::move(file));
+      extra = " (" + fileNames(names) + " frame " + std::to_string(frame) + " too)";
     }
+    const std::string unfinished = finishSinks();
     throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
-                     "); " + outputs + " hold frames 1-" + std::to_string(frame - 1));
+                     "); " + outputs + " hold frames 1-" + std::to_string(frame - 1) + extra +
+                     (unfinished.empty() ? "" : ", except " + unfinished));
   }
-  finishSinks();
+  if (const std::string unfinished = finishSinks(); !unfinished.empty())
+    throw InputError("track read all " + std::to_string(frame) + " frames of '" + c.input + "'; " + outputs +
+                     " hold every frame, except " + unfinished);
   const double seconds = elapsed();
   if (observer) observer->ended(frame, seconds);
   TrackSummary summary;

@@ -231,8 +231,8 @@ TEST_F(TrackFace, UnwritableOutputFolderRefusedBeforeAnyWork) {
 
 // A file-size limit (RLIMIT_FSIZE, SIGXFSZ ignored: writes past it fail with EFBIG,
 // as on a full disk) that the overlay and the face videos fit under and
-// side_by_side.mp4 does not: the run fails with one line naming that file, the
-// others are complete and valid.
+// side_by_side.mp4 does not: the run fails with one line naming that file, which is
+// removed (it would play nowhere); the others are complete and valid.
 TEST_F(TrackFace, AWriteThatFailsIsNamedAndTheOtherFilesStayValid) {
   Scratch scratch(kScratchPrefix);
   // Find the sizes first, unlimited.
@@ -256,8 +256,11 @@ TEST_F(TrackFace, AWriteThatFailsIsNamedAndTheOtherFilesStayValid) {
   ::setrlimit(RLIMIT_FSIZE, &saved);
   ::signal(SIGXFSZ, previous);
 
-  EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput, {"side_by_side.mp4", "could not be written"}, false)) << r;
+  EXPECT_TRUE(failedWith(withoutProgress(r), kBadInput,
+                         {"hold every frame, except side_by_side.mp4 (could not be written", "and was removed"}, false))
+      << r;
   const fs::path out = scratch.path("out");
+  EXPECT_FALSE(fs::exists(out / "side_by_side.mp4")) << "a video that is not whole is not left under its name";
   EXPECT_EQ(readVideo(out / "overlay.mp4").frames, kFrames);
   EXPECT_EQ(static_cast<int>(readVideo(out / "face.mp4").pictures.size()), kFrames);
   EXPECT_EQ(readAus(out / "aus.csv").size(), static_cast<size_t>(kFrames)) << "aus.csv holds every frame";

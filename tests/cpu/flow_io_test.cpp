@@ -429,8 +429,9 @@ TEST_F(FlowIoTest, LoadGrayRejectsNonFinitePixels) {
       {"nan.tiff", kNan}, {"nan.pfm", kNan}, {"inf.pfm", kInf}, {"minus-inf.tiff", -kInf}};
   for (const auto& [name, value] : cases) {
     image.at<float>(2, 5) = value;
-    ASSERT_TRUE(cv::imwrite(path(name), image)) << name;
-    expectInputError([&] { io::loadGray(path(name)); }, path(name), "has NaN or infinite pixels");
+    const std::string file = path(name);  // a structured binding clang 14 cannot capture
+    ASSERT_TRUE(cv::imwrite(file, image)) << name;
+    expectInputError([&] { io::loadGray(file); }, file, "has NaN or infinite pixels");
   }
 }
 

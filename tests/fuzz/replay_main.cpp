@@ -11,6 +11,8 @@
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+// Defined by the targets that set something up first, as libFuzzer calls it.
+extern "C" __attribute__((weak)) int LLVMFuzzerInitialize(int* argc, char*** argv);
 
 namespace {
 int replay(const std::filesystem::path& file) {
@@ -27,6 +29,7 @@ int replay(const std::filesystem::path& file) {
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
+  if (LLVMFuzzerInitialize) LLVMFuzzerInitialize(&argc, &argv);
   int failures = 0, inputs = 0;
   for (int i = 1; i < argc; ++i) {
     const fs::path arg(argv[i]);

@@ -339,7 +339,7 @@ TEST_F(RenderTest, MismatchedInputsAreRefused) {
   const face::FaceMesh mesh = bumpyFace(4, 4);
   renderer().setMesh(mesh);
   const std::vector<glm::vec3> tooFew(mesh.positions.begin(), mesh.positions.end() - 1);
-  EXPECT_THROW(renderer().render(tooFew, squareView(RenderMode::Flat)), InputError);
+  EXPECT_THROW((void)renderer().render(tooFew, squareView(RenderMode::Flat)), InputError);
   face::FaceMesh bad = mesh;
   bad.indices.back() = static_cast<uint32_t>(bad.positions.size());
   EXPECT_THROW(renderer().setMesh(bad), InputError);
@@ -351,10 +351,10 @@ TEST_F(RenderTest, MismatchedInputsAreRefused) {
   EXPECT_THROW(renderer().setMesh(bad), InputError);
   EXPECT_THROW(renderer().setTexture(ImageRGBA()), InputError);
   Renderer fresh(gpuContext());  // shares the compiled pipelines
-  EXPECT_THROW(fresh.render(mesh.positions, squareView(RenderMode::Flat)), Error) << "no mesh yet";
+  EXPECT_THROW((void)fresh.render(mesh.positions, squareView(RenderMode::Flat)), Error) << "no mesh yet";
   fresh.setMesh(mesh);
-  EXPECT_THROW(fresh.render(mesh.positions, squareView(RenderMode::Textured)), Error) << "no texture yet";
-  EXPECT_NO_THROW(fresh.render(mesh.positions, squareView(RenderMode::Wire)));
+  EXPECT_THROW((void)fresh.render(mesh.positions, squareView(RenderMode::Textured)), Error) << "no texture yet";
+  EXPECT_NO_THROW((void)fresh.render(mesh.positions, squareView(RenderMode::Wire)));
   EXPECT_THROW(render::parseRenderMode("solid"), InputError);
   EXPECT_EQ(render::parseRenderMode("wire"), RenderMode::Wire);
 }

@@ -37,7 +37,8 @@ struct Seen {
 
 class RecordingSink final : public TrackSink {
  public:
-  RecordingSink(Seen& seen, int failAt) : seen_(&seen), failAt_(failAt) {}
+  RecordingSink(Seen& seen, int failAt, std::string name = "memory", bool finishFails = false)
+      : seen_(&seen), failAt_(failAt), name_(std::move(name)), finishFails_(finishFails) {}
   void write(const TrackedFrame& frame, StageTimes&) override {
     if (frame.index == failAt_) throw InputError("the recording sink fails at frame " + std::to_string(failAt_));
     seen_->frames.push_back(frame.index);
@@ -46,12 +47,17 @@ class RecordingSink final : public TrackSink {
     EXPECT_EQ(frame.colour->cols, kWidth);
     EXPECT_EQ(frame.colour->rows, kHeight);
   }
-  void finish(StageTimes&) override { ++seen_->finished; }
-  [[nodiscard]] std::vector<std::string> files() const override { return {"memory"}; }
+  void finish(StageTimes&) override {
+    ++seen_->finished;
+    if (finishFails_) throw InputError("'" + name_ + "': could not be closed");
+  }
+  [[nodiscard]] std::vector<std::string> files() const override { return {name_}; }
 
  private:
   Seen* seen_;
   int failAt_;
+  std::string name_;
+  bool finishFails_;
 };
 
 struct Events final : TrackObserver {
@@ -146,6 +152,52 @@ TEST_F(TrackRun, ASinkThatFailsStopsTheRunNamingTheFrame) {
   EXPECT_EQ(seen.frames, (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(seen.finished, 1) << "every sink is finished with the frames before";
   EXPECT_EQ(events.last, 4);
+}
+
+// A write failing part-way through a frame: the sinks before the one that failed hold
+// that frame too, and the message says so; a sink whose finish fails is named with
+// why, the others still finished.
+TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
+  Seen first, second, third;
+  const SinkFactory sinks = [&](const TrackStream&, const FaceAnimator&) {
+    std::vector<std::unique_ptr<TrackSink>> made;
+    made.push_back(std::make_unique<RecordingSink>(first, 0, "first.csv"));
+    made.push_back(std::make_unique<RecordingSink>(second, 5, "second.json"));
+    made.push_back(std::make_unique<RecordingSink>(third, 0, "third.mp4", /*finishFails=*/true));
+    return made;
+  };
+  try {
+    trackVideo(settings(), sinks);
+    ADD_FAILURE() << "a failing sink should stop the run";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("its outputs hold frames 1-4 (first.csv frame 5 too), except third.mp4 (could not be closed)"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(first.frames, (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(second.frames, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(third.frames, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(first.finished + second.finished + third.finished, 3) << "every sink is finished";
+
+  // All frames read, one file not finished.
+  Seen whole, unfinished;
+  const SinkFactory closing = [&](const TrackStream&, const FaceAnimator&) {
+    std::vector<std::unique_ptr<TrackSink>> made;
+    made.push_back(std::make_unique<RecordingSink>(unfinished, 0, "video.mp4", /*finishFails=*/true));
+    made.push_back(std::make_unique<RecordingSink>(whole, 0, "aus.csv"));
+    return made;
+  };
+  try {
+    trackVideo(settings(), closing);
+    ADD_FAILURE() << "a file that cannot be finished fails the run";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("track read all " + std::to_string(kFrames) + " frames"), std::string::npos) << what;
+    EXPECT_NE(what.find("its outputs hold every frame, except video.mp4 (could not be closed)"), std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(whole.finished, 1) << "the sink after the one that failed is finished too";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/error.h"
 #include "motion/regions_json.h"
 
 namespace facsimile::track {
@@ -16,8 +17,9 @@ RegionsJsonSink::RegionsJsonSink(std::string path) : path_(std::move(path)) {
 void RegionsJsonSink::put(const std::string& text) {
   try {
     out_->write({text.data(), text.size()});
-  } catch (...) {
+  } catch (const std::exception& e) {
     out_.reset();  // its temporary is gone: nothing is left to finish
+    failure_ = withoutSubject(e.what(), path_);
     throw;
   }
 }
@@ -44,7 +46,7 @@ void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
 
 void RegionsJsonSink::finish(StageTimes& times) {
   StageClock clock(times.write);
-  if (!out_) return;
+  if (!out_) throw InputError("'" + path_ + "': " + failure_);  // a write failed before
   put(frames_ == 0 ? "]\n}\n" : "\n ]\n}\n");
   try {
     out_->commit();

@@ -29,6 +29,7 @@ class RegionsJsonSink final : public TrackSink {
 
   std::string path_;
   std::optional<io::AtomicFile> out_;  // empty once finished or failed
+  std::string failure_;                // why a write failed
   int frames_ = 0;
 };
 
