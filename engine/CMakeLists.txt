@@ -16,6 +16,7 @@ add_library(facsimile_io STATIC
   io/atomic_file.cpp
   io/input_file.cpp
   io/image_io.cpp
+  io/png_chunks.cpp
   io/mat_convert.cpp
   io/frame_source.cpp
   io/color_image.cpp
@@ -27,6 +28,9 @@ add_library(facsimile_io STATIC
   io/image_reduce.cpp)
 target_include_directories(facsimile_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(facsimile_io PUBLIC ${OpenCV_LIBS} Threads::Threads)
+# io/png_chunks.h's CRC-32.
+find_package(ZLIB REQUIRED)
+target_link_libraries(facsimile_io PRIVATE ZLIB::ZLIB)
 # The H.264 videos (io/h264_writer.h): FFmpeg's own libraries, which OpenCV's video
 # I/O already runs on.
 find_package(PkgConfig REQUIRED)

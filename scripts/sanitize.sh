@@ -27,11 +27,16 @@ common="exitcode=86:log_path=$reports/report:print_summary=1"
 export ASAN_OPTIONS="$common:detect_leaks=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="$common:suppressions=$here/tests/sanitize/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="$common:print_stacktrace=1:halt_on_error=1:suppressions=$here/tests/sanitize/ubsan.supp"
+# Every library kept loaded to exit, so that a leak is reported with its library's
+# name (tests/sanitize/keep_libraries_loaded.cpp says why).
+export LD_PRELOAD="$here/$build/tests/libfacsimile_keep_libraries_loaded.so"
 
-# Left out here, each run by the plain build's suite: the GPU tests whose code the
-# ones kept already reach, slow under ASan (the parity and accuracy runs: 3-5 minutes
-# each), and demo_loop_test (all 34 closed-loop sequences; `demo` itself is run below).
-left_out='^(flow_parity_test|flow_stage_parity_test|demo_loop_test)$'
+# Left out here, each run by the plain build's suite: the two GPU parity tests and
+# flow_accuracy_test (full-size Middlebury pairs through the whole flow: 3-10 minutes
+# each under ASan), whose code flow_finite_test, flow_slots_test and cli_test's flows
+# reach, and demo_loop_test (all 34 closed-loop sequences), whose code synth_cli_test
+# and track_cli_test reach.
+left_out='^(flow_parity_test|flow_stage_parity_test|flow_accuracy_test|demo_loop_test)$'
 failed=""
 ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)" -E "$left_out" || failed="the sanitized tests"
 

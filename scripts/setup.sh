@@ -12,7 +12,7 @@ packages=(
   # Vulkan: loader, headers, Mesa's lavapipe (Vulkan on the CPU), validation layer, glslc
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslc
   # libraries
-  libopencv-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
+  libopencv-dev zlib1g-dev libcli11-dev nlohmann-json3-dev libgtest-dev libeigen3-dev
   # the H.264 videos: FFmpeg's libraries (with libx264) and their pkg-config files
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev pkg-config
   # the 3D face: maths, the viewer's window, glTF export (tinygltf reads PNGs with stb)

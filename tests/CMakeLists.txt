@@ -172,3 +172,10 @@ target_compile_definitions(track_face_cli_test PRIVATE FACSIMILE_CLI="$<TARGET_F
 target_link_libraries(track_face_cli_test PRIVATE facsimile_face facsimile_export)
 add_dependencies(track_face_cli_test facsimile)
 add_subdirectory(fuzz)
+
+# scripts/sanitize.sh preloads this into the sanitized processes (its comment says why).
+# Plain code: no sanitizer or coverage hooks, which a preloaded library could not resolve.
+if(FACSIMILE_SANITIZE)
+  add_library(facsimile_keep_libraries_loaded SHARED sanitize/keep_libraries_loaded.cpp)
+  set_target_properties(facsimile_keep_libraries_loaded PROPERTIES COMPILE_OPTIONS "-O1" LINK_OPTIONS "")
+endif()

@@ -8,6 +8,7 @@
 #include <opencv2/videoio/registry.hpp>
 
 #include "core/error.h"
+#include "io/image_io.h"
 #include "io/mat_convert.h"
 
 namespace facsimile::io {
@@ -67,8 +68,11 @@ bool FrameSource::read(cv::Mat& colour, ImageF& gray) {
   if (!files_.empty()) {
     if (read_ >= static_cast<int>(files_.size())) return false;
     const std::string& file = files_[read_];
-    frame = cv::imread(file, cv::IMREAD_COLOR);
-    if (frame.empty()) throw InputError("input '" + input_ + "': '" + file + "' is not an image OpenCV can read");
+    try {
+      frame = readImage(file, cv::IMREAD_COLOR);
+    } catch (const InputError& e) {
+      throw InputError("input '" + input_ + "': " + e.what());
+    }
   } else {
     const bool pattern = input_.find('%') != std::string::npos;
     if (pattern && count_ >= 0 && read_ >= count_) return false;

@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/input_file.h"
 #include "io/mat_convert.h"
+#include "io/png_chunks.h"
 
 namespace facsimile::io {
 
@@ -24,10 +25,14 @@ bool allFinite(const ImageF& image) {
 }  // namespace
 
 cv::Mat readImage(const std::string& path, int flags) {
-  (void)openInputFile(path, "an image");  // imread says only "empty" for all of these
+  // Read here, not by imread, which says only "empty" for a missing file, a folder
+  // and an unreadable one alike.
+  std::string bytes = readInputFile(path, "an image");
+  if (bytes.empty()) throw InputError("'" + path + "': is empty, not an image");
+  checkPngChunks(bytes, path);
   cv::Mat mat;
   try {
-    mat = cv::imread(path, flags);
+    mat = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), flags);
   } catch (const cv::Exception& e) {
     throw InputError("'" + path + "': OpenCV could not decode it (" + trimmedMessage(e.msg) + ")");
   }

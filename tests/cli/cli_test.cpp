@@ -316,6 +316,22 @@ TEST(CliBadInput, TextFileNamedPng) {
   expectRefusal(scratch, flowArgs("a.png", "x.png"), kBadInput, {"x.png"});
 }
 
+// A PNG cut short or damaged is refused in one line: libpng printed "libpng error:
+// Read Error" beside ours (io/png_chunks.h).
+TEST(CliBadInput, PngCutShortDamagedOrEmpty) {
+  Scratch scratch;
+  writeShiftedPair(scratch);
+  const std::string whole = readAll(scratch.path("b.png"));
+  writeBytes(scratch.path("cut.png"), whole.substr(0, whole.size() / 2));
+  std::string damaged = whole;
+  damaged[damaged.size() / 2] ^= 0x5a;  // inside the image data
+  writeBytes(scratch.path("damaged.png"), damaged);
+  writeBytes(scratch.path("empty.png"), "");
+  expectRefusal(scratch, flowArgs("a.png", "cut.png"), kBadInput, {"'cut.png'", "the PNG is cut short"});
+  expectRefusal(scratch, flowArgs("a.png", "damaged.png"), kBadInput, {"'damaged.png'", "damaged", "fails its CRC"});
+  expectRefusal(scratch, flowArgs("empty.png", "b.png"), kBadInput, {"'empty.png'", "is empty"});
+}
+
 TEST(CliBadInput, ImagesOfDifferentSizes) {
   Scratch scratch;
   writeShiftedPair(scratch);
