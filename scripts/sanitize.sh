@@ -15,7 +15,19 @@ here="$PWD"
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DFACSIMILE_SANITIZE=ON -DFACSIMILE_FUZZ=ON
-cmake --build "$build" --parallel "$(nproc)"
+# Left out here, each run by the plain build's suite, and not built: the GPU tests
+# whose code a test kept reaches too, the slowest under ASan (3-10 minutes each):
+#   flow_parity_test, flow_stage_parity_test, flow_accuracy_test: the whole flow at
+#     full size; flow_finite_test, flow_slots_test and cli_test's flows reach it;
+#   region_tracking_test, frame_tracker_lookahead_test, action_units_flow_test: the
+#     tracking loop and the AUs from its flows; track_run_test and track_cli_test;
+#   render_cli_test, render_show_test: render_offscreen_test and view_test;
+#   synth_cli_test, demo_loop_test (the 34 closed-loop sequences): track_run_test
+#     renders its synth folder, and `facsimile demo` is the main job's.
+left_out='^(flow_parity_test|flow_stage_parity_test|flow_accuracy_test|region_tracking_test|frame_tracker_lookahead_test|action_units_flow_test|render_cli_test|render_show_test|synth_cli_test|demo_loop_test)$'
+# Each test is the executable of its name.
+mapfile -t tests < <(ctest --test-dir "$build" -N -E "$left_out" | sed -n 's/^ *Test *#[0-9]*: //p')
+cmake --build "$build" --parallel "$(nproc)" --target facsimile facsimile_keep_libraries_loaded "${tests[@]}"
 
 # Reports go to files as well as to the test's output, so that one from a child
 # process whose exit code a test expects to be non-zero is not lost; exit code 86 is
@@ -31,12 +43,6 @@ export UBSAN_OPTIONS="$common:print_stacktrace=1:halt_on_error=1:suppressions=$h
 # name (tests/sanitize/keep_libraries_loaded.cpp says why).
 export LD_PRELOAD="$here/$build/tests/libfacsimile_keep_libraries_loaded.so"
 
-# Left out here, each run by the plain build's suite: the two GPU parity tests and
-# flow_accuracy_test (full-size Middlebury pairs through the whole flow: 3-10 minutes
-# each under ASan), whose code flow_finite_test, flow_slots_test and cli_test's flows
-# reach, and demo_loop_test (all 34 closed-loop sequences), whose code synth_cli_test
-# and track_cli_test reach.
-left_out='^(flow_parity_test|flow_stage_parity_test|flow_accuracy_test|demo_loop_test)$'
 failed=""
 ctest --test-dir "$build" --output-on-failure --timeout 1500 -j "$(nproc)" -E "$left_out" || failed="the sanitized tests"
 

@@ -3,6 +3,7 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <opencv2/videoio/registry.hpp>
 
 #include "app/face_source.h"
 #include "core/error.h"
@@ -53,7 +54,12 @@ class CameraInput final : public ViewInput {
     {
       // OpenCV's capture backends each log their failed attempt; the user gets one line.
       const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-      const bool opened = camera_.open(index) && camera_.isOpened() && camera_.read(first_) && !first_.empty();
+      // A webcam is a V4L2 device (/dev/videoN); CAP_ANY would also ask GStreamer and
+      // libgphoto2, which scans the USB bus for still cameras (and leaks what it
+      // found: 2505 blocks per probe under LeakSanitizer).
+      const int backend = cv::videoio_registry::hasBackend(cv::CAP_V4L2) ? cv::CAP_V4L2 : cv::CAP_ANY;
+      const bool opened =
+          camera_.open(index, backend) && camera_.isOpened() && camera_.read(first_) && !first_.empty();
       cv::utils::logging::setLogLevel(level);
       if (!opened) throw InputError(name + ": no camera there (none that OpenCV can open and read a frame from)");
     }

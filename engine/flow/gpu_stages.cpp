@@ -1,6 +1,9 @@
 #include "flow/gpu_stages.h"
 
 #include <algorithm>
+#include <exception>
+#include <functional>
+#include <future>
 #include <vector>
 
 #include "flow/shader_limits.h"
@@ -57,6 +60,7 @@ void GpuStages::prepare(const FlowParams& params) const {
                                fineAt.iterations, coarseAt.iterations, chained.N,     chained.iterations,
                                params.warps > 1 ? 1 : 0};
   if (warmed_.count(key)) return;
+  makeKernels({fineAt, coarseAt, chained});
   // Not a power of two: llvmpipe compiles separate code for texel buffers whose
   // size is one, which a frame's never are.
   constexpr LevelSize fine{15, 13}, coarse{8, 7};
@@ -109,35 +113,73 @@ GpuStages::GpuStages(const vkg::Context& context)
                    Bindings{kFlowTexels, kFlowTexels, kGreyTexels, kWritten, kWritten}, sizeof(shader::WarpPush),
                    kGroup) {}
 
+std::unique_ptr<vkg::Kernel> GpuStages::newBandpass(int radius) const {
+  return std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", Bindings{kGreyTexels, kWritten, kGreyTexels},
+                                       sizeof(shader::BandpassPush), kStrip, std::vector<int32_t>{radius});
+}
+
+std::unique_ptr<vkg::Kernel> GpuStages::newCorrelate(int n, int search) const {
+  return std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp",
+                                       Bindings{kGreyTexels, kGreyTexels, kFlowTexels, kWritten, kWritten},
+                                       sizeof(shader::CorrelatePush), kStrip,
+                                       std::vector<int32_t>{n, search, shader::correlateBlock(search)});
+}
+
+std::unique_ptr<vkg::Kernel> GpuStages::newPropagate(int steps, bool centre) const {
+  return std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp",
+                                       Bindings{kFlowTexels, kCovarianceTexels, kFlowTexels, kWritten, kWritten},
+                                       sizeof(shader::PropagatePush), kStrip,
+                                       std::vector<int32_t>{steps, centre ? 1 : 0});
+}
+
+// lavapipe compiles a pipeline's shader as it is made, and stage 1's unrolled search
+// is most of a flow's set-up: made one after another, `flow A B`'s bandpass, two
+// correlates and propagate took 5.4 s of its 5.9 on the 2-core machine, 4.0 of it the
+// first correlate. Made side by side, the set-up is the longest of them. Creating
+// pipelines on several threads at once is allowed (no pipeline cache is shared).
+void GpuStages::makeKernels(std::initializer_list<FlowParams> levels) const {
+  // Each missing kernel once: its slot is taken (operator[]) here, on this thread,
+  // and filled by its own job, so no job touches the maps' structure.
+  std::vector<std::pair<std::unique_ptr<vkg::Kernel>*, std::function<std::unique_ptr<vkg::Kernel>()>>> jobs;
+  auto want = [&](std::unique_ptr<vkg::Kernel>& slot, std::function<std::unique_ptr<vkg::Kernel>()> make) {
+    const bool queued = std::any_of(jobs.begin(), jobs.end(), [&](const auto& job) { return job.first == &slot; });
+    if (!slot && !queued) jobs.emplace_back(&slot, std::move(make));
+  };
+  for (const FlowParams& p : levels) {
+    want(bandpass_[p.radius], [this, r = p.radius] { return newBandpass(r); });
+    want(correlate_[{p.n, p.N}], [this, n = p.n, search = p.N] { return newCorrelate(n, search); });
+    for (int steps : dispatchSteps(p.iterations))
+      want(propagate_[{steps, p.maskCentre}], [this, steps, centre = p.maskCentre] { return newPropagate(steps, centre); });
+  }
+  std::vector<std::future<std::unique_ptr<vkg::Kernel>>> made;
+  for (auto& job : jobs) made.push_back(std::async(std::launch::async, job.second));
+  // Every job waited for before any failure is passed on: they write into the maps.
+  std::exception_ptr failure;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    try {
+      *jobs[i].first = made[i].get();
+    } catch (...) {
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 const vkg::Kernel& GpuStages::bandpassKernel(int radius) const {
   auto& kernel = bandpass_[radius];
-  if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_bandpass.comp", Bindings{kGreyTexels, kWritten, kGreyTexels},
-                                           sizeof(shader::BandpassPush),
-                                           kStrip,
-                                           std::vector<int32_t>{radius});
+  if (!kernel) kernel = newBandpass(radius);
   return *kernel;
 }
 
 const vkg::Kernel& GpuStages::correlateKernel(int n, int search) const {
   auto& kernel = correlate_[{n, search}];
-  if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_correlate.comp",
-                                           Bindings{kGreyTexels, kGreyTexels, kFlowTexels, kWritten, kWritten},
-                                           sizeof(shader::CorrelatePush),
-                                           kStrip,
-                                           std::vector<int32_t>{n, search, shader::correlateBlock(search)});
+  if (!kernel) kernel = newCorrelate(n, search);
   return *kernel;
 }
 
 const vkg::Kernel& GpuStages::propagateKernel(int steps, bool centre) const {
   auto& kernel = propagate_[{steps, centre}];
-  if (!kernel)
-    kernel = std::make_unique<vkg::Kernel>(*context_, "flow_propagate.comp",
-                                           Bindings{kFlowTexels, kCovarianceTexels, kFlowTexels, kWritten, kWritten},
-                                           sizeof(shader::PropagatePush),
-                                           kStrip,
-                                           std::vector<int32_t>{steps, centre ? 1 : 0});
+  if (!kernel) kernel = newPropagate(steps, centre);
   return *kernel;
 }
 

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <memory>
@@ -86,6 +87,12 @@ class GpuStages {
   // Stage 2 specialised on the Jacobi steps one dispatch fuses (0..kMaxFused) and on
   // Table 1's centre weight (FlowParams::maskCentre).
   const ::facsimile::gpu::Kernel& propagateKernel(int steps, bool centre) const;
+  [[nodiscard]] std::unique_ptr<::facsimile::gpu::Kernel> newBandpass(int radius) const;
+  [[nodiscard]] std::unique_ptr<::facsimile::gpu::Kernel> newCorrelate(int n, int search) const;
+  [[nodiscard]] std::unique_ptr<::facsimile::gpu::Kernel> newPropagate(int steps, bool centre) const;
+  // The three kernels above for each of `levels`' parameters, those not made yet,
+  // made at the same time on threads of their own.
+  void makeKernels(std::initializer_list<FlowParams> levels) const;
   // A block stage's dispatch over a level (flow/strip_layout.h), within this device's
   // limits and, on lavapipe, balanced over its threads; `leadRows`: the stage's halo.
   [[nodiscard]] StripDispatch strips(int width, int height, int block, int maxRows, int minRows, int leadRows,

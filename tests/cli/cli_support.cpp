@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -16,6 +17,19 @@
 #include <thread>
 
 extern char** environ;
+
+// Whether this is the sanitized build (scripts/sanitize.sh): clang says so through
+// __has_feature, GCC through __SANITIZE_ADDRESS__.
+#if defined(__SANITIZE_ADDRESS__)
+#define FACSIMILE_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FACSIMILE_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef FACSIMILE_ADDRESS_SANITIZER
+#define FACSIMILE_ADDRESS_SANITIZER 0
+#endif
 
 namespace facsimile::testing::cli {
 namespace {
@@ -99,7 +113,22 @@ Result Scratch::run(const std::vector<std::string>& args, const RunOptions& opti
   std::vector<std::string> argStrings{FACSIMILE_CLI};
   argStrings.insert(argStrings.end(), args.begin(), args.end());
   for (const auto& a : argStrings) r.command += (r.command.empty() ? "" : " ") + a;
-  const std::vector<std::string> envStrings = options.env.entries();
+  std::vector<std::string> envStrings = options.env.entries();
+  rlim_t limit = options.addressSpaceBytes;
+#if FACSIMILE_ADDRESS_SANITIZER
+  // AddressSanitizer reserves terabytes of address space for its shadow at start, so a
+  // child under RLIMIT_AS could not start at all. The limit becomes ASan's largest
+  // allocation instead, beyond which it reports (exit 86), which is what the tests
+  // that set one look for: nothing allocated for what a file only claims.
+  if (limit != 0) {
+    const std::string cap = "max_allocation_size_mb=" + std::to_string(limit >> 20);
+    auto asan = std::find_if(envStrings.begin(), envStrings.end(),
+                             [](const std::string& e) { return e.rfind("ASAN_OPTIONS=", 0) == 0; });
+    if (asan == envStrings.end()) envStrings.push_back("ASAN_OPTIONS=" + cap);
+    else *asan += ":" + cap;
+    limit = 0;
+  }
+#endif
   // Everything the child needs is built before fork: after it, only system calls.
   std::vector<char*> argv, envp;
   for (const auto& a : argStrings) argv.push_back(const_cast<char*>(a.c_str()));
@@ -112,7 +141,6 @@ Result Scratch::run(const std::vector<std::string>& args, const RunOptions& opti
   const int outFd = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   const int errFd = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (inFd < 0 || outFd < 0 || errFd < 0) throw std::runtime_error("cannot open the child's stdio files");
-  const rlim_t limit = options.addressSpaceBytes;
 
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");

@@ -44,7 +44,7 @@ class Environment {
 
 struct RunOptions {
   Environment env;
-  rlim_t addressSpaceBytes = 0;  // RLIMIT_AS for the child; 0 leaves it alone
+  rlim_t addressSpaceBytes = 0;  // RLIMIT_AS for the child (sanitized: its largest allocation); 0: none
   // A signal (SIGINT, SIGTERM) sent to the child once its stderr shows a progress line
   // ("track: "); 0 sends none.
   int signalOnProgress = 0;
