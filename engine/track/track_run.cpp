@@ -238,14 +238,14 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     if (observer) observer->ended(frame - 1, elapsed());
     // What each file holds: the frames before this one, and this one too in the
     // sinks before a write that failed within it.
-    std::string extra;
-    const bool partFrame = sinksWithLastFrame > 0 && sinksWithLastFrame < sinks.size();
-    if (partFrame) {
-      std::vector<std::string> names;
+    // Those that can, take it back.
+    std::vector<std::string> keptLast;
+    if (sinksWithLastFrame < sinks.size())
       for (size_t i = 0; i < sinksWithLastFrame; ++i)
-        for (std::string& file : sinks[i]->files()) names.push_back(std::move(file));
-      extra = " (" + fileNames(names) + " frame " + std::to_string(frame) + " too)";
-    }
+        if (!sinks[i]->dropLastFrame())
+          for (std::string& file : sinks[i]->files()) keptLast.push_back(std::move(file));
+    const std::string extra =
+        keptLast.empty() ? "" : " (" + fileNames(keptLast) + " frame " + std::to_string(frame) + " too)";
     const std::string unfinished = finishSinks();
     throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
                      "); " + outputs + " hold frames 1-" + std::to_string(frame - 1) + extra +

@@ -54,6 +54,11 @@ class TrackSink {
   // InputError naming the first that failed. Called once, in the order the sinks
   // were given, each after the ones before it have finished.
   virtual void finish(StageTimes& times) = 0;
+  // Before finish(), when the run stops part-way through the frame this sink was last
+  // given (a later sink's write failed): takes that frame back out of its files if it
+  // can, so that they end where the others do, and says whether it did. A sink that
+  // cannot keeps it, and the run's message says so.
+  virtual bool dropLastFrame() { return false; }
   // The files it writes, as paths.
   [[nodiscard]] virtual std::vector<std::string> files() const = 0;
   // What a user should know of them, a line each ("face.mp4 is MPEG-4 Part 2: ...").

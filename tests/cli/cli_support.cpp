@@ -32,14 +32,6 @@ extern char** environ;
 #endif
 
 namespace facsimile::testing::cli {
-namespace {
-
-// Far above any case here (the slowest takes a few seconds): a hung CLI fails its
-// test instead of hanging the run.
-constexpr auto kChildTimeout = std::chrono::seconds(120);
-
-}  // namespace
-
 Environment::Environment() {
   for (char** entry = environ; *entry; ++entry) {
     const std::string_view text(*entry);
@@ -159,7 +151,7 @@ Result Scratch::run(const std::vector<std::string>& args, const RunOptions& opti
   ::close(errFd);
 
   int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + kChildTimeout;
+  const auto deadline = std::chrono::steady_clock::now() + options.timeout;
   bool signalled = false;
   while (::waitpid(pid, &status, WNOHANG) == 0) {
     if (options.signalOnProgress != 0 && !signalled && readAll(errPath).find("track: ") != std::string::npos) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -48,6 +49,9 @@ struct RunOptions {
   // A signal (SIGINT, SIGTERM) sent to the child once its stderr shows a progress line
   // ("track: "); 0 sends none.
   int signalOnProgress = 0;
+  // How long the child may run before it is killed: far above any case but the
+  // closed loop's (seconds), so that a hung CLI fails its test instead of the run.
+  std::chrono::seconds timeout{120};
 };
 
 struct Result {

@@ -61,7 +61,10 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
 // size: each AU the sequence drives read at r >= 0.9 and no other above 1.0.
 TEST(DemoLoop, EveryAuSequenceIsMet) {
   Scratch scratch("facsimile-demo-aus");
-  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--all-aus"});
+  // 34 sequences: 47 s on one 2-core VM, 93 s on another, and more beside another test.
+  RunOptions options;
+  options.timeout = std::chrono::seconds(900);
+  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--all-aus"}, options);
   ASSERT_TRUE(succeeded(r)) << r;
   const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
   const auto& sequences = report["sizes"]["default"]["sequences"];

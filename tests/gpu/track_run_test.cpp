@@ -37,8 +37,8 @@ struct Seen {
 
 class RecordingSink final : public TrackSink {
  public:
-  RecordingSink(Seen& seen, int failAt, std::string name = "memory", bool finishFails = false)
-      : seen_(&seen), failAt_(failAt), name_(std::move(name)), finishFails_(finishFails) {}
+  RecordingSink(Seen& seen, int failAt, std::string name = "memory", bool finishFails = false, bool drops = false)
+      : seen_(&seen), failAt_(failAt), name_(std::move(name)), finishFails_(finishFails), drops_(drops) {}
   void write(const TrackedFrame& frame, StageTimes&) override {
     if (frame.index == failAt_) throw InputError("the recording sink fails at frame " + std::to_string(failAt_));
     seen_->frames.push_back(frame.index);
@@ -51,6 +51,10 @@ class RecordingSink final : public TrackSink {
     ++seen_->finished;
     if (finishFails_) throw InputError("'" + name_ + "': could not be closed");
   }
+  bool dropLastFrame() override {
+    if (drops_) seen_->frames.pop_back();
+    return drops_;
+  }
   [[nodiscard]] std::vector<std::string> files() const override { return {name_}; }
 
  private:
@@ -58,6 +62,7 @@ class RecordingSink final : public TrackSink {
   int failAt_;
   std::string name_;
   bool finishFails_;
+  bool drops_;
 };
 
 struct Events final : TrackObserver {
@@ -154,13 +159,14 @@ TEST_F(TrackRun, ASinkThatFailsStopsTheRunNamingTheFrame) {
   EXPECT_EQ(events.last, 4);
 }
 
-// A write failing part-way through a frame: the sinks before the one that failed hold
-// that frame too, and the message says so; a sink whose finish fails is named with
-// why, the others still finished.
+// A write failing part-way through a frame: the sinks before the one that failed take
+// that frame back where they can (the CSVs), and the message names those that keep
+// it; a sink whose finish fails is named with why, the others still finished.
 TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
-  Seen first, second, third;
+  Seen dropping, first, second, third;
   const SinkFactory sinks = [&](const TrackStream&, const FaceAnimator&) {
     std::vector<std::unique_ptr<TrackSink>> made;
+    made.push_back(std::make_unique<RecordingSink>(dropping, 0, "dropping.csv", false, /*drops=*/true));
     made.push_back(std::make_unique<RecordingSink>(first, 0, "first.csv"));
     made.push_back(std::make_unique<RecordingSink>(second, 5, "second.json"));
     made.push_back(std::make_unique<RecordingSink>(third, 0, "third.mp4", /*finishFails=*/true));
@@ -175,10 +181,11 @@ TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
               std::string::npos)
         << what;
   }
+  EXPECT_EQ(dropping.frames, (std::vector<int>{1, 2, 3, 4})) << "a sink that can takes the frame back";
   EXPECT_EQ(first.frames, (std::vector<int>{1, 2, 3, 4, 5}));
   EXPECT_EQ(second.frames, (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(third.frames, (std::vector<int>{1, 2, 3, 4}));
-  EXPECT_EQ(first.finished + second.finished + third.finished, 3) << "every sink is finished";
+  EXPECT_EQ(dropping.finished + first.finished + second.finished + third.finished, 4) << "every sink is finished";
 
   // All frames read, one file not finished.
   Seen whole, unfinished;

@@ -15,6 +15,8 @@ class AuPlotSink final : public TrackSink {
       : ausCsv_(std::move(ausCsv)), path_(std::move(path)), fps_(fps), title_(std::move(title)) {}
   void write(const TrackedFrame&, StageTimes&) override {}
   void finish(StageTimes& times) override;
+  // It draws aus.csv as the run leaves it, at the end: the frame is aus.csv's to drop.
+  bool dropLastFrame() override { return true; }
   [[nodiscard]] std::vector<std::string> files() const override { return {path_}; }
 
  private:

@@ -58,7 +58,21 @@ void CsvSink::commitRows() {
       fs::resize_file(fs::path(folder_) / kNames[i], static_cast<std::uintmax_t>(committed_[i]), ec);
     throw InputError("'" + (fs::path(folder_) / failed).string() + "': could not be written (is the disk full?)");
   }
+  previous_ = committed_;
   committed_ = ends;
+}
+
+bool CsvSink::dropLastFrame() {
+  bool cut = true;
+  for (std::ofstream* out : {&params_, &actions_, &aus_})
+    if (out->is_open()) out->close();
+  for (size_t i = 0; i < 3; ++i) {
+    std::error_code ec;
+    fs::resize_file(fs::path(folder_) / kNames[i], static_cast<std::uintmax_t>(previous_[i]), ec);
+    cut = cut && !ec;
+  }
+  committed_ = previous_;
+  return cut;
 }
 
 void CsvSink::write(const TrackedFrame& frame, StageTimes& times) {

@@ -24,6 +24,9 @@ class CsvSink final : public TrackSink {
   CsvSink(const std::string& folder, double fps);
   void write(const TrackedFrame& frame, StageTimes& times) override;
   void finish(StageTimes& times) override;
+  // Cuts the three files back to the frame before the last (nothing to write: a full
+  // disk allows it).
+  bool dropLastFrame() override;
   [[nodiscard]] std::vector<std::string> files() const override;
 
  private:
@@ -35,6 +38,7 @@ class CsvSink final : public TrackSink {
   double fps_;
   std::ofstream params_, actions_, aus_;
   std::array<std::streamoff, 3> committed_{};  // params, actions, aus: bytes of whole frames
+  std::array<std::streamoff, 3> previous_{};   // the same before the last frame
 };
 
 }  // namespace facsimile::track
