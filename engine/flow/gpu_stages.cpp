@@ -134,8 +134,8 @@ std::unique_ptr<vkg::Kernel> GpuStages::newPropagate(int steps, bool centre) con
 
 // lavapipe compiles a pipeline's shader as it is made, and stage 1's unrolled search
 // is most of a flow's set-up: made one after another, `flow A B`'s bandpass, two
-// correlates and propagate took 5.4 s of its 5.9 on the 2-core machine, 4.0 of it the
-// first correlate. Made side by side, the set-up is the longest of them. Creating
+// correlates and propagate took 5.4 s of its 5.9 on the 2-core machine (another job
+// beside it), 4.0 of it the first correlate. Made side by side, the set-up is the longest of them. Creating
 // pipelines on several threads at once is allowed (no pipeline cache is shared).
 void GpuStages::makeKernels(std::initializer_list<FlowParams> levels) const {
   // Each missing kernel once: its slot is taken (operator[]) here, on this thread,

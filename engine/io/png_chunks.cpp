@@ -18,9 +18,9 @@ uint32_t bigEndian(std::string_view bytes, size_t at) {
   return word;
 }
 
-}  // namespace
-
 bool isPng(std::string_view bytes) { return bytes.substr(0, kSignature.size()) == kSignature; }
+
+}  // namespace
 
 void checkPngChunks(std::string_view bytes, const std::string& name) {
   if (!isPng(bytes)) return;

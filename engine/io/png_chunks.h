@@ -9,9 +9,6 @@
 
 namespace facsimile::io {
 
-// Whether the bytes start with PNG's signature.
-bool isPng(std::string_view bytes);
-
 // For a PNG: InputError "'<name>': the PNG is cut short (...)" or "... is damaged (...)"
 // unless its chunks, each with a correct CRC, run from the signature to IEND. The image
 // data inside them is libpng's to decode.

@@ -97,12 +97,12 @@ void VideoFile::stopEncoder() {
   if (encoder_.joinable()) encoder_.join();
 }
 
-void VideoFile::rethrowFailure() {
+void VideoFile::rethrowFailure(const std::string& after) {
   if (!failure_) return;
   try {
     std::rethrow_exception(failure_);
   } catch (const std::exception& e) {
-    throw InputError("'" + path_ + "': could not be written (" + withoutSubject(e.what(), path_) + ")");
+    throw InputError("'" + path_ + "': could not be written (" + withoutSubject(e.what(), path_) + ")" + after);
   }
 }
 
@@ -171,13 +171,7 @@ void VideoFile::close() {
     std::filesystem::remove(path_, ec);
   }
   const std::string removed = whole ? "" : ", and was removed";
-  if (failure_) {
-    try {
-      rethrowFailure();
-    } catch (const InputError& e) {
-      throw InputError(e.what() + removed);
-    }
-  }
+  rethrowFailure(removed);
   int read = -1;
   if (whole) {
     cv::VideoCapture check(path_, cv::CAP_ANY);  // whichever backend wrote it (FFmpeg, or OpenCV's own MJPEG)

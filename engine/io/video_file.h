@@ -69,7 +69,8 @@ class VideoFile {
 
   void encodeQueued();  // the encoder thread
   void stopEncoder();   // encodes what is queued, then joins the thread
-  void rethrowFailure();
+  // The encoder's failure, if any, as InputError "'<path>': could not be written (...)" + after.
+  void rethrowFailure(const std::string& after = "");
 
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -237,8 +237,7 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
   } catch (const std::exception& e) {
     if (observer) observer->ended(frame - 1, elapsed());
     // What each file holds: the frames before this one, and this one too in the
-    // sinks before a write that failed within it.
-    // Those that can, take it back.
+    // sinks before a write that failed within it, unless they can take it back.
     std::vector<std::string> keptLast;
     if (sinksWithLastFrame < sinks.size())
       for (size_t i = 0; i < sinksWithLastFrame; ++i)

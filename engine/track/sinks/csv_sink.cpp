@@ -50,30 +50,29 @@ void CsvSink::commitRows() {
     if (ends[i] < 0 && !failed) failed = kNames[i];
   }
   if (failed) {
-    // Closed first, so that nothing a stream still buffers lands after the cut;
-    // truncating needs no room on the disk. Later rows go to closed streams, nowhere.
-    std::error_code ec;
-    for (std::ofstream* out : files) out->close();
-    for (size_t i = 0; i < 3; ++i)
-      fs::resize_file(fs::path(folder_) / kNames[i], static_cast<std::uintmax_t>(committed_[i]), ec);
+    cutBackTo(committed_);
     throw InputError("'" + (fs::path(folder_) / failed).string() + "': could not be written (is the disk full?)");
   }
   previous_ = committed_;
   committed_ = ends;
 }
 
-bool CsvSink::dropLastFrame() {
-  bool cut = true;
+bool CsvSink::cutBackTo(const std::array<std::streamoff, 3>& ends) {
+  // Closed first, so that nothing a stream still buffers lands after the cut;
+  // truncating needs no room on the disk. Later rows go to closed streams, nowhere.
   for (std::ofstream* out : {&params_, &actions_, &aus_})
     if (out->is_open()) out->close();
+  bool cut = true;
   for (size_t i = 0; i < 3; ++i) {
     std::error_code ec;
-    fs::resize_file(fs::path(folder_) / kNames[i], static_cast<std::uintmax_t>(previous_[i]), ec);
+    fs::resize_file(fs::path(folder_) / kNames[i], static_cast<std::uintmax_t>(ends[i]), ec);
     cut = cut && !ec;
   }
-  committed_ = previous_;
+  committed_ = ends;
   return cut;
 }
+
+bool CsvSink::dropLastFrame() { return cutBackTo(previous_); }
 
 void CsvSink::write(const TrackedFrame& frame, StageTimes& times) {
   using namespace motion;

@@ -33,6 +33,8 @@ class CsvSink final : public TrackSink {
   // Flushes the three files; if one fails, cuts all three back to the end of the
   // last frame that reached them all and throws. Otherwise their ends become that frame's.
   void commitRows();
+  // Closes the three files and cuts them to `ends` (bytes each); whether all three were.
+  bool cutBackTo(const std::array<std::streamoff, 3>& ends);
 
   std::string folder_;
   double fps_;
