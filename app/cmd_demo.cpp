@@ -225,6 +225,11 @@ void run(const DemoCommand& c) {
               synth::kTargetCorrelation, synth::kTargetLeakage, allMet ? "all met" : "NOT all met (see MISSED above)");
   std::printf("wrote %s/<size>/<sequence>/{frames,truth_aus.csv,regions.json,track/} and %s/demo.json\n",
               c.output.c_str(), c.output.c_str());
+  // The closed loop is a check: a miss fails the run (scripts and CI see it), the
+  // files it scored written whole all the same.
+  if (!allMet)
+    throw Error("demo: the targets were not all met (the MISSED lines above); its files in '" + c.output +
+                "' are complete");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/flow_options.h"
@@ -19,6 +20,29 @@ std::string oneLine(std::string text) {
     if (c == '\n' || c == '\r') c = ' ';
   return text;
 }
+// A bad command line in the user's words. CLI11 reports what is missing before what it
+// did not expect, so `facsimile nonsense` would say "A subcommand is required" and
+// `facsimile flow --bogus` "A is required": the word it did not expect comes first.
+std::string usageError(const CLI::App& app, const CLI::ParseError& e) {
+  const CLI::App* command = &app;  // the deepest command given
+  while (!command->get_subcommands().empty()) command = command->get_subcommands().front();
+  std::string path;  // "bench flow"
+  for (const CLI::App* c = command; c != &app; c = c->get_parent())
+    path = c->get_name() + (path.empty() ? "" : " " + path);
+  const std::string where = path.empty() ? "" : " of '" + path + "'";
+  std::string commands;
+  for (const CLI::App* sub : command->get_subcommands({}))
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+  const std::vector<std::string> extra = app.remaining();
+  if (!extra.empty() && extra.front().rfind('-', 0) == 0) return "'" + extra.front() + "' is not an option" + where;
+  if (command->get_require_subcommand_min() > 0) {
+    if (!extra.empty()) return "'" + extra.front() + "' is not a command" + where + " (" + commands + ")";
+    if (dynamic_cast<const CLI::RequiredError*>(&e))
+      return (path.empty() ? "a command is needed" : "'" + path + "' needs a command") + ": " + commands;
+  }
+  return e.what();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,7 +75,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "facsimile: %s (see --help)\n", oneLine(e.what()).c_str());
+    std::fprintf(stderr, "facsimile: %s (see --help)\n", oneLine(usageError(app, e)).c_str());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "facsimile: %s\n", oneLine(e.what()).c_str());

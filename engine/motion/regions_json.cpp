@@ -1,9 +1,9 @@
 #include "motion/regions_json.h"
 
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace facsimile::motion {
 
@@ -58,11 +58,13 @@ FaceRegions parseRegions(std::string_view text, const std::string& source, int w
 }
 
 FaceRegions readRegionsFile(const std::string& path, int width, int height) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--regions '" + path + "': cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseRegions(text.str(), "--regions '" + path + "'", width, height);
+  std::string text;
+  try {
+    text = io::readInputFile(path, "a regions.json");
+  } catch (const InputError& e) {
+    throw InputError(std::string("--regions ") + e.what());
+  }
+  return parseRegions(text, "--regions '" + path + "'", width, height);
 }
 
 nlohmann::json regionsToJson(const FaceRegions& regions) {

@@ -37,6 +37,8 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
       workWidth_(faceFrameSize().width),
       workHeight_(faceFrameSize().height),
       times_(times ? times : &scratchTimes_),
+      landmarksLoading_(settings.regions ? std::future<motion::LandmarkDetector>()
+                                         : std::async(std::launch::async, [] { return motion::LandmarkDetector(); })),
       flow_(settings.backend, settings.flow, settings.flowContext, settings.device),
       flows_(flow_),
       identities_(settings.fps),
@@ -52,7 +54,7 @@ FrameTracker::FrameTracker(const FrameTrackerSettings& settings, int width, int 
   if (settings.regions)
     motion::validateRegions(*settings.regions, width, height, "the first frame's regions");
   else
-    detector_.emplace(), landmarks_.emplace();
+    detector_.emplace(), landmarks_.emplace(landmarksLoading_.get());
   // The flows' buffers before the first frame; with given regions the first
   // region of interest is known, with the cascades it is not yet.
   const flow::Roi roi = settings.regions

@@ -21,6 +21,7 @@
 // tolerance gets a new frame, placed round it on that frame: a re-anchoring.
 #pragma once
 
+#include <future>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -187,6 +188,10 @@ class FrameTracker {
   int workWidth_, workHeight_;   // the face frame's working image
   StageTimes scratchTimes_;
   StageTimes* times_;
+  // Before flow_: with --init auto the landmark model (0.6 s) loads while the flow's
+  // pipelines are made (most of a run's set-up on lavapipe, on every core but at
+  // its end).
+  std::future<motion::LandmarkDetector> landmarksLoading_;
   flow::FlowRunner flow_;
   TrackFlows flows_;
   std::optional<motion::FaceDetector> detector_;

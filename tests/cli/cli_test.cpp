@@ -428,6 +428,21 @@ TEST(CliHelp, VersionPrintsTheProjectsVersion) {
   EXPECT_TRUE(std::regex_match(r.out, std::regex("facsimile [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
 }
 
+// CLI11 names what is missing before what it did not expect ("A subcommand is
+// required" for `facsimile nonsense`): the unknown word is named first.
+TEST(CliBadInput, UnknownCommandsAndOptionsAreNamed) {
+  Scratch scratch;
+  expectRefusal(scratch, {"nonsense"}, kBadCommandLine, {"'nonsense' is not a command", "track", "demo"});
+  expectRefusal(scratch, {"bench", "nonsense"}, kBadCommandLine, {"'nonsense' is not a command of 'bench'", "regions"});
+  expectRefusal(scratch, {"--bogus"}, kBadCommandLine, {"'--bogus' is not an option"});
+  expectRefusal(scratch, {"flow", "--bogus"}, kBadCommandLine, {"'--bogus' is not an option of 'flow'"});
+  expectRefusal(scratch, {"bench", "flow", "--bogus"}, kBadCommandLine, {"'--bogus' is not an option of 'bench flow'"});
+  expectRefusal(scratch, {}, kBadCommandLine, {"a command is needed", "track"});
+  expectRefusal(scratch, {"face"}, kBadCommandLine, {"'face' needs a command", "generate"});
+  // What is missing is still named where nothing unexpected was given.
+  expectRefusal(scratch, {"flow", "a.png", "b.png"}, kBadCommandLine, {"--output is required"});
+}
+
 TEST(CliBadInput, UnknownBackendIsACommandLineError) {
   Scratch scratch;
   writeShiftedPair(scratch);

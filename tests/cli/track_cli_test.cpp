@@ -635,7 +635,7 @@ TEST(CliTrackRefusal, BadRegionsFiles) {
     args.push_back(file);
     return args;
   };
-  expectRefusal(scratch, with("absent.json"), kBadInput, {"'absent.json'", "cannot open"});
+  expectRefusal(scratch, with("absent.json"), kBadInput, {"'absent.json'", "no such file"});
 
   writeBytes(scratch.path("malformed.json"), "{\"face\": [[30, 12], [125, 12],\n");
   expectRefusal(scratch, with("malformed.json"), kBadInput, {"'malformed.json'", "malformed JSON"});

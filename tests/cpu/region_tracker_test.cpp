@@ -202,6 +202,6 @@ TEST_F(RegionsFile, NamesWhatIsWrong) {
     readRegionsFile("/nonexistent/regions.json", 440, 330);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("--regions '/nonexistent/regions.json': no such file"), std::string::npos);
   }
 }

@@ -56,6 +56,20 @@ TEST(DemoLoop, TargetsOnTheThreeSequencesAtThreeFaceSizes) {
   }
 }
 
+// The closed loop is a check: a run that misses a target (here a flow with one level
+// and a one-pixel search, too narrow for the smile's lips) exits 1 with one line, its
+// files and demo.json written whole all the same.
+TEST(DemoLoop, AMissedTargetFailsTheRun) {
+  Scratch scratch("facsimile-demo-missed");
+  const Result r = scratch.run({"demo", "-o", "demo", "--sizes", "default", "--sequences", "smile", "--length-scale",
+                                "0.3", "--set", "levels=1,N=1"});
+  EXPECT_TRUE(failedWith(r, 1, {"targets were not all met", "are complete"}, false));
+  EXPECT_NE(r.out.find("MISSED"), std::string::npos) << r.out;
+  const auto report = nlohmann::json::parse(readAll(scratch.path("demo") / "demo.json"));
+  EXPECT_FALSE(report["all_met"].get<bool>());
+  EXPECT_TRUE(std::filesystem::exists(scratch.path("demo/default/smile/track/aus.csv")));
+}
+
 // Issue 20: every AU sequence `demo --all-aus` runs (the face of each AU aus.csv has
 // a column for alone, FACS' combinations and one side alone), tracked at the close-up
 // size: each AU the sequence drives read at r >= 0.9 and no other above 1.0.
