@@ -22,6 +22,7 @@ add_library(facsimile_io STATIC
   io/color_image.cpp
   io/output_folder.cpp
   io/folder_lock.cpp
+  io/disk_reserve.cpp
   io/library_logs.cpp
   io/video_file.cpp
   io/h264_writer.cpp

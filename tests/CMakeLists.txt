@@ -42,6 +42,9 @@ facsimile_test(flow_strip_layout_test LABEL cpu SOURCES cpu/flow_strip_layout_te
 facsimile_test(frame_read_ahead_test LABEL cpu SOURCES cpu/frame_read_ahead_test.cpp)
 # The videos track writes (io/video_file.h): H.264, every frame.
 facsimile_test(video_file_test LABEL cpu SOURCES cpu/video_file_test.cpp)
+# Room on the output's disk (io/disk_reserve.h, track/sinks/finishing_room_sink.h).
+facsimile_test(disk_room_test LABEL cpu SOURCES cpu/disk_room_test.cpp)
+target_link_libraries(disk_room_test PRIVATE facsimile_track)
 facsimile_test(flow_slots_test LABEL gpu SOURCES gpu/flow_slots_test.cpp)
 target_link_libraries(flow_slots_test PRIVATE facsimile_track)
 facsimile_test(motion_fit_test LABEL cpu SOURCES cpu/motion_fit_test.cpp)

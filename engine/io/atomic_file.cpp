@@ -81,7 +81,23 @@ void AtomicFile::fail(int error) {
 
 void AtomicFile::write(std::span<const char> bytes) {
   if (fd_ < 0) throw Error("'" + path_ + "': written after it was committed or failed");
-  if (const int error = writeAll(fd_, bytes); error != 0) fail(error);
+  if (const int error = writeAll(fd_, bytes); error != 0) {
+    // Whatever part of `bytes` reached the file is taken back (shortening needs no
+    // room on a full disk).
+    if (!truncate(size_)) fail(error);
+    io::fail(path_, reasonOf(error));
+  }
+  size_ += bytes.size();
+}
+
+bool AtomicFile::truncate(std::uint64_t bytes) {
+  if (fd_ < 0 || bytes > size_) return false;
+  const auto length = static_cast<off_t>(bytes);
+  // Shortening needs no room on the disk; the offset follows, so the next write
+  // starts at the cut.
+  if (::ftruncate(fd_, length) != 0 || ::lseek(fd_, length, SEEK_SET) != length) return false;
+  size_ = bytes;
+  return true;
 }
 
 void AtomicFile::commit() {

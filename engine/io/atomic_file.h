@@ -2,6 +2,7 @@
 // the complete new ones, never a half-written file: every engine output goes through here.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -17,8 +18,10 @@ void writeFileAtomically(const std::string& path, std::span<const char> bytes);
 
 // The same, written piece by piece (a file streamed as a run goes, regions.json): the
 // temporary made at construction, appended to by write(), renamed over `path` by
-// commit(); removed if never committed. Errors as writeFileAtomically's, the
-// temporary removed with them.
+// commit(); removed if never committed. Errors as writeFileAtomically's. A write that
+// fails (a full disk) leaves the temporary as it was before that write, so that its
+// writer can still end it whole and commit; where the system will not take the
+// write's part back, the temporary is removed and writable() is false.
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path);
@@ -27,6 +30,15 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   void write(std::span<const char> bytes);
+  // Whether write() and commit() can still be called: not after a commit or a
+  // failure that removed the temporary.
+  [[nodiscard]] bool writable() const { return fd_ >= 0; }
+  // The bytes written so far.
+  [[nodiscard]] std::uint64_t size() const { return size_; }
+  // Takes the file back to its first `bytes` (a part its writer takes back, as a
+  // frame the run's other files could not keep); later writes follow them. False
+  // where the system would not (the file stays as it was), or after a failure.
+  bool truncate(std::uint64_t bytes);
   void commit();
 
  private:
@@ -34,6 +46,7 @@ class AtomicFile {
 
   std::string path_, temporary_;
   int fd_ = -1;
+  std::uint64_t size_ = 0;
 };
 
 // Checks, before a command does its work, that writeFileAtomically(path, ...) could

@@ -15,6 +15,7 @@ add_library(facsimile_track STATIC
   region_overlay.cpp
   side_by_side.cpp
   au_plot.cpp
+  sinks/finishing_room_sink.cpp
   sinks/csv_sink.cpp
   sinks/regions_json_sink.cpp
   sinks/video_sink.cpp

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "track/sinks/au_plot_sink.h"
 #include "track/sinks/csv_sink.h"
+#include "track/sinks/finishing_room_sink.h"
 #include "track/sinks/gltf_sink.h"
 #include "track/sinks/regions_json_sink.h"
 #include "track/sinks/video_sink.h"
@@ -19,6 +20,8 @@ std::vector<std::unique_ptr<TrackSink>> folderSinks(const std::string& folder, c
   if (!fs::is_directory(folder, ec)) throw InputError("-o '" + folder + "': cannot create the folder");
   const fs::path at(folder);
   std::vector<std::unique_ptr<TrackSink>> sinks;
+  // First: its room goes back before any other sink finishes.
+  sinks.push_back(std::make_unique<FinishingRoomSink>(folder));
   sinks.push_back(std::make_unique<CsvSink>(folder, stream.fps));
   sinks.push_back(std::make_unique<AuPlotSink>((at / "aus.csv").string(), (at / "aus.png").string(), stream.fps,
                                                "AU intensities of " + stream.input));

@@ -246,8 +246,9 @@ TrackSummary runTrack(const TrackSettings& c, const SinkFactory& makeSinks, Trac
     const std::string extra =
         keptLast.empty() ? "" : " (" + fileNames(keptLast) + " frame " + std::to_string(frame) + " too)";
     const std::string unfinished = finishSinks();
+    const std::string held = frame == 1 ? " hold no frame" : " hold frames 1-" + std::to_string(frame - 1);
     throw InputError("track stopped at frame " + std::to_string(frame) + " of '" + c.input + "' (" + e.what() +
-                     "); " + outputs + " hold frames 1-" + std::to_string(frame - 1) + extra +
+                     "); " + outputs + held + extra +
                      (unfinished.empty() ? "" : ", except " + unfinished));
   }
   if (const std::string unfinished = finishSinks(); !unfinished.empty())

@@ -5,8 +5,12 @@
 // every sink was finished with the frames before.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -14,10 +18,14 @@
 #include "core/error.h"
 #include "fit/face_source.h"
 #include "flow/params.h"
+#include "motion/aus_csv.h"
 #include "motion/regions_json.h"
 #include "support/gpu_test.h"
 #include "synth/au_timeline.h"
 #include "synth/synth_folder.h"
+#include "track/sinks/csv_sink.h"
+#include "track/sinks/finishing_room_sink.h"
+#include "track/sinks/regions_json_sink.h"
 #include "track/track_run.h"
 
 namespace facsimile::track {
@@ -205,6 +213,66 @@ TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
         << what;
   }
   EXPECT_EQ(whole.finished, 1) << "the sink after the one that failed is finished too";
+}
+
+// regions.json takes back the frame a later file could not keep: it ends, whole, where
+// that file does, and the message names no file as keeping the frame.
+TEST_F(TrackRun, RegionsJsonTakesTheFrameBack) {
+  const fs::path out = folder_ / "regions_back";
+  fs::create_directories(out);
+  const std::string path = (out / "regions.json").string();
+  Seen later;
+  const SinkFactory sinks = [&](const TrackStream&, const FaceAnimator&) {
+    std::vector<std::unique_ptr<TrackSink>> made;
+    made.push_back(std::make_unique<RegionsJsonSink>(path));
+    made.push_back(std::make_unique<RecordingSink>(later, 5, "later.mp4"));
+    return made;
+  };
+  try {
+    trackVideo(settings(), sinks);
+    ADD_FAILURE() << "a failing sink should stop the run";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(what.ends_with("its outputs hold frames 1-4")) << what;
+  }
+  std::ifstream in(path);
+  const nlohmann::json json = nlohmann::json::parse(in);  // whole JSON, or this throws
+  ASSERT_EQ(json["frames"].size(), 4u);
+  for (int f = 0; f < 4; ++f) EXPECT_EQ(json["frames"][f]["frame"].get<int>(), f + 1);
+  // --regions reads it back: its first frame's regions.
+  EXPECT_NO_THROW(motion::readRegionsFile(path, kWidth, kHeight));
+}
+
+// A disk filling up: the run stops at a whole frame while it still has room, and
+// every file ends, whole, at the frame before.
+TEST_F(TrackRun, ADiskFillingUpStopsTheRunWithEveryFileWhole) {
+  const fs::path out = folder_ / "filling";
+  fs::create_directories(out);
+  auto free = std::make_shared<std::uint64_t>(6'000'000);
+  const auto disk = [free](const std::string&) { return *free -= 300'000; };
+  const SinkFactory sinks = [&](const TrackStream& stream, const FaceAnimator&) {
+    std::vector<std::unique_ptr<TrackSink>> made;
+    made.push_back(std::make_unique<FinishingRoomSink>(out.string(), disk));
+    made.push_back(std::make_unique<CsvSink>(out.string(), stream.fps));
+    made.push_back(std::make_unique<RegionsJsonSink>((out / "regions.json").string()));
+    return made;
+  };
+  int stoppedAt = 0;
+  try {
+    trackVideo(settings(), sinks);
+    ADD_FAILURE() << "the filling disk should stop the run";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    ASSERT_EQ(std::sscanf(what.c_str(), "track stopped at frame %d", &stoppedAt), 1) << what;
+    EXPECT_NE(what.find("its disk is nearly full"), std::string::npos) << what;
+    EXPECT_TRUE(what.ends_with("its outputs hold frames 1-" + std::to_string(stoppedAt - 1))) << what;
+  }
+  ASSERT_GT(stoppedAt, 2);
+  ASSERT_LT(stoppedAt, kFrames);
+  std::ifstream in(out / "regions.json");
+  EXPECT_EQ(nlohmann::json::parse(in)["frames"].size(), static_cast<size_t>(stoppedAt - 1));
+  const motion::AusTable aus = motion::readAusCsv((out / "aus.csv").string());
+  EXPECT_EQ(aus.success.size(), static_cast<size_t>(stoppedAt - 1));
 }
 
 }  // namespace

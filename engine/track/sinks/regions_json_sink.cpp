@@ -18,14 +18,15 @@ void RegionsJsonSink::put(const std::string& text) {
   try {
     out_->write({text.data(), text.size()});
   } catch (const std::exception& e) {
-    out_.reset();  // its temporary is gone: nothing is left to finish
+    if (!out_->writable()) out_.reset();  // its temporary is gone: nothing is left to finish
     failure_ = withoutSubject(e.what(), path_);
+    failed_ = true;
     throw;
   }
 }
 
 void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
-  if (!out_) return;  // a write failed before: the run stops on it
+  if (failed_) return;  // a write failed before: the run stops on it
   StageClock clock(times.write);
   nlohmann::json entry{{"frame", frame.index},
                        {"regions", frame.success() ? motion::regionsToJson(*frame.regions) : nlohmann::json()}};
@@ -40,13 +41,23 @@ void RegionsJsonSink::write(const TrackedFrame& frame, StageTimes& times) {
   std::string text = frames_ == 0 ? "\n" : ",\n";
   bool first = true;
   for (std::string line; std::getline(lines, line); first = false) text += (first ? "  " : "\n  ") + line;
+  const std::uint64_t at = out_->size();
   put(text);
+  lastFrameAt_ = at;
   ++frames_;
+}
+
+bool RegionsJsonSink::dropLastFrame() {
+  if (failed_ || !out_ || frames_ == 0 || !out_->truncate(lastFrameAt_)) return false;
+  --frames_;
+  return true;
 }
 
 void RegionsJsonSink::finish(StageTimes& times) {
   StageClock clock(times.write);
-  if (!out_) throw InputError("'" + path_ + "': " + failure_);  // a write failed before
+  // After a failed write the file ends at the frame before it, if it could be kept.
+  if (!out_) throw InputError("'" + path_ + "': " + failure_);
+  failed_ = false;
   put(frames_ == 0 ? "]\n}\n" : "\n ]\n}\n");
   try {
     out_->commit();
