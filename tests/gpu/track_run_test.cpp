@@ -81,6 +81,17 @@ struct Events final : TrackObserver {
   void ended(int written, double) override { last = written; }
 };
 
+// The one line a run that must fail stops with ("" and a test failure if it does not).
+std::string failureOf(const TrackSettings& settings, const SinkFactory& sinks, TrackObserver* observer = nullptr) {
+  try {
+    trackVideo(settings, sinks, observer);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "the run should have failed";
+  return "";
+}
+
 class TrackRun : public testing::GpuTest {
  protected:
   static void SetUpTestSuite() {
@@ -153,15 +164,10 @@ TEST_F(TrackRun, HandsEveryFrameToItsSinksInTheInputsPixels) {
 TEST_F(TrackRun, ASinkThatFailsStopsTheRunNamingTheFrame) {
   Seen seen;
   Events events;
-  try {
-    trackVideo(settings(), recording(seen, 5), &events);
-    ADD_FAILURE() << "a failing sink should stop the run";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("track stopped at frame 5"), std::string::npos) << what;
-    EXPECT_NE(what.find("the recording sink fails at frame 5"), std::string::npos) << what;
-    EXPECT_NE(what.find("its outputs hold frames 1-4"), std::string::npos) << what;
-  }
+  const std::string what = failureOf(settings(), recording(seen, 5), &events);
+  EXPECT_NE(what.find("track stopped at frame 5"), std::string::npos) << what;
+  EXPECT_NE(what.find("the recording sink fails at frame 5"), std::string::npos) << what;
+  EXPECT_NE(what.find("its outputs hold frames 1-4"), std::string::npos) << what;
   EXPECT_EQ(seen.frames, (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(seen.finished, 1) << "every sink is finished with the frames before";
   EXPECT_EQ(events.last, 4);
@@ -180,15 +186,10 @@ TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
     made.push_back(std::make_unique<RecordingSink>(third, 0, "third.mp4", /*finishFails=*/true));
     return made;
   };
-  try {
-    trackVideo(settings(), sinks);
-    ADD_FAILURE() << "a failing sink should stop the run";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("its outputs hold frames 1-4 (first.csv frame 5 too), except third.mp4 (could not be closed)"),
-              std::string::npos)
-        << what;
-  }
+  const std::string what = failureOf(settings(), sinks);
+  EXPECT_NE(what.find("its outputs hold frames 1-4 (first.csv frame 5 too), except third.mp4 (could not be closed)"),
+            std::string::npos)
+      << what;
   EXPECT_EQ(dropping.frames, (std::vector<int>{1, 2, 3, 4})) << "a sink that can takes the frame back";
   EXPECT_EQ(first.frames, (std::vector<int>{1, 2, 3, 4, 5}));
   EXPECT_EQ(second.frames, (std::vector<int>{1, 2, 3, 4}));
@@ -203,15 +204,10 @@ TEST_F(TrackRun, AFailureNamesWhatEachFileHolds) {
     made.push_back(std::make_unique<RecordingSink>(whole, 0, "aus.csv"));
     return made;
   };
-  try {
-    trackVideo(settings(), closing);
-    ADD_FAILURE() << "a file that cannot be finished fails the run";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("track read all " + std::to_string(kFrames) + " frames"), std::string::npos) << what;
-    EXPECT_NE(what.find("its outputs hold every frame, except video.mp4 (could not be closed)"), std::string::npos)
-        << what;
-  }
+  const std::string closed = failureOf(settings(), closing);
+  EXPECT_NE(closed.find("track read all " + std::to_string(kFrames) + " frames"), std::string::npos) << closed;
+  EXPECT_NE(closed.find("its outputs hold every frame, except video.mp4 (could not be closed)"), std::string::npos)
+      << closed;
   EXPECT_EQ(whole.finished, 1) << "the sink after the one that failed is finished too";
 }
 
@@ -228,13 +224,8 @@ TEST_F(TrackRun, RegionsJsonTakesTheFrameBack) {
     made.push_back(std::make_unique<RecordingSink>(later, 5, "later.mp4"));
     return made;
   };
-  try {
-    trackVideo(settings(), sinks);
-    ADD_FAILURE() << "a failing sink should stop the run";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_TRUE(what.ends_with("its outputs hold frames 1-4")) << what;
-  }
+  const std::string what = failureOf(settings(), sinks);
+  EXPECT_TRUE(what.ends_with("its outputs hold frames 1-4")) << what;
   std::ifstream in(path);
   const nlohmann::json json = nlohmann::json::parse(in);  // whole JSON, or this throws
   ASSERT_EQ(json["frames"].size(), 4u);
@@ -258,15 +249,10 @@ TEST_F(TrackRun, ADiskFillingUpStopsTheRunWithEveryFileWhole) {
     return made;
   };
   int stoppedAt = 0;
-  try {
-    trackVideo(settings(), sinks);
-    ADD_FAILURE() << "the filling disk should stop the run";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    ASSERT_EQ(std::sscanf(what.c_str(), "track stopped at frame %d", &stoppedAt), 1) << what;
-    EXPECT_NE(what.find("its disk is nearly full"), std::string::npos) << what;
-    EXPECT_TRUE(what.ends_with("its outputs hold frames 1-" + std::to_string(stoppedAt - 1))) << what;
-  }
+  const std::string what = failureOf(settings(), sinks);
+  ASSERT_EQ(std::sscanf(what.c_str(), "track stopped at frame %d", &stoppedAt), 1) << what;
+  EXPECT_NE(what.find("its disk is nearly full"), std::string::npos) << what;
+  EXPECT_TRUE(what.ends_with("its outputs hold frames 1-" + std::to_string(stoppedAt - 1))) << what;
   ASSERT_GT(stoppedAt, 2);
   ASSERT_LT(stoppedAt, kFrames);
   std::ifstream in(out / "regions.json");
