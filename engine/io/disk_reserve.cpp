@@ -8,9 +8,9 @@
 
 namespace facsimile::io {
 
-std::uint64_t freeBytes(const std::string& folder) {
+std::optional<std::uint64_t> freeBytes(const std::string& folder) {
   struct statvfs disk {};
-  if (::statvfs(folder.c_str(), &disk) != 0) return 0;
+  if (::statvfs(folder.c_str(), &disk) != 0) return std::nullopt;
   return static_cast<std::uint64_t>(disk.f_bavail) * disk.f_frsize;
 }
 

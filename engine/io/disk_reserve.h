@@ -6,13 +6,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace facsimile::io {
 
-// The bytes an unprivileged writer may still use on the disk holding `folder`; 0
-// where the system does not say.
-std::uint64_t freeBytes(const std::string& folder);
+// The bytes an unprivileged writer may still use on the disk holding `folder`;
+// nothing where the system does not say.
+std::optional<std::uint64_t> freeBytes(const std::string& folder);
 
 class DiskReserve {
  public:

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -35,20 +37,20 @@ class Folder {
 TEST(DiskReserve, HoldsBlocksNoOneSeesAndGivesThemBack) {
   Folder folder;
   constexpr std::uint64_t kBytes = 64u << 20;
-  const std::uint64_t before = io::freeBytes(folder.path());
+  const std::uint64_t before = io::freeBytes(folder.path()).value_or(0);
   ASSERT_GT(before, 4 * kBytes) << "the test needs room on " << folder.path();
   io::DiskReserve reserve(folder.path());
   EXPECT_EQ(reserve.size(), 0u);
   ASSERT_TRUE(reserve.growTo(kBytes));
   EXPECT_EQ(reserve.size(), kBytes);
   // Other writers share the disk: three quarters of it, either way.
-  EXPECT_LT(io::freeBytes(folder.path()), before - kBytes * 3 / 4) << "the blocks are allocated, not sparse";
+  EXPECT_LT(io::freeBytes(folder.path()).value_or(0), before - kBytes * 3 / 4) << "the blocks are allocated, not sparse";
   EXPECT_TRUE(fs::is_empty(folder.path())) << "the reserve has no name";
   EXPECT_TRUE(reserve.growTo(kBytes / 2)) << "asking for less than it holds keeps it";
   EXPECT_EQ(reserve.size(), kBytes);
   reserve.release();
   EXPECT_EQ(reserve.size(), 0u);
-  EXPECT_GT(io::freeBytes(folder.path()), before - kBytes / 4);
+  EXPECT_GT(io::freeBytes(folder.path()).value_or(0), before - kBytes / 4);
   EXPECT_FALSE(reserve.growTo(kBytes)) << "released for good";
 }
 
@@ -62,13 +64,12 @@ TEST(DiskReserve, AFolderThatCannotHoldItLeavesItEmpty) {
 struct FillingDisk {
   std::uint64_t free;
   std::uint64_t perFrame;
-  std::uint64_t operator()(const std::string&) const { return free; }
 };
 
 TEST(FinishingRoom, StopsTheRunWhileTheDiskHasRoomForAFewFrames) {
   Folder folder;
   auto disk = std::make_shared<FillingDisk>(FillingDisk{10'000'000, 300'000});
-  track::FinishingRoomSink sink(folder.path(), [disk](const std::string& f) { return (*disk)(f); });
+  track::FinishingRoomSink sink(folder.path(), [disk](const std::string&) { return std::optional<std::uint64_t>(disk->free); });
   EXPECT_GT(sink.reserved(), track::FinishingRoomSink::kBase) << "room for what the files write at the end";
   track::StageTimes times;
   int stoppedAt = 0;
@@ -95,13 +96,19 @@ TEST(FinishingRoom, StopsTheRunWhileTheDiskHasRoomForAFewFrames) {
 TEST(FinishingRoom, RefusesADiskThatIsFullAlready) {
   Folder folder;
   try {
-    track::FinishingRoomSink sink(folder.path(), [](const std::string&) { return std::uint64_t{1'500'000}; });
+    track::FinishingRoomSink sink(folder.path(), [](const std::string&) { return std::optional<std::uint64_t>(1'500'000); });
     ADD_FAILURE() << "a disk with 1.5 MB free should be refused";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("its disk is full (1.5 MB free"), std::string::npos) << e.what();
   }
-  // A disk that does not say (0) is not refused.
-  EXPECT_NO_THROW(track::FinishingRoomSink(folder.path(), [](const std::string&) { return std::uint64_t{0}; }));
+  EXPECT_THROW(track::FinishingRoomSink(folder.path(), [](const std::string&) { return std::optional<std::uint64_t>(0); }),
+               InputError);
+  // A disk that does not say is not refused, nor is its run stopped.
+  track::FinishingRoomSink silent(folder.path(), [](const std::string&) { return std::optional<std::uint64_t>(); });
+  track::StageTimes times;
+  track::TrackedFrame frame;
+  frame.index = 1;
+  EXPECT_NO_THROW(silent.write(frame, times));
 }
 
 }  // namespace

@@ -240,7 +240,7 @@ TEST_F(TrackRun, ADiskFillingUpStopsTheRunWithEveryFileWhole) {
   const fs::path out = folder_ / "filling";
   fs::create_directories(out);
   auto free = std::make_shared<std::uint64_t>(6'000'000);
-  const auto disk = [free](const std::string&) { return *free -= 300'000; };
+  const auto disk = [free](const std::string&) { return std::optional<std::uint64_t>(*free -= 300'000); };
   const SinkFactory sinks = [&](const TrackStream& stream, const FaceAnimator&) {
     std::vector<std::unique_ptr<TrackSink>> made;
     made.push_back(std::make_unique<FinishingRoomSink>(out.string(), disk));

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "io/disk_reserve.h"
@@ -37,7 +38,7 @@ class FinishingRoomSink final : public TrackSink {
   static constexpr std::uint64_t kFramesAhead = 8;
 
   // The disk's free bytes (io::freeBytes; a test's own disk).
-  using FreeSpace = std::function<std::uint64_t(const std::string& folder)>;
+  using FreeSpace = std::function<std::optional<std::uint64_t>(const std::string& folder)>;
   // InputError "'FOLDER': its disk is full (...)" where it has less than kLeastFree.
   explicit FinishingRoomSink(std::string folder, FreeSpace freeSpace = io::freeBytes);
   // InputError "'FOLDER': its disk is nearly full (...)" when it is.
@@ -52,7 +53,7 @@ class FinishingRoomSink final : public TrackSink {
   std::string folder_;
   FreeSpace freeSpace_;
   io::DiskReserve reserve_;
-  std::uint64_t lastFree_ = 0;  // the disk's free bytes at the frame before (0: unknown)
+  std::optional<std::uint64_t> lastFree_;  // the disk's free bytes at the frame before
   std::uint64_t mostAFrame_ = 0;
 };
 
