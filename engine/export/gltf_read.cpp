@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "io/color_image.h"
 #include "io/input_file.h"
 
 namespace facsimile::gltf {
@@ -100,6 +101,43 @@ class Reader {
   std::string path_;
 };
 
+// tinygltf's image loader, instead of its own (stb_image): tinygltf hands a loader
+// the bytes its bufferView names without checking that they lie inside the buffer,
+// and stb_image read past them (the glb fuzz target's finding, kept in
+// tests/fuzz/findings/glb/). Here the range is checked against the model being read
+// (its buffers and views are read before its images), and the picture decoded as
+// every other input image is (io::decodeColor), into 8-bit RGBA.
+bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+               int size, void* model) {
+  const auto& m = *static_cast<const tinygltf::Model*>(model);
+  const std::string name = "image " + std::to_string(index);
+  auto refuse = [&](const std::string& why) {
+    if (err) *err += name + ": " + why;
+    return false;
+  };
+  if (size <= 0) return refuse("holds no bytes");
+  if (image->bufferView >= 0) {
+    // tinygltf found the view and its buffer (it refuses the file otherwise).
+    const tinygltf::BufferView& view = m.bufferViews.at(static_cast<size_t>(image->bufferView));
+    const size_t length = m.buffers.at(static_cast<size_t>(view.buffer)).data.size();
+    if (view.byteOffset > length || view.byteLength > length - view.byteOffset)
+      return refuse("its bufferView reaches beyond its buffer");
+  }
+  try {
+    const ImageRGBA rgba = io::decodeColor({reinterpret_cast<const char*>(bytes), static_cast<size_t>(size)}, name);
+    image->width = rgba.width;
+    image->height = rgba.height;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image.assign(rgba.data.begin(), rgba.data.end());
+  } catch (const InputError& e) {
+    if (err) *err += e.what();
+    return false;
+  }
+  return true;
+}
+
 ImageRGBA toRgba(const tinygltf::Image& image) {
   ImageRGBA out(image.width, image.height);
   const int c = image.component;
@@ -184,6 +222,7 @@ GlbFace readGlb(const std::string& path) { return parseGlb(io::readInputFile(pat
 GlbFace parseGlb(const std::string& bytes, const std::string& name) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(loadImage, &model);
   std::string err, warn;
   if (!loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                    static_cast<unsigned int>(bytes.size()), ""))

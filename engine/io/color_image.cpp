@@ -60,15 +60,17 @@ cv::Mat toBgra(const ImageRGBA& image) {
 }
 
 
-ImageRGBA loadColor(const std::string& path) {
-  const cv::Mat mat = readImage(path, cv::IMREAD_UNCHANGED);
+ImageRGBA loadColor(const std::string& path) { return decodeColor(readInputFile(path, "an image"), path); }
+
+ImageRGBA decodeColor(std::string_view bytes, const std::string& name) {
+  const cv::Mat mat = decodeImage(bytes, name, cv::IMREAD_UNCHANGED);
   try {
     if (!cv::checkRange(mat)) throw InputError("has NaN or infinite pixels");
     return fromMat(mat);
   } catch (const InputError& e) {
-    throw InputError("'" + path + "': " + e.what());
+    throw InputError("'" + name + "': " + e.what());
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not convert it to colour (" + trimmedMessage(e.msg) + ")");
+    throw InputError("'" + name + "': OpenCV could not convert it to colour (" + trimmedMessage(e.msg) + ")");
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <string_view>
 
 #include "core/image_rgba.h"
 
@@ -13,6 +14,9 @@ namespace facsimile::io {
 // 8-bit RGBA (alpha 255 where the file has none). InputError "'<path>': ..." for a
 // missing file, a folder, an unreadable file or one that is not a decodable image.
 ImageRGBA loadColor(const std::string& path);
+// The same for an image's bytes (a texture inside a .glb), `name` standing for the
+// file in the messages.
+ImageRGBA decodeColor(std::string_view bytes, const std::string& name);
 
 // Writes `image` in the format its extension names (.png keeps the alpha), through
 // the atomic writer: a failed write leaves no file and whatever was there untouched.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -27,16 +28,22 @@ bool allFinite(const ImageF& image) {
 cv::Mat readImage(const std::string& path, int flags) {
   // Read here, not by imread, which says only "empty" for a missing file, a folder
   // and an unreadable one alike.
-  std::string bytes = readInputFile(path, "an image");
-  if (bytes.empty()) throw InputError("'" + path + "': is empty, not an image");
-  checkPngChunks(bytes, path);
+  return decodeImage(readInputFile(path, "an image"), path, flags);
+}
+
+cv::Mat decodeImage(std::string_view bytes, const std::string& name, int flags) {
+  if (bytes.empty()) throw InputError("'" + name + "': is empty, not an image");
+  if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw InputError("'" + name + "': over 2 GB, more than OpenCV decodes");
+  checkPngChunks(bytes, name);
   cv::Mat mat;
   try {
-    mat = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), flags);
+    // imdecode only reads the bytes; its Mat header cannot say so.
+    mat = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
   } catch (const cv::Exception& e) {
-    throw InputError("'" + path + "': OpenCV could not decode it (" + trimmedMessage(e.msg) + ")");
+    throw InputError("'" + name + "': OpenCV could not decode it (" + trimmedMessage(e.msg) + ")");
   }
-  if (mat.empty()) throw InputError("'" + path + "': not an image OpenCV can decode");
+  if (mat.empty()) throw InputError("'" + name + "': not an image OpenCV can decode");
   return mat;
 }
 

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <string_view>
 
 #include "core/image.h"
 
@@ -12,6 +13,9 @@ namespace facsimile::io {
 // The decoded image, as cv::imread(path, flags) gives it, after the checks of
 // io/input_file.h; InputError naming the file when OpenCV cannot decode it.
 cv::Mat readImage(const std::string& path, int flags);
+// The same for an image's bytes (a texture inside a .glb), `name` standing for the
+// file in the messages.
+cv::Mat decodeImage(std::string_view bytes, const std::string& name, int flags);
 
 // Any image OpenCV decodes (grey, colour, 8 or 16 bit, float), as grey 0..255 floats;
 // images with NaN or infinite pixels are refused (InputError naming the file).

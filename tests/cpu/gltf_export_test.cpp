@@ -221,6 +221,31 @@ TEST(GltfRead, RefusesAVertexThatIsNotANumber) {
   }
 }
 
+// A texture whose bufferView reaches past its buffer: tinygltf handed those bytes to
+// stb_image unchecked, which read past the buffer (the glb fuzz target's finding).
+TEST(GltfRead, RefusesATextureBeyondItsBuffer) {
+  Scratch scratch;
+  const std::string path = (scratch.dir / "texture.glb").string();
+  writeGlb(path, testFace(), gradient(8, 8), {}, {});
+  EXPECT_EQ(readGlb(path).texture.width, 8) << "the texture is read through the project's decoder";
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, path)) << err;
+  ASSERT_EQ(model.images.size(), 1u);
+  tinygltf::BufferView& view = model.bufferViews.at(model.images[0].bufferView);
+  view.byteLength = model.buffers.at(view.buffer).data.size() - view.byteOffset + 64;
+  ASSERT_TRUE(loader.WriteGltfSceneToFile(&model, path, true, true, false, true));
+  try {
+    (void)readGlb(path);
+    FAIL() << "a texture past its buffer was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("texture.glb"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("image 0: its bufferView reaches beyond its buffer"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GltfExport, AFailedWriteLeavesNoFile) {
   Scratch scratch;
   const face::FaceMesh mesh = testFace();
