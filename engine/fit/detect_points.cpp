@@ -82,12 +82,10 @@ void fitUpperLids(const ImageRGBA& photo, FittingPoints& points) {
     const double from = top.y - 0.8 * opening, to = bottom.y + 0.8 * opening;
     const int y0 = static_cast<int>(std::floor(from)), y1 = static_cast<int>(std::ceil(to));
     if (x0 < 0 || y0 < 0 || x1 >= grey.cols || y1 >= grey.rows || x1 <= x0 || y1 - y0 < 6) continue;
-    std::vector<double> rows;
-    for (int y = y0; y <= y1; ++y) {
-      double sum = 0.0;
-      for (int x = x0; x <= x1; ++x) sum += grey.at<uint8_t>(y, x);
-      rows.push_back(sum / (x1 - x0 + 1));
-    }
+    // Each row's mean over the eye's middle third.
+    cv::Mat means;  // a column: one per row
+    cv::reduce(grey(cv::Range(y0, y1 + 1), cv::Range(x0, x1 + 1)), means, 1, cv::REDUCE_AVG, CV_64F);
+    const std::vector<double> rows(means.begin<double>(), means.end<double>());
     // The darkest row near the carried eye's middle, and the skin: the brightest row
     // above it.
     const double middle = 0.5 * (top.y + bottom.y) - y0;

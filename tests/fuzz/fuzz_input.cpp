@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "io/library_logs.h"
+
 namespace facsimile::fuzz {
 
 namespace {
@@ -32,3 +34,10 @@ std::string scratchFile(const uint8_t* data, size_t size, std::string_view exten
 }
 
 }  // namespace facsimile::fuzz
+
+// Every target as the CLI runs: OpenCV's and FFmpeg's own logging off (a texture in
+// a .glb and an image both go through OpenCV's decoders, a video through FFmpeg).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  facsimile::io::quietVideoLibraries();
+  return 0;
+}

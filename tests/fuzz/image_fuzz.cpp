@@ -3,14 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "fuzz_input.h"
-#include "io/library_logs.h"
 #include "io/image_io.h"
-
-// As the CLI runs them: OpenCV's and FFmpeg's own logging off.
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  facsimile::io::quietVideoLibraries();
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace facsimile;

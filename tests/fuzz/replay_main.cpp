@@ -11,7 +11,7 @@
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
-// Defined by the targets that set something up first, as libFuzzer calls it.
+// fuzz_input.cpp sets the libraries up first, as libFuzzer would.
 extern "C" __attribute__((weak)) int LLVMFuzzerInitialize(int* argc, char*** argv);
 
 namespace {

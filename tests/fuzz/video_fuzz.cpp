@@ -3,13 +3,6 @@
 // container's count an error.
 #include "fuzz_input.h"
 #include "io/frame_source.h"
-#include "io/library_logs.h"
-
-// As the CLI runs them: OpenCV's and FFmpeg's own logging off.
-extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  facsimile::io::quietVideoLibraries();
-  return 0;
-}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace facsimile;
