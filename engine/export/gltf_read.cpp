@@ -138,18 +138,16 @@ bool loadImage(tinygltf::Image* image, int index, std::string* err, std::string*
   return true;
 }
 
+// The texture as loadImage decoded it (every image with data went through it): 8-bit
+// RGBA; empty for an image tinygltf found no data for.
 ImageRGBA toRgba(const tinygltf::Image& image) {
-  ImageRGBA out(image.width, image.height);
-  const int c = image.component;
-  if (image.bits != 8 || c < 1 || c > 4 || image.image.size() != out.pixels() * c) return {};
-  for (size_t i = 0; i < out.pixels(); ++i) {
-    const unsigned char* src = &image.image[i * c];
-    uint8_t* dst = &out.data[i * 4];
-    dst[0] = src[0];
-    dst[1] = c >= 3 ? src[1] : src[0];
-    dst[2] = c >= 3 ? src[2] : src[0];
-    dst[3] = c == 4 ? src[3] : c == 2 ? src[1] : 255;
-  }
+  if (image.bits != 8 || image.component != 4 || image.width <= 0 || image.height <= 0 ||
+      image.image.size() != static_cast<size_t>(image.width) * image.height * 4)
+    return {};
+  ImageRGBA out;
+  out.width = image.width;
+  out.height = image.height;
+  out.data = image.image;
   return out;
 }
 

@@ -147,9 +147,10 @@ struct UpsamplePush {
 // column sum of eq. 12 among more pixels, but its unrolled shader is longer, and
 // lavapipe compiles it when the pipeline is made. At N = 2 (the facsimile preset) on
 // the 2-core VM, 16 pixels against 8: stage 1 0.3 ms a tracked frame faster (5.1
-// against 5.4, ~1% of the frame), its pipeline 3 s slower to make (`flow A B` 5.0 s
-// against 2.1); 4 pixels: 1.3 s, but stage 1 40% slower. The block changes which
-// invocation sums a pixel, not the sums: the flows are bit-identical.
+// against 5.4, ~1% of the frame), its pipeline 2.3 s slower to make (`flow A B`
+// 3.8-4.1 s against 1.5-1.7, docs/performance.md); 4 pixels: 1.3 s, but stage 1 40%
+// slower. The block changes which invocation sums a pixel, not the sums: the flows
+// are bit-identical.
 FS_INLINE int correlateBlock(int search) { return (2 * search + 1) * (2 * search + 1) <= 25 ? 8 : 4; }
 
 // log2(e): stage 1 takes its responses exp(-k·ΔE) as 2^(-k·log2(e)·ΔE) (flowExp2).

@@ -57,7 +57,6 @@ void RegionsJsonSink::finish(StageTimes& times) {
   StageClock clock(times.write);
   // After a failed write the file ends at the frame before it, if it could be kept.
   if (!out_) throw InputError("'" + path_ + "': " + failure_);
-  failed_ = false;
   put(frames_ == 0 ? "]\n}\n" : "\n ]\n}\n");
   try {
     out_->commit();
